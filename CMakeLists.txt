@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(auv_pipeline_tracker LANGUAGES CXX)
+
+# One build for every process, tool, test and benchmark of the AUV cable tracker.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AUV_BUILD_TESTS "Build the unit and integration tests" ON)
+option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Tools and scripts find the repository's config/ through this path (the build tree is not installed).
+set(AUV_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(services)
+
+if(AUV_BUILD_TESTS)
+  enable_testing()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+    add_subdirectory(tests)
+  endif()
+endif()

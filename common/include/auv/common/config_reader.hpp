@@ -1,0 +1,93 @@
+// Strict YAML config reading: every key must be known, present, of the right type and in range.
+// A problem is reported as ConfigError naming the file, the key path and the reason.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace auv {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& file, const std::string& key_path, const std::string& reason);
+  const std::string& file() const { return file_; }
+  const std::string& key_path() const { return key_path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_, key_path_, reason_;
+};
+
+// Exit code of every program when its configuration is rejected (before any DDS entity exists).
+constexpr int kExitConfigError = 2;
+
+// One YAML file opened for strict reading. Keep the ConfigFile alive while its sections are read;
+// call check_no_unknown_keys() after the last read so a misspelt key is an error, not a default.
+class ConfigFile;
+
+class ConfigSection {
+ public:
+  // Required values; min/max are inclusive bounds.
+  double number(const std::string& key, double min, double max) const;
+  // A value in degrees in the file (key ends in _deg), returned in radians.
+  double angle_deg(const std::string& key, double min_deg, double max_deg) const;
+  std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max) const;
+  bool boolean(const std::string& key) const;
+  std::string text(const std::string& key) const;
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed) const;
+  std::vector<double> numbers(const std::string& key, double min, double max) const;
+  // A path relative to the directory of this file (absolute paths are kept).
+  std::string path(const std::string& key) const;
+  ConfigSection section(const std::string& key) const;
+  // Sequences of maps (e.g. a waypoint list).
+  std::vector<ConfigSection> sections(const std::string& key) const;
+
+  // Optional values: absent means the default; present but wrong is still an error.
+  bool has(const std::string& key) const;
+  double number_or(const std::string& key, double fallback, double min, double max) const;
+  std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min,
+                          std::int64_t max) const;
+  bool boolean_or(const std::string& key, bool fallback) const;
+  std::string choice_or(const std::string& key, const std::string& fallback,
+                        const std::vector<std::string>& allowed) const;
+
+  const std::string& key_path() const { return path_; }
+  const std::string& file() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+ private:
+  friend class ConfigFile;
+  ConfigSection(const ConfigFile* file, YAML::Node node, std::string path);
+  YAML::Node value(const std::string& key) const;  // marks the key as read; throws when missing
+  std::string child_path(const std::string& key) const;
+
+  const ConfigFile* file_;
+  YAML::Node node_;
+  std::string path_;  // "" at the root, "mpc.ga" below
+};
+
+class ConfigFile {
+ public:
+  // Throws ConfigError when the file is missing or is not valid YAML, or its top level is not a map.
+  explicit ConfigFile(const std::string& file_path);
+  ConfigSection root() const;
+  const std::string& file() const { return file_; }
+  const std::string& directory() const { return dir_; }
+  // Throws ConfigError naming the first key that no reader asked for.
+  void check_no_unknown_keys() const;
+
+ private:
+  friend class ConfigSection;
+  void mark_read(const std::string& key_path) const { read_->insert(key_path); }
+  std::string file_, dir_;
+  YAML::Node doc_;
+  std::shared_ptr<std::set<std::string>> read_;
+};
+
+}  // namespace auv

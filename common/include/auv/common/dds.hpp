@@ -1,0 +1,204 @@
+// Fast DDS plumbing shared by every process: a participant created from a named XML profile, and
+// typed writers/readers whose topic name and QoS profile come from one table (TopicTraits).
+// Nothing here knows about guidance or control; nodes wire cores to these.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "auv_msgs/auv_msgsPubSubTypes.h"
+
+namespace auv::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Where the QoS profiles come from and which domain to join.
+struct DdsOptions {
+  int domain_id = 0;
+  std::string qos_file;  // empty: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml
+  std::string participant_profile = "auv_participant";
+};
+
+// The default QoS file of the repository (config/qos/auv_qos.xml).
+std::string default_qos_file();
+
+// One topic: its DDS name, generated type support and the profiles its endpoints are made from.
+template <typename Msg>
+struct TopicTraits;
+
+template <>
+struct TopicTraits<auv::msg::VehicleState> {
+  using PubSubType = auv::msg::VehicleStatePubSubType;
+  static constexpr const char* kName = "auv/state";
+  static constexpr const char* kWriterProfile = "state_writer";
+  static constexpr const char* kReaderProfile = "state_reader";
+};
+template <>
+struct TopicTraits<auv::msg::TargetContact> {
+  using PubSubType = auv::msg::TargetContactPubSubType;
+  static constexpr const char* kName = "auv/target";
+  static constexpr const char* kWriterProfile = "target_writer";
+  static constexpr const char* kReaderProfile = "target_reader";
+};
+template <>
+struct TopicTraits<auv::msg::HeadingReference> {
+  using PubSubType = auv::msg::HeadingReferencePubSubType;
+  static constexpr const char* kName = "auv/heading_ref";
+  static constexpr const char* kWriterProfile = "heading_ref_writer";
+  static constexpr const char* kReaderProfile = "heading_ref_reader";
+};
+template <>
+struct TopicTraits<auv::msg::RudderCommand> {
+  using PubSubType = auv::msg::RudderCommandPubSubType;
+  static constexpr const char* kName = "auv/rudder";
+  static constexpr const char* kWriterProfile = "rudder_writer";
+  static constexpr const char* kReaderProfile = "rudder_reader";
+};
+
+// Wakes a node's loop when any of its readers has data or a status change (deadline missed...).
+class Signal {
+ public:
+  void notify();
+  // Returns true when notified since the last wait, false on timeout.
+  bool wait_until(std::chrono::steady_clock::time_point deadline);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool pending_ = false;
+};
+
+class Participant {
+ public:
+  Participant(const DdsOptions& options, const std::string& name);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  // The topic of that name, created (and its type registered) on first use.
+  template <typename Msg>
+  eprosima::fastdds::dds::Topic* topic() {
+    using T = TopicTraits<Msg>;
+    return topic_for(T::kName, eprosima::fastdds::dds::TypeSupport(new typename T::PubSubType()));
+  }
+
+ private:
+  eprosima::fastdds::dds::Topic* topic_for(const std::string& name,
+                                           eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+template <typename Msg>
+class Writer : private eprosima::fastdds::dds::DataWriterListener {
+ public:
+  explicit Writer(Participant& p, const std::string& profile = TopicTraits<Msg>::kWriterProfile)
+      : participant_(p) {
+    writer_ = p.publisher()->create_datawriter_with_profile(p.topic<Msg>(), profile, this);
+    if (!writer_)
+      throw DdsError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName +
+                     " from QoS profile '" + profile + "' (is it in the QoS file?)");
+  }
+  ~Writer() override { participant_.publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  bool write(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
+  int matched() const { return matched_.load(); }
+  std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
+
+ private:
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    matched_ = s.current_count;
+  }
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override {
+    deadline_misses_ = s.total_count;
+  }
+  Participant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::atomic<std::uint32_t> deadline_misses_{0};
+};
+
+template <typename Msg>
+class Reader : private eprosima::fastdds::dds::DataReaderListener {
+ public:
+  Reader(Participant& p, Signal& signal,
+         const std::string& profile = TopicTraits<Msg>::kReaderProfile)
+      : participant_(p), signal_(signal) {
+    reader_ = p.subscriber()->create_datareader_with_profile(p.topic<Msg>(), profile, this);
+    if (!reader_)
+      throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName +
+                     " from QoS profile '" + profile + "' (is it in the QoS file?)");
+  }
+  ~Reader() override { participant_.subscriber()->delete_datareader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // The next unread sample, oldest first; nullopt when there is none.
+  std::optional<Msg> take() {
+    Msg m;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return m;
+    }
+    return std::nullopt;
+  }
+  int matched() const { return matched_.load(); }
+  std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
+  // The requested deadline of this reader's profile [s]; infinite when it has none.
+  double deadline_s() const {
+    const auto& d = reader_->get_qos().deadline().period;
+    if (d == eprosima::fastrtps::c_TimeInfinite) return 1e300;
+    return static_cast<double>(d.seconds) + 1e-9 * static_cast<double>(d.nanosec);
+  }
+
+ private:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override { signal_.notify(); }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    matched_ = s.current_count;
+    signal_.notify();
+  }
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
+    deadline_misses_ = s.total_count;
+    signal_.notify();
+  }
+  Participant& participant_;
+  Signal& signal_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::atomic<std::uint32_t> deadline_misses_{0};
+};
+
+}  // namespace auv::dds

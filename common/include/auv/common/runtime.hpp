@@ -1,0 +1,38 @@
+// Process runtime helpers for the nodes: stop requests (SIGINT/SIGTERM), the monotonic clock,
+// and the periodic loop with absolute deadlines.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace auv {
+
+// Installs SIGINT/SIGTERM handlers that only set a flag; loops poll stop_requested().
+void install_stop_handlers();
+bool stop_requested();
+
+// CLOCK_MONOTONIC in ns: one system-wide clock, comparable between processes of this host.
+std::int64_t monotonic_ns();
+
+// Wakes at start + k * period on CLOCK_MONOTONIC with absolute deadlines, so lateness of one tick
+// never accumulates into the next. Keeps its own timing counters.
+class PeriodicClock {
+ public:
+  PeriodicClock(std::int64_t start_ns, std::int64_t period_ns);
+  // Sleeps until tick k is due (returns at once when it is already due). Returns the lateness [ns].
+  std::int64_t sleep_until_tick(std::uint64_t k);
+  std::int64_t tick_time_ns(std::uint64_t k) const { return start_ns_ + static_cast<std::int64_t>(k) * period_ns_; }
+  std::int64_t period_ns() const { return period_ns_; }
+  std::uint64_t overruns() const { return overruns_; }         // ticks woken more than a period late
+  std::int64_t max_lateness_ns() const { return max_lateness_ns_; }
+
+ private:
+  std::int64_t start_ns_, period_ns_;
+  std::uint64_t overruns_ = 0;
+  std::int64_t max_lateness_ns_ = 0;
+};
+
+// Writes a file atomically (temporary file + rename), so a reader or a killed run never sees half of it.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace auv

@@ -1,0 +1,216 @@
+#include "auv/common/config_reader.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "auv/common/angles.hpp"
+
+namespace auv {
+namespace {
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string range_text(double min, double max) {
+  std::ostringstream s;
+  s << "[" << min << ", " << max << "]";
+  return s.str();
+}
+
+// Strict number parsing: the whole scalar must be a finite number (no NaN, no inf, no "1.5 m").
+double parse_number(const std::string& file, const std::string& at, const YAML::Node& n, double min,
+                    double max) {
+  if (!n.IsScalar()) throw ConfigError(file, at, "expected a number, got " + describe(n));
+  const std::string& s = n.Scalar();
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+    throw ConfigError(file, at, "expected a number, got " + describe(n));
+  if (!std::isfinite(v)) throw ConfigError(file, at, "expected a finite number, got " + describe(n));
+  if (v < min || v > max)
+    throw ConfigError(file, at, "value " + s + " is out of range " + range_text(min, max));
+  return v;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(const std::string& file, const std::string& key_path,
+                         const std::string& reason)
+    : std::runtime_error(file + ": " + (key_path.empty() ? std::string("(top level)") : key_path) +
+                         ": " + reason),
+      file_(file),
+      key_path_(key_path),
+      reason_(reason) {}
+
+ConfigFile::ConfigFile(const std::string& file_path)
+    : file_(file_path), read_(std::make_shared<std::set<std::string>>()) {
+  const auto slash = file_path.find_last_of('/');
+  dir_ = slash == std::string::npos ? "." : file_path.substr(0, slash);
+  std::ifstream in(file_path);
+  if (!in) throw ConfigError(file_path, "", "cannot open the file");
+  try {
+    doc_ = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file_path, "", "not valid YAML: " + e.msg + " (line " +
+                                         std::to_string(e.mark.line + 1) + ")");
+  }
+  if (!doc_.IsMap()) throw ConfigError(file_path, "", "the top level must be a map of keys");
+}
+
+ConfigSection ConfigFile::root() const { return ConfigSection(this, doc_, ""); }
+
+namespace {
+void check_map(const ConfigFile& f, const YAML::Node& node, const std::string& path,
+               const std::set<std::string>& read) {
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!read.count(child)) throw ConfigError(f.file(), child, "unknown key (misspelt, or not used here)");
+    if (kv.second.IsMap()) check_map(f, kv.second, child, read);
+    if (kv.second.IsSequence()) {
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        if (kv.second[i].IsMap())
+          check_map(f, kv.second[i], child + "[" + std::to_string(i) + "]", read);
+      }
+    }
+  }
+}
+}  // namespace
+
+void ConfigFile::check_no_unknown_keys() const { check_map(*this, doc_, "", *read_); }
+
+ConfigSection::ConfigSection(const ConfigFile* file, YAML::Node node, std::string path)
+    : file_(file), node_(std::move(node)), path_(std::move(path)) {}
+
+const std::string& ConfigSection::file() const { return file_->file(); }
+
+std::string ConfigSection::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void ConfigSection::fail(const std::string& key, const std::string& reason) const {
+  throw ConfigError(file_->file(), key.empty() ? path_ : child_path(key), reason);
+}
+
+bool ConfigSection::has(const std::string& key) const { return node_[key].IsDefined(); }
+
+YAML::Node ConfigSection::value(const std::string& key) const {
+  YAML::Node n = node_[key];
+  if (!n.IsDefined()) fail(key, "missing required key");
+  if (n.IsNull()) fail(key, "has no value");
+  file_->mark_read(child_path(key));
+  return n;
+}
+
+double ConfigSection::number(const std::string& key, double min, double max) const {
+  return parse_number(file_->file(), child_path(key), value(key), min, max);
+}
+
+double ConfigSection::angle_deg(const std::string& key, double min_deg, double max_deg) const {
+  return deg2rad(number(key, min_deg, max_deg));
+}
+
+std::int64_t ConfigSection::integer(const std::string& key, std::int64_t min,
+                                    std::int64_t max) const {
+  const YAML::Node n = value(key);
+  if (!n.IsScalar()) fail(key, "expected an integer, got " + describe(n));
+  const std::string& s = n.Scalar();
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+    fail(key, "expected an integer, got " + describe(n));
+  if (v < min || v > max)
+    fail(key, "value " + s + " is out of range [" + std::to_string(min) + ", " +
+                  std::to_string(max) + "]");
+  return v;
+}
+
+bool ConfigSection::boolean(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (n.IsScalar()) {
+    if (n.Scalar() == "true") return true;
+    if (n.Scalar() == "false") return false;
+  }
+  fail(key, "expected true or false, got " + describe(n));
+}
+
+std::string ConfigSection::text(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (!n.IsScalar()) fail(key, "expected a text, got " + describe(n));
+  return n.Scalar();
+}
+
+std::string ConfigSection::choice(const std::string& key,
+                                  const std::vector<std::string>& allowed) const {
+  const std::string v = text(key);
+  for (const auto& a : allowed)
+    if (v == a) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "'" + v + "' is not one of: " + list);
+}
+
+std::vector<double> ConfigSection::numbers(const std::string& key, double min, double max) const {
+  const YAML::Node n = value(key);
+  if (!n.IsSequence()) fail(key, "expected a list of numbers, got " + describe(n));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(parse_number(file_->file(), child_path(key) + "[" + std::to_string(i) + "]", n[i],
+                               min, max));
+  return out;
+}
+
+std::string ConfigSection::path(const std::string& key) const {
+  const std::string p = text(key);
+  if (p.empty()) fail(key, "expected a file path, got an empty text");
+  if (p.front() == '/') return p;
+  return file_->directory() + "/" + p;
+}
+
+ConfigSection ConfigSection::section(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (!n.IsMap()) fail(key, "expected a map of keys, got " + describe(n));
+  return ConfigSection(file_, n, child_path(key));
+}
+
+std::vector<ConfigSection> ConfigSection::sections(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (!n.IsSequence()) fail(key, "expected a list, got " + describe(n));
+  std::vector<ConfigSection> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string at = child_path(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw ConfigError(file_->file(), at, "expected a map of keys, got " + describe(n[i]));
+    out.push_back(ConfigSection(file_, n[i], at));
+  }
+  return out;
+}
+
+double ConfigSection::number_or(const std::string& key, double fallback, double min,
+                                double max) const {
+  return has(key) ? number(key, min, max) : fallback;
+}
+
+std::int64_t ConfigSection::integer_or(const std::string& key, std::int64_t fallback,
+                                       std::int64_t min, std::int64_t max) const {
+  return has(key) ? integer(key, min, max) : fallback;
+}
+
+bool ConfigSection::boolean_or(const std::string& key, bool fallback) const {
+  return has(key) ? boolean(key) : fallback;
+}
+
+std::string ConfigSection::choice_or(const std::string& key, const std::string& fallback,
+                                     const std::vector<std::string>& allowed) const {
+  return has(key) ? choice(key, allowed) : fallback;
+}
+
+}  // namespace auv

@@ -1,0 +1,103 @@
+#include "auv/common/dds.hpp"
+
+#include <cstdlib>
+
+#include <fastrtps/log/Log.h>
+
+#ifndef AUV_SOURCE_DIR
+#error "AUV_SOURCE_DIR must be defined by the build"
+#endif
+
+namespace auv::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string default_qos_file() { return std::string(AUV_SOURCE_DIR) + "/config/qos/auv_qos.xml"; }
+
+namespace {
+
+// Loads the profiles once per process. Fast DDS reads $FASTRTPS_DEFAULT_PROFILES_FILE by itself;
+// an explicit file (or the repository default) is loaded on top. A DEFAULT_FASTRTPS_PROFILES.xml that
+// happens to lie in the working directory is never picked up silently.
+void load_profiles_once(const std::string& qos_file) {
+  static std::mutex m;
+  static std::string loaded;
+  std::lock_guard<std::mutex> lock(m);
+  if (!loaded.empty()) {
+    if (loaded != qos_file) throw DdsError("QoS profiles already loaded from " + loaded);
+    return;
+  }
+  setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
+  auto* factory = DomainParticipantFactory::get_instance();
+  const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  if (env && qos_file == env) {
+    if (factory->load_profiles() != ReturnCode_t::RETCODE_OK)
+      throw DdsError("cannot load the QoS profiles of FASTRTPS_DEFAULT_PROFILES_FILE=" + qos_file);
+  } else if (factory->load_XML_profiles_file(qos_file) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load the QoS profiles file " + qos_file);
+  }
+  loaded = qos_file;
+}
+
+}  // namespace
+
+void Signal::notify() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = true;
+  }
+  cv_.notify_all();
+}
+
+bool Signal::wait_until(std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool woke = cv_.wait_until(lock, deadline, [this] { return pending_; });
+  pending_ = false;
+  return woke;
+}
+
+Participant::Participant(const DdsOptions& options, const std::string& name) {
+  std::string qos = options.qos_file;
+  if (qos.empty()) {
+    const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+    qos = env && *env ? env : default_qos_file();
+  }
+  // Fast DDS logs warnings to stdout; keep only errors so a progress line stays readable.
+  eprosima::fastdds::dds::Log::SetVerbosity(eprosima::fastdds::dds::Log::Error);
+  load_profiles_once(qos);
+  auto* factory = DomainParticipantFactory::get_instance();
+  eprosima::fastdds::dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) !=
+      ReturnCode_t::RETCODE_OK)
+    throw DdsError("participant profile '" + options.participant_profile + "' not found in " + qos);
+  pqos.name(name);
+  participant_ = factory->create_participant(options.domain_id, pqos);
+  if (!participant_)
+    throw DdsError("cannot create the DDS participant '" + name + "' in domain " +
+                   std::to_string(options.domain_id));
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create the publisher/subscriber");
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name,
+                                                      eprosima::fastdds::dds::TypeSupport type) {
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+    throw DdsError("cannot register the type of topic " + name);
+  auto* t = participant_->create_topic(name, type.get_type_name(),
+                                       eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic " + name);
+  topics_[name] = t;
+  return t;
+}
+
+}  // namespace auv::dds

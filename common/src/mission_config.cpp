@@ -1,0 +1,174 @@
+#include "auv/common/mission_config.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "auv/common/angles.hpp"
+#include "auv/common/config_reader.hpp"
+
+namespace auv {
+namespace {
+
+constexpr double kBig = 1e9;
+
+VehicleParams read_vehicle(const ConfigFile& f) {
+  const ConfigSection s = f.root();
+  VehicleParams v;
+  v.name = s.text("name");
+  v.source = s.text("source");
+  v.length_m = s.number("length_m", 0.1, 500);
+  v.rho_kgpm3 = s.number("rho_kgpm3", 900, 1100);
+  v.g_mps2 = s.number("g_mps2", 9.7, 9.9);
+  v.weight_n = s.number("weight_n", 1, kBig);
+  v.zg_m = s.number("zg_m", -10, 10);
+  v.ix_kgm2 = s.number("ix_kgm2", 1e-6, kBig);
+  v.iz_kgm2 = s.number("iz_kgm2", 1e-6, kBig);
+  v.ixz_kgm2 = s.number("ixz_kgm2", -kBig, kBig);
+  v.speed_mps = s.number("speed_mps", 0.1, 20);
+  const ConfigSection p = s.section("prime");
+  auto c = [&](const char* key) { return p.number(key, -10, 10); };
+  auto& d = v.prime;
+  d.yvdot = c("yvdot"); d.yrdot = c("yrdot"); d.ypdot = c("ypdot");
+  d.nvdot = c("nvdot"); d.nrdot = c("nrdot"); d.npdot = c("npdot");
+  d.kvdot = c("kvdot"); d.krdot = c("krdot"); d.kpdot = c("kpdot");
+  d.yv = c("yv"); d.yr = c("yr"); d.yp = c("yp");
+  d.nv = c("nv"); d.nr = c("nr"); d.np = c("np");
+  d.kv = c("kv"); d.kr = c("kr"); d.kp = c("kp");
+  d.ydr = c("ydr"); d.ndr = c("ndr"); d.kdr = c("kdr");
+  const ConfigSection st = s.section("steering");
+  v.steering_surfaces = static_cast<int>(st.integer("surfaces", 1, 8));
+  v.rudder_limit_rad = st.angle_deg("limit_deg", 1, 60);
+  v.rudder_rate_limit_radps = st.angle_deg("rate_limit_deg_per_s", 0.1, 1000);
+  return v;
+}
+
+YawModelParams read_yaw_model(const ConfigFile& f) {
+  const ConfigSection s = f.root();
+  YawModelParams m;
+  m.produced_by = s.text("produced_by");
+  m.speed_mps = s.number("speed_mps", 0.1, 20);
+  m.a = s.number("a", -100, 100);
+  m.b = s.number("b", -100, 100);
+  m.c = s.number("c", -100, 100);
+  m.d = s.number("d", -100, 100);
+  m.e = s.number("e", -100, 100);
+  m.f = s.number("f", -100, 100);
+  return m;
+}
+
+template <typename T, typename Reader>
+T load_strict(const std::string& path, Reader read) {
+  ConfigFile f(path);
+  T out = read(f);
+  f.check_no_unknown_keys();
+  return out;
+}
+
+}  // namespace
+
+VehicleParams load_vehicle(const std::string& path) {
+  return load_strict<VehicleParams>(path, read_vehicle);
+}
+
+YawModelParams load_yaw_model(const std::string& path) {
+  return load_strict<YawModelParams>(path, read_yaw_model);
+}
+
+MissionConfig load_mission(const std::string& path) {
+  ConfigFile f(path);
+  const ConfigSection root = f.root();
+  MissionConfig m;
+  m.file = path;
+
+  const ConfigSection mis = root.section("mission");
+  m.name = mis.text("name");
+  m.sample_period_s = mis.number("sample_period_s", 0.01, 10);
+  m.ticks = static_cast<std::uint64_t>(mis.integer("ticks", 1, 100000000));
+  m.clock = mis.choice("clock", {"lockstep", "realtime"}) == "realtime" ? ClockMode::kRealtime
+                                                                         : ClockMode::kLockstep;
+  m.vehicle_id = static_cast<std::uint32_t>(mis.integer("vehicle_id", 0, 0xffffffffLL));
+
+  const std::string vehicle_file = root.path("vehicle");
+  m.vehicle = load_vehicle(vehicle_file);
+
+  const ConfigSection plant = root.section("plant");
+  const ConfigSection init = plant.section("initial");
+  m.plant.x0_m = init.number("x_m", -kBig, kBig);
+  m.plant.y0_m = init.number("y_m", -kBig, kBig);
+  m.plant.psi0_rad = wrap_pi(init.angle_deg("psi_deg", -360, 360));
+  m.plant.inner_steps = static_cast<int>(plant.integer("inner_steps", 1, 10000));
+  const ConfigSection cur = plant.section("current");
+  m.plant.current.speed_mps = cur.number("speed_mps", 0, 5);
+  m.plant.current.direction_rad = cur.angle_deg("direction_deg", -360, 360);
+  const ConfigSection tgt = plant.section("target");
+  m.plant.target.enabled = tgt.boolean("enabled");
+  if (m.plant.target.enabled) {
+    m.plant.target.x0_m = tgt.number("x0_m", -kBig, kBig);
+    m.plant.target.y0_m = tgt.number("y0_m", -kBig, kBig);
+    m.plant.target.speed_mps = tgt.number("speed_mps", 0, 20);
+    m.plant.target.heading_rad = tgt.angle_deg("heading_deg", -360, 360);
+    m.plant.target.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
+  }
+  const ConfigSection noise = plant.section("noise");
+  m.plant.noise.enabled = noise.boolean("enabled");
+  m.plant.noise.seed = static_cast<std::uint64_t>(noise.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  m.plant.noise.position_m = noise.number("position_m", 0, 100);
+  m.plant.noise.heading_rad = noise.angle_deg("heading_deg", 0, 90);
+  m.plant.noise.yaw_rate_radps = noise.angle_deg("yaw_rate_deg_per_s", 0, 90);
+
+  const ConfigSection g = root.section("guidance");
+  const std::string law = g.choice("law", {"pure_pursuit", "waypoints"});
+  if (law == "pure_pursuit") {
+    m.guidance.law = GuidanceLaw::kPurePursuit;
+    if (!m.plant.target.enabled)
+      g.fail("law", "pure_pursuit needs a target: set plant.target.enabled to true");
+    m.guidance.navigation_constant = g.number("navigation_constant", 0.01, 100);
+    m.guidance.bias_m = g.number("bias_m", -kBig, kBig);
+    m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples", 0, 100000000));
+  } else {
+    m.guidance.law = GuidanceLaw::kWaypoints;
+    for (const ConfigSection& w : g.sections("waypoints"))
+      m.guidance.waypoints.push_back({w.number("x_m", -kBig, kBig), w.number("y_m", -kBig, kBig)});
+    if (m.guidance.waypoints.empty()) g.fail("waypoints", "the list is empty");
+    m.guidance.acceptance_radius_m =
+        g.number("acceptance_radius_vehicle_lengths", 0.1, 100) * m.vehicle.length_m;
+  }
+
+  const ConfigSection mpc = root.section("mpc");
+  const std::string model_file = mpc.path("model");
+  m.mpc.model = load_yaw_model(model_file);
+  if (std::abs(m.mpc.model.speed_mps - m.vehicle.speed_mps) > 1e-6)
+    mpc.fail("model", "the yaw model in " + model_file + " is for " +
+                          std::to_string(m.mpc.model.speed_mps) + " m/s but the vehicle runs at " +
+                          std::to_string(m.vehicle.speed_mps) + " m/s");
+  m.mpc.solver = mpc.choice("solver", {"ga", "qp"}) == "qp" ? SolverKind::kQp : SolverKind::kGa;
+  m.mpc.prediction_horizon = static_cast<int>(mpc.integer("prediction_horizon", 1, 100));
+  m.mpc.control_horizon = static_cast<int>(mpc.integer("control_horizon", 1, 100));
+  if (m.mpc.control_horizon > m.mpc.prediction_horizon)
+    mpc.fail("control_horizon", "must not exceed prediction_horizon");
+  m.mpc.q = mpc.number("q", 0, 1e6);
+  m.mpc.r = mpc.number("r", 0, 1e6);
+  m.mpc.rudder_limit_rad = mpc.angle_deg("rudder_limit_deg", 0.1, 60);
+  if (m.mpc.rudder_limit_rad > m.vehicle.rudder_limit_rad + 1e-12)
+    mpc.fail("rudder_limit_deg", "exceeds the vehicle's steering limit of " +
+                                     std::to_string(rad2deg(m.vehicle.rudder_limit_rad)) + " deg");
+  const ConfigSection ga = mpc.section("ga");
+  m.mpc.ga.population = static_cast<int>(ga.integer("population", 2, 100000));
+  m.mpc.ga.generations = static_cast<int>(ga.integer("generations", 1, 100000));
+  m.mpc.ga.mutation_probability = ga.number("mutation_probability", 0, 1);
+  m.mpc.ga.crossover_probability = ga.number("crossover_probability", 0, 1);
+  m.mpc.ga.elites = static_cast<int>(ga.integer("elites", 0, 100000));
+  if (m.mpc.ga.elites >= m.mpc.ga.population) ga.fail("elites", "must be smaller than population");
+  m.mpc.ga.seed = static_cast<std::uint64_t>(ga.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+
+  f.check_no_unknown_keys();
+  return m;
+}
+
+const char* to_string(ClockMode c) { return c == ClockMode::kRealtime ? "realtime" : "lockstep"; }
+const char* to_string(GuidanceLaw g) {
+  return g == GuidanceLaw::kWaypoints ? "waypoints" : "pure_pursuit";
+}
+const char* to_string(SolverKind s) { return s == SolverKind::kQp ? "qp" : "ga"; }
+
+}  // namespace auv

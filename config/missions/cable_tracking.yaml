@@ -1,0 +1,45 @@
+# Cable tracking (paper section 4, Figs 8-10), run long enough to show the converged offset.
+# The target is the latest sonar echo of the cable, a point moving along +x at the vehicle's speed
+# (paper Eq. 21); the vehicle starts 190 m to the side, tail-chases it by pure pursuit (k = 1), and
+# after 40 samples a 10 m bias makes it follow the cable at a 10 m offset instead of intercepting.
+# With equal speeds pure pursuit closes the last metres slowly: the paper's 300 samples leave the
+# vehicle well off the offset line (see cable_tracking_paper.yaml); this run is long enough to converge.
+mission:
+  name: cable_tracking
+  sample_period_s: 0.5      # T: 2 Hz
+  ticks: 1000               # sample count: the mission ends on tick 999
+  clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
+  vehicle_id: 1
+vehicle: ../vehicles/nps_auv.yaml   # relative to this file
+plant:
+  initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}
+  inner_steps: 10           # RK4 steps per sample period
+  current: {speed_mps: 0.0, direction_deg: 90.0}
+  target:
+    enabled: true
+    x0_m: 0.0               # the target frame (0, 10) of the paper
+    y0_m: 10.0
+    speed_mps: 1.5          # Vp / Ve = 1 (paper Eq. 20)
+    heading_deg: 0.0        # along +x
+    sonar_range_m: 1000.0
+  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+guidance:
+  law: pure_pursuit         # pure_pursuit | waypoints
+  navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit
+  bias_m: 10.0              # the vehicle settles at y_target + bias_m
+  bias_after_samples: 40
+mpc:
+  model: ../models/nps_auv_u1_5.yaml
+  solver: ga                # ga (paper) | qp (exact optimum)
+  prediction_horizon: 5     # Hp (paper Table 1)
+  control_horizon: 3        # Hc
+  q: 1.0                    # weight on the heading error [1/rad^2]
+  r: 0.5                    # weight on the rudder moves [1/rad^2]
+  rudder_limit_deg: 25.0
+  ga:
+    population: 100
+    generations: 10
+    mutation_probability: 0.05
+    crossover_probability: 0.1
+    elites: 1               # the best individual survives unchanged
+    seed: 1

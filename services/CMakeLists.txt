@@ -1,0 +1,6 @@
+# One folder per process. Each builds its core (no DDS) as a library, then the thin node on top.
+add_subdirectory(plant)
+add_subdirectory(guidance)
+add_subdirectory(mpc)
+add_subdirectory(recorder)
+add_subdirectory(sim)

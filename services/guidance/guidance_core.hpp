@@ -1,0 +1,64 @@
+// The guidance core: from the vehicle's position and the target (or the waypoints), the reference
+// heading. Pure pursuit / proportional navigation with the paper's bias (cable tracking), and
+// waypoint following inside a circle of acceptance. No DDS, no clock, no I/O.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "auv/common/mission_config.hpp"
+
+namespace auv::guidance {
+
+// Line-of-sight angle of paper Eq. 6, lambda = atan2(h, r), h = dy, r = dx. At zero range there is
+// no line of sight: returns fallback (the caller holds its heading).
+double los_angle(double dx, double dy, double fallback);
+
+// Signed cross-track error of (x, y) to the leg from (x0, y0) to (x1, y1): positive to the right
+// (starboard side) of the leg's direction, as MSS's y_e.
+double cross_track_error(double x0, double y0, double x1, double y1, double x, double y);
+
+struct GuidanceInput {
+  std::uint64_t seq = 0;
+  double x = 0, y = 0;  // [m] vehicle position
+  double psi = 0;       // [rad] vehicle heading
+  bool target_valid = false;
+  double target_x = 0, target_y = 0;  // [m] the latest echo
+};
+
+enum class Mode : std::uint32_t { kPursuit = 0, kPursuitBiased = 1, kWaypoint = 2, kHold = 3 };
+
+struct GuidanceOutput {
+  double psi_ref = 0;        // [rad] (-pi, pi]
+  Mode mode = Mode::kHold;
+  double los_angle = 0;      // [rad]
+  int waypoint_index = -1;   // active waypoint, -1 when not following waypoints
+  int waypoints_reached = 0;
+  double cross_track = 0;    // [m] to the active leg, or (cable) y - (y_target + bias)
+  bool mission_complete = false;
+  // Set on the tick a waypoint is accepted: its index and the distance to it then [m].
+  int accepted_waypoint = -1;
+  double accepted_distance = 0;
+};
+
+class Guidance {
+ public:
+  Guidance(const GuidanceParams& params, std::uint64_t mission_ticks);
+  // One tick. Ticks are expected in order; the result depends only on the inputs seen so far.
+  GuidanceOutput step(const GuidanceInput& in);
+  int active_waypoint() const { return active_; }
+
+ private:
+  GuidanceOutput pursuit(const GuidanceInput& in);
+  GuidanceOutput waypoints(const GuidanceInput& in);
+
+  GuidanceParams p_;
+  std::uint64_t ticks_;
+  int active_ = 0;  // waypoint being steered to
+  bool have_ref_ = false;
+  double last_ref_ = 0;
+  double leg_x0_ = 0, leg_y0_ = 0;  // start of the active leg
+  bool done_ = false;
+};
+
+}  // namespace auv::guidance

@@ -1,0 +1,43 @@
+#include "mpc_problem.hpp"
+
+#include "auv/common/angles.hpp"
+
+namespace auv::mpc {
+
+MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r,
+                        double u_max, double psi, double yaw_rate, double psi_ref, double u_prev) {
+  MpcProblem p;
+  p.model = model;
+  p.hp = hp;
+  p.hc = hc;
+  p.q = q;
+  p.r = r;
+  p.u_max = u_max;
+  p.psi_ref = psi_ref;
+  p.psi0 = psi_ref + wrap_pi(psi - psi_ref);
+  p.r0 = yaw_rate;
+  p.u_prev = u_prev;
+  return p;
+}
+
+double cost(const MpcProblem& p, const double* u) {
+  const auto& A = p.model.Ad;
+  const auto& B = p.model.Bd;
+  double psi = p.psi0, rate = p.r0, j = 0, prev = p.u_prev;
+  for (int i = 0; i < p.hp; ++i) {
+    const double ui = u[i < p.hc ? i : p.hc - 1];
+    if (i < p.hc) {
+      const double du = ui - prev;
+      j += p.r * du * du;
+      prev = ui;
+    }
+    const double psi_next = A(0, 0) * psi + A(0, 1) * rate + B(0) * ui;
+    rate = A(1, 0) * psi + A(1, 1) * rate + B(1) * ui;
+    psi = psi_next;
+    const double e = psi - p.psi_ref;
+    j += p.q * e * e;
+  }
+  return j;
+}
+
+}  // namespace auv::mpc
