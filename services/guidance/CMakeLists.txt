@@ -1,3 +1,6 @@
 add_library(auv_guidance_core STATIC guidance_core.cpp guidance_logic.cpp)
 target_include_directories(auv_guidance_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_guidance_core PUBLIC auv_common auv_msg_types)
+
+add_executable(auv_guidance main.cpp)
+target_link_libraries(auv_guidance PRIVATE auv_guidance_core auv_dds)

@@ -1,3 +1,6 @@
 add_library(auv_plant_core STATIC lateral_model.cpp plant_core.cpp plant_logic.cpp)
 target_include_directories(auv_plant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_plant_core PUBLIC auv_common auv_msg_types)
+
+add_executable(auv_plant main.cpp)
+target_link_libraries(auv_plant PRIVATE auv_plant_core auv_dds)

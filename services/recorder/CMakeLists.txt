@@ -1,3 +1,6 @@
 add_library(auv_recorder_core STATIC mission_log.cpp)
 target_include_directories(auv_recorder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_recorder_core PUBLIC auv_common auv_msg_types)
+
+add_executable(auv_recorder main.cpp)
+target_link_libraries(auv_recorder PRIVATE auv_recorder_core auv_dds)

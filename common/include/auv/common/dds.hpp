@@ -131,12 +131,22 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
 
   bool write(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
   int matched() const { return matched_.load(); }
+  // Waits until at least n readers are matched on this writer's side (only then does a reliable
+  // write reach them all), or until the timeout. Returns whether they are.
+  bool wait_for_readers(int n, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(match_mutex_);
+    return match_cv_.wait_for(lock, timeout, [&] { return matched_.load() >= n; });
+  }
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
 
  private:
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
-    matched_ = s.current_count;
+    {
+      std::lock_guard<std::mutex> lock(match_mutex_);
+      matched_ = s.current_count;
+    }
+    match_cv_.notify_all();
   }
   void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
                                   const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override {
@@ -146,6 +156,8 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint32_t> deadline_misses_{0};
+  std::mutex match_mutex_;
+  std::condition_variable match_cv_;
 };
 
 template <typename Msg>

@@ -1,0 +1,42 @@
+// What every DDS node does before its loop: read the command line, load and check the mission
+// (exit 2 on a bad file, before any DDS entity exists), and choose the domain and QoS file.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <string>
+
+#include "auv/common/cli.hpp"
+#include "auv/common/dds.hpp"
+#include "auv/common/mission_config.hpp"
+
+namespace auv {
+
+struct NodeSetup {
+  MissionConfig mission;
+  dds::DdsOptions dds;
+  bool with_recorder = true;  // count the recorder among the readers each writer waits for
+  std::chrono::milliseconds startup_timeout{30000};
+};
+
+// The options every node takes on top of its own: --domain, --qos, --without-recorder, --startup-timeout.
+std::vector<CliOption> node_cli_options();
+
+// Exits with a message on a bad command line or configuration.
+NodeSetup setup_node(const CommandLine& cli, const std::string& program);
+
+// Logs one line on stderr, prefixed with the program name and the mission time, rate-limited by key
+// (at most one line per key every interval), so a flood of bad samples cannot flood the log.
+class RateLimitedLog {
+ public:
+  explicit RateLimitedLog(std::string program, std::chrono::milliseconds interval = std::chrono::milliseconds(2000))
+      : program_(std::move(program)), interval_(interval) {}
+  void warn(const std::string& key, const std::string& text);
+
+ private:
+  std::string program_;
+  std::chrono::milliseconds interval_;
+  std::map<std::string, std::pair<std::chrono::steady_clock::time_point, unsigned long>> last_;
+};
+
+}  // namespace auv

@@ -1,0 +1,52 @@
+#include "auv/common/node.hpp"
+
+#include <cstdlib>
+#include <iostream>
+
+#include "auv/common/config_reader.hpp"
+
+namespace auv {
+
+std::vector<CliOption> node_cli_options() {
+  auto opts = dds_cli_options();
+  opts.push_back({"without-recorder", "", "do not wait for auv_recorder's readers at start-up"});
+  opts.push_back({"startup-timeout", "S", "seconds to wait for the other processes at start-up (default 30)"});
+  return opts;
+}
+
+NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
+  NodeSetup s;
+  const std::string path = resolve_mission_path(cli, cli.positional().at(0));
+  try {
+    s.mission = load_mission(path);
+  } catch (const ConfigError& e) {
+    std::cerr << program << ": configuration error: " << e.what() << "\n";
+    std::exit(kExitConfigError);
+  }
+  const char* env_domain = std::getenv("AUV_DOMAIN_ID");
+  long default_domain = 0;
+  if (env_domain && *env_domain) {
+    char* end = nullptr;
+    default_domain = std::strtol(env_domain, &end, 10);
+    if (*end != '\0' || default_domain < 0 || default_domain > 232)
+      cli.usage_error(std::string("AUV_DOMAIN_ID must be an integer in [0, 232], got '") + env_domain + "'");
+  }
+  s.dds.domain_id = static_cast<int>(cli.integer_or("domain", default_domain, 0, 232));
+  s.dds.qos_file = cli.value_or("qos", "");
+  s.with_recorder = !cli.flag("without-recorder");
+  s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
+  return s;
+}
+
+void RateLimitedLog::warn(const std::string& key, const std::string& text) {
+  const auto now = std::chrono::steady_clock::now();
+  auto& entry = last_[key];
+  ++entry.second;
+  if (entry.second > 1 && now - entry.first < interval_) return;
+  std::cerr << program_ << ": " << text;
+  if (entry.second > 1) std::cerr << " (" << entry.second << " so far)";
+  std::cerr << std::endl;
+  entry.first = now;
+}
+
+}  // namespace auv
