@@ -4,3 +4,5 @@ target_link_libraries(auv_guidance_core PUBLIC auv_common auv_msg_types)
 
 add_executable(auv_guidance main.cpp)
 target_link_libraries(auv_guidance PRIVATE auv_guidance_core auv_dds)
+
+set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_guidance_core)

@@ -4,3 +4,5 @@ target_link_libraries(auv_mpc_core PUBLIC auv_common auv_msg_types)
 
 add_executable(auv_mpc main.cpp)
 target_link_libraries(auv_mpc PRIVATE auv_mpc_core auv_dds)
+
+set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_mpc_core)

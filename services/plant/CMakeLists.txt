@@ -4,3 +4,5 @@ target_link_libraries(auv_plant_core PUBLIC auv_common auv_msg_types)
 
 add_executable(auv_plant main.cpp)
 target_link_libraries(auv_plant PRIVATE auv_plant_core auv_dds)
+
+set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_plant_core)

@@ -4,3 +4,5 @@ target_link_libraries(auv_recorder_core PUBLIC auv_common auv_msg_types)
 
 add_executable(auv_recorder main.cpp)
 target_link_libraries(auv_recorder PRIVATE auv_recorder_core auv_dds)
+
+set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_recorder_core)

@@ -86,6 +86,13 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
     << "  \"cross_track_mse_m2\": " << num(mean(xte2_)) << ",\n"
     << "  \"waypoints_reached\": " << waypoints_reached_ << ",\n"
     << "  \"waypoints_total\": " << mission_.guidance.waypoints.size() << ",\n"
+    << "  \"rudder_limit_deg\": " << num(rad2deg(mission_.mpc.rudder_limit_rad)) << ",\n"
+    << "  \"acceptance_radius_m\": " << num(mission_.guidance.acceptance_radius_m) << ",\n"
+    << "  \"waypoints\": [";
+  for (std::size_t i = 0; i < mission_.guidance.waypoints.size(); ++i)
+    o << (i ? ", " : "") << "[" << num(mission_.guidance.waypoints[i].x_m) << ", "
+      << num(mission_.guidance.waypoints[i].y_m) << "]";
+  o << "],\n"
     << "  \"waypoint_accept_distance_m\": [";
   for (std::size_t i = 0; i < accept_distance_m_.size(); ++i)
     o << (i ? ", " : "") << num(accept_distance_m_[i]);

@@ -1,0 +1,16 @@
+# Unit tests: every tests/unit/<name>_test.cpp is one GoogleTest executable, linked with every core
+# library (each registers itself in the AUV_CORE_LIBS property), and registered with ctest per test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+get_property(core_libs GLOBAL PROPERTY AUV_CORE_LIBS)
+
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(src ${unit_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ${core_libs} auv_common GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE AUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+endforeach()
+
+add_subdirectory(integration)

@@ -1,0 +1,1 @@
+# Integration tests: the real processes, launched from ctest (see the README).
