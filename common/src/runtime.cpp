@@ -1,6 +1,10 @@
 #include "auv/common/runtime.hpp"
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <csignal>
+#include <cstdlib>
 #include <ctime>
 #include <cerrno>
 #include <cstdio>
@@ -19,6 +23,12 @@ void install_stop_handlers() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // Started by a launcher that exports AUV_PARENT_PID: stop when it dies, even by SIGKILL, so a
+  // mission never leaves orphan processes behind.
+  if (const char* parent = std::getenv("AUV_PARENT_PID")) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (std::atol(parent) != static_cast<long>(getppid())) g_stop = 1;  // it died before prctl
+  }
 }
 
 bool stop_requested() { return g_stop != 0; }

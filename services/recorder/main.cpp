@@ -34,7 +34,8 @@ auv::ProgramInfo program_info() {
       "(the mission flown). Rows are flushed as they are written: a killed run keeps every tick it\n"
       "had. A tick still incomplete when 50 later ticks are complete is skipped and counted\n"
       "(incomplete_ticks). Exits 0 after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
-      "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.";
+      "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
+      "The progress line (--progress) goes to stderr, everything else to stdout.";
   p.interface =
       "auv_recorder\n"
       "  reads  auv/state        auv::msg::VehicleState     profile recorder_reader\n"
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
         for (const auto& [seq, p] : pending)
           if (seq > *next && p.complete()) ++later_complete;
         if (later_complete < kSkipAfter) break;
-        std::cerr << "\nauv_recorder: tick " << *next << " never completed; skipped" << std::endl;
+        std::cout << "auv_recorder: tick " << *next << " never completed; skipped" << std::endl;
         if (it != pending.end()) pending.erase(it);
         ++incomplete;
         ++*next;
@@ -162,7 +163,7 @@ int main(int argc, char** argv) {
     }
     log.write_metrics(completed, incomplete);
     if (progress) std::fprintf(stderr, "\n");
-    std::cerr << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out
+    std::cout << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out
               << (completed ? " (mission complete)" : " (stopped before the end)") << std::endl;
     return completed ? auv::kExitOk : kExitStopped;
   } catch (const std::exception& e) {

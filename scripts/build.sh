@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian packages), configures once and builds incrementally.
+# Usage: scripts/build.sh [BUILD_DIR]     (default: build/ in the repository)
+# Called by run_mission.sh, test.sh and bench.sh; prints the compiler output only when it fails.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build}
+
+"$root/scripts/bootstrap.sh"
+mkdir -p "$build"
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  echo "build: configuring $build" >&2
+  if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build/configure.log" 2>&1; then
+    cat "$build/configure.log" >&2
+    echo "build: cmake configure failed (log: $build/configure.log)" >&2
+    exit 1
+  fi
+fi
+echo "build: building $build (log: $build/build.log)" >&2
+if ! cmake --build "$build" -j"$(nproc)" >"$build/build.log" 2>&1; then
+  grep -E "error|Error" -A3 "$build/build.log" | head -60 >&2 || true
+  echo "build: build failed (full log: $build/build.log)" >&2
+  exit 1
+fi
