@@ -4,9 +4,10 @@ add_subdirectory(guidance)
 add_subdirectory(mpc)
 add_subdirectory(recorder)
 add_subdirectory(sim)
-# Tools and processes added folder by folder.
+# Tools and processes added folder by folder (AUV_EXCLUDE_SERVICES: folders a build tree leaves out).
+set(AUV_EXCLUDE_SERVICES "" CACHE STRING "service folders to leave out of this build tree")
 foreach(dir identify bridge vehicle_emulator)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST AUV_EXCLUDE_SERVICES)
     add_subdirectory(${dir})
   endif()
 endforeach()

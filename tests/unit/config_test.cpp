@@ -1,0 +1,163 @@
+// Strict configuration: every kind of bad value is an error naming the file, the key path and why.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "auv/common/angles.hpp"
+#include "auv/common/config_reader.hpp"
+#include "auv/common/mission_config.hpp"
+
+namespace {
+
+const std::string kRepo = AUV_SOURCE_DIR;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A copy of the shipped mission with one text substitution, in a temporary file whose relative
+// references (vehicle, model) are made absolute so it loads from anywhere.
+class MissionVariant {
+ public:
+  MissionVariant(const std::string& from, const std::string& to) {
+    std::string text = read(kRepo + "/config/missions/cable_tracking.yaml");
+    if (!from.empty()) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the mission";
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    text = std::regex_replace(text, std::regex("\\.\\./vehicles/"), kRepo + "/config/vehicles/");
+    text = std::regex_replace(text, std::regex("\\.\\./models/"), kRepo + "/config/models/");
+    char name[] = "/tmp/auv_config_test_XXXXXX.yaml";
+    const int fd = mkstemps(name, 5);
+    EXPECT_GE(fd, 0);
+    path_ = name;
+    std::FILE* f = fdopen(fd, "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  ~MissionVariant() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Loads the variant and returns the error (fails the test when it loads).
+auv::ConfigError expect_error(const MissionVariant& m) {
+  try {
+    auv::load_mission(m.path());
+  } catch (const auv::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the mission loaded although it is invalid";
+  return auv::ConfigError("", "", "");
+}
+
+}  // namespace
+
+TEST(MissionConfig, ShippedMissionsLoad) {
+  for (const char* name : {"cable_tracking", "cable_tracking_paper"}) {
+    const auv::MissionConfig m = auv::load_mission(kRepo + "/config/missions/" + name + ".yaml");
+    EXPECT_EQ(m.name, name);
+    EXPECT_DOUBLE_EQ(m.sample_period_s, 0.5);
+    EXPECT_EQ(m.mpc.prediction_horizon, 5);
+    EXPECT_EQ(m.mpc.control_horizon, 3);
+    EXPECT_EQ(m.mpc.ga.population, 100);
+    EXPECT_EQ(m.mpc.ga.generations, 10);
+    EXPECT_NEAR(m.mpc.rudder_limit_rad, auv::deg2rad(25), 1e-12);
+    EXPECT_NEAR(m.vehicle.rudder_limit_rad, auv::deg2rad(25), 1e-12);
+    EXPECT_DOUBLE_EQ(m.guidance.bias_m, 10.0);
+    EXPECT_EQ(m.guidance.bias_after_samples, 40);
+  }
+  EXPECT_EQ(auv::load_mission(kRepo + "/config/missions/cable_tracking_paper.yaml").ticks, 300u);
+}
+
+TEST(MissionConfig, UnknownKeyIsNamed) {
+  MissionVariant m("  bias_m: 10.0", "  bias_m: 10.0\n  bias_metres: 10.0");
+  const auto e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "guidance.bias_metres");
+  EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
+  EXPECT_EQ(e.file(), m.path());
+  EXPECT_NE(std::string(e.what()).find(m.path()), std::string::npos);
+}
+
+TEST(MissionConfig, MissingKeyIsNamed) {
+  MissionVariant m("  control_horizon: 3 ", "  # control_horizon removed ");
+  const auto e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "mpc.control_horizon");
+  EXPECT_NE(e.reason().find("missing"), std::string::npos);
+}
+
+TEST(MissionConfig, WrongTypeIsNamed) {
+  MissionVariant m("population: 100", "population: many");
+  const auto e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "mpc.ga.population");
+  EXPECT_NE(e.reason().find("integer"), std::string::npos);
+  EXPECT_NE(e.reason().find("many"), std::string::npos);
+}
+
+TEST(MissionConfig, OutOfRangeIsNamed) {
+  MissionVariant m("mutation_probability: 0.05", "mutation_probability: 1.5");
+  const auto e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "mpc.ga.mutation_probability");
+  EXPECT_NE(e.reason().find("out of range"), std::string::npos);
+}
+
+TEST(MissionConfig, NanIsRejected) {
+  for (const char* bad : {".nan", "nan", "NaN", ".inf", "-.inf"}) {
+    MissionVariant m("  q: 1.0 ", std::string("  q: ") + bad + " ");
+    const auto e = expect_error(m);
+    EXPECT_EQ(e.key_path(), "mpc.q") << bad;
+    // strtod reads nan/inf (then "not finite"); YAML's .nan/.inf spellings are not numbers at all.
+    EXPECT_NE(e.reason().find(bad), std::string::npos) << e.reason();
+    EXPECT_NE(e.reason().find("expected a"), std::string::npos) << e.reason();
+  }
+}
+
+TEST(MissionConfig, NumberWithUnitTextIsRejected) {
+  MissionVariant m("sample_period_s: 0.5", "sample_period_s: 0.5 s");
+  EXPECT_EQ(expect_error(m).key_path(), "mission.sample_period_s");
+}
+
+TEST(MissionConfig, CrossChecksAreNamed) {
+  MissionVariant horizon("control_horizon: 3", "control_horizon: 6");
+  EXPECT_EQ(expect_error(horizon).key_path(), "mpc.control_horizon");
+  MissionVariant limit("rudder_limit_deg: 25.0", "rudder_limit_deg: 30.0");
+  const auto e = expect_error(limit);
+  EXPECT_EQ(e.key_path(), "mpc.rudder_limit_deg");
+  EXPECT_NE(e.reason().find("steering limit"), std::string::npos);
+}
+
+TEST(MissionConfig, BadReferencedFileNamesThatFile) {
+  MissionVariant m("../vehicles/nps_auv.yaml", "no_such_vehicle.yaml");
+  // The relative path is resolved against the mission's directory; the error names the vehicle file.
+  try {
+    auv::load_mission(m.path());
+    FAIL() << "loaded with a missing vehicle file";
+  } catch (const auv::ConfigError& e) {
+    EXPECT_NE(e.file().find("no_such_vehicle.yaml"), std::string::npos);
+    EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
+  }
+}
+
+TEST(MissionConfig, InvalidYamlIsReportedWithItsLine) {
+  MissionVariant m("mission:\n", "mission: [unclosed\n");
+  const auto e = expect_error(m);
+  EXPECT_NE(e.reason().find("not valid YAML"), std::string::npos);
+}
+
+TEST(MissionConfig, ValuesForTheOtherGuidanceLawAreUnknownKeys) {
+  // A waypoint mission must not carry the pursuit keys (they would silently do nothing).
+  MissionVariant m("  law: pure_pursuit ",
+                   "  law: waypoints\n  acceptance_radius_vehicle_lengths: 2.0\n  waypoints:\n"
+                   "    - {x_m: 0, y_m: 0}\n    - {x_m: 100, y_m: 100}\n ");
+  const auto e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "guidance.navigation_constant");
+  EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
+}
