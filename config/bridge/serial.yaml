@@ -1,0 +1,16 @@
+# The vehicle link of auv_bridge over a serial line (protocol: docs/vehicle-protocol.md).
+# auv_bridge opens bridge_device, auv_vehicle_emulator opens vehicle_device (both raw 8N1, no flow
+# control). Either program takes --device PATH to open another tty, e.g. one end of a socat pty pair.
+link:
+  transport: serial         # udp | serial
+  max_line_length: 512      # [bytes] without CR LF; longer lines are dropped and counted (too_long).
+                            # Above NMEA 0183's 82 characters: 17 significant digits per double.
+  silence_timeout_s: 1.5    # [s] no valid sentence for this long: auv/state flagged failsafe + link
+                            # lost, neutral rudder demanded (3 ticks at T = 0.5 s)
+  demand_lead_s: 0.02       # [s] realtime: a tick's rudder demand leaves at the latest this long before
+                            # the vehicle's next tick (expected one period after its PAUVN arrived)
+  serial:
+    baud: 115200            # 9600 19200 38400 57600 115200 230400 460800 921600; a tick is about
+                            # 450 bytes each way, so 9600 baud carries 2 Hz with room to spare
+    bridge_device: /dev/ttyUSB0   # the bridge's end of the line
+    vehicle_device: /dev/ttyUSB1  # the vehicle's end (the emulator's), when both are on this machine

@@ -1,0 +1,15 @@
+# The vehicle link of auv_bridge over UDP (protocol: docs/vehicle-protocol.md). auv_bridge and
+# auv_vehicle_emulator read the same file: each binds its own end and sends to the other.
+# Loopback only by default; for a real vehicle put its address in udp.vehicle.host and the
+# bridge's address on the vehicle's network in udp.bridge.host.
+link:
+  transport: udp            # udp | serial
+  max_line_length: 512      # [bytes] without CR LF; longer lines are dropped and counted (too_long).
+                            # Above NMEA 0183's 82 characters: 17 significant digits per double.
+  silence_timeout_s: 1.5    # [s] no valid sentence for this long: auv/state flagged failsafe + link
+                            # lost, neutral rudder demanded (3 ticks at T = 0.5 s)
+  demand_lead_s: 0.02       # [s] realtime: a tick's rudder demand leaves at the latest this long before
+                            # the vehicle's next tick (expected one period after its PAUVN arrived)
+  udp:
+    bridge: {host: 127.0.0.1, port: 10110}    # auv_bridge binds this; the vehicle sends here
+    vehicle: {host: 127.0.0.1, port: 10111}   # the vehicle (or auv_vehicle_emulator) binds this

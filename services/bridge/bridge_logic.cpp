@@ -1,0 +1,244 @@
+#include "bridge_logic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "auv/common/angles.hpp"
+
+namespace auv::bridge {
+
+BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_s, double silence_timeout_s,
+                           double demand_lead_s) {
+  BridgeParams p;
+  p.sample_period_s = mission.sample_period_s;
+  p.ticks = mission.ticks;
+  p.vehicle_id = mission.vehicle_id;
+  p.realtime = mission.clock == ClockMode::kRealtime;
+  p.rudder_deadline_s = rudder_deadline_s;
+  p.silence_timeout_s = silence_timeout_s;
+  p.demand_lead_s = demand_lead_s;
+  return p;
+}
+
+BridgeLogic::BridgeLogic(const BridgeParams& p) : p_(p), failsafe_(p.rudder_deadline_s, p.sample_period_s) {}
+
+msg::VehicleState BridgeLogic::state_now() const {
+  std::uint32_t extra = msg::STATUS_HARDWARE;
+  if (bridge_failsafe_) extra |= msg::STATUS_FAILSAFE_RUDDER;
+  if (link_lost_) extra |= msg::STATUS_FAILSAFE_RUDDER | msg::STATUS_LINK_LOST;
+  return to_state(nav_, p_.vehicle_id, extra);
+}
+
+msg::TargetContact BridgeLogic::contact_now() const { return to_contact(*contact_, p_.vehicle_id); }
+
+void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& a) {
+  if (tick_ && !demand_) {
+    // The vehicle moved on before this tick was answered; it has applied its own watchdog. Count
+    // the tick as missed so the failsafe decision of the next one is the plant's.
+    const auto d = failsafe_.decide(false, 0.0);
+    bridge_failsafe_ = d.failsafe;
+    if (d.failsafe) ++failsafe_ticks_;
+    ++missed_ticks_;
+    a.rudder_missed = true;
+  }
+  if (n.seq >= p_.ticks) {  // beyond the mission
+    done_ = true;
+    return;
+  }
+  tick_ = n.seq;
+  nav_ = n;
+  demand_.reset();
+  contact_.reset();
+  if (early_contact_ && early_contact_->seq == n.seq) contact_ = early_contact_;
+  if (early_contact_ && early_contact_->seq <= n.seq) early_contact_.reset();
+  nav_time_s_ = now_s;
+  resend_at_s_ = now_s + p_.resend_period_s;
+  a.state = state_now();
+  if (contact_) a.contact = contact_now();
+}
+
+void BridgeLogic::answer(const plant::RudderFailsafe::Decision& d, Actions& a) {
+  link::DemandSentence s;
+  s.seq = *tick_;
+  s.stamp_s = nav_.stamp_s;
+  s.delta_rad = d.command;
+  s.failsafe = d.failsafe;
+  demand_ = s;
+  a.demand = s;
+  bridge_failsafe_ = d.failsafe;
+  if (d.failsafe) ++failsafe_ticks_;
+  ++answered_count_;
+  if (*tick_ + 1 >= p_.ticks) done_ = true;
+}
+
+Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
+  Actions a;
+  if (std::holds_alternative<link::DemandSentence>(s)) {
+    // Only the bridge sends demands: this is an echo or a confused peer, and no sign of the vehicle.
+    ++unexpected_;
+    a.unexpected_sentence = true;
+    return a;
+  }
+  last_heard_s_ = now_s;
+  if (link_lost_) {
+    link_lost_ = false;
+    a.link_restored = true;
+  }
+  if (done_) return a;
+  if (const auto* n = std::get_if<link::NavSentence>(&s)) {
+    if (!tick_ || n->seq > *tick_) {
+      start_tick(*n, now_s, a);
+    } else if (n->seq == *tick_) {
+      if (demand_) a.demand = *demand_;  // the vehicle asks again: its demand was lost on the way
+    } else {
+      ++stale_;
+      a.stale_sentence = true;
+    }
+    return a;
+  }
+  const auto& c = std::get<link::ContactSentence>(s);
+  if (tick_ && c.seq == *tick_) {
+    if (!contact_) {
+      contact_ = c;
+      a.contact = contact_now();
+    }
+  } else if (!tick_ || c.seq > *tick_) {
+    early_contact_ = c;
+  } else {
+    ++stale_;
+    a.stale_sentence = true;
+  }
+  return a;
+}
+
+Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd, double) {
+  Actions a;
+  if (!tick_ || demand_ || done_) return a;
+  if (cmd.vehicle_id() != p_.vehicle_id || cmd.seq() != *tick_) return a;  // not ours, or stale
+  if (!std::isfinite(cmd.delta()) || std::abs(cmd.delta()) > deg2rad(90.0)) {
+    ++rejected_;
+    a.rejected_command = true;
+    return a;
+  }
+  // The decision of auv_plant's advance(): a failsafe command from the MPC counts as none.
+  const bool received = !cmd.failsafe();
+  answer(failsafe_.decide(received, received ? cmd.delta() : 0.0), a);
+  return a;
+}
+
+Actions BridgeLogic::on_time(double now_s) {
+  Actions a;
+  if (done_ || !tick_) return a;
+  if (!link_lost_ && now_s - last_heard_s_ > p_.silence_timeout_s) {
+    link_lost_ = true;
+    ++link_lost_events_;
+    a.link_lost = true;
+    a.state = state_now();
+    if (!demand_) {
+      auto d = failsafe_.decide(false, 0.0);
+      d.command = 0.0;  // a silent vehicle gets neutral at once, not the held command
+      d.failsafe = true;
+      answer(d, a);
+    }
+  }
+  if (!demand_) {
+    if (p_.realtime) {
+      if (now_s >= nav_time_s_ + p_.sample_period_s - p_.demand_lead_s) {
+        answer(failsafe_.decide(false, 0.0), a);
+        ++missed_ticks_;
+        a.rudder_missed = true;
+      }
+    } else if (now_s >= resend_at_s_) {
+      a.state = state_now();
+      if (contact_) a.contact = contact_now();
+      resend_at_s_ = now_s + p_.resend_period_s;
+    }
+  }
+  return a;
+}
+
+double BridgeLogic::next_event_s() const {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  if (done_ || !tick_) return kNever;
+  double t = link_lost_ ? kNever : last_heard_s_ + p_.silence_timeout_s;
+  if (!demand_)
+    t = std::min(t, p_.realtime ? nav_time_s_ + p_.sample_period_s - p_.demand_lead_s : resend_at_s_);
+  return t;
+}
+
+msg::VehicleState to_state(const link::NavSentence& n, std::uint32_t vehicle_id, std::uint32_t extra_status) {
+  msg::VehicleState s;
+  s.vehicle_id(vehicle_id);
+  s.seq(n.seq);
+  s.stamp(n.stamp_s);
+  s.x(n.x_m);
+  s.y(n.y_m);
+  s.psi(n.psi_rad);
+  s.u(n.u_mps);
+  s.v(n.v_mps);
+  s.r(n.r_radps);
+  s.p(n.p_radps);
+  s.phi(n.phi_rad);
+  s.rudder(n.rudder_rad);
+  s.status(n.status | extra_status);
+  return s;
+}
+
+msg::TargetContact to_contact(const link::ContactSentence& c, std::uint32_t vehicle_id) {
+  msg::TargetContact m;
+  m.vehicle_id(vehicle_id);
+  m.seq(c.seq);
+  m.stamp(c.stamp_s);
+  m.x(c.x_m);
+  m.y(c.y_m);
+  m.valid(c.valid);
+  m.range(c.range_m);
+  m.bearing(c.bearing_rad);
+  return m;
+}
+
+link::NavSentence to_nav(const msg::VehicleState& s) {
+  link::NavSentence n;
+  n.seq = s.seq();
+  n.stamp_s = s.stamp();
+  n.x_m = s.x();
+  n.y_m = s.y();
+  n.psi_rad = s.psi();
+  n.u_mps = s.u();
+  n.v_mps = s.v();
+  n.r_radps = s.r();
+  n.p_radps = s.p();
+  n.phi_rad = s.phi();
+  n.rudder_rad = s.rudder();
+  n.status = s.status();
+  return n;
+}
+
+link::ContactSentence to_sentence(const msg::TargetContact& c) {
+  link::ContactSentence s;
+  s.seq = c.seq();
+  s.stamp_s = c.stamp();
+  s.x_m = c.x();
+  s.y_m = c.y();
+  s.valid = c.valid();
+  s.range_m = c.range();
+  s.bearing_rad = c.bearing();
+  return s;
+}
+
+msg::RudderCommand to_command(const link::DemandSentence& d, std::uint32_t vehicle_id) {
+  msg::RudderCommand c;
+  c.vehicle_id(vehicle_id);
+  c.seq(d.seq);
+  c.stamp(d.stamp_s);
+  c.delta(d.delta_rad);
+  c.solver(msg::SOLVER_GA);
+  c.cost(std::nan(""));
+  c.optimal_cost(std::nan(""));
+  c.solve_time_us(0.0);
+  c.failsafe(false);
+  return c;
+}
+
+}  // namespace auv::bridge

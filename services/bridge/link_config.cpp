@@ -1,0 +1,104 @@
+#include "link_config.hpp"
+
+#include <arpa/inet.h>
+#include <sys/stat.h>
+
+#include "auv/common/config_reader.hpp"
+#include "vehicle_protocol.hpp"
+
+namespace auv::link {
+namespace udp_yaml {
+#include "link_udp_example.inc"  // generated from config/bridge/udp.yaml
+}
+namespace serial_yaml {
+#include "link_serial_example.inc"  // generated from config/bridge/serial.yaml
+}
+
+namespace {
+
+constexpr long kBauds[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
+
+UdpEndpoint read_endpoint(const ConfigSection& s) {
+  UdpEndpoint e;
+  e.host = s.text("host");
+  in_addr a{};
+  if (inet_pton(AF_INET, e.host.c_str(), &a) != 1) s.fail("host", "expected an IPv4 address such as 127.0.0.1, got '" + e.host + "'");
+  e.port = static_cast<int>(s.integer("port", 1, 65535));
+  return e;
+}
+
+}  // namespace
+
+std::string resolve_link_path(const std::string& arg) {
+  struct stat st {};
+  if (stat(arg.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return arg;
+  if (arg.find('/') == std::string::npos && arg.find(".yaml") == std::string::npos) {
+    const std::string p = std::string(AUV_SOURCE_DIR) + "/config/bridge/" + arg + ".yaml";
+    if (stat(p.c_str(), &st) == 0) return p;
+    throw ConfigError(arg, "", "no link file named '" + arg + "' in config/bridge/");
+  }
+  throw ConfigError(arg, "", "link file not found");
+}
+
+bool supported_baud(long baud) {
+  for (long b : kBauds)
+    if (b == baud) return true;
+  return false;
+}
+
+LinkConfig load_link_config(const std::string& path) {
+  ConfigFile file(path);
+  const ConfigSection link = file.root().section("link");
+  LinkConfig c;
+  c.file = path;
+  c.transport = link.choice("transport", {"udp", "serial"}) == "udp" ? TransportKind::kUdp : TransportKind::kSerial;
+  c.max_line_length = static_cast<std::size_t>(link.integer(
+      "max_line_length", static_cast<std::int64_t>(longest_valid_sentence()), 65000));
+  c.silence_timeout_s = link.number("silence_timeout_s", 0.05, 3600);
+  c.demand_lead_s = link.number("demand_lead_s", 0, 10);
+  if (c.transport == TransportKind::kUdp) {
+    const ConfigSection udp = link.section("udp");
+    c.udp_bridge = read_endpoint(udp.section("bridge"));
+    c.udp_vehicle = read_endpoint(udp.section("vehicle"));
+  } else {
+    const ConfigSection serial = link.section("serial");
+    const std::int64_t baud = serial.integer("baud", 1, 4000000);
+    if (!supported_baud(baud))
+      serial.fail("baud", "unsupported rate " + std::to_string(baud) +
+                              " (one of 9600 19200 38400 57600 115200 230400 460800 921600)");
+    c.baud = static_cast<int>(baud);
+    c.bridge_device = serial.text("bridge_device");
+    c.vehicle_device = serial.text("vehicle_device");
+    if (c.bridge_device.empty()) serial.fail("bridge_device", "expected a tty path");
+    if (c.vehicle_device.empty()) serial.fail("vehicle_device", "expected a tty path");
+  }
+  file.check_no_unknown_keys();
+  return c;
+}
+
+std::string LinkConfig::describe(LinkSide side) const {
+  if (transport == TransportKind::kUdp) {
+    const UdpEndpoint& local = side == LinkSide::kBridge ? udp_bridge : udp_vehicle;
+    const UdpEndpoint& peer = side == LinkSide::kBridge ? udp_vehicle : udp_bridge;
+    return "udp " + local.host + ":" + std::to_string(local.port) + " <-> " + peer.host + ":" +
+           std::to_string(peer.port);
+  }
+  return "serial " + (side == LinkSide::kBridge ? bridge_device : vehicle_device) + " at " +
+         std::to_string(baud) + " baud";
+}
+
+std::string example_link_yaml() {
+  std::string serial = serial_yaml::kExampleMissionYaml, commented;
+  std::size_t start = 0;
+  while (start < serial.size()) {
+    const std::size_t nl = serial.find('\n', start);
+    const std::string line = serial.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    commented += line.empty() ? "#\n" : "# " + line + "\n";
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  return std::string(udp_yaml::kExampleMissionYaml) +
+         "\n# ---- or a serial link, config/bridge/serial.yaml: ----\n" + commented;
+}
+
+}  // namespace auv::link

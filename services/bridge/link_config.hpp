@@ -1,0 +1,46 @@
+// The link configuration shared by auv_bridge and auv_vehicle_emulator (config/bridge/*.yaml):
+// which transport, both ends of it, the line limit and the timeouts. Read strictly.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace auv::link {
+
+enum class TransportKind { kUdp, kSerial };
+// Which end of the link a program is: the bridge, or the vehicle (the emulator).
+enum class LinkSide { kBridge, kVehicle };
+
+struct UdpEndpoint {
+  std::string host;  // IPv4 address, dotted
+  int port = 0;
+};
+
+struct LinkConfig {
+  std::string file;
+  TransportKind transport = TransportKind::kUdp;
+  std::size_t max_line_length = 512;  // [bytes] without CR LF
+  double silence_timeout_s = 1.5;     // no valid sentence for this long: link lost
+  double demand_lead_s = 0.02;        // realtime: the demand leaves this long before the vehicle's next tick
+  UdpEndpoint udp_bridge, udp_vehicle;  // UDP: each end binds its own and sends to the other
+  int baud = 115200;                    // serial: both ends
+  std::string bridge_device, vehicle_device;  // serial: the tty of each end
+
+  // A description of this side's end for logs: "udp 127.0.0.1:10110 -> 127.0.0.1:10111".
+  std::string describe(LinkSide side) const;
+};
+
+// A link file given by name ("udp": config/bridge/udp.yaml of the repository) or by path.
+// Throws ConfigError when there is none.
+std::string resolve_link_path(const std::string& name_or_path);
+
+// Throws ConfigError (file, key, reason) on the first problem, unknown keys included.
+LinkConfig load_link_config(const std::string& path);
+
+// The shipped, annotated link files (config/bridge/udp.yaml, serial.yaml), for --example.
+std::string example_link_yaml();
+
+// Baud rates the serial transport can set (termios).
+bool supported_baud(long baud);
+
+}  // namespace auv::link

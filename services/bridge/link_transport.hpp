@@ -1,0 +1,75 @@
+// The byte pipe to the far end of the vehicle link: one small interface, two implementations (UDP
+// datagrams, a serial tty). The bridge and the emulator hold a Transport and do not know which.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "link_config.hpp"
+
+namespace auv::link {
+
+class LinkError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReadResult {
+  enum class Status { kData, kTimeout, kError } status = Status::kTimeout;
+  std::string bytes;
+  bool packet_end = false;  // the bytes are one whole datagram: a line left open in it is truncated
+  std::string error;        // kError: what went wrong (the transport stays usable)
+};
+
+// Opened by its constructor (LinkError with a message a user can act on), closed by its destructor.
+// receive() and send() may be called from two different threads (one reader, one writer).
+class Transport {
+ public:
+  Transport() = default;
+  virtual ~Transport() = default;
+  Transport(const Transport&) = delete;
+  Transport& operator=(const Transport&) = delete;
+
+  // Sends complete lines. Returns false with error set when they could not go out (e.g. the peer
+  // is not listening yet); the caller counts and logs it, the transport stays usable.
+  virtual bool send(std::string_view bytes, std::string& error) = 0;
+  // Waits at most timeout for bytes.
+  virtual ReadResult receive(std::chrono::milliseconds timeout) = 0;
+  virtual std::string describe() const = 0;
+};
+
+// UDP on IPv4: binds the local endpoint, sends to (and accepts datagrams only from) the peer.
+class UdpTransport final : public Transport {
+ public:
+  UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer);
+  ~UdpTransport() override;
+  bool send(std::string_view bytes, std::string& error) override;
+  ReadResult receive(std::chrono::milliseconds timeout) override;
+  std::string describe() const override { return description_; }
+
+ private:
+  int fd_ = -1;
+  std::string description_;
+};
+
+// A tty opened raw (8N1, no flow control, no echo) at the given baud rate.
+class SerialTransport final : public Transport {
+ public:
+  SerialTransport(const std::string& device, int baud);
+  ~SerialTransport() override;
+  bool send(std::string_view bytes, std::string& error) override;
+  ReadResult receive(std::chrono::milliseconds timeout) override;
+  std::string describe() const override { return description_; }
+
+ private:
+  int fd_ = -1;
+  std::string description_;
+};
+
+// The transport of this side of the link, as the config says.
+std::unique_ptr<Transport> open_transport(const LinkConfig& config, LinkSide side);
+
+}  // namespace auv::link

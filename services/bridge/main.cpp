@@ -1,0 +1,245 @@
+// auv_bridge: auv_plant's DDS interface with a real vehicle behind it. The vehicle's navigation and
+// sonar-contact sentences become auv/state and auv/target; auv/rudder goes back as a rudder-demand
+// sentence with the tick's seq. The failsafes are the plant's, plus one for a silent link.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "auv/common/config_reader.hpp"
+#include "auv/common/node.hpp"
+#include "auv/common/runtime.hpp"
+#include "bridge_logic.hpp"
+#include "line_assembler.hpp"
+#include "link_config.hpp"
+#include "link_transport.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+auv::ProgramInfo program_info() {
+  auv::ProgramInfo p;
+  p.name = "auv_bridge";
+  p.summary = "auv_plant's DDS interface, talking to a real vehicle over a UDP or serial link";
+  p.usage = "auv_bridge MISSION [--link FILE] [--device TTY] [--clock lockstep|realtime] [options]";
+  p.description =
+      "Replaces auv_plant for hardware in the loop: same topics, same QoS profiles, same failsafe.\n"
+      "MISSION is a name in config/missions/ or a path (vehicle_id, sample period, ticks, clock).\n"
+      "Each tick k the vehicle sends $PAUVN (navigation) and $PAUVS (sonar contact) with seq k; the\n"
+      "bridge publishes them as auv/state and auv/target, waits for auv/rudder of seq k and sends\n"
+      "$PAUVR (rudder demand) with seq k. A command missing for the deadline is held one tick, then\n"
+      "the demand is neutral with its failsafe field set and auv/state carries STATUS_FAILSAFE_RUDDER.\n"
+      "lockstep: waits for the command as long as it takes (auv/state re-sent every 250 ms, a demand\n"
+      "re-sent when the vehicle repeats its PAUVN). realtime: the demand leaves at the latest\n"
+      "link.demand_lead_s before the vehicle's next tick. No valid sentence for link.silence_timeout_s:\n"
+      "auv/state is flagged STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST and the tick gets a neutral demand.\n"
+      "Bad lines (checksum, truncated, too long, missing/extra field, not a number, NaN, out of range,\n"
+      "unknown sentence) are counted per class, logged (rate-limited) and dropped: none reaches DDS.\n"
+      "The counts are printed at exit. Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
+      "Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command line or config.";
+  p.interface =
+      "auv_bridge (the same DDS interface as auv_plant)\n"
+      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE)\n"
+      "  writes auv/target     auv::msg::TargetContact   profile target_writer  each PAUVS\n"
+      "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
+      "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
+      "  link   (config/bridge/udp.yaml or serial.yaml), NMEA 0183 framing, CR LF:\n" +
+      auv::link::describe_sentences() +
+      "  files  MISSION (section mission) and the link file\n";
+  p.example = std::string("# auv_bridge reads a link file (--link) and the mission (section mission):\n") +
+              auv::link::example_link_yaml();
+  p.options = auv::node_cli_options();
+  p.options.insert(p.options.begin(),
+                   {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
+                    {"device", "TTY", "serial link: the tty to open instead of link.serial.bridge_device"},
+                    {"clock", "MODE", "lockstep or realtime (default: the mission's mission.clock)"}});
+  return p;
+}
+
+double now_s() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
+
+struct Input {
+  auv::link::Received received;
+  double time_s;
+};
+
+// Reads the link on its own thread (the main loop waits on DDS), parses, and queues the results.
+class LinkPump {
+ public:
+  static constexpr std::size_t kMaxQueued = 4096;  // a flood of bytes cannot grow memory without bound
+
+  LinkPump(auv::link::Transport& t, std::size_t max_line_length, auv::dds::Signal& signal)
+      : transport_(t), reader_(max_line_length), signal_(signal), thread_([this] { run(); }) {}
+  ~LinkPump() {
+    stop_ = true;
+    thread_.join();
+  }
+  std::deque<Input> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::deque<Input> out;
+    out.swap(queue_);
+    return out;
+  }
+  std::uint64_t overflowed() const { return overflowed_; }
+  std::string take_error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string e;
+    e.swap(error_);
+    return e;
+  }
+
+ private:
+  void run() {
+    while (!stop_) {
+      auv::link::ReadResult r = transport_.receive(100ms);
+      if (r.status == auv::link::ReadResult::Status::kError) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = r.error;
+        continue;
+      }
+      if (r.status != auv::link::ReadResult::Status::kData) continue;
+      const double t = now_s();
+      auto got = reader_.feed(r.bytes, r.packet_end);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (auto& g : got) {
+          if (queue_.size() >= kMaxQueued) { ++overflowed_; continue; }
+          queue_.push_back({std::move(g), t});
+        }
+      }
+      signal_.notify();
+    }
+  }
+  auv::link::Transport& transport_;
+  auv::link::SentenceReader reader_;
+  auv::dds::Signal& signal_;
+  std::mutex mutex_;
+  std::deque<Input> queue_;
+  std::string error_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> overflowed_{0};
+  std::thread thread_;  // last: starts once everything it uses exists
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auv::ProgramInfo info = program_info();
+  const auv::CommandLine cli(info, argc, argv, 1, 1);
+  auv::NodeSetup setup = auv::setup_node(cli, info.name);
+  if (auto c = cli.value("clock")) {
+    if (*c == "lockstep") setup.mission.clock = auv::ClockMode::kLockstep;
+    else if (*c == "realtime") setup.mission.clock = auv::ClockMode::kRealtime;
+    else cli.usage_error("--clock expects lockstep or realtime, got '" + *c + "'");
+  }
+  auv::link::LinkConfig link;
+  try {
+    link = auv::link::load_link_config(auv::link::resolve_link_path(cli.value_or("link", "udp")));
+  } catch (const auv::ConfigError& e) {
+    std::cerr << info.name << ": configuration error: " << e.what() << "\n";
+    return auv::kExitConfigError;
+  }
+  if (auto d = cli.value("device")) {
+    if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
+    link.bridge_device = *d;
+  }
+  const auv::MissionConfig& mission = setup.mission;
+  auv::install_stop_handlers();
+  auv::RateLimitedLog log(info.name);
+  try {
+    std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kBridge);
+    auv::dds::Participant participant(setup.dds, "auv_bridge");
+    auv::dds::Signal signal;
+    auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
+    auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
+    auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
+    auv::bridge::BridgeLogic bridge(auv::bridge::bridge_params(mission, rudder_reader.deadline_s(),
+                                                               link.silence_timeout_s, link.demand_lead_s));
+
+    // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out.
+    const int extra = setup.with_recorder ? 1 : 0;
+    if (!state_writer.wait_for_readers(2 + extra, setup.startup_timeout) ||
+        !target_writer.wait_for_readers(1 + extra, setup.startup_timeout))
+      log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
+                          "timeout; starting anyway");
+    std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
+              << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
+              << transport->describe() << "; waiting for the vehicle" << std::endl;
+
+    auv::link::ErrorCounts dropped;
+    std::uint64_t send_failures = 0;
+    auto act = [&](const auv::bridge::Actions& a) {
+      if (a.state) state_writer.write(*a.state);
+      if (a.contact) target_writer.write(*a.contact);
+      if (a.demand) {
+        std::string err;
+        if (!transport->send(auv::link::encode(*a.demand), err)) {
+          ++send_failures;
+          log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
+        }
+      }
+      const std::string tick = std::to_string(bridge.tick());
+      if (a.rudder_missed)
+        log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
+      if (a.rejected_command) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
+      if (a.stale_sentence) log.warn("stale", "dropped a sentence of a tick before " + tick);
+      if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
+      if (a.link_lost)
+        log.warn("link_lost", "no valid sentence from the vehicle for " + std::to_string(link.silence_timeout_s) +
+                                  " s at tick " + tick + ": auv/state flagged failsafe + link lost, rudder neutral");
+      if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
+    };
+
+    {
+      LinkPump pump(*transport, link.max_line_length, signal);
+      bool summarised = false;
+      while (!auv::stop_requested()) {
+        const double next = bridge.next_event_s();
+        auto wake = Clock::now() + 100ms;
+        if (std::isfinite(next)) {
+          const auto in = std::chrono::duration<double>(std::max(0.0, next - now_s()));
+          wake = std::min(wake, Clock::now() + std::chrono::duration_cast<Clock::duration>(in));
+        }
+        signal.wait_until(wake);
+        for (const Input& in : pump.take()) {
+          if (in.received.sentence) {
+            act(bridge.on_sentence(*in.received.sentence, in.time_s));
+          } else {
+            dropped.add(in.received.error);
+            log.warn(auv::link::to_string(in.received.error),
+                     std::string("dropped a line from the vehicle (") + auv::link::to_string(in.received.error) +
+                         "): " + in.received.detail);
+          }
+        }
+        if (const std::string e = pump.take_error(); !e.empty()) log.warn("link", e);
+        while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m, now_s()));
+        act(bridge.on_time(now_s()));
+        if (bridge.done() && !summarised) {
+          std::cerr << "auv_bridge: mission done, " << bridge.ticks_answered() << " ticks answered" << std::endl;
+          summarised = true;
+        }
+      }
+      if (pump.overflowed() > 0)
+        std::cerr << "auv_bridge: " << pump.overflowed() << " link inputs dropped on a full queue" << std::endl;
+    }
+    std::cerr << "auv_bridge: " << bridge.ticks_answered() << " ticks answered, " << bridge.failsafe_ticks()
+              << " failsafe ticks, " << bridge.missed_ticks() << " missed rudder deadlines, "
+              << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
+              << " times, " << send_failures << " send failures\n"
+              << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
+              << bridge.stale_sentences() << " stale and " << bridge.unexpected_sentences()
+              << " unexpected sentences" << std::endl;
+    return auv::kExitOk;
+  } catch (const auv::link::LinkError& e) {
+    std::cerr << "auv_bridge: link: " << e.what() << std::endl;
+    return auv::kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "auv_bridge: " << e.what() << std::endl;
+    return auv::kExitFailure;
+  }
+}

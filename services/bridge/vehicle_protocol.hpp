@@ -1,0 +1,116 @@
+// The vehicle link protocol of auv_bridge (docs/vehicle-protocol.md): NMEA 0183 framed sentences,
+// one table of fields for the parser, the encoder and the documentation. Text in, typed values out:
+// no I/O, no DDS, no clock.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace auv::link {
+
+// Why a line from the link was dropped. Every class is counted separately.
+enum class ParseError {
+  kTooLong,          // longer than the maximum line length
+  kTruncated,        // cut short: no "*hh" checksum trailer, or the line stopped before its terminator
+  kBadFraming,       // does not start with '$', or holds a byte outside printable ASCII, or text after "*hh"
+  kBadChecksum,      // "hh" is not two hex digits equal to the XOR of the characters between '$' and '*'
+  kUnknownSentence,  // the address field names no sentence of this protocol
+  kMissingField,     // fewer fields than the sentence has, or an empty (null) field
+  kExtraField,       // more fields than the sentence has
+  kNotANumber,       // a field that is not a decimal number (or not an integer where one is required)
+  kNonFinite,        // a field that is NaN or infinite, or overflows a double
+  kOutOfRange,       // a finite value outside its documented range
+};
+constexpr std::size_t kParseErrorCount = 10;
+const char* to_string(ParseError e);  // snake_case, as in the logs and the exit summary
+
+// One sentence per tick from the vehicle: where it is and how it moves. Radians and SI units.
+struct NavSentence {
+  std::uint64_t seq = 0;  // tick k of the vehicle
+  double stamp_s = 0;     // [s] mission time of the tick, k * T
+  double x_m = 0, y_m = 0;
+  double psi_rad = 0, u_mps = 0, v_mps = 0, r_radps = 0, p_radps = 0, phi_rad = 0;
+  double rudder_rad = 0;  // actual deflection
+  std::uint32_t status = 0;  // the vehicle's own STATUS_* bits (failsafe of its watchdog, saturated, rate limited)
+};
+
+// One sentence per tick from the vehicle: the latest sonar echo of the cable.
+struct ContactSentence {
+  std::uint64_t seq = 0;
+  double stamp_s = 0;
+  double x_m = 0, y_m = 0;
+  bool valid = false;
+  double range_m = 0, bearing_rad = 0;
+};
+
+// One sentence per tick from the bridge: the rudder the vehicle is to hold over its tick seq.
+struct DemandSentence {
+  std::uint64_t seq = 0;
+  double stamp_s = 0;
+  double delta_rad = 0;
+  bool failsafe = false;  // the bridge had no valid command in time: delta is its failsafe decision
+};
+
+using Sentence = std::variant<NavSentence, ContactSentence, DemandSentence>;
+
+// The field table that the parser, the encoder and --interface share.
+enum class FieldKind {
+  kCount,  // unsigned decimal integer, no sign
+  kReal,   // decimal number, finite, within [min, max]
+  kFlag,   // 0 or 1
+  kBits,   // unsigned decimal integer; only the bits of the mask max may be set
+};
+struct FieldSpec {
+  const char* name;
+  const char* unit;
+  FieldKind kind;
+  double min, max;
+  const char* meaning;
+};
+struct SentenceSpec {
+  const char* address;    // "PAUVN": the text between '$' and the first ','
+  const char* direction;  // "vehicle -> bridge"
+  const char* summary;
+  std::vector<FieldSpec> fields;
+};
+// In wire order: $PAUVN, $PAUVS, $PAUVR.
+const std::vector<SentenceSpec>& sentence_specs();
+// The tables as text (for --interface).
+std::string describe_sentences();
+
+// The longest line a valid sentence can take (no terminator): the least max_line_length that works.
+std::size_t longest_valid_sentence();
+
+struct ParseResult {
+  std::optional<Sentence> sentence;  // set on success
+  ParseError error = ParseError::kBadFraming;  // meaningful when sentence is empty
+  std::string detail;                // which field and why, for the log
+  bool ok() const { return sentence.has_value(); }
+};
+
+// Parses one line without its CR LF terminator. Never throws; anything but a complete, correct
+// sentence of the table is an error value.
+ParseResult parse_sentence(std::string_view line, std::size_t max_length);
+
+// "$<address>,<fields>*HH\r\n" with every real as %.17g, so a double survives the round trip bit for bit.
+std::string encode(const Sentence& s);
+
+// XOR of the bytes between '$' and '*' (the NMEA 0183 checksum).
+std::uint8_t nmea_checksum(std::string_view body);
+
+// Per-class counts of dropped lines.
+struct ErrorCounts {
+  std::array<std::uint64_t, kParseErrorCount> by_class{};
+  void add(ParseError e) { ++by_class[static_cast<std::size_t>(e)]; }
+  std::uint64_t operator[](ParseError e) const { return by_class[static_cast<std::size_t>(e)]; }
+  std::uint64_t total() const;
+  std::string summary() const;  // "bad_checksum 2, truncated 1" or "none"
+};
+
+}  // namespace auv::link

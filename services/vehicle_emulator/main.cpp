@@ -1,0 +1,174 @@
+// auv_vehicle_emulator: plays the vehicle at the far end of auv_bridge's link, with the plant core
+// of auv_plant, so a hardware-in-the-loop run can be flown and compared on one machine. It speaks
+// only the link protocol (docs/vehicle-protocol.md); it joins no DDS domain.
+#include <chrono>
+#include <iostream>
+#include <optional>
+#include <thread>
+
+#include "auv/common/cli.hpp"
+#include "auv/common/config_reader.hpp"
+#include "auv/common/mission_config.hpp"
+#include "auv/common/node.hpp"
+#include "auv/common/runtime.hpp"
+#include "bridge_logic.hpp"
+#include "line_assembler.hpp"
+#include "link_config.hpp"
+#include "link_transport.hpp"
+#include "plant_logic.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+auv::ProgramInfo program_info() {
+  auv::ProgramInfo p;
+  p.name = "auv_vehicle_emulator";
+  p.summary = "the vehicle at the far end of auv_bridge's link, flown by auv_plant's core";
+  p.usage = "auv_vehicle_emulator MISSION [--link FILE] [--device TTY] [--clock lockstep|realtime]";
+  p.description =
+      "MISSION is a name in config/missions/ or a path (sections mission, vehicle, plant: the vehicle\n"
+      "it plays is exactly auv_plant's). Each tick k it sends $PAUVN and $PAUVS with seq k, waits for\n"
+      "$PAUVR of seq k and holds that rudder over [kT, (k+1)T). lockstep: waits as long as it takes,\n"
+      "repeating its sentences every 250 ms. realtime: the first tick waits for the bridge the same way\n"
+      "(the start gate), then ticks at absolute deadlines on the monotonic clock. A tick without a demand\n"
+      "in time goes to the vehicle's own watchdog, auv_plant's rule (hold one tick, then neutral and\n"
+      "STATUS_FAILSAFE_RUDDER in its status field). Bad lines are counted per class, logged\n"
+      "(rate-limited) and dropped; the counts are printed at the end of the mission. Stays until\n"
+      "SIGINT/SIGTERM. Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command\n"
+      "line or configuration.";
+  p.interface =
+      "auv_vehicle_emulator (no DDS)\n"
+      "  link   the vehicle's end of the link file (udp.vehicle, or serial.vehicle_device / --device):\n" +
+      auv::link::describe_sentences() +
+      "  sends  $PAUVN and $PAUVS each tick; reads $PAUVR\n"
+      "  files  MISSION (sections mission, vehicle, plant), the vehicle file it names, the link file\n";
+  p.example = std::string("# auv_vehicle_emulator reads a link file (--link) and the mission (sections mission,\n"
+                          "# vehicle, plant: see auv_plant --example):\n") +
+              auv::link::example_link_yaml();
+  p.options = {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
+               {"device", "TTY", "serial link: the tty to open instead of link.serial.vehicle_device"},
+               {"clock", "MODE", "lockstep or realtime (default: the mission's mission.clock)"}};
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auv::ProgramInfo info = program_info();
+  const auv::CommandLine cli(info, argc, argv, 1, 1);
+  const std::string mission_path = auv::resolve_mission_path(cli, cli.positional()[0]);
+  auv::MissionConfig mission;
+  auv::link::LinkConfig link;
+  try {
+    mission = auv::load_mission(mission_path);
+    link = auv::link::load_link_config(auv::link::resolve_link_path(cli.value_or("link", "udp")));
+  } catch (const auv::ConfigError& e) {
+    std::cerr << info.name << ": configuration error: " << e.what() << "\n";
+    return auv::kExitConfigError;
+  }
+  if (auto c = cli.value("clock")) {
+    if (*c == "lockstep") mission.clock = auv::ClockMode::kLockstep;
+    else if (*c == "realtime") mission.clock = auv::ClockMode::kRealtime;
+    else cli.usage_error("--clock expects lockstep or realtime, got '" + *c + "'");
+  }
+  if (auto d = cli.value("device")) {
+    if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
+    link.vehicle_device = *d;
+  }
+  auv::install_stop_handlers();
+  auv::RateLimitedLog log(info.name);
+  try {
+    std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kVehicle);
+    // The vehicle's watchdog uses the rudder deadline of the default QoS profile (1.5 T), as auv_sim.
+    auv::plant::PlantLogic plant(mission, 1.5 * mission.sample_period_s);
+    auv::link::SentenceReader reader(link.max_line_length);
+    auv::link::ErrorCounts dropped;
+    std::uint64_t demands = 0, failsafe_demands = 0, stale = 0, unexpected = 0, watchdog_ticks = 0, send_failures = 0;
+    const bool realtime = mission.clock == auv::ClockMode::kRealtime;
+    const auto period_ns = static_cast<std::int64_t>(mission.sample_period_s * 1e9);
+    std::optional<auv::PeriodicClock> clock;  // realtime: starts once the bridge has answered tick 0
+    std::cerr << info.name << ": playing " << mission.name << " (" << mission.ticks << " ticks, "
+              << auv::to_string(mission.clock) << " clock) over " << transport->describe() << std::endl;
+
+    auto send = [&](const std::string& lines) {
+      std::string err;
+      if (!transport->send(lines, err)) {
+        ++send_failures;
+        log.warn("send", "sentences of tick " + std::to_string(plant.seq()) + " not sent: " + err);
+      }
+    };
+
+    while (!auv::stop_requested() && plant.seq() < mission.ticks) {
+      const std::uint64_t k = plant.seq();
+      if (clock) clock->sleep_until_tick(k);
+      const std::string lines = auv::link::encode(auv::bridge::to_nav(plant.state())) +
+                                auv::link::encode(auv::bridge::to_sentence(plant.contact()));
+      send(lines);
+      // Paced: until just before the next tick is due. Unpaced (lockstep, or the start gate):
+      // as long as it takes, repeating the sentences every 250 ms in case a datagram was lost.
+      const auto until = clock ? Clock::now() + std::chrono::nanoseconds(clock->tick_time_ns(k + 1) - auv::monotonic_ns()) - 2ms
+                               : Clock::time_point::max();
+      auto resend_at = Clock::now() + 250ms;
+      std::optional<auv::msg::RudderCommand> cmd;
+      while (!cmd && !auv::stop_requested()) {
+        const auto now = Clock::now();
+        if (now >= until) break;
+        if (!clock && now >= resend_at) {
+          send(lines);
+          resend_at = now + 250ms;
+        }
+        const auto wake = clock ? until : resend_at;
+        const auto wait = std::max(1ms, std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));
+        auv::link::ReadResult r = transport->receive(std::min<std::chrono::milliseconds>(wait, 250ms));
+        if (r.status == auv::link::ReadResult::Status::kError) log.warn("link", r.error);
+        if (r.status != auv::link::ReadResult::Status::kData) continue;
+        for (const auto& in : reader.feed(r.bytes, r.packet_end)) {
+          if (!in.sentence) {
+            dropped.add(in.error);
+            log.warn(auv::link::to_string(in.error), std::string("dropped a line from the bridge (") +
+                                                         auv::link::to_string(in.error) + "): " + in.detail);
+            continue;
+          }
+          const auto* d = std::get_if<auv::link::DemandSentence>(&*in.sentence);
+          if (!d) {
+            ++unexpected;
+            log.warn("unexpected", "dropped a $PAUVN/$PAUVS on the vehicle's side (an echo on the line?)");
+          } else if (d->seq == k) {
+            const auv::msg::RudderCommand c = auv::bridge::to_command(*d, mission.vehicle_id);
+            if (!cmd && plant.accept(c)) {
+              cmd = c;
+              ++demands;
+              if (d->failsafe) ++failsafe_demands;
+            }
+          } else {
+            ++stale;  // a repeated demand of an earlier tick (the bridge answered a repeated PAUVN)
+          }
+        }
+      }
+      if (auv::stop_requested()) break;
+      if (!cmd) {
+        ++watchdog_ticks;
+        log.warn("missed", "no rudder demand for tick " + std::to_string(k) + " in time: the vehicle's watchdog decides");
+      }
+      plant.advance(cmd ? &*cmd : nullptr);
+      if (realtime && !clock) clock.emplace(auv::monotonic_ns(), period_ns);  // tick 1 is due one period from now
+    }
+    std::cerr << info.name << ": " << plant.seq() << " ticks flown, " << demands << " demands applied ("
+              << failsafe_demands << " failsafe), " << watchdog_ticks << " ticks without a demand, "
+              << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, "
+              << unexpected << " unexpected sentences, " << send_failures << " send failures\n"
+              << info.name << ": dropped lines: " << dropped.total() << " (" << dropped.summary() << ")";
+    if (clock) std::cerr << ", max tick lateness " << clock->max_lateness_ns() / 1000 << " us";
+    std::cerr << std::endl;
+    while (!auv::stop_requested()) std::this_thread::sleep_for(100ms);
+    return auv::kExitOk;
+  } catch (const auv::link::LinkError& e) {
+    std::cerr << info.name << ": link: " << e.what() << std::endl;
+    return auv::kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << info.name << ": " << e.what() << std::endl;
+    return auv::kExitFailure;
+  }
+}
