@@ -1,0 +1,172 @@
+// The link transports (UDP on loopback, a serial tty on a pseudo-terminal) and the strict link file.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <pty.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "auv/common/config_reader.hpp"
+#include "link_config.hpp"
+#include "link_transport.hpp"
+
+using namespace auv::link;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kRepo = AUV_SOURCE_DIR;
+
+// A UDP port free on 127.0.0.1 right now (the kernel picks it).
+int free_udp_port() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+ReadResult receive_within(Transport& t, std::chrono::milliseconds total) {
+  const auto until = std::chrono::steady_clock::now() + total;
+  ReadResult r;
+  while (std::chrono::steady_clock::now() < until) {
+    r = t.receive(50ms);
+    if (r.status == ReadResult::Status::kData) return r;
+  }
+  return r;
+}
+
+std::string write_temp(const std::string& text) {
+  char name[] = "/tmp/auv_link_test_XXXXXX";
+  const int fd = mkstemp(name);
+  close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+
+std::string config_error(const std::string& yaml) {
+  const std::string path = write_temp(yaml);
+  try {
+    load_link_config(path);
+  } catch (const auv::ConfigError& e) {
+    std::remove(path.c_str());
+    return e.key_path();
+  }
+  std::remove(path.c_str());
+  return "(accepted)";
+}
+
+const std::string kUdpHead = "link:\n  transport: udp\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n";
+
+}  // namespace
+
+TEST(UdpTransport, CarriesDatagramsBothWaysOnLoopback) {
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
+  UdpTransport bridge(a, b), vehicle(b, a);
+  std::string err;
+  ASSERT_TRUE(vehicle.send("$PAUVN,1*00\r\n$PAUVS,1*00\r\n", err)) << err;
+  ReadResult r = receive_within(bridge, 2000ms);
+  ASSERT_EQ(r.status, ReadResult::Status::kData);
+  EXPECT_EQ(r.bytes, "$PAUVN,1*00\r\n$PAUVS,1*00\r\n");
+  EXPECT_TRUE(r.packet_end);
+  ASSERT_TRUE(bridge.send("$PAUVR,1*00\r\n", err)) << err;
+  r = receive_within(vehicle, 2000ms);
+  EXPECT_EQ(r.bytes, "$PAUVR,1*00\r\n");
+}
+
+TEST(UdpTransport, TimesOutQuietlyAndSurvivesAPeerThatIsNotThere) {
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, nobody{"127.0.0.1", free_udp_port()};
+  UdpTransport t(a, nobody);
+  std::string err;
+  for (int i = 0; i < 3; ++i) t.send("$PAUVR,1*00\r\n", err);  // ICMP port unreachable comes back
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 3; ++i) EXPECT_NE(t.receive(30ms).status, ReadResult::Status::kData);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2s);
+}
+
+TEST(UdpTransport, BusyPortIsAnErrorThatSaysSo) {
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
+  UdpTransport first(a, b);
+  try {
+    UdpTransport second(a, b);
+    FAIL() << "bound the same port twice";
+  } catch (const LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot bind"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SerialTransport, RawBytesBothWaysOnAPseudoTerminal) {
+  int master = -1, slave = -1;
+  char name[128];
+  ASSERT_EQ(openpty(&master, &slave, name, nullptr, nullptr), 0);
+  SerialTransport t(name, 115200);
+  // CR LF must arrive as sent: a cooked tty would turn CR into LF or echo the line back.
+  const std::string line = "$PAUVN,1*00\r\n";
+  ASSERT_EQ(write(master, line.data(), line.size()), static_cast<ssize_t>(line.size()));
+  std::string got;
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  while (got.size() < line.size() && std::chrono::steady_clock::now() < until) {
+    const ReadResult r = t.receive(50ms);
+    if (r.status == ReadResult::Status::kData) got += r.bytes;
+    EXPECT_FALSE(r.packet_end);
+  }
+  EXPECT_EQ(got, line);
+  std::string err;
+  ASSERT_TRUE(t.send("$PAUVR,1*00\r\n", err)) << err;
+  pollfd p{master, POLLIN, 0};
+  ASSERT_EQ(poll(&p, 1, 2000), 1);
+  char buf[64];
+  const ssize_t n = read(master, buf, sizeof buf);
+  EXPECT_EQ(std::string(buf, static_cast<std::size_t>(n)), "$PAUVR,1*00\r\n");
+  // No echo: nothing more comes back to the transport.
+  EXPECT_NE(t.receive(50ms).status, ReadResult::Status::kData);
+  close(slave);
+  close(master);
+}
+
+TEST(SerialTransport, MissingDeviceOrNotATtyIsAnErrorThatSaysSo) {
+  EXPECT_THROW(SerialTransport("/nonexistent/tty", 115200), LinkError);
+  const std::string file = write_temp("not a tty");
+  EXPECT_THROW(SerialTransport(file, 115200), LinkError);
+  std::remove(file.c_str());
+}
+
+TEST(LinkConfig, ShippedFilesLoad) {
+  const LinkConfig udp = load_link_config(kRepo + "/config/bridge/udp.yaml");
+  EXPECT_EQ(udp.transport, TransportKind::kUdp);
+  EXPECT_EQ(udp.udp_bridge.host, "127.0.0.1");  // loopback by default: nothing leaves this machine
+  EXPECT_EQ(udp.udp_vehicle.host, "127.0.0.1");
+  EXPECT_NE(udp.udp_bridge.port, udp.udp_vehicle.port);
+  const LinkConfig serial = load_link_config(kRepo + "/config/bridge/serial.yaml");
+  EXPECT_EQ(serial.transport, TransportKind::kSerial);
+  EXPECT_EQ(serial.baud, 115200);
+  EXPECT_EQ(resolve_link_path("udp"), kRepo + "/config/bridge/udp.yaml");
+  EXPECT_THROW(resolve_link_path("no_such_link"), auv::ConfigError);
+  EXPECT_NE(example_link_yaml().find("transport: udp"), std::string::npos);
+}
+
+TEST(LinkConfig, BadValuesNameTheirKey) {
+  const std::string udp = "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  EXPECT_EQ(config_error(kUdpHead + udp), "(accepted)");
+  std::string t = kUdpHead + udp;
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("udp\n"), 3, "tcp")), "link.transport");
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("512"), 3, "100")), "link.max_line_length");  // below the longest sentence
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("1.5"), 3, "nan")), "link.silence_timeout_s");
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("10110"), 5, "70000")), "link.udp.bridge.port");
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("127.0.0.1"), 9, "localhost")), "link.udp.bridge.host");
+  EXPECT_EQ(config_error(t + "  serial: {baud: 9600, bridge_device: a, vehicle_device: b}\n"), "link.serial");  // not this transport
+  EXPECT_EQ(config_error(kUdpHead), "link.udp");
+  const std::string serial = "link:\n  transport: serial\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
+                             "  serial: {baud: 12345, bridge_device: a, vehicle_device: b}\n";
+  EXPECT_EQ(config_error(serial), "link.serial.baud");
+}

@@ -1,0 +1,311 @@
+// auv_bridge's tick logic: sentences to topics, the plant's rudder failsafe, the link-silence
+// failsafe, lockstep re-sends, stale and unexpected input, the end of the mission.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "auv/common/mission_config.hpp"
+#include "bridge_logic.hpp"
+#include "plant_logic.hpp"
+
+using namespace auv;
+using namespace auv::bridge;
+using auv::link::ContactSentence;
+using auv::link::DemandSentence;
+using auv::link::NavSentence;
+
+namespace {
+
+constexpr double kT = 0.5;
+
+BridgeParams params(bool realtime, std::uint64_t ticks = 100) {
+  BridgeParams p;
+  p.sample_period_s = kT;
+  p.ticks = ticks;
+  p.vehicle_id = 1;
+  p.realtime = realtime;
+  p.rudder_deadline_s = 1.5 * kT;
+  p.silence_timeout_s = 1.5;
+  p.demand_lead_s = 0.02;
+  return p;
+}
+
+NavSentence nav(std::uint64_t k, std::uint32_t status = 0) {
+  NavSentence n;
+  n.seq = k;
+  n.stamp_s = static_cast<double>(k) * kT;
+  n.x_m = 1.0 + static_cast<double>(k);
+  n.y_m = 200.0;
+  n.u_mps = 1.5;
+  n.rudder_rad = 0.01;
+  n.status = status;
+  return n;
+}
+
+ContactSentence contact(std::uint64_t k) {
+  ContactSentence c;
+  c.seq = k;
+  c.stamp_s = static_cast<double>(k) * kT;
+  c.x_m = 0.75 * static_cast<double>(k);
+  c.y_m = 10;
+  c.valid = true;
+  c.range_m = 190;
+  c.bearing_rad = -1.5;
+  return c;
+}
+
+msg::RudderCommand rudder(std::uint64_t k, double delta, bool failsafe = false, std::uint32_t vehicle = 1) {
+  msg::RudderCommand c;
+  c.vehicle_id(vehicle);
+  c.seq(k);
+  c.stamp(static_cast<double>(k) * kT);
+  c.delta(delta);
+  c.failsafe(failsafe);
+  return c;
+}
+
+}  // namespace
+
+TEST(BridgeLogic, NavigationBecomesTheStateOfItsTickWithTheHardwareBit) {
+  BridgeLogic b(params(false));
+  Actions a = b.on_sentence(nav(0, msg::STATUS_RUDDER_SATURATED), 10.0);
+  ASSERT_TRUE(a.state);
+  EXPECT_FALSE(a.demand);
+  EXPECT_EQ(a.state->seq(), 0u);
+  EXPECT_EQ(a.state->vehicle_id(), 1u);
+  EXPECT_EQ(a.state->x(), 1.0);
+  EXPECT_EQ(a.state->status(), msg::STATUS_RUDDER_SATURATED | msg::STATUS_HARDWARE);
+  a = b.on_sentence(contact(0), 10.0);
+  ASSERT_TRUE(a.contact);
+  EXPECT_EQ(a.contact->seq(), 0u);
+  EXPECT_TRUE(a.contact->valid());
+  EXPECT_EQ(a.contact->bearing(), -1.5);
+}
+
+TEST(BridgeLogic, RudderOfTheTickGoesToTheVehicleWithItsSeq) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 10.0);
+  EXPECT_FALSE(b.on_rudder(rudder(1, 0.2), 10.0).demand);               // not this tick
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.2, false, 2), 10.0).demand);     // another vehicle
+  const Actions a = b.on_rudder(rudder(0, 0.2), 10.0);
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->seq, 0u);
+  EXPECT_EQ(a.demand->stamp_s, 0.0);
+  EXPECT_EQ(a.demand->delta_rad, 0.2);
+  EXPECT_FALSE(a.demand->failsafe);
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.3), 10.0).demand);  // answered once; the MPC repeating itself changes nothing
+  EXPECT_EQ(b.ticks_answered(), 1u);
+}
+
+TEST(BridgeLogic, NanInfAndBeyondNinetyDegreesNeverReachTheVehicle) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 10.0);
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL, 1.6, -1.6}) {
+    const Actions a = b.on_rudder(rudder(0, bad), 10.0);
+    EXPECT_FALSE(a.demand) << bad;
+    EXPECT_TRUE(a.rejected_command) << bad;
+  }
+  EXPECT_EQ(b.rejected_commands(), 5u);
+  EXPECT_TRUE(b.on_rudder(rudder(0, 0.1), 10.0).demand);
+}
+
+TEST(BridgeLogic, RealtimeMissingRudderIsHeldOneTickThenNeutralWithTheFailsafeFlag) {
+  BridgeLogic b(params(true));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.01);
+  // Tick 1: no command. The demand leaves demand_lead_s before the vehicle's next tick.
+  b.on_sentence(nav(1), 0.5);
+  EXPECT_FALSE(b.on_time(0.97).demand);
+  Actions a = b.on_time(0.99);
+  ASSERT_TRUE(a.demand);
+  EXPECT_TRUE(a.rudder_missed);
+  EXPECT_EQ(a.demand->delta_rad, 0.1);  // 0.5 s old: within the 0.75 s deadline, held
+  EXPECT_FALSE(a.demand->failsafe);
+  // Tick 2: still none: neutral, flagged.
+  a = b.on_sentence(nav(2), 1.0);
+  EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, 0u);
+  a = b.on_time(1.49);
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->delta_rad, 0.0);
+  EXPECT_TRUE(a.demand->failsafe);
+  // Tick 3: the state says so, as auv_plant's would; a command returns and clears it.
+  a = b.on_sentence(nav(3), 1.5);
+  EXPECT_NE(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, 0u);
+  EXPECT_FALSE(b.on_rudder(rudder(3, -0.2), 1.6).demand->failsafe);
+  a = b.on_sentence(nav(4), 2.0);
+  EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, 0u);
+  EXPECT_EQ(b.failsafe_ticks(), 1u);
+  EXPECT_EQ(b.missed_ticks(), 2u);
+}
+
+TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
+  // The same pattern of missing commands through auv_plant's logic and the bridge's: the failsafe
+  // bit of every state is the same.
+  const MissionConfig m = load_mission(std::string(AUV_SOURCE_DIR) + "/config/missions/cable_tracking_paper.yaml");
+  plant::PlantLogic plant(m, 1.5 * kT);
+  BridgeLogic b(params(true, m.ticks));
+  const std::string pattern = "xx..x...xxx.x....xx..";  // x: the command of the tick arrives
+  double t = 0;
+  for (std::size_t k = 0; k < pattern.size(); ++k, t += kT) {
+    const Actions a = b.on_sentence(nav(k), t);
+    ASSERT_TRUE(a.state);
+    EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, plant.state().status() & msg::STATUS_FAILSAFE_RUDDER) << k;
+    const msg::RudderCommand c = rudder(k, 0.05 * static_cast<double>(k % 3));
+    if (pattern[k] == 'x') {
+      ASSERT_TRUE(b.on_rudder(c, t + 0.01).demand);
+      plant.advance(&c);
+    } else {
+      ASSERT_TRUE(b.on_time(t + kT).demand);
+      plant.advance(nullptr);
+    }
+  }
+  EXPECT_EQ(b.failsafe_ticks(), plant.failsafe_ticks());
+}
+
+TEST(BridgeLogic, FailsafeCommandFromTheMpcCountsAsNone) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.0);
+  b.on_sentence(nav(1), 0.1);
+  EXPECT_EQ(b.on_rudder(rudder(1, 0.0, true), 0.1).demand->delta_rad, 0.1);  // held, as the plant does
+  b.on_sentence(nav(2), 0.2);
+  const Actions a = b.on_rudder(rudder(2, 0.0, true), 0.2);
+  EXPECT_TRUE(a.demand->failsafe);
+  EXPECT_EQ(a.demand->delta_rad, 0.0);
+}
+
+TEST(BridgeLogic, LockstepWaitsForTheCommandAndResendsTheState) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_sentence(contact(0), 0.0);
+  EXPECT_DOUBLE_EQ(b.next_event_s(), 0.25);
+  EXPECT_FALSE(b.on_time(0.2).state);
+  // The vehicle repeats itself while it waits (the link is alive); the bridge re-sends on DDS.
+  b.on_sentence(nav(0), 0.24);
+  const Actions a = b.on_time(0.26);
+  ASSERT_TRUE(a.state);
+  ASSERT_TRUE(a.contact);
+  EXPECT_EQ(a.state->seq(), 0u);
+  EXPECT_FALSE(a.demand);
+  EXPECT_FALSE(b.on_time(1.0).demand);  // no deadline in lockstep
+}
+
+TEST(BridgeLogic, RepeatedNavigationAfterTheAnswerRepeatsTheDemand) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.0);
+  const Actions a = b.on_sentence(nav(0), 0.25);  // the demand was lost on its way
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->seq, 0u);
+  EXPECT_EQ(a.demand->delta_rad, 0.1);
+  EXPECT_EQ(b.ticks_answered(), 1u);
+}
+
+TEST(BridgeLogic, SilentLinkFlagsFailsafeAndLinkLostAndDemandsNeutral) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  EXPECT_FALSE(b.on_time(1.5).link_lost);
+  Actions a = b.on_time(1.51);
+  EXPECT_TRUE(a.link_lost);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE | msg::STATUS_FAILSAFE_RUDDER | msg::STATUS_LINK_LOST);
+  ASSERT_TRUE(a.demand);  // the tick in hand is answered: neutral, flagged
+  EXPECT_EQ(a.demand->delta_rad, 0.0);
+  EXPECT_TRUE(a.demand->failsafe);
+  EXPECT_FALSE(b.on_time(3.0).link_lost);  // reported once
+  EXPECT_TRUE(b.link_lost());
+  // The vehicle speaks again: the link-lost bit goes, the failsafe bit stays for this tick as the
+  // plant's does after a failsafe period.
+  a = b.on_sentence(nav(1), 3.1);
+  EXPECT_TRUE(a.link_restored);
+  EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE | msg::STATUS_FAILSAFE_RUDDER);
+  b.on_rudder(rudder(1, 0.1), 3.1);
+  a = b.on_sentence(nav(2), 3.2);
+  EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE);
+  EXPECT_EQ(b.link_lost_events(), 1u);
+}
+
+TEST(BridgeLogic, SilenceAfterTheAnswerFlagsTheStateWithoutASecondAnswer) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.1);
+  const Actions a = b.on_time(2.0);
+  EXPECT_TRUE(a.link_lost);
+  EXPECT_NE(a.state->status() & msg::STATUS_LINK_LOST, 0u);
+  EXPECT_FALSE(a.demand);
+  EXPECT_EQ(b.ticks_answered(), 1u);
+}
+
+TEST(BridgeLogic, NothingIsLostOrFlaggedBeforeTheVehicleFirstSpeaks) {
+  BridgeLogic b(params(false));
+  EXPECT_TRUE(std::isinf(b.next_event_s()));
+  const Actions a = b.on_time(1000.0);
+  EXPECT_FALSE(a.link_lost || a.state || a.demand);
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.1), 1000.0).demand);
+}
+
+TEST(BridgeLogic, StaleAndUnexpectedSentencesAreDropped) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(5), 0.0);
+  Actions a = b.on_sentence(nav(4), 0.1);
+  EXPECT_TRUE(a.stale_sentence);
+  EXPECT_FALSE(a.state);
+  a = b.on_sentence(contact(3), 0.1);
+  EXPECT_TRUE(a.stale_sentence);
+  EXPECT_FALSE(a.contact);
+  // A demand seen on the bridge's side (an echoing line) is no sign of life from the vehicle.
+  a = b.on_sentence(DemandSentence{5, 2.5, 0.0, false}, 1.0);
+  EXPECT_TRUE(a.unexpected_sentence);
+  EXPECT_TRUE(b.on_time(1.61).link_lost);  // 1.5 s after the last sentence of the vehicle (a stale one)
+  EXPECT_EQ(b.stale_sentences(), 2u);
+  EXPECT_EQ(b.unexpected_sentences(), 1u);
+}
+
+TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.0);
+  EXPECT_FALSE(b.on_sentence(contact(1), 0.1).contact);
+  const Actions a = b.on_sentence(nav(1), 0.1);
+  ASSERT_TRUE(a.contact);
+  EXPECT_EQ(a.contact->seq(), 1u);
+}
+
+TEST(BridgeLogic, MissionEndsAfterItsLastTick) {
+  BridgeLogic b(params(false, 2));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1), 0.0);
+  EXPECT_FALSE(b.done());
+  b.on_sentence(nav(1), 0.1);
+  b.on_rudder(rudder(1, 0.1), 0.1);
+  EXPECT_TRUE(b.done());
+  EXPECT_FALSE(b.on_sentence(nav(2), 0.2).state);
+  EXPECT_FALSE(b.on_time(100.0).link_lost);  // a vehicle that stops talking after the mission is no fault
+}
+
+TEST(BridgeLogic, SentencesAndMessagesConvertFieldForField) {
+  NavSentence n = nav(7, 6);
+  n.psi_rad = -3.0;
+  n.v_mps = 0.02;
+  n.r_radps = 0.003;
+  n.p_radps = -0.004;
+  n.phi_rad = 0.005;
+  const msg::VehicleState s = to_state(n, 3, msg::STATUS_HARDWARE);
+  EXPECT_EQ(s.status(), 6u | msg::STATUS_HARDWARE);
+  const NavSentence back = to_nav(s);
+  EXPECT_EQ(back.seq, n.seq);
+  EXPECT_EQ(back.psi_rad, n.psi_rad);
+  EXPECT_EQ(back.v_mps, n.v_mps);
+  EXPECT_EQ(back.r_radps, n.r_radps);
+  EXPECT_EQ(back.p_radps, n.p_radps);
+  EXPECT_EQ(back.phi_rad, n.phi_rad);
+  const ContactSentence c = contact(7);
+  const ContactSentence cb = to_sentence(to_contact(c, 3));
+  EXPECT_EQ(cb.x_m, c.x_m);
+  EXPECT_EQ(cb.range_m, c.range_m);
+  EXPECT_EQ(cb.valid, c.valid);
+  const msg::RudderCommand cmd = to_command(DemandSentence{7, 3.5, 0.0, true}, 3);
+  EXPECT_EQ(cmd.seq(), 7u);
+  EXPECT_EQ(cmd.delta(), 0.0);
+  EXPECT_FALSE(cmd.failsafe());  // the bridge decided already: the vehicle applies the demand as it is
+}
