@@ -32,15 +32,5 @@ target_link_libraries(auv_bridge PRIVATE auv_bridge_core auv_vehicle_link auv_dd
 
 set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_vehicle_protocol auv_vehicle_link auv_bridge_core)
 
-# libFuzzer target of the sentence parser and line assembler: needs clang (-fsanitize=fuzzer).
-# tests/fuzz/run_nmea_fuzz.sh builds and runs the same target without this option.
-option(AUV_BUILD_FUZZ "Build the libFuzzer target nmea_fuzz (clang only)" OFF)
-if(AUV_BUILD_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "AUV_BUILD_FUZZ needs clang++ (configure with -DCMAKE_CXX_COMPILER=clang++)")
-  endif()
-  add_executable(nmea_fuzz ${AUV_SOURCE_DIR}/tests/fuzz/nmea_fuzz.cpp vehicle_protocol.cpp line_assembler.cpp)
-  target_include_directories(nmea_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(nmea_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(nmea_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-endif()
+# The libFuzzer target of the parser (tests/fuzz/nmea_fuzz.cpp) needs clang whatever compiler this
+# build uses: tests/fuzz/run_nmea_fuzz.sh builds it from the protocol sources and runs it, bounded.
