@@ -81,10 +81,10 @@ export AUV_DOMAIN_ID=$domain AUV_PARENT_PID=$$
 common=("$mission_file")
 [ -n "$qos" ] && common+=(--qos "$qos")
 
-pids=() names=() timer=""
+pids=() names=()
 stop_all() {
   local pid
-  for pid in "${pids[@]}" $timer; do kill -TERM "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   # Bounded: processes get 10 s to stop cleanly, then they are killed.
   for _ in $(seq 1 100); do
     local alive=0
@@ -103,7 +103,7 @@ start() {  # start NAME COMMAND...: output to DIR/logs/NAME.log
   "$@" >"$out/logs/$n.log" 2>&1 &
   pids+=($!); names+=("$n")
 }
-name_of() { local i; for i in "${!pids[@]}"; do [ "${pids[$i]}" = "$1" ] && echo "${names[$i]}"; done; }
+name_of() { local i; for i in "${!pids[@]}"; do if [ "${pids[$i]}" = "$1" ]; then echo "${names[$i]}"; fi; done; }
 echo "run_mission: $name, clock ${clock:-as in the mission file}, DDS domain $domain, results in $out" >&2
 # The recorder's progress line (its stderr) goes to the terminal, the rest of its output to its log.
 "$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress >"$out/logs/auv_recorder.log" &
@@ -114,14 +114,24 @@ start auv_mpc "$bin/mpc/auv_mpc" "${common[@]}"
 plant_args=("${common[@]}")
 [ -n "$clock" ] && plant_args+=(--clock "$clock")
 start auv_plant "$bin/plant/auv_plant" "${plant_args[@]}"
-sleep "$timeout" & timer=$!
 
-status=0
-set +e
-wait -n -p finished "${pids[@]}" "$timer"
-rc=$?
-set -e
-if [ "$finished" = "$timer" ]; then
+# Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
+# sleeps rather than a long-lived timer process: nothing of ours outlives a killed launcher.
+status=0 finished="" rc=0
+deadline=$((SECONDS + timeout))
+while [ -z "$finished" ]; do
+  for pid in "${pids[@]}"; do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      finished=$pid
+      set +e; wait "$pid"; rc=$?; set -e
+      break
+    fi
+  done
+  [ -n "$finished" ] && break
+  if [ $SECONDS -ge $deadline ]; then finished=timeout; break; fi
+  sleep 0.1
+done
+if [ "$finished" = timeout ]; then
   echo "run_mission: timed out after $timeout s" >&2; status=1
 elif [ "$finished" = "$recorder" ] && [ $rc -eq 0 ]; then
   :  # mission complete
@@ -129,7 +139,7 @@ else
   who=$(name_of "$finished")
   echo "run_mission: $who exited early with code $rc; its log ($out/logs/$who.log) ends with:" >&2
   tail -n 5 "$out/logs/$who.log" | sed 's/^/    /' >&2
-  status=$([ $rc -eq 2 ] && echo 2 || echo 1)
+  if [ $rc -eq 2 ]; then status=2; else status=1; fi
 fi
 
 # Stop the others and collect every exit code: each must stop cleanly (0) on SIGTERM.
@@ -141,19 +151,24 @@ for i in "${!pids[@]}"; do
     echo "run_mission: ${names[$i]} exited with code $rc (log: $out/logs/${names[$i]}.log)" >&2; status=1
   fi
 done
-pids=() timer=""
+pids=()
 wait 2>/dev/null || true
 
 if [ -f "$out/metrics.json" ]; then
-  /usr/bin/env python3 - "$out/metrics.json" <<'PY' >&2
+  /usr/bin/env python3 - "$out/metrics.json" <<'PY' >&2 || true
 import json, sys
 m = json.load(open(sys.argv[1]))
-line = f"run_mission: {m['mission']}: {m['ticks']} ticks, completed {m['completed']}, rudder std {m['rudder_deg']['std']:.2f} deg, max |rudder| {m['rudder_deg']['max_abs']:.2f} deg"
-if 'offset_error_m' in m:
-    o = m['offset_error_m']
-    line += f", offset error final {o['final']:.2f} m (rms last 100: {o['rms_last_100']:.2f} m)"
-if m.get('waypoints_total'):
-    line += f", cross-track MSE {m['cross_track_mse_m2']:.1f} m^2, waypoints {m['waypoints_reached']}/{m['waypoints_total']}"
+def f(v, unit):
+    return "n/a" if v is None else f"{v:.2f}{unit}"
+r = m["rudder_deg"]
+line = (f"run_mission: {m['mission']}: {m['ticks']} ticks, completed {m['completed']}, "
+        f"rudder std {f(r['std'], ' deg')}, max |rudder| {f(r['max_abs'], ' deg')}")
+if "offset_error_m" in m:
+    o = m["offset_error_m"]
+    line += f", offset error final {f(o['final'], ' m')} (rms last 100: {f(o['rms_last_100'], ' m')})"
+if m.get("waypoints_total"):
+    line += (f", cross-track MSE {f(m['cross_track_mse_m2'], ' m^2')}, "
+             f"waypoints {m['waypoints_reached']}/{m['waypoints_total']}")
 print(line)
 PY
 fi

@@ -54,7 +54,7 @@ bool PlantLogic::accept(const msg::RudderCommand& cmd) {
     ++rejected_;
     return false;
   }
-  return true;
+  return !(cmd.failsafe() && mission_.clock == ClockMode::kLockstep);
 }
 
 void PlantLogic::advance(const msg::RudderCommand* cmd) {

@@ -19,8 +19,10 @@ class PlantLogic {
   // This tick's measured state and sonar contact.
   msg::VehicleState state() const;
   msg::TargetContact contact();
-  // True when the command is usable for this tick: same vehicle and seq, finite, |delta| <= 90 deg.
-  // Anything else is counted in rejected() and never applied.
+  // True when the command answers this tick: same vehicle and seq, finite, |delta| <= 90 deg.
+  // Bad values are counted in rejected() and never applied. In lockstep a failsafe command (the
+  // MPC's watchdog fired on the wall clock) is not an answer: the tick waits for the real one, so
+  // a slow start-up can never change the trajectory. In realtime it counts as a missing command.
   bool accept(const msg::RudderCommand& cmd);
   // Applies this tick's command (nullptr: none arrived in time) over one period: seq advances.
   void advance(const msg::RudderCommand* cmd);

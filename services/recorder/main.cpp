@@ -32,7 +32,8 @@ auv::ProgramInfo program_info() {
       "row per tick, every field, SI units), DIR/timing.csv (wall-clock receive and solve times),\n"
       "DIR/metrics.json (rewritten every second and at the end, atomically) and DIR/mission.yaml\n"
       "(the mission flown). Rows are flushed as they are written: a killed run keeps every tick it\n"
-      "had. A tick still incomplete when 50 later ticks are complete is skipped and counted\n"
+      "had. A row is written once its tick is final: the next tick's state is in, or it is the last.\n"
+      "A tick still incomplete when 50 later ticks are complete is skipped and counted\n"
       "(incomplete_ticks). Exits 0 after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
       "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
       "The progress line (--progress) goes to stderr, everything else to stdout.";
@@ -125,7 +126,12 @@ int main(int argc, char** argv) {
 
       while (next && !completed) {
         auto it = pending.find(*next);
-        if (it != pending.end() && it->second.complete()) {
+        // A tick is final once the plant has moved on (the next state is in) or it is the last:
+        // until then a failsafe rudder may still be replaced by the real answer.
+        const auto following = pending.find(*next + 1);
+        const bool final_tick = it != pending.end() && it->second.ref && it->second.ref->mission_complete();
+        const bool moved_on = following != pending.end() && following->second.state;
+        if (it != pending.end() && it->second.complete() && (final_tick || moved_on)) {
           auv::recorder::TickRecord t{*it->second.state, *it->second.contact, *it->second.ref, *it->second.rudder};
           it->second.timing.solve_time_us = t.rudder.solve_time_us();
           log.write(t, it->second.timing);

@@ -22,7 +22,7 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_sim";
   p.summary = "fly a mission in one process with the same cores as the distributed system, no DDS";
-  p.usage = "auv_sim MISSION [--out DIR] [--quiet]";
+  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--quiet]";
   p.description =
       "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
       "Writes DIR/log.csv (one row per tick), DIR/timing.csv and DIR/metrics.json, as auv_recorder\n"
@@ -34,6 +34,7 @@ auv::ProgramInfo program_info() {
       "writes: DIR/log.csv, DIR/timing.csv, DIR/metrics.json\n";
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
+               {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
                {"quiet", "", "no progress line"}};
   return p;
 }
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     std::cerr << "auv_sim: configuration error: " << e.what() << "\n";
     return auv::kExitConfigError;
   }
+  mission.mpc.ga.seed = static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
   mkdir("results", 0755);
   if (mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {

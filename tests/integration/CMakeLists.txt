@@ -1,1 +1,18 @@
-# Integration tests: the real processes, launched from ctest (see the README).
+# Integration tests: the real processes, launched through scripts/run_mission.sh from ctest.
+# Python (Debian's /usr/bin/python3: stdlib, plus matplotlib for the plot test). Each test gets a DDS
+# domain of its own so tests can run in parallel without hearing each other.
+set(AUV_PYTHON /usr/bin/python3)
+
+function(auv_integration_test name script domain)
+  add_test(NAME ${name}
+           COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                   --build-dir ${CMAKE_BINARY_DIR} --domain ${domain})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 600 ${ARGN})
+endfunction()
+
+auv_integration_test(CableTrackingLockstep test_cable_tracking.py 60)
+auv_integration_test(MissionLauncher test_launcher.py 61)
+# Timing is measured: run it alone so other tests do not load the two cores meanwhile.
+auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
+add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)
+set_tests_properties(PlotMission PROPERTIES LABELS integration TIMEOUT 300)

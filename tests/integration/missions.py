@@ -1,0 +1,131 @@
+"""Shared helpers of the integration tests: launch the real processes through the mission launcher,
+read what the recorder wrote, and wait on conditions with bounded timeouts."""
+import csv
+import json
+import os
+import re
+import subprocess
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+LAUNCHER = os.path.join(ROOT, "scripts", "run_mission.sh")
+
+
+class Context:
+    """Set from the command line by each test script: the build tree and a DDS domain of its own."""
+    build_dir = os.path.join(ROOT, "build")
+    domain = 0
+
+
+def launcher_command(mission, out, *extra):
+    return [LAUNCHER, mission, "--no-build", "--build-dir", Context.build_dir, "--no-plots",
+            "--domain", str(Context.domain), "--out", out, *extra]
+
+
+def run_mission(mission, out, *extra, timeout=300):
+    """Flies a mission to its end; returns the CompletedProcess (stdout and stderr captured)."""
+    return subprocess.run(launcher_command(mission, out, *extra), capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def binary(name):
+    folder = {"auv_sim": "sim", "auv_plant": "plant", "auv_mpc": "mpc",
+              "auv_guidance": "guidance", "auv_recorder": "recorder"}[name]
+    return os.path.join(Context.build_dir, "services", folder, name)
+
+
+def read_log(out):
+    with open(os.path.join(out, "log.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_metrics(out):
+    with open(os.path.join(out, "metrics.json")) as f:
+        return json.load(f)
+
+
+def read_timing(out):
+    with open(os.path.join(out, "timing.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def mission_variant(directory, base, replacements, name=None):
+    """Writes a copy of config/missions/<base>.yaml into directory with text replacements
+    (a list of (old, new)); the relative vehicle/model references are made absolute."""
+    with open(os.path.join(ROOT, "config", "missions", base + ".yaml")) as f:
+        text = f.read()
+    for old, new in replacements:
+        if old not in text:
+            raise AssertionError(f"test setup: {old!r} not in {base}.yaml")
+        text = text.replace(old, new, 1)
+    text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", text)
+    path = os.path.join(directory, (name or base) + ".yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def wait_for(condition, timeout, interval=0.05, what="condition"):
+    """Polls condition() until it is true or the timeout expires; returns its last value."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = condition()
+        if value or time.monotonic() >= deadline:
+            return value
+        time.sleep(interval)
+
+
+def children_of(pid):
+    """PIDs whose parent is pid (read from /proc: no name matching)."""
+    kids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            if int(fields[1]) == pid:
+                kids.append(int(entry))
+        except (OSError, IndexError, ValueError):
+            continue
+    return kids
+
+
+def alive(pid):
+    """True while pid exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            state = f.read().rsplit(")", 1)[1].split()[0]
+        return state != "Z"
+    except OSError:
+        return False
+
+
+def rows_in(path):
+    try:
+        with open(path) as f:
+            return max(0, sum(1 for _ in f) - 1)
+    except OSError:
+        return 0
+
+
+def parse_args(argv):
+    """--build-dir DIR --domain N, then the unittest arguments."""
+    rest = []
+    i = 1
+    while i < len(argv):
+        if argv[i] == "--build-dir":
+            Context.build_dir = argv[i + 1]
+            i += 2
+        elif argv[i] == "--domain":
+            Context.domain = int(argv[i + 1])
+            i += 2
+        else:
+            rest.append(argv[i])
+            i += 1
+    return [argv[0]] + rest
+
+
+def temp_dir(prefix):
+    return tempfile.mkdtemp(prefix=prefix)

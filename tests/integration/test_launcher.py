@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""The mission launcher's promises: Ctrl-C stops every process it started, a killed launcher leaves
+no orphan, a process that dies fails the mission, a bad mission file is exit code 2 naming the key."""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import unittest
+
+import missions as m
+
+NODES = {"auv_recorder", "auv_guidance", "auv_mpc", "auv_plant"}
+
+
+def process_name(pid):
+    try:
+        with open(f"/proc/{pid}/comm") as f:
+            return f.read().strip()
+    except OSError:
+        return None
+
+
+class Launcher(unittest.TestCase):
+    def setUp(self):
+        self.dir = m.temp_dir("auv_launcher_")
+        self.out = os.path.join(self.dir, "out")
+        self.proc = None
+
+    def tearDown(self):
+        if self.proc and self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGKILL)  # the group this test created, nothing else
+            self.proc.wait(timeout=10)
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def start_realtime_mission(self):
+        """Starts the default mission at 2 Hz in a process group of its own (as a terminal would),
+        waits until it is flying, and returns the PIDs of the four processes."""
+        self.proc = subprocess.Popen(m.launcher_command("cable_tracking", self.out, "--clock", "realtime"),
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+        flying = m.wait_for(lambda: m.rows_in(os.path.join(self.out, "log.csv")) >= 3, timeout=30)
+        self.assertTrue(flying, "the mission did not start within 30 s")
+        nodes = {pid: process_name(pid) for pid in m.children_of(self.proc.pid)}
+        nodes = {pid: n for pid, n in nodes.items() if n in NODES}
+        self.assertEqual(set(nodes.values()), NODES)
+        return list(nodes)
+
+    def assert_all_gone(self, pids, timeout):
+        gone = m.wait_for(lambda: not any(m.alive(p) for p in pids), timeout=timeout)
+        self.assertTrue(gone, f"still running: {[p for p in pids if m.alive(p)]}")
+
+    def test_ctrl_c_stops_every_process(self):
+        pids = self.start_realtime_mission()
+        os.killpg(self.proc.pid, signal.SIGINT)  # what Ctrl-C sends to the foreground group
+        _, err = self.proc.communicate(timeout=20)
+        self.assertEqual(self.proc.returncode, 130, err[-2000:])
+        self.assert_all_gone(pids, timeout=5)
+        # what was flown so far is kept
+        self.assertGreaterEqual(m.rows_in(os.path.join(self.out, "log.csv")), 3)
+        self.assertFalse(m.read_metrics(self.out)["completed"])
+
+    def test_killed_launcher_leaves_no_orphan(self):
+        pids = self.start_realtime_mission()
+        os.kill(self.proc.pid, signal.SIGKILL)  # no trap can run: the nodes must notice by themselves
+        self.proc.communicate(timeout=10)
+        self.assert_all_gone(pids, timeout=10)
+
+    def test_a_dying_process_fails_the_mission(self):
+        pids = self.start_realtime_mission()
+        mpc = next(p for p in pids if process_name(p) == "auv_mpc")
+        os.kill(mpc, signal.SIGKILL)
+        _, err = self.proc.communicate(timeout=20)
+        self.assertEqual(self.proc.returncode, 1)
+        self.assertIn("auv_mpc exited early", err)
+        self.assert_all_gone(pids, timeout=5)
+
+    def test_bad_mission_file_is_exit_code_2_naming_the_key(self):
+        bad = m.mission_variant(self.dir, "cable_tracking", [("population: 100", "population: -3")], name="bad")
+        flown = m.run_mission(bad, self.out, timeout=60)
+        self.assertEqual(flown.returncode, 2, flown.stderr[-2000:])
+        self.assertIn("mpc.ga.population", flown.stderr)
+        self.assertIn("out of range", flown.stderr)
+
+    def test_unknown_mission_name_is_exit_code_2(self):
+        flown = m.run_mission("no_such_mission", self.out, timeout=60)
+        self.assertEqual(flown.returncode, 2)
+        self.assertIn("no_such_mission", flown.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=m.parse_args(sys.argv))

@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""The realtime clock: a 20-tick mission flown by the real processes at 2 Hz wall-clock time.
+Ticks must be T = 0.5 s apart, tick by tick and over the whole run (absolute deadlines do not drift)."""
+import os
+import shutil
+import sys
+import unittest
+
+import missions as m
+
+TICKS = 20
+PERIOD_NS = 500_000_000
+# Measured here at the recorder (plant publish + DDS delivery + recorder wake-up): within +-4.4 ms of
+# 500 ms over 39 intervals with two compilers loading both cores. 20 ms is 4 % of T and about 5x the
+# worst seen, so a loaded CI machine passes, while a lockstep clock (ticks about 1 ms apart), a
+# skipped or doubled tick, or a relative sleep that drifts tick after tick fails.
+TOLERANCE_NS = 20_000_000
+
+
+class RealtimeClock(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_realtime_")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
+                                    name="realtime20")
+        cls.out = os.path.join(cls.dir, "out")
+        cls.flown = m.run_mission(mission, cls.out, "--clock", "realtime", timeout=TICKS * 0.5 + 60)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_completes_with_every_tick(self):
+        self.assertEqual(self.flown.returncode, 0, self.flown.stderr[-3000:])
+        self.assertEqual(len(m.read_log(self.out)), TICKS)
+        self.assertTrue(m.read_metrics(self.out)["completed"])
+
+    def test_ticks_are_half_a_second_apart(self):
+        received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)]
+        self.assertEqual(len(received), TICKS)
+        for k, (a, b) in enumerate(zip(received, received[1:])):
+            self.assertLess(abs((b - a) - PERIOD_NS), TOLERANCE_NS, f"ticks {k} and {k + 1}: {(b - a) / 1e6:.3f} ms apart")
+
+    def test_no_drift_over_the_run(self):
+        received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)]
+        span = received[-1] - received[0]
+        self.assertLess(abs(span - (TICKS - 1) * PERIOD_NS), TOLERANCE_NS, f"span {span / 1e9:.4f} s")
+
+    def test_no_failsafe_in_realtime(self):
+        # At 2 Hz every rudder command arrives well within its deadline.
+        self.assertEqual(m.read_metrics(self.out)["failsafe_ticks"], 0)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=m.parse_args(sys.argv))
