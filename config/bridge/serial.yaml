@@ -10,7 +10,8 @@ link:
   demand_lead_s: 0.02       # [s] realtime: a tick's rudder demand leaves at the latest this long before
                             # the vehicle's next tick (expected one period after its PAUVN arrived)
   serial:
-    baud: 115200            # 9600 19200 38400 57600 115200 230400 460800 921600; a tick is about
-                            # 450 bytes each way, so 9600 baud carries 2 Hz with room to spare
+    baud: 115200            # 9600 19200 38400 57600 115200 230400 460800 921600. A tick is about
+                            # 275 bytes vehicle -> bridge and 45 back: 9600 baud carries 2 Hz at about
+                            # 60 % load; lockstep runs as fast as the line allows
     bridge_device: /dev/ttyUSB0   # the bridge's end of the line
     vehicle_device: /dev/ttyUSB1  # the vehicle's end (the emulator's), when both are on this machine
