@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "auv/common/random.hpp"
+#include "qp_solver.hpp"
 
 namespace auv::mpc {
 
@@ -14,9 +15,18 @@ MpcOutput MpcController::step(const MpcInput& in) {
                                        p_.r, p_.rudder_limit_rad, in.psi, in.r, in.psi_ref,
                                        in.u_prev);
   MpcOutput out;
-  const GaResult ga = ga_.solve(prob, Random::mix(p_.ga.seed, in.seq));
-  out.sequence = ga.u;
-  out.cost = ga.cost;
+  // The exact optimum is cheap (microseconds): computed every tick, it is the QP solver's answer
+  // and, in GA mode, the yardstick of the GA's.
+  const QpResult exact = solve_exact(prob);
+  out.optimal_cost = exact.cost;
+  if (p_.solver == SolverKind::kQp) {
+    out.sequence.assign(exact.u.data(), exact.u.data() + exact.u.size());
+    out.cost = exact.cost;
+  } else {
+    const GaResult ga = ga_.solve(prob, Random::mix(p_.ga.seed, in.seq));
+    out.sequence = ga.u;
+    out.cost = ga.cost;
+  }
   out.delta = std::clamp(out.sequence.front(), -p_.rudder_limit_rad, p_.rudder_limit_rad);
   return out;
 }

@@ -1,0 +1,113 @@
+#include "qp_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace auv::mpc {
+
+QuadraticForm quadratic_form(const MpcProblem& p) {
+  const int hc = p.hc, hp = p.hp;
+  // Heading predictions are affine in U: psi = psi_free + Phi U (u held at U[hc-1] after hc).
+  Eigen::VectorXd psi_free(hp);
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(hp, hc);
+  {
+    Eigen::Vector2d x(p.psi0, p.r0);
+    for (int i = 0; i < hp; ++i) {
+      x = p.model.Ad * x;
+      psi_free(i) = x(0);
+    }
+  }
+  for (int j = 0; j < hc; ++j) {
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();  // response to a unit move j alone
+    for (int i = 0; i < hp; ++i) {
+      const double u = (std::min(i, hc - 1) == j) ? 1.0 : 0.0;
+      x = p.model.Ad * x + p.model.Bd * u;
+      phi(i, j) = x(0);
+    }
+  }
+  // Moves: du = D U - d0, with d0 = (u_prev, 0, ...).
+  Eigen::MatrixXd D = Eigen::MatrixXd::Identity(hc, hc);
+  for (int j = 1; j < hc; ++j) D(j, j - 1) = -1.0;
+  Eigen::VectorXd d0 = Eigen::VectorXd::Zero(hc);
+  d0(0) = p.u_prev;
+  const Eigen::VectorXd e_free = psi_free.array() - p.psi_ref;
+
+  QuadraticForm f;
+  f.H = 2.0 * (p.q * phi.transpose() * phi + p.r * D.transpose() * D);
+  f.g = 2.0 * (p.q * phi.transpose() * e_free - p.r * D.transpose() * d0);
+  f.c = p.q * e_free.squaredNorm() + p.r * d0.squaredNorm();
+  return f;
+}
+
+QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double lo, double hi) {
+  const int n = static_cast<int>(g.size());
+  // state: 0 free, -1 at lo, +1 at hi. Start from the feasible point nearest the unconstrained one.
+  std::vector<int> state(n, 0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n).cwiseMax(lo).cwiseMin(hi);
+  QpResult res;
+  for (int iter = 0; iter < 10 * n + 50; ++iter) {
+    res.iterations = iter + 1;
+    std::vector<int> free;
+    for (int i = 0; i < n; ++i)
+      if (state[i] == 0) free.push_back(i);
+    // Minimiser over the free variables with the fixed ones held.
+    Eigen::VectorXd target = x;
+    if (!free.empty()) {
+      const int m = static_cast<int>(free.size());
+      Eigen::MatrixXd Hff(m, m);
+      Eigen::VectorXd rhs(m);
+      for (int a = 0; a < m; ++a) {
+        rhs(a) = -g(free[a]);
+        for (int i = 0; i < n; ++i)
+          if (state[i] != 0) rhs(a) -= H(free[a], i) * x(i);
+        for (int b = 0; b < m; ++b) Hff(a, b) = H(free[a], free[b]);
+      }
+      const Eigen::VectorXd xf = Hff.llt().solve(rhs);
+      for (int a = 0; a < m; ++a) target(free[a]) = xf(a);
+    }
+    // Step towards it as far as the box allows.
+    double alpha = 1.0;
+    int blocking = -1;
+    for (int i : free) {
+      const double d = target(i) - x(i);
+      if (d > 0 && x(i) + d > hi) {
+        const double a = (hi - x(i)) / d;
+        if (a < alpha) { alpha = a; blocking = i; }
+      } else if (d < 0 && x(i) + d < lo) {
+        const double a = (lo - x(i)) / d;
+        if (a < alpha) { alpha = a; blocking = i; }
+      }
+    }
+    for (int i : free) x(i) += alpha * (target(i) - x(i));
+    if (blocking >= 0) {
+      const bool upper = target(blocking) > x(blocking) || std::abs(x(blocking) - hi) < 1e-15;
+      x(blocking) = upper ? hi : lo;
+      state[blocking] = upper ? +1 : -1;
+      continue;
+    }
+    // At the free minimiser: check the multipliers of the bounds held.
+    const Eigen::VectorXd grad = H * x + g;
+    int worst = -1;
+    double worst_violation = 1e-12 * (1.0 + grad.cwiseAbs().maxCoeff());
+    for (int i = 0; i < n; ++i) {
+      // At lo the cost must not decrease upwards (grad >= 0); at hi not downwards (grad <= 0).
+      const double violation = state[i] < 0 ? -grad(i) : state[i] > 0 ? grad(i) : 0.0;
+      if (violation > worst_violation) { worst_violation = violation; worst = i; }
+    }
+    if (worst < 0) break;  // KKT conditions hold: optimal
+    state[worst] = 0;
+  }
+  res.u = x;
+  res.cost = 0.5 * x.dot(H * x) + g.dot(x);
+  return res;
+}
+
+QpResult solve_exact(const MpcProblem& p) {
+  const QuadraticForm f = quadratic_form(p);
+  QpResult r = solve_box_qp(f.H, f.g, -p.u_max, p.u_max);
+  r.cost = cost(p, r.u.data());  // the same cost function the GA is scored with
+  return r;
+}
+
+}  // namespace auv::mpc
