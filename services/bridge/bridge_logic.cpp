@@ -112,7 +112,7 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
   return a;
 }
 
-Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd, double) {
+Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd) {
   Actions a;
   if (!tick_ || demand_ || done_) return a;
   if (cmd.vehicle_id() != p_.vehicle_id || cmd.seq() != *tick_) return a;  // not ours, or stale

@@ -46,7 +46,7 @@ class BridgeLogic {
   // A valid sentence from the vehicle, received at now_s.
   Actions on_sentence(const link::Sentence& s, double now_s);
   // A sample of auv/rudder.
-  Actions on_rudder(const msg::RudderCommand& cmd, double now_s);
+  Actions on_rudder(const msg::RudderCommand& cmd);
   // Deadlines: the realtime rudder deadline, the lockstep re-send, the link silence.
   Actions on_time(double now_s);
   // When on_time next has something to do (monotonic seconds); +inf when nothing is pending.

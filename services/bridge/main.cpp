@@ -183,6 +183,9 @@ int main(int argc, char** argv) {
           log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
       }
+      if (!(a.rudder_missed || a.rejected_command || a.stale_sentence || a.unexpected_sentence || a.link_lost ||
+            a.link_restored))
+        return;
       const std::string tick = std::to_string(bridge.tick());
       if (a.rudder_missed)
         log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
@@ -217,7 +220,7 @@ int main(int argc, char** argv) {
           }
         }
         if (const std::string e = pump.take_error(); !e.empty()) log.warn("link", e);
-        while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m, now_s()));
+        while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m));
         act(bridge.on_time(now_s()));
         if (bridge.done() && !summarised) {
           std::cerr << "auv_bridge: mission done, " << bridge.ticks_answered() << " ticks answered" << std::endl;

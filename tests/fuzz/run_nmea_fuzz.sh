@@ -8,7 +8,13 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 seconds=${1:-20}
-work=${2:-$(mktemp -d -t auv_nmea_fuzz.XXXXXX)}
+if [ -n "${2:-}" ]; then
+  work=$2
+else
+  # A folder of our own, removed after a clean run (kept when the fuzzer found something).
+  work=$(mktemp -d -t auv_nmea_fuzz.XXXXXX)
+  trap 'if [ "${clean:-0}" = 1 ]; then rm -rf "$work"; fi' EXIT
+fi
 mkdir -p "$work/corpus"
 
 if ! command -v clang++ >/dev/null 2>&1; then
@@ -36,3 +42,4 @@ echo "run_nmea_fuzz: fuzzing the sentence parser for ${seconds} s (work folder $
        -artifact_prefix="$work/" "$work/corpus" 2>"$work/fuzz.log" || { tail -n 40 "$work/fuzz.log"; exit 1; }
 grep -E "^stat::number_of_executed_units|^Done" "$work/fuzz.log" || tail -n 3 "$work/fuzz.log"
 echo "run_nmea_fuzz: no crash"
+clean=1

@@ -85,15 +85,15 @@ TEST(BridgeLogic, NavigationBecomesTheStateOfItsTickWithTheHardwareBit) {
 TEST(BridgeLogic, RudderOfTheTickGoesToTheVehicleWithItsSeq) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 10.0);
-  EXPECT_FALSE(b.on_rudder(rudder(1, 0.2), 10.0).demand);               // not this tick
-  EXPECT_FALSE(b.on_rudder(rudder(0, 0.2, false, 2), 10.0).demand);     // another vehicle
-  const Actions a = b.on_rudder(rudder(0, 0.2), 10.0);
+  EXPECT_FALSE(b.on_rudder(rudder(1, 0.2)).demand);               // not this tick
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.2, false, 2)).demand);     // another vehicle
+  const Actions a = b.on_rudder(rudder(0, 0.2));
   ASSERT_TRUE(a.demand);
   EXPECT_EQ(a.demand->seq, 0u);
   EXPECT_EQ(a.demand->stamp_s, 0.0);
   EXPECT_EQ(a.demand->delta_rad, 0.2);
   EXPECT_FALSE(a.demand->failsafe);
-  EXPECT_FALSE(b.on_rudder(rudder(0, 0.3), 10.0).demand);  // answered once; the MPC repeating itself changes nothing
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.3)).demand);  // answered once; the MPC repeating itself changes nothing
   EXPECT_EQ(b.ticks_answered(), 1u);
 }
 
@@ -101,18 +101,18 @@ TEST(BridgeLogic, NanInfAndBeyondNinetyDegreesNeverReachTheVehicle) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 10.0);
   for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL, 1.6, -1.6}) {
-    const Actions a = b.on_rudder(rudder(0, bad), 10.0);
+    const Actions a = b.on_rudder(rudder(0, bad));
     EXPECT_FALSE(a.demand) << bad;
     EXPECT_TRUE(a.rejected_command) << bad;
   }
   EXPECT_EQ(b.rejected_commands(), 5u);
-  EXPECT_TRUE(b.on_rudder(rudder(0, 0.1), 10.0).demand);
+  EXPECT_TRUE(b.on_rudder(rudder(0, 0.1)).demand);
 }
 
 TEST(BridgeLogic, RealtimeMissingRudderIsHeldOneTickThenNeutralWithTheFailsafeFlag) {
   BridgeLogic b(params(true));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.01);
+  b.on_rudder(rudder(0, 0.1));
   // Tick 1: no command. The demand leaves demand_lead_s before the vehicle's next tick.
   b.on_sentence(nav(1), 0.5);
   EXPECT_FALSE(b.on_time(0.97).demand);
@@ -131,7 +131,7 @@ TEST(BridgeLogic, RealtimeMissingRudderIsHeldOneTickThenNeutralWithTheFailsafeFl
   // Tick 3: the state says so, as auv_plant's would; a command returns and clears it.
   a = b.on_sentence(nav(3), 1.5);
   EXPECT_NE(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, 0u);
-  EXPECT_FALSE(b.on_rudder(rudder(3, -0.2), 1.6).demand->failsafe);
+  EXPECT_FALSE(b.on_rudder(rudder(3, -0.2)).demand->failsafe);
   a = b.on_sentence(nav(4), 2.0);
   EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, 0u);
   EXPECT_EQ(b.failsafe_ticks(), 1u);
@@ -152,7 +152,7 @@ TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
     EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, plant.state().status() & msg::STATUS_FAILSAFE_RUDDER) << k;
     const msg::RudderCommand c = rudder(k, 0.05 * static_cast<double>(k % 3));
     if (pattern[k] == 'x') {
-      ASSERT_TRUE(b.on_rudder(c, t + 0.01).demand);
+      ASSERT_TRUE(b.on_rudder(c).demand);
       plant.advance(&c);
     } else {
       ASSERT_TRUE(b.on_time(t + kT).demand);
@@ -165,11 +165,11 @@ TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
 TEST(BridgeLogic, FailsafeCommandFromTheMpcCountsAsNone) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.0);
+  b.on_rudder(rudder(0, 0.1));
   b.on_sentence(nav(1), 0.1);
-  EXPECT_EQ(b.on_rudder(rudder(1, 0.0, true), 0.1).demand->delta_rad, 0.1);  // held, as the plant does
+  EXPECT_EQ(b.on_rudder(rudder(1, 0.0, true)).demand->delta_rad, 0.1);  // held, as the plant does
   b.on_sentence(nav(2), 0.2);
-  const Actions a = b.on_rudder(rudder(2, 0.0, true), 0.2);
+  const Actions a = b.on_rudder(rudder(2, 0.0, true));
   EXPECT_TRUE(a.demand->failsafe);
   EXPECT_EQ(a.demand->delta_rad, 0.0);
 }
@@ -193,7 +193,7 @@ TEST(BridgeLogic, LockstepWaitsForTheCommandAndResendsTheState) {
 TEST(BridgeLogic, RepeatedNavigationAfterTheAnswerRepeatsTheDemand) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.0);
+  b.on_rudder(rudder(0, 0.1));
   const Actions a = b.on_sentence(nav(0), 0.25);  // the demand was lost on its way
   ASSERT_TRUE(a.demand);
   EXPECT_EQ(a.demand->seq, 0u);
@@ -219,7 +219,7 @@ TEST(BridgeLogic, SilentLinkFlagsFailsafeAndLinkLostAndDemandsNeutral) {
   a = b.on_sentence(nav(1), 3.1);
   EXPECT_TRUE(a.link_restored);
   EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE | msg::STATUS_FAILSAFE_RUDDER);
-  b.on_rudder(rudder(1, 0.1), 3.1);
+  b.on_rudder(rudder(1, 0.1));
   a = b.on_sentence(nav(2), 3.2);
   EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE);
   EXPECT_EQ(b.link_lost_events(), 1u);
@@ -228,7 +228,7 @@ TEST(BridgeLogic, SilentLinkFlagsFailsafeAndLinkLostAndDemandsNeutral) {
 TEST(BridgeLogic, SilenceAfterTheAnswerFlagsTheStateWithoutASecondAnswer) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.1);
+  b.on_rudder(rudder(0, 0.1));
   const Actions a = b.on_time(2.0);
   EXPECT_TRUE(a.link_lost);
   EXPECT_NE(a.state->status() & msg::STATUS_LINK_LOST, 0u);
@@ -241,7 +241,7 @@ TEST(BridgeLogic, NothingIsLostOrFlaggedBeforeTheVehicleFirstSpeaks) {
   EXPECT_TRUE(std::isinf(b.next_event_s()));
   const Actions a = b.on_time(1000.0);
   EXPECT_FALSE(a.link_lost || a.state || a.demand);
-  EXPECT_FALSE(b.on_rudder(rudder(0, 0.1), 1000.0).demand);
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.1)).demand);
 }
 
 TEST(BridgeLogic, StaleAndUnexpectedSentencesAreDropped) {
@@ -264,7 +264,7 @@ TEST(BridgeLogic, StaleAndUnexpectedSentencesAreDropped) {
 TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.0);
+  b.on_rudder(rudder(0, 0.1));
   EXPECT_FALSE(b.on_sentence(contact(1), 0.1).contact);
   const Actions a = b.on_sentence(nav(1), 0.1);
   ASSERT_TRUE(a.contact);
@@ -274,10 +274,10 @@ TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
 TEST(BridgeLogic, MissionEndsAfterItsLastTick) {
   BridgeLogic b(params(false, 2));
   b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1), 0.0);
+  b.on_rudder(rudder(0, 0.1));
   EXPECT_FALSE(b.done());
   b.on_sentence(nav(1), 0.1);
-  b.on_rudder(rudder(1, 0.1), 0.1);
+  b.on_rudder(rudder(1, 0.1));
   EXPECT_TRUE(b.done());
   EXPECT_FALSE(b.on_sentence(nav(2), 0.2).state);
   EXPECT_FALSE(b.on_time(100.0).link_lost);  // a vehicle that stops talking after the mission is no fault
