@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <iostream>
 #include <mutex>
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
 
     auv::link::ErrorCounts dropped;
     std::uint64_t send_failures = 0;
+    char silence[32];
+    std::snprintf(silence, sizeof silence, "%g", link.silence_timeout_s);
     auto act = [&](const auv::bridge::Actions& a) {
       if (a.state) state_writer.write(*a.state);
       if (a.contact) target_writer.write(*a.contact);
@@ -193,8 +196,8 @@ int main(int argc, char** argv) {
       if (a.stale_sentence) log.warn("stale", "dropped a sentence of a tick before " + tick);
       if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
       if (a.link_lost)
-        log.warn("link_lost", "no valid sentence from the vehicle for " + std::to_string(link.silence_timeout_s) +
-                                  " s at tick " + tick + ": auv/state flagged failsafe + link lost, rudder neutral");
+        log.warn("link_lost", "no valid sentence from the vehicle for " + silence + " s at tick " + tick +
+                                  ": auv/state flagged failsafe + link lost, rudder neutral");
       if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
     };
 
