@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
       if (a.stale_sentence) log.warn("stale", "dropped a sentence of a tick before " + tick);
       if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
       if (a.link_lost)
-        log.warn("link_lost", "no valid sentence from the vehicle for " + silence + " s at tick " + tick +
+        log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
                                   ": auv/state flagged failsafe + link lost, rudder neutral");
       if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
     };
