@@ -121,7 +121,9 @@ Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd) {
     a.rejected_command = true;
     return a;
   }
-  // The decision of auv_plant's advance(): a failsafe command from the MPC counts as none.
+  // As auv_plant: in lockstep a failsafe command (the MPC's wall-clock watchdog) is no answer, the
+  // tick waits for the real one; in realtime it counts as a missing command.
+  if (cmd.failsafe() && !p_.realtime) return a;
   const bool received = !cmd.failsafe();
   answer(failsafe_.decide(received, received ? cmd.delta() : 0.0), a);
   return a;

@@ -5,7 +5,8 @@ auv_plant. Tolerance zero: every field of every row is compared as text (the rec
 doubles with %.17g and the link carries them with %.17g, so they round-trip exactly); the only
 difference allowed is the STATUS_HARDWARE bit (8) that the bridge sets in every state, by design.
 Also: malformed lines injected into the serial link are counted by class and change nothing, and a
-link gone silent (emulator paused) is reported as link lost and the mission recovers.
+link gone silent (emulator paused) is reported as link lost, flags the state of the tick in hand
+(STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST, seen in log.csv), and the mission recovers.
 
 Runs the real processes itself on a DDS domain of its own, waits on conditions with bounded
 timeouts, and stops only the processes it started, by PID.
@@ -26,7 +27,7 @@ import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MISSION = "cable_tracking_paper"  # 300 ticks: the paper's run
-STATUS_HARDWARE = 8
+STATUS_FAILSAFE_RUDDER, STATUS_HARDWARE, STATUS_LINK_LOST = 1, 8, 16  # idl/auv_msgs.idl
 RUN_TIMEOUT_S = 180
 
 
@@ -170,16 +171,25 @@ class BridgeSwap(unittest.TestCase):
         if hasattr(cls, "tmp"):
             if not os.environ.get("AUV_KEEP_TEST_OUTPUT"): shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def assert_same_log(self, out):
+    def assert_same_log(self, out, link_lost_allowed=False):
+        """Every field of every row identical as text; status is the plant's | STATUS_HARDWARE, or
+        with link_lost_allowed also | STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST. Returns the seqs
+        of the rows flagged link lost."""
         plant, bridge = self.plant_rows, read_log(out)
         self.assertEqual(bridge[0], plant[0], "header")
         self.assertEqual(len(plant), 301, "the reference run is complete")
         self.assertEqual(len(bridge), len(plant), "rows")
         status = plant[0].index("status")
+        lost = []
         for p, b in zip(plant[1:], bridge[1:]):
-            # Bit for bit: every field identical as %.17g text, except the hardware bit of status.
-            self.assertEqual(int(b[status]), int(p[status]) | STATUS_HARDWARE, "status at seq " + p[0])
+            expected = int(p[status]) | STATUS_HARDWARE
+            flagged = expected | STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST
+            if link_lost_allowed and int(b[status]) == flagged:
+                lost.append(int(p[0]))
+            else:
+                self.assertEqual(int(b[status]), expected, "status at seq " + p[0])
             self.assertEqual(b[:status] + b[status + 1:], p[:status] + p[status + 1:], "row seq " + p[0])
+        return lost
 
     def fly_bridge(self, out, bridge_args, emulator_args, during=None):
         run = Run(out)
@@ -272,8 +282,11 @@ class BridgeSwap(unittest.TestCase):
         run = self.fly_bridge(out, ["--link", link], ["--link", link], during=pause_the_vehicle)
         self.assertIn("link lost 1 times", run.output("auv_bridge"))
         self.assertIn("the vehicle speaks again", run.output("auv_bridge"))
-        # The pause fell between two ticks (lockstep): the flight itself is unchanged.
-        self.assert_same_log(out)
+        # The flight is unchanged (lockstep: the vehicle waited, paused, between two ticks); the tick
+        # in hand during the silence was re-published flagged failsafe + link lost, and the recorder
+        # (which writes a tick once the next state is in) kept that last word on it.
+        lost = self.assert_same_log(out, link_lost_allowed=True)
+        self.assertEqual(len(lost), 1, "ticks flagged link lost: %s" % lost)
 
 
 def main(argv):

@@ -162,16 +162,28 @@ TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
   EXPECT_EQ(b.failsafe_ticks(), plant.failsafe_ticks());
 }
 
-TEST(BridgeLogic, FailsafeCommandFromTheMpcCountsAsNone) {
-  BridgeLogic b(params(false));
+TEST(BridgeLogic, RealtimeFailsafeCommandFromTheMpcCountsAsNone) {
+  BridgeLogic b(params(true));
   b.on_sentence(nav(0), 0.0);
   b.on_rudder(rudder(0, 0.1));
-  b.on_sentence(nav(1), 0.1);
+  b.on_sentence(nav(1), 0.5);
   EXPECT_EQ(b.on_rudder(rudder(1, 0.0, true)).demand->delta_rad, 0.1);  // held, as the plant does
-  b.on_sentence(nav(2), 0.2);
+  b.on_sentence(nav(2), 1.0);
   const Actions a = b.on_rudder(rudder(2, 0.0, true));
   EXPECT_TRUE(a.demand->failsafe);
   EXPECT_EQ(a.demand->delta_rad, 0.0);
+}
+
+TEST(BridgeLogic, LockstepWaitsForTheRealAnswerPastAFailsafeCommand) {
+  // In lockstep a failsafe command (the MPC's wall-clock watchdog, e.g. during a slow start-up) is
+  // no answer: auv_plant waits for the real one, so the bridge does too.
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.0, true)).demand);
+  const Actions a = b.on_rudder(rudder(0, 0.2));
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->delta_rad, 0.2);
+  EXPECT_FALSE(a.demand->failsafe);
 }
 
 TEST(BridgeLogic, LockstepWaitsForTheCommandAndResendsTheState) {
