@@ -12,7 +12,10 @@
   Timing is chosen for the 2 Hz loop (T = 0.5 s):
   - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes;
   - heartbeat 50 ms instead of the 3 s default, so one lost packet costs tens of ms, not seconds;
-  - keep last 1 on the control path: a controller wants the latest sample, never a backlog;
+  - readers on the control path keep the last 1: a controller wants the latest sample, never a
+    backlog; writers keep the last 1000 (500 s at 2 Hz) so that a reliable reader that fell behind
+    (the recorder on a loaded machine, a lockstep burst) is repaired instead of losing samples: a
+    keep-last-1 writer cannot resend a sample once the next one is written;
   - transient local, so a process that starts late or restarts gets the current value at once.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -65,7 +68,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
       <times>
         <initialHeartbeatDelay><sec>0</sec><nanosec>5000000</nanosec></initialHeartbeatDelay>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
@@ -90,7 +93,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
       <times>
         <initialHeartbeatDelay><sec>0</sec><nanosec>5000000</nanosec></initialHeartbeatDelay>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
@@ -114,7 +117,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
       <times>
         <initialHeartbeatDelay><sec>0</sec><nanosec>5000000</nanosec></initialHeartbeatDelay>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
@@ -139,7 +142,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
       <times>
         <initialHeartbeatDelay><sec>0</sec><nanosec>5000000</nanosec></initialHeartbeatDelay>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>

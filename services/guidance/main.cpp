@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     auv::dds::Reader<auv::msg::TargetContact> target_reader(participant, signal);
     auv::dds::Writer<auv::msg::HeadingReference> ref_writer(participant);
     auv::guidance::GuidanceLogic guidance(setup.mission);
-    if (!ref_writer.wait_for_readers(setup.with_recorder ? 2 : 1, setup.startup_timeout))
+    if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
       log.warn("startup", "not every reader of auv/heading_ref is there after the start-up timeout");
 
     std::optional<auv::msg::VehicleState> state;

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
     auv::dds::Writer<auv::msg::RudderCommand> rudder_writer(participant);
     auv::mpc::MpcLogic mpc(setup.mission);
-    if (!rudder_writer.wait_for_readers(setup.with_recorder ? 2 : 1, setup.startup_timeout))
+    if (!auv::wait_for_readers(rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
       log.warn("startup", "not every reader of auv/rudder is there after the start-up timeout");
     const auto deadline = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(state_reader.deadline_s()));

@@ -16,6 +16,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
+// Lockstep ticks between two acknowledgment waits; well below the writers' history depth (1000).
+constexpr std::uint64_t kAckWindow = 64;
+
 auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_plant";
@@ -68,8 +71,8 @@ int main(int argc, char** argv) {
 
     // Start gate: every reader of our topics must be matched, or tick 0 may not reach it.
     const int extra = setup.with_recorder ? 1 : 0;
-    if (!state_writer.wait_for_readers(2 + extra, setup.startup_timeout) ||
-        !target_writer.wait_for_readers(1 + extra, setup.startup_timeout))
+    if (!auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) ||
+        !auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout))
       log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
                           "timeout; starting anyway");
 
@@ -82,6 +85,12 @@ int main(int argc, char** argv) {
 
     while (!auv::stop_requested() && plant.seq() < mission.ticks) {
       if (realtime) clock.sleep_until_tick(plant.seq());
+      // Lockstep runs far faster than real time, and the recorder is not in the loop: every
+      // kAckWindow ticks, wait until every reader has acknowledged the states so far, so that none
+      // falls further behind than the writers' history (config/qos) can repair. Realtime never
+      // waits on a reader: logging must not hold up control.
+      if (!realtime && plant.seq() % kAckWindow == 0)
+        while (!auv::stop_requested() && !state_writer.wait_for_acknowledgments(100ms)) {}
       const auv::msg::VehicleState state = plant.state();
       const auv::msg::TargetContact contact = plant.contact();
       state_writer.write(state);

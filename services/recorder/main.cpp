@@ -33,7 +33,7 @@ auv::ProgramInfo program_info() {
       "DIR/metrics.json (rewritten every second and at the end, atomically) and DIR/mission.yaml\n"
       "(the mission flown). Rows are flushed as they are written: a killed run keeps every tick it\n"
       "had. A row is written once its tick is final: the next tick's state is in, or it is the last.\n"
-      "A tick still incomplete when 50 later ticks are complete is skipped and counted\n"
+      "A tick still incomplete when 50 later ticks (or the last one) are complete is skipped and counted\n"
       "(incomplete_ticks). Exits 0 after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
       "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
       "The progress line (--progress) goes to stderr, everything else to stdout.";
@@ -142,11 +142,16 @@ int main(int argc, char** argv) {
           ++*next;
           continue;
         }
-        // Skip a tick that will not complete: enough later ticks are complete already.
+        // Skip a tick that will not complete: enough later ticks are complete already, or the
+        // mission's last tick is in (nothing will come after it).
         std::uint64_t later_complete = 0;
+        bool end_is_in = false;
         for (const auto& [seq, p] : pending)
-          if (seq > *next && p.complete()) ++later_complete;
-        if (later_complete < kSkipAfter) break;
+          if (seq > *next && p.complete()) {
+            ++later_complete;
+            end_is_in = end_is_in || p.ref->mission_complete();
+          }
+        if (later_complete < kSkipAfter && !end_is_in) break;
         std::cout << "auv_recorder: tick " << *next << " never completed; skipped" << std::endl;
         if (it != pending.end()) pending.erase(it);
         ++incomplete;

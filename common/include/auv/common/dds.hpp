@@ -137,6 +137,13 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
     std::unique_lock<std::mutex> lock(match_mutex_);
     return match_cv_.wait_for(lock, timeout, [&] { return matched_.load() >= n; });
   }
+  // Waits until every matched reliable reader has acknowledged every sample written, or the timeout.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
+                                           static_cast<std::uint32_t>(ns % 1000000000));
+    return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
+  }
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
 
  private:

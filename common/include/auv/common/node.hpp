@@ -9,6 +9,7 @@
 #include "auv/common/cli.hpp"
 #include "auv/common/dds.hpp"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/runtime.hpp"
 
 namespace auv {
 
@@ -24,6 +25,16 @@ std::vector<CliOption> node_cli_options();
 
 // Exits with a message on a bad command line or configuration.
 NodeSetup setup_node(const CommandLine& cli, const std::string& program);
+
+// The start gate of a writer: waits until n readers are matched on its side (only then does a
+// reliable write reach them all), the start-up timeout expires, or a stop is requested.
+template <typename Msg>
+bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!stop_requested() && std::chrono::steady_clock::now() < until)
+    if (writer.wait_for_readers(n, std::chrono::milliseconds(100))) return true;
+  return writer.matched() >= n;
+}
 
 // Logs one line on stderr, prefixed with the program name and the mission time, rate-limited by key
 // (at most one line per key every interval), so a flood of bad samples cannot flood the log.
