@@ -13,6 +13,10 @@ Usage: scripts/run_mission.sh [MISSION] [options]
 MISSION       a name in config/missions/ (default: cable_tracking) or a mission file path
               shipped: cable_tracking, cable_tracking_paper$(ls "$root/config/missions" | sed -n 's/\.yaml$//p' | grep -v -x -e cable_tracking -e cable_tracking_paper | sed 's/^/, /' | tr -d '\n')
 --clock MODE  lockstep (default: as fast as the machine allows, deterministic) or realtime (2 Hz wall clock)
+--plant P     plant (default: the simulated vehicle) or bridge (hardware in the loop: auv_bridge, here
+              with auv_vehicle_emulator playing the vehicle at the far end of the link)
+--link L      with --plant bridge: udp (default), serial (a socat pty pair stands in for the cable),
+              or a link file (config/bridge/*.yaml)
 --out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it)
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
@@ -30,11 +34,14 @@ USAGE
 }
 
 mission=cable_tracking clock="" out="" domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
+plant=plant link=udp socat_pid=""
 build_dir=$root/build
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --clock) clock=${2:?--clock needs lockstep or realtime}; shift ;;
+    --plant) plant=${2:?--plant needs plant or bridge}; shift ;;
+    --link) link=${2:?--link needs udp, serial or a link file}; shift ;;
     --out) out=${2:?--out needs a folder}; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift ;;
     --qos) qos=${2:?--qos needs a file}; shift ;;
@@ -48,6 +55,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 case "$clock" in ""|lockstep|realtime) ;; *) echo "run_mission: --clock expects lockstep or realtime, got '$clock'" >&2; exit 2 ;; esac
+case "$plant" in plant|bridge) ;; *) echo "run_mission: --plant expects plant or bridge, got '$plant'" >&2; exit 2 ;; esac
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "run_mission: --domain expects 0..232, got '$domain'" >&2; exit 2; }
 
 if [ -f "$mission" ]; then mission_file=$(cd "$(dirname "$mission")" && pwd)/$(basename "$mission")
@@ -57,7 +65,9 @@ name=$(basename "$mission_file" .yaml)
 
 [ "$build" -eq 1 ] && "$root/scripts/build.sh" "$build_dir"
 bin=$build_dir/services
-for b in recorder/auv_recorder guidance/auv_guidance mpc/auv_mpc plant/auv_plant; do
+needed=(recorder/auv_recorder guidance/auv_guidance mpc/auv_mpc plant/auv_plant)
+[ "$plant" = bridge ] && needed+=(bridge/auv_bridge vehicle_emulator/auv_vehicle_emulator)
+for b in "${needed[@]}"; do
   [ -x "$bin/$b" ] || { echo "run_mission: $bin/$b is missing (build first, or drop --no-build)" >&2; exit 1; }
 done
 
@@ -85,6 +95,7 @@ pids=() names=()
 stop_all() {
   local pid
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  # (socat, if any, is stopped after the others: see the end of the script; pdeathsig covers a kill)
   # Bounded: processes get 10 s to stop cleanly, then they are killed.
   for _ in $(seq 1 100); do
     local alive=0
@@ -113,7 +124,27 @@ start auv_guidance "$bin/guidance/auv_guidance" "${common[@]}"
 start auv_mpc "$bin/mpc/auv_mpc" "${common[@]}"
 plant_args=("${common[@]}")
 [ -n "$clock" ] && plant_args+=(--clock "$clock")
-start auv_plant "$bin/plant/auv_plant" "${plant_args[@]}"
+if [ "$plant" = bridge ]; then
+  # Hardware in the loop: auv_bridge takes auv_plant's place on DDS; the emulator plays the vehicle
+  # at the far end of the link (it joins no DDS domain).
+  emu_args=("$mission_file" --link "$link")
+  [ -n "$clock" ] && emu_args+=(--clock "$clock")
+  bridge_args=("${plant_args[@]}" --link "$link")
+  if [ "$link" = serial ]; then
+    # A pty pair stands in for the serial cable; socat dies with the launcher (pdeathsig).
+    setpriv --pdeathsig TERM socat pty,raw,echo=0,link="$out/bridge.tty" pty,raw,echo=0,link="$out/vehicle.tty" \
+      >"$out/logs/socat.log" 2>&1 &
+    socat_pid=$!
+    for _ in $(seq 1 100); do [ -e "$out/bridge.tty" ] && [ -e "$out/vehicle.tty" ] && break; sleep 0.1; done
+    [ -e "$out/bridge.tty" ] && [ -e "$out/vehicle.tty" ] || { echo "run_mission: socat made no pty pair ($out/logs/socat.log)" >&2; exit 1; }
+    emu_args+=(--device "$out/vehicle.tty")
+    bridge_args+=(--device "$out/bridge.tty")
+  fi
+  start auv_vehicle_emulator "$bin/vehicle_emulator/auv_vehicle_emulator" "${emu_args[@]}"
+  start auv_bridge "$bin/bridge/auv_bridge" "${bridge_args[@]}"
+else
+  start auv_plant "$bin/plant/auv_plant" "${plant_args[@]}"
+fi
 
 # Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
 # sleeps rather than a long-lived timer process: nothing of ours outlives a killed launcher.
@@ -152,6 +183,13 @@ for i in "${!pids[@]}"; do
   fi
 done
 pids=()
+# The link goes last, so neither end sees it hang up while stopping (socat is not in pids: it
+# exits 143 on SIGTERM, which is no failure).
+if [ -n "$socat_pid" ]; then
+  kill -TERM "$socat_pid" 2>/dev/null || true
+  wait "$socat_pid" 2>/dev/null || true
+  rm -f "$out/bridge.tty" "$out/vehicle.tty"
+fi
 wait 2>/dev/null || true
 
 if [ -f "$out/metrics.json" ]; then

@@ -164,20 +164,24 @@ int main(int argc, char** argv) {
 
     // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out.
     const int extra = setup.with_recorder ? 1 : 0;
-    if (!state_writer.wait_for_readers(2 + extra, setup.startup_timeout) ||
-        !target_writer.wait_for_readers(1 + extra, setup.startup_timeout))
+    if (!auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) ||
+        !auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout))
       log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
                           "timeout; starting anyway");
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
               << transport->describe() << "; waiting for the vehicle" << std::endl;
 
+    auv::LockstepAckWindow ack_window(mission.clock == auv::ClockMode::kLockstep);
     auv::link::ErrorCounts dropped;
     std::uint64_t send_failures = 0;
     char silence[32];
     std::snprintf(silence, sizeof silence, "%g", link.silence_timeout_s);
     auto act = [&](const auv::bridge::Actions& a) {
-      if (a.state) state_writer.write(*a.state);
+      if (a.state) {
+        ack_window.before_tick(state_writer, a.state->seq());
+        state_writer.write(*a.state);
+      }
       if (a.contact) target_writer.write(*a.contact);
       if (a.demand) {
         std::string err;

@@ -16,9 +16,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-// Lockstep ticks between two acknowledgment waits; well below the writers' history depth (1000).
-constexpr std::uint64_t kAckWindow = 64;
-
 auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_plant";
@@ -79,18 +76,14 @@ int main(int argc, char** argv) {
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(mission.sample_period_s * 1e9));
     auv::PeriodicClock clock(auv::monotonic_ns(), period.count());
+    auv::LockstepAckWindow ack_window(!realtime);
     std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ")"
               << std::endl;
 
     while (!auv::stop_requested() && plant.seq() < mission.ticks) {
       if (realtime) clock.sleep_until_tick(plant.seq());
-      // Lockstep runs far faster than real time, and the recorder is not in the loop: every
-      // kAckWindow ticks, wait until every reader has acknowledged the states so far, so that none
-      // falls further behind than the writers' history (config/qos) can repair. Realtime never
-      // waits on a reader: logging must not hold up control.
-      if (!realtime && plant.seq() % kAckWindow == 0)
-        while (!auv::stop_requested() && !state_writer.wait_for_acknowledgments(100ms)) {}
+      ack_window.before_tick(state_writer, plant.seq());
       const auv::msg::VehicleState state = plant.state();
       const auv::msg::TargetContact contact = plant.contact();
       state_writer.write(state);

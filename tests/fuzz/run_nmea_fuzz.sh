@@ -2,7 +2,7 @@
 # Builds the libFuzzer target of the vehicle link parser with clang (address + undefined-behaviour
 # sanitizers) and runs it for a bounded time. Exit 0: no crash, no sanitizer report.
 #   tests/fuzz/run_nmea_fuzz.sh [SECONDS] [WORK_DIR]      (defaults: 20, a fresh temporary folder)
-# Without clang++ and libFuzzer it says so and exits 0: the bounded random-input unit test
+# Without clang++ and libFuzzer it says so and exits 77 (ctest: skipped): the bounded random-input unit test
 # (bridge_protocol_test, VehicleProtocolFuzz.*) covers the same path under any compiler.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -19,14 +19,14 @@ mkdir -p "$work/corpus"
 
 if ! command -v clang++ >/dev/null 2>&1; then
   echo "run_nmea_fuzz: clang++ not found: skipped (the bounded random-input unit test still runs)"
-  exit 0
+  exit 77
 fi
 src="$repo/services/bridge"
 bin="$work/nmea_fuzz"
 if ! clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
      -I"$src" "$here/nmea_fuzz.cpp" "$src/vehicle_protocol.cpp" "$src/line_assembler.cpp" -o "$bin" 2>"$work/build.log"; then
   if grep -q -e "fuzzer" "$work/build.log"; then
-    echo "run_nmea_fuzz: this clang has no libFuzzer runtime: skipped"; cat "$work/build.log"; exit 0
+    echo "run_nmea_fuzz: this clang has no libFuzzer runtime: skipped"; cat "$work/build.log"; exit 77
   fi
   cat "$work/build.log"; exit 1
 fi

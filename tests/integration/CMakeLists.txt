@@ -12,6 +12,11 @@ endfunction()
 
 auv_integration_test(CableTrackingLockstep test_cable_tracking.py 60)
 auv_integration_test(MissionLauncher test_launcher.py 61)
+# Hardware in the loop: auv_bridge + auv_vehicle_emulator over UDP and over a pty, against auv_plant.
+auv_integration_test(BridgeSwap test_bridge_swap.py 64)
+# Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
+add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
+set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
 add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -35,6 +36,30 @@ bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds
     if (writer.wait_for_readers(n, std::chrono::milliseconds(100))) return true;
   return writer.matched() >= n;
 }
+
+// Lockstep runs far faster than real time and the recorder is not in the loop. Every window ticks
+// the vehicle-side process (plant or bridge) waits until every reader has acknowledged the states
+// written so far, so none falls further behind than the writers' history (1000, config/qos) can
+// repair. Realtime never waits on a reader: logging must not hold up control.
+class LockstepAckWindow {
+ public:
+  static constexpr std::uint64_t kWindow = 64;
+  explicit LockstepAckWindow(bool lockstep) : lockstep_(lockstep) {}
+  // Call before publishing the first state of tick seq (repeats of the same tick do not wait).
+  template <typename Msg>
+  void before_tick(dds::Writer<Msg>& state_writer, std::uint64_t seq) {
+    if (!lockstep_ || seq % kWindow != 0 || (waited_ && seq == last_)) return;
+    while (!stop_requested() && !state_writer.wait_for_acknowledgments(std::chrono::milliseconds(100))) {
+    }
+    waited_ = true;
+    last_ = seq;
+  }
+
+ private:
+  bool lockstep_;
+  bool waited_ = false;
+  std::uint64_t last_ = 0;
+};
 
 // Logs one line on stderr, prefixed with the program name and the mission time, rate-limited by key
 // (at most one line per key every interval), so a flood of bad samples cannot flood the log.
