@@ -117,11 +117,11 @@ MissionConfig load_mission(const std::string& path) {
   m.plant.noise.yaw_rate_radps = noise.angle_deg("yaw_rate_deg_per_s", 0, 90);
 
   const ConfigSection g = root.section("guidance");
-  const std::string law = g.choice("law", {"pure_pursuit", "waypoints"});
-  if (law == "pure_pursuit") {
-    m.guidance.law = GuidanceLaw::kPurePursuit;
+  const std::string law = g.choice("law", {"pure_pursuit", "png", "waypoints"});
+  if (law != "waypoints") {
+    m.guidance.law = law == "png" ? GuidanceLaw::kPng : GuidanceLaw::kPurePursuit;
     if (!m.plant.target.enabled)
-      g.fail("law", "pure_pursuit needs a target: set plant.target.enabled to true");
+      g.fail("law", law + " needs a target: set plant.target.enabled to true");
     m.guidance.navigation_constant = g.number("navigation_constant", 0.01, 100);
     m.guidance.bias_m = g.number("bias_m", -kBig, kBig);
     m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples", 0, 100000000));
@@ -132,6 +132,12 @@ MissionConfig load_mission(const std::string& path) {
     if (m.guidance.waypoints.empty()) g.fail("waypoints", "the list is empty");
     m.guidance.acceptance_radius_m =
         g.number("acceptance_radius_vehicle_lengths", 0.1, 100) * m.vehicle.length_m;
+    const std::string steering = g.choice_or("steering", "pursuit", {"pursuit", "los", "ilos"});
+    m.guidance.steering = steering == "los" ? Steering::kLos : steering == "ilos" ? Steering::kIlos
+                                                                                  : Steering::kPursuit;
+    if (m.guidance.steering != Steering::kPursuit)
+      m.guidance.lookahead_m = g.number("lookahead_m", 0.1, 10000);
+    if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa", 0, 100);
   }
 
   const ConfigSection mpc = root.section("mpc");
@@ -160,6 +166,12 @@ MissionConfig load_mission(const std::string& path) {
   m.mpc.ga.elites = static_cast<int>(ga.integer("elites", 0, 100000));
   if (m.mpc.ga.elites >= m.mpc.ga.population) ga.fail("elites", "must be smaller than population");
   m.mpc.ga.seed = static_cast<std::uint64_t>(ga.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  m.mpc.ga.warm_start = ga.boolean_or("warm_start", false);
+  if (mpc.has("offset_free")) {
+    const ConfigSection of = mpc.section("offset_free");
+    m.mpc.offset_free.enabled = of.boolean("enabled");
+    m.mpc.offset_free.filter_gain = of.number_or("filter_gain", 0.3, 0.001, 1.0);
+  }
 
   f.check_no_unknown_keys();
   return m;
@@ -167,7 +179,18 @@ MissionConfig load_mission(const std::string& path) {
 
 const char* to_string(ClockMode c) { return c == ClockMode::kRealtime ? "realtime" : "lockstep"; }
 const char* to_string(GuidanceLaw g) {
-  return g == GuidanceLaw::kWaypoints ? "waypoints" : "pure_pursuit";
+  switch (g) {
+    case GuidanceLaw::kWaypoints: return "waypoints";
+    case GuidanceLaw::kPng: return "png";
+    default: return "pure_pursuit";
+  }
+}
+const char* to_string(Steering s) {
+  switch (s) {
+    case Steering::kLos: return "los";
+    case Steering::kIlos: return "ilos";
+    default: return "pursuit";
+  }
 }
 const char* to_string(SolverKind s) { return s == SolverKind::kQp ? "qp" : "ga"; }
 

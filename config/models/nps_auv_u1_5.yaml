@@ -1,6 +1,6 @@
 # Identified 2-state yaw model of paper Eq. 19 for the NPS AUV at 1.5 m/s:
 #   [psi r]' = [a b; c d] [psi r] + [e f]' u      (u: steering command [rad], psi [rad], r [rad/s])
-# How it was derived (vehicle-models.md section 2b, recomputed by tests/unit/yaw_model_test.cpp from
+# How it was derived (vehicle-models.md section 2b; tests/unit/mpc_test.cpp recomputes it from
 # config/vehicles/nps_auv.yaml): drop roll (p, phi) from Eq. 17, keep the sway-yaw pair
 # [v r]' = M2^-1 N2 [v r] + M2^-1 b2 u, and fit the first-order Nomoto model r/u = K / (1 + T s)
 # with T = T1 + T2 - T3 (T1, T2 the time constants of the two poles, T3 that of the zero).

@@ -16,8 +16,8 @@ double cross_track_error(double x0, double y0, double x1, double y1, double x, d
   return -(x - x0) * std::sin(path) + (y - y0) * std::cos(path);
 }
 
-Guidance::Guidance(const GuidanceParams& params, std::uint64_t mission_ticks)
-    : p_(params), ticks_(mission_ticks) {}
+Guidance::Guidance(const GuidanceParams& params, std::uint64_t mission_ticks, double period_s)
+    : p_(params), ticks_(mission_ticks), period_s_(period_s) {}
 
 GuidanceOutput Guidance::step(const GuidanceInput& in) {
   if (!have_ref_) {
@@ -48,8 +48,17 @@ GuidanceOutput Guidance::pursuit(const GuidanceInput& in) {
   const double bias = biased ? p_.bias_m : 0.0;
   const double h = in.target_y + bias - in.y;
   const double r = in.target_x - in.x;
-  out.los_angle = los_angle(r, h, last_ref_);
-  out.psi_ref = wrap_pi(p_.navigation_constant * out.los_angle);  // Eq. 3, k = 1: pure pursuit
+  out.los_angle = los_angle(r, h, have_los_ ? last_los_ : last_ref_);
+  if (p_.law == GuidanceLaw::kPng && have_los_) {
+    // True proportional navigation: the reference turns N times as fast as the line of sight.
+    out.psi_ref = wrap_pi(last_ref_ + p_.navigation_constant * angle_diff(out.los_angle, last_los_));
+  } else if (p_.law == GuidanceLaw::kPng) {
+    out.psi_ref = out.los_angle;  // first tick: start on the line of sight
+  } else {
+    out.psi_ref = wrap_pi(p_.navigation_constant * out.los_angle);  // Eq. 3, k = 1: pure pursuit
+  }
+  last_los_ = out.los_angle;
+  have_los_ = true;
   out.mode = biased ? Mode::kPursuitBiased : Mode::kPursuit;
   out.cross_track = in.y - (in.target_y + bias);
   return out;
@@ -68,6 +77,7 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
     out.accepted_distance = d;
     leg_x0_ = wps[active_].x_m;
     leg_y0_ = wps[active_].y_m;
+    ilos_int_ = 0;  // a new leg: its drift is learnt afresh
     ++active_;
   }
   if (active_ >= static_cast<int>(wps.size())) {
@@ -80,8 +90,23 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
   const Waypoint& w = wps[active_];
   out.waypoint_index = active_;
   out.los_angle = los_angle(w.x_m - in.x, w.y_m - in.y, last_ref_);
-  out.psi_ref = wrap_pi(out.los_angle);  // pure pursuit of the active waypoint
   out.cross_track = cross_track_error(leg_x0_, leg_y0_, w.x_m, w.y_m, in.x, in.y);
+  const double path = std::atan2(w.y_m - leg_y0_, w.x_m - leg_x0_);
+  const double delta = p_.lookahead_m, ye = out.cross_track;
+  switch (p_.steering) {
+    case Steering::kPursuit:  // the paper: head for the active waypoint
+      out.psi_ref = wrap_pi(out.los_angle);
+      break;
+    case Steering::kLos:  // Fossen: aim a lookahead distance down the leg
+      out.psi_ref = wrap_pi(path - std::atan(ye / delta));
+      break;
+    case Steering::kIlos: {  // Borhaug, Pavlov, Pettersen (2008): integral action against drift
+      const double shifted = ye + p_.ilos_kappa * ilos_int_;
+      out.psi_ref = wrap_pi(path - std::atan(shifted / delta));
+      ilos_int_ += period_s_ * delta * ye / (delta * delta + shifted * shifted);
+      break;
+    }
+  }
   return out;
 }
 

@@ -1,6 +1,8 @@
 // The guidance core: from the vehicle's position and the target (or the waypoints), the reference
-// heading. Pure pursuit / proportional navigation with the paper's bias (cable tracking), and
-// waypoint following inside a circle of acceptance. No DDS, no clock, no I/O.
+// heading. Pure pursuit / true proportional navigation with the paper's bias (cable tracking), and
+// waypoint following inside a circle of acceptance, steering by pursuit of the waypoint or by
+// Fossen's LOS / integral LOS along the leg. The geometry (LOS angle, leg, cross-track error) is
+// shared; the laws differ only in how they turn it into psi_ref. No DDS, no clock, no I/O.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +45,7 @@ struct GuidanceOutput {
 
 class Guidance {
  public:
-  Guidance(const GuidanceParams& params, std::uint64_t mission_ticks);
+  Guidance(const GuidanceParams& params, std::uint64_t mission_ticks, double period_s);
   // One tick. Ticks are expected in order; the result depends only on the inputs seen so far.
   GuidanceOutput step(const GuidanceInput& in);
   int active_waypoint() const { return active_; }
@@ -54,9 +56,13 @@ class Guidance {
 
   GuidanceParams p_;
   std::uint64_t ticks_;
+  double period_s_;
   int active_ = 0;  // waypoint being steered to
   bool have_ref_ = false;
   double last_ref_ = 0;
+  bool have_los_ = false;
+  double last_los_ = 0;   // PNG: the LOS angle of the previous tick
+  double ilos_int_ = 0;   // ILOS: integral state of the active leg [m]
   double leg_x0_ = 0, leg_y0_ = 0;  // start of the active leg
   bool done_ = false;
 };

@@ -5,7 +5,7 @@
 namespace auv::guidance {
 
 GuidanceLogic::GuidanceLogic(const MissionConfig& mission)
-    : mission_(mission), core_(mission.guidance, mission.ticks) {}
+    : mission_(mission), core_(mission.guidance, mission.ticks, mission.sample_period_s) {}
 
 bool GuidanceLogic::valid(const msg::VehicleState& s) {
   const bool ok = s.vehicle_id() == mission_.vehicle_id && std::isfinite(s.x()) &&

@@ -14,7 +14,7 @@ class GuidanceLogic {
  public:
   explicit GuidanceLogic(const MissionConfig& mission);
   // Whether this law needs the target contact to answer a tick.
-  bool needs_contact() const { return mission_.guidance.law == GuidanceLaw::kPurePursuit; }
+  bool needs_contact() const { return mission_.guidance.law != GuidanceLaw::kWaypoints; }
   // False (and counted) when the sample holds NaN/inf or is not of this vehicle.
   bool valid(const msg::VehicleState& s);
   bool valid(const msg::TargetContact& c);

@@ -1,5 +1,8 @@
 // The MPC controller core: builds the tick's problem (paper Eq. 16) on the discretised yaw model and
-// solves it with the configured solver; the first move is applied (receding horizon).
+// solves it with the configured solver; the first move is applied (receding horizon). Options beyond
+// the paper: GA warm start from the shifted previous solution, and offset-free control of the course
+// over ground (a disturbance estimate: the crab angle a current imposes, added to the predicted
+// heading, so the vehicle's track, not its heading, follows the reference).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +17,7 @@ namespace auv::mpc {
 
 struct MpcInput {
   std::uint64_t seq = 0;
+  double x = 0, y = 0; // [m] measured position (the offset-free estimate uses its change)
   double psi = 0;      // [rad] measured heading
   double r = 0;        // [rad/s] measured yaw rate
   double psi_ref = 0;  // [rad] reference heading of the same tick
@@ -25,6 +29,7 @@ struct MpcOutput {
   double cost = 0;   // J of the chosen sequence
   double optimal_cost = std::numeric_limits<double>::quiet_NaN();  // exact optimum when known
   std::vector<double> sequence;
+  double course_offset = 0;  // [rad] offset-free: estimated course over ground minus heading
 };
 
 class MpcController {
@@ -34,9 +39,16 @@ class MpcController {
   const DiscreteYawModel& model() const { return model_; }
 
  private:
+  // Offset-free: updates the estimate of course over ground minus heading from the last move.
+  void update_course_offset(const MpcInput& in);
+
   MpcParams p_;
   DiscreteYawModel model_;
   GaOptimizer ga_;
+  std::vector<double> previous_;  // last tick's move sequence (warm start)
+  bool have_last_ = false;
+  double last_x_ = 0, last_y_ = 0, last_psi_ = 0;
+  double course_offset_ = 0;
 };
 
 }  // namespace auv::mpc

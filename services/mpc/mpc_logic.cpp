@@ -25,6 +25,8 @@ bool MpcLogic::valid(const msg::HeadingReference& r) {
 msg::RudderCommand MpcLogic::step(const msg::VehicleState& s, const msg::HeadingReference& ref) {
   MpcInput in;
   in.seq = s.seq();
+  in.x = s.x();
+  in.y = s.y();
   in.psi = s.psi();
   in.r = s.r();
   in.psi_ref = ref.psi_ref();

@@ -71,7 +71,7 @@ double max_abs(const std::vector<double>& v) {
 
 std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const {
   std::ostringstream o;
-  const bool cable = mission_.guidance.law == GuidanceLaw::kPurePursuit;
+  const bool cable = mission_.guidance.law != GuidanceLaw::kWaypoints;
   o << "{\n"
     << "  \"mission\": \"" << mission_.name << "\",\n"
     << "  \"ticks\": " << ticks_ << ",\n"
@@ -80,6 +80,9 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
     << "  \"mission_time_s\": " << num(ticks_ ? last_stamp_ + mission_.sample_period_s : 0.0) << ",\n"
     << "  \"sample_period_s\": " << num(mission_.sample_period_s) << ",\n"
     << "  \"guidance_law\": \"" << to_string(mission_.guidance.law) << "\",\n"
+    << "  \"steering\": \"" << (cable ? "-" : to_string(mission_.guidance.steering)) << "\",\n"
+    << "  \"ga_warm_start\": " << (mission_.mpc.ga.warm_start ? "true" : "false") << ",\n"
+    << "  \"offset_free\": " << (mission_.mpc.offset_free.enabled ? "true" : "false") << ",\n"
     << "  \"solver\": \"" << to_string(mission_.mpc.solver) << "\",\n"
     << "  \"rudder_deg\": {\"mean\": " << num(mean(rudder_deg_)) << ", \"std\": " << num(stddev(rudder_deg_))
     << ", \"max_abs\": " << num(max_abs(rudder_deg_)) << "},\n"

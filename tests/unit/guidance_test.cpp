@@ -53,7 +53,7 @@ GuidanceInput at(std::uint64_t seq, double x, double y, double tx, double ty) {
 }  // namespace
 
 TEST(PurePursuit, AimsAtTheTargetBeforeTheBias) {
-  Guidance g(pursuit_params(), 300);
+  Guidance g(pursuit_params(), 300, 0.5);
   const GuidanceOutput out = g.step(at(0, 0, 200, 0, 10));  // the target lies due west (-y)
   EXPECT_EQ(out.mode, Mode::kPursuit);
   EXPECT_NEAR(out.psi_ref, -kPi / 2, 1e-12);
@@ -61,7 +61,7 @@ TEST(PurePursuit, AimsAtTheTargetBeforeTheBias) {
 }
 
 TEST(PurePursuit, BiasStartsAtSample40AndShiftsTheAimPoint) {
-  Guidance g(pursuit_params(), 300);
+  Guidance g(pursuit_params(), 300, 0.5);
   for (std::uint64_t k = 0; k < 40; ++k) EXPECT_EQ(g.step(at(k, 0, 20, 10, 10)).mode, Mode::kPursuit);
   const GuidanceOutput out = g.step(at(40, 0, 20, 10, 10));
   EXPECT_EQ(out.mode, Mode::kPursuitBiased);
@@ -73,12 +73,12 @@ TEST(PurePursuit, BiasStartsAtSample40AndShiftsTheAimPoint) {
 TEST(PurePursuit, NavigationConstantScalesTheLosAngle) {
   GuidanceParams p = pursuit_params();
   p.navigation_constant = 0.5;
-  Guidance g(p, 300);
+  Guidance g(p, 300, 0.5);
   EXPECT_NEAR(g.step(at(0, 0, 0, 10, 10)).psi_ref, kPi / 8, 1e-12);
 }
 
 TEST(PurePursuit, HoldsTheHeadingWithoutContact) {
-  Guidance g(pursuit_params(), 300);
+  Guidance g(pursuit_params(), 300, 0.5);
   const double first = g.step(at(0, 0, 0, 10, 10)).psi_ref;
   GuidanceInput lost = at(1, 5, 5, 0, 0);
   lost.target_valid = false;
@@ -88,13 +88,13 @@ TEST(PurePursuit, HoldsTheHeadingWithoutContact) {
 }
 
 TEST(PurePursuit, ZeroRangeHoldsTheLastReference) {
-  Guidance g(pursuit_params(), 300);
+  Guidance g(pursuit_params(), 300, 0.5);
   const double first = g.step(at(0, 0, 0, 10, -10)).psi_ref;
   EXPECT_DOUBLE_EQ(g.step(at(1, 10, -10, 10, -10)).psi_ref, first);
 }
 
 TEST(Guidance, MissionCompleteOnTheLastSample) {
-  Guidance g(pursuit_params(), 3);
+  Guidance g(pursuit_params(), 3, 0.5);
   EXPECT_FALSE(g.step(at(0, 0, 0, 10, 10)).mission_complete);
   EXPECT_FALSE(g.step(at(1, 0, 0, 10, 10)).mission_complete);
   EXPECT_TRUE(g.step(at(2, 0, 0, 10, 10)).mission_complete);
@@ -118,7 +118,7 @@ GuidanceInput pos(std::uint64_t seq, double x, double y) {
 }  // namespace
 
 TEST(Waypoints, AcceptsInsideTheCircleAndSteersToTheNext) {
-  Guidance g(waypoint_params(), 1000);
+  Guidance g(waypoint_params(), 1000, 0.5);
   GuidanceOutput out = g.step(pos(0, 0, 0));  // on waypoint 0: accepted at once
   EXPECT_EQ(out.accepted_waypoint, 0);
   EXPECT_EQ(out.waypoint_index, 1);
@@ -136,7 +136,7 @@ TEST(Waypoints, AcceptsInsideTheCircleAndSteersToTheNext) {
 }
 
 TEST(Waypoints, MissionCompleteAfterTheLastWaypoint) {
-  Guidance g(waypoint_params(), 1000);
+  Guidance g(waypoint_params(), 1000, 0.5);
   g.step(pos(0, 0, 0));
   g.step(pos(1, 100, 0));
   const GuidanceOutput out = g.step(pos(2, 100, 95));
@@ -148,7 +148,7 @@ TEST(Waypoints, MissionCompleteAfterTheLastWaypoint) {
 TEST(Waypoints, SeveralWaypointsInsideOneCircleAreAllAccepted) {
   GuidanceParams p = waypoint_params();
   p.waypoints = {{0, 0}, {3, 0}, {6, 0}, {200, 0}};
-  Guidance g(p, 1000);
+  Guidance g(p, 1000, 0.5);
   const GuidanceOutput out = g.step(pos(0, 0, 0));
   EXPECT_EQ(out.waypoints_reached, 3);
   EXPECT_EQ(out.waypoint_index, 3);

@@ -76,15 +76,24 @@ struct PlantParams {
   NoiseParams noise;
 };
 
-enum class GuidanceLaw { kPurePursuit, kWaypoints };
+// pure_pursuit: psi_ref = k * lambda (paper Eq. 3). png: true proportional navigation,
+// psi_ref rate = N * lambda rate. waypoints: follow a list of waypoints (steering below).
+enum class GuidanceLaw { kPurePursuit, kPng, kWaypoints };
+
+// How waypoint legs are flown: pursuit of the active waypoint (the paper), or Fossen's
+// line-of-sight path following along the leg, with or without integral action (ILOS).
+enum class Steering { kPursuit, kLos, kIlos };
 
 struct GuidanceParams {
   GuidanceLaw law = GuidanceLaw::kPurePursuit;
-  double navigation_constant = 1;  // k of paper Eq. 3
+  double navigation_constant = 1;  // k of paper Eq. 3 (pure pursuit), N (png)
   double bias_m = 0;               // added to h (Eq. 4): the vehicle settles at y_target + bias
   int bias_after_samples = 0;
   std::vector<Waypoint> waypoints;
   double acceptance_radius_m = 0;  // circle of acceptance
+  Steering steering = Steering::kPursuit;
+  double lookahead_m = 20;         // LOS / ILOS lookahead distance Delta
+  double ilos_kappa = 1;           // ILOS integral gain
 };
 
 enum class SolverKind { kGa, kQp };
@@ -96,6 +105,14 @@ struct GaParams {
   double crossover_probability = 0.1;
   int elites = 1;
   std::uint64_t seed = 1;
+  bool warm_start = false;  // seed the population with the previous tick's solution, shifted
+};
+
+// Offset-free MPC: an estimate of the difference between course over ground and heading (the
+// crab angle a current imposes), so the MPC steers the course to the reference, not the heading.
+struct OffsetFreeParams {
+  bool enabled = false;
+  double filter_gain = 0.3;  // first-order estimate update per tick, (0, 1]
 };
 
 struct MpcParams {
@@ -106,6 +123,7 @@ struct MpcParams {
   double r = 0.5;
   double rudder_limit_rad = 0;
   GaParams ga;
+  OffsetFreeParams offset_free;
   YawModelParams model;
 };
 
@@ -129,6 +147,7 @@ MissionConfig load_mission(const std::string& path);
 
 const char* to_string(ClockMode c);
 const char* to_string(GuidanceLaw g);
+const char* to_string(Steering s);
 const char* to_string(SolverKind s);
 
 }  // namespace auv
