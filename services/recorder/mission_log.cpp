@@ -69,7 +69,29 @@ double max_abs(const std::vector<double>& v) {
 }
 }  // namespace
 
+Summary Metrics::summary() const {
+  Summary s;
+  const double nan = std::nan("");
+  s.ticks = ticks_;
+  s.cross_track_mse_m2 = mean(xte2_);
+  s.rudder_std_deg = stddev(rudder_deg_);
+  s.rudder_max_abs_deg = max_abs(rudder_deg_);
+  s.waypoints_reached = waypoints_reached_;
+  s.waypoints_total = static_cast<std::uint32_t>(mission_.guidance.waypoints.size());
+  const std::vector<double> last(offset_.end() - std::min<std::size_t>(100, offset_.size()), offset_.end());
+  double ms = 0;
+  for (double x : last) ms += x * x;
+  s.offset_final_m = offset_.empty() ? nan : offset_.back();
+  s.offset_rms_last_100_m = last.empty() ? nan : std::sqrt(ms / static_cast<double>(last.size()));
+  s.ratio_p50 = percentile(ratio_, 50);
+  s.ratio_p99 = percentile(ratio_, 99);
+  s.solve_us_p50 = percentile(solve_us_, 50);
+  s.failsafe_ticks = failsafe_ticks_;
+  return s;
+}
+
 std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const {
+  const Summary sum = summary();
   std::ostringstream o;
   const bool cable = mission_.guidance.law != GuidanceLaw::kWaypoints;
   o << "{\n"
@@ -81,14 +103,14 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
     << "  \"sample_period_s\": " << num(mission_.sample_period_s) << ",\n"
     << "  \"guidance_law\": \"" << to_string(mission_.guidance.law) << "\",\n"
     << "  \"steering\": \"" << (cable ? "-" : to_string(mission_.guidance.steering)) << "\",\n"
+    << "  \"solver\": \"" << to_string(mission_.mpc.solver) << "\",\n"
     << "  \"ga_warm_start\": " << (mission_.mpc.ga.warm_start ? "true" : "false") << ",\n"
     << "  \"offset_free\": " << (mission_.mpc.offset_free.enabled ? "true" : "false") << ",\n"
-    << "  \"solver\": \"" << to_string(mission_.mpc.solver) << "\",\n"
-    << "  \"rudder_deg\": {\"mean\": " << num(mean(rudder_deg_)) << ", \"std\": " << num(stddev(rudder_deg_))
-    << ", \"max_abs\": " << num(max_abs(rudder_deg_)) << "},\n"
-    << "  \"cross_track_mse_m2\": " << num(mean(xte2_)) << ",\n"
-    << "  \"waypoints_reached\": " << waypoints_reached_ << ",\n"
-    << "  \"waypoints_total\": " << mission_.guidance.waypoints.size() << ",\n"
+    << "  \"rudder_deg\": {\"mean\": " << num(mean(rudder_deg_)) << ", \"std\": " << num(sum.rudder_std_deg)
+    << ", \"max_abs\": " << num(sum.rudder_max_abs_deg) << "},\n"
+    << "  \"cross_track_mse_m2\": " << num(sum.cross_track_mse_m2) << ",\n"
+    << "  \"waypoints_reached\": " << sum.waypoints_reached << ",\n"
+    << "  \"waypoints_total\": " << sum.waypoints_total << ",\n"
     << "  \"rudder_limit_deg\": " << num(rad2deg(mission_.mpc.rudder_limit_rad)) << ",\n"
     << "  \"acceptance_radius_m\": " << num(mission_.guidance.acceptance_radius_m) << ",\n"
     << "  \"waypoints\": [";
@@ -100,20 +122,16 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
   for (std::size_t i = 0; i < accept_distance_m_.size(); ++i)
     o << (i ? ", " : "") << num(accept_distance_m_[i]);
   o << "],\n";
-  if (cable) {
-    std::vector<double> last(offset_.end() - std::min<std::size_t>(100, offset_.size()), offset_.end());
-    double ms = 0;
-    for (double x : last) ms += x * x;
-    o << "  \"offset_error_m\": {\"final\": " << num(offset_.empty() ? std::nan("") : offset_.back())
-      << ", \"rms_last_100\": " << num(last.empty() ? std::nan("") : std::sqrt(ms / static_cast<double>(last.size())))
+  if (cable)
+    o << "  \"offset_error_m\": {\"final\": " << num(sum.offset_final_m)
+      << ", \"rms_last_100\": " << num(sum.offset_rms_last_100_m)
       << ", \"bias_m\": " << num(mission_.guidance.bias_m) << "},\n";
-  }
-  o << "  \"mpc_solve_us\": {\"p50\": " << num(percentile(solve_us_, 50)) << ", \"p99\": "
+  o << "  \"mpc_solve_us\": {\"p50\": " << num(sum.solve_us_p50) << ", \"p99\": "
     << num(percentile(solve_us_, 99)) << ", \"max\": "
     << num(solve_us_.empty() ? std::nan("") : *std::max_element(solve_us_.begin(), solve_us_.end())) << "},\n";
   if (!ratio_.empty())
-    o << "  \"ga_qp_cost_ratio\": {\"p50\": " << num(percentile(ratio_, 50)) << ", \"p99\": "
-      << num(percentile(ratio_, 99)) << ", \"max\": "
+    o << "  \"ga_qp_cost_ratio\": {\"p50\": " << num(sum.ratio_p50) << ", \"p99\": "
+      << num(sum.ratio_p99) << ", \"max\": "
       << num(*std::max_element(ratio_.begin(), ratio_.end())) << "},\n";
   o << "  \"failsafe_ticks\": " << failsafe_ticks_ << "\n}\n";
   return o.str();

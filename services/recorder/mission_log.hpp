@@ -27,11 +27,24 @@ struct TickTiming {
   std::int64_t rudder_rx_ns = 0;
 };
 
+// The headline figures of a run (NaN where they do not apply).
+struct Summary {
+  std::uint64_t ticks = 0;
+  double cross_track_mse_m2 = 0;
+  double rudder_std_deg = 0, rudder_max_abs_deg = 0;
+  std::uint32_t waypoints_reached = 0, waypoints_total = 0;
+  double offset_final_m = 0, offset_rms_last_100_m = 0;
+  double ratio_p50 = 0, ratio_p99 = 0;
+  double solve_us_p50 = 0;
+  std::uint64_t failsafe_ticks = 0;
+};
+
 // The figures of metrics.json, accumulated tick by tick. Pure computation.
 class Metrics {
  public:
   explicit Metrics(const MissionConfig& mission);
   void add(const TickRecord& t, const TickTiming& timing);
+  Summary summary() const;
   // The JSON document (SI units unless the key says otherwise).
   std::string json(bool completed, std::uint64_t incomplete_ticks) const;
   std::uint64_t ticks() const { return ticks_; }

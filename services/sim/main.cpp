@@ -4,6 +4,9 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <vector>
 #include <cstdio>
 #include <iostream>
 
@@ -22,12 +25,15 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_sim";
   p.summary = "fly a mission in one process with the same cores as the distributed system, no DDS";
-  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--quiet]";
+  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | --sweep current=0,0.5,1] [--quiet]";
   p.description =
       "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
       "Writes DIR/log.csv (one row per tick), DIR/timing.csv and DIR/metrics.json, as auv_recorder\n"
-      "does for a distributed run. Ends at mission completion. Exit codes: 0 done, 1 failure,\n"
-      "2 bad command line or configuration.";
+      "does for a distributed run. Ends at mission completion.\n"
+      "--sweep flies the mission once per value, each into DIR/<key>-<value>/, and prints a table:\n"
+      "  seed=A..B or seed=A,B,C     GA seeds (mpc.ga.seed)\n"
+      "  current=V1,V2,...           current speeds [m/s] (direction as in the mission)\n"
+      "Exit codes: 0 done (every run completed), 1 failure, 2 bad command line or configuration.";
   p.interface =
       "auv_sim uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
@@ -35,8 +41,71 @@ auv::ProgramInfo program_info() {
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
+               {"sweep", "KEY=VALUES", "fly once per value of seed or current and print a table"},
                {"quiet", "", "no progress line"}};
   return p;
+}
+
+struct Flight {
+  bool completed = false;
+  double seconds = 0;
+  auv::recorder::Summary summary;
+};
+
+// Flies one mission with the three cores, exactly as the distributed processes do in lockstep.
+Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet) {
+  // The rudder deadline of the default QoS profile: 1.5 T. No command is ever late here.
+  auv::plant::PlantLogic plant(mission, 1.5 * mission.sample_period_s);
+  auv::guidance::GuidanceLogic guidance(mission);
+  auv::mpc::MpcLogic mpc(mission);
+  auv::recorder::MissionLog log(mission, out);
+  const auto t0 = std::chrono::steady_clock::now();
+  Flight f;
+  while (!f.completed && plant.seq() < mission.ticks) {
+    auv::recorder::TickRecord t;
+    t.state = plant.state();
+    t.contact = plant.contact();
+    t.ref = guidance.step(t.state, guidance.needs_contact() ? &t.contact : nullptr);
+    t.rudder = mpc.step(t.state, t.ref);
+    auv::recorder::TickTiming timing;
+    timing.solve_time_us = t.rudder.solve_time_us();
+    log.write(t, timing);
+    f.completed = t.ref.mission_complete();
+    plant.advance(&t.rudder);
+    if (!quiet && (plant.seq() % 100 == 0 || f.completed))
+      std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %7.1f m", mission.name.c_str(),
+                   static_cast<unsigned long long>(plant.seq()),
+                   static_cast<unsigned long long>(mission.ticks), t.state.x(), t.state.y());
+  }
+  log.write_metrics(f.completed, 0);
+  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f.summary = log.metrics().summary();
+  return f;
+}
+
+// "1..10" (integers) or "0,0.5,1".
+std::vector<double> parse_values(const auv::CommandLine& cli, const std::string& text) {
+  std::vector<double> v;
+  const auto dots = text.find("..");
+  char* end = nullptr;
+  if (dots != std::string::npos) {
+    const long a = std::strtol(text.substr(0, dots).c_str(), &end, 10);
+    const long b = std::strtol(text.substr(dots + 2).c_str(), &end, 10);
+    if (b < a || b - a > 10000) cli.usage_error("bad range '" + text + "'");
+    for (long i = a; i <= b; ++i) v.push_back(static_cast<double>(i));
+    return v;
+  }
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto comma = text.find(',', pos);
+    const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(x) || x < 0) cli.usage_error("bad value '" + item + "' in '" + text + "'");
+    v.push_back(x);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return v;
 }
 
 }  // namespace
@@ -61,36 +130,45 @@ int main(int argc, char** argv) {
   }
   const bool quiet = cli.flag("quiet");
   try {
-    // The rudder deadline of the default QoS profile: 1.5 T. No command is ever late here.
-    auv::plant::PlantLogic plant(mission, 1.5 * mission.sample_period_s);
-    auv::guidance::GuidanceLogic guidance(mission);
-    auv::mpc::MpcLogic mpc(mission);
-    auv::recorder::MissionLog log(mission, out);
-    const auto t0 = std::chrono::steady_clock::now();
-    bool completed = false;
-    while (!completed && plant.seq() < mission.ticks) {
-      auv::recorder::TickRecord t;
-      t.state = plant.state();
-      t.contact = plant.contact();
-      t.ref = guidance.step(t.state, guidance.needs_contact() ? &t.contact : nullptr);
-      t.rudder = mpc.step(t.state, t.ref);
-      auv::recorder::TickTiming timing;
-      timing.solve_time_us = t.rudder.solve_time_us();
-      log.write(t, timing);
-      completed = t.ref.mission_complete();
-      plant.advance(&t.rudder);
-      if (!quiet && (plant.seq() % 100 == 0 || completed))
-        std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %7.1f m", mission.name.c_str(),
-                     static_cast<unsigned long long>(plant.seq()),
-                     static_cast<unsigned long long>(mission.ticks), t.state.x(), t.state.y());
+    const auto sweep = cli.value("sweep");
+    if (!sweep) {
+      const Flight f = fly(mission, out, quiet);
+      if (!quiet)
+        std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n",
+                     mission.name.c_str(), static_cast<unsigned long long>(f.summary.ticks), f.seconds,
+                     static_cast<double>(f.summary.ticks) / f.seconds, out.c_str());
+      return f.completed ? auv::kExitOk : auv::kExitFailure;
     }
-    log.write_metrics(completed, 0);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!quiet)
-      std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n",
-                   mission.name.c_str(), static_cast<unsigned long long>(log.metrics().ticks()), s,
-                   static_cast<double>(log.metrics().ticks()) / s, out.c_str());
-    return completed ? auv::kExitOk : auv::kExitFailure;
+    const auto eq = sweep->find('=');
+    const std::string key = sweep->substr(0, eq);
+    if (eq == std::string::npos || (key != "seed" && key != "current"))
+      cli.usage_error("--sweep expects seed=VALUES or current=VALUES, got '" + *sweep + "'");
+    const std::vector<double> values = parse_values(cli, sweep->substr(eq + 1));
+    std::printf("| %s | ticks | completed | cross-track MSE [m^2] | rudder std [deg] | waypoints | offset final [m] | GA/QP p50 | GA/QP p99 |\n"
+                "|---|---|---|---|---|---|---|---|---|\n", key == "seed" ? "seed" : "current [m/s]");
+    bool all = true;
+    for (double v : values) {
+      auv::MissionConfig m = mission;
+      char label[64];
+      if (key == "seed") {
+        m.mpc.ga.seed = static_cast<std::uint64_t>(v);
+        std::snprintf(label, sizeof label, "%llu", static_cast<unsigned long long>(m.mpc.ga.seed));
+      } else {
+        m.plant.current.speed_mps = v;
+        std::snprintf(label, sizeof label, "%g", v);
+      }
+      const std::string dir = out + "/" + key + "-" + label;
+      mkdir(dir.c_str(), 0755);
+      const Flight f = fly(m, dir, true);
+      const auto& r = f.summary;
+      all = all && f.completed;
+      std::printf("| %s | %llu | %s | %.2f | %.2f | %u/%u | %.2f | %.3f | %.2f |\n", label,
+                  static_cast<unsigned long long>(r.ticks), f.completed ? "yes" : "NO", r.cross_track_mse_m2,
+                  r.rudder_std_deg, r.waypoints_reached, r.waypoints_total, r.offset_final_m, r.ratio_p50,
+                  r.ratio_p99);
+      std::fflush(stdout);
+    }
+    return all ? auv::kExitOk : auv::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "auv_sim: " << e.what() << "\n";
     return auv::kExitFailure;

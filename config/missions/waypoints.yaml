@@ -1,0 +1,47 @@
+# Waypoint following without current (paper section 4, Figs 11-12; paper: cross-track MSE about 45 m^2, rudder std about 5 deg).
+# Waypoints: the SIMnpsauv list of Fossen's MSS (cybergalactic/MSS, CRAFT/AUV/SIMnpsauv.m @736a3d1,
+# transcribed in the project's reference notes, vehicle-models.md 4b; x north, y east, metres, depths
+# dropped). It is a LABELLED SUBSTITUTE: the paper flies the waypoints of Healey & Lienard (1993),
+# whose coordinates are not public. Circle of acceptance: twice the vehicle length (paper section 4).
+mission:
+  name: waypoints
+  sample_period_s: 0.5      # T: 2 Hz
+  ticks: 6000               # sample count cap (3000 s); the mission ends when the last waypoint is accepted
+  clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
+  vehicle_id: 1
+vehicle: ../vehicles/nps_auv.yaml   # relative to this file
+plant:
+  initial: {x_m: 0.0, y_m: 0.0, psi_deg: 75.96}   # on waypoint 0, heading for waypoint 1
+  inner_steps: 10           # RK4 steps per sample period
+  current: {speed_mps: 0.0, direction_deg: 90.0}  # towards +y (east)
+  target: {enabled: false} # no cable here
+  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+guidance:
+  law: waypoints
+  acceptance_radius_vehicle_lengths: 2.0    # 2 L = 10.6 m for the 5.3 m NPS vehicle
+  steering: pursuit         # pursuit (the paper: head for the active waypoint) | los | ilos (Fossen)
+  # lookahead_m: 20.0       # los / ilos: lookahead distance Delta (MSS uses 20 m for this vehicle)
+  # ilos_kappa: 1.0         # ilos: integral gain
+  waypoints:
+    - {x_m: 0.0, y_m: 0.0}
+    - {x_m: 50.0, y_m: 200.0}
+    - {x_m: 100.0, y_m: 600.0}
+    - {x_m: 0.0, y_m: 950.0}
+    - {x_m: 100.0, y_m: 1300.0}
+    - {x_m: 200.0, y_m: 1800.0}
+    - {x_m: 400.0, y_m: 2200.0}
+mpc:
+  model: ../models/nps_auv_u1_5.yaml
+  solver: ga                # ga (paper) | qp (exact optimum)
+  prediction_horizon: 5     # Hp (paper Table 1)
+  control_horizon: 3        # Hc
+  q: 1.0                    # weight on the heading error [1/rad^2]
+  r: 0.5                    # weight on the rudder moves [1/rad^2]
+  rudder_limit_deg: 25.0
+  ga:
+    population: 100
+    generations: 10
+    mutation_probability: 0.05
+    crossover_probability: 0.1
+    elites: 1               # the best individual survives unchanged
+    seed: 1
