@@ -12,6 +12,7 @@ endfunction()
 
 auv_integration_test(CableTrackingLockstep test_cable_tracking.py 60)
 auv_integration_test(MissionLauncher test_launcher.py 61)
+auv_integration_test(WaypointMissions test_waypoints.py 65)
 # Hardware in the loop: auv_bridge + auv_vehicle_emulator over UDP and over a pty, against auv_plant.
 auv_integration_test(BridgeSwap test_bridge_swap.py 64)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).

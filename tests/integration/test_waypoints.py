@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""The waypoint missions flown by the real processes in lockstep, without and with a 1 m/s current:
+they complete, every waypoint is reached inside its circle of acceptance, the rudder stays within
++-25 deg, and the log is bit-identical to auv_sim's with the same seed."""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import unittest
+
+import missions as m
+
+RUDDER_LIMIT_RAD = math.radians(25.0)
+ACCEPTANCE_RADIUS_M = 2 * 5.3  # two vehicle lengths
+
+
+class WaypointMission:
+    mission = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.out = m.temp_dir(f"auv_{cls.mission}_")
+        cls.flown = m.run_mission(cls.mission, cls.out)
+        cls.rows = m.read_log(cls.out) if os.path.exists(os.path.join(cls.out, "log.csv")) else []
+        cls.metrics = m.read_metrics(cls.out) if os.path.exists(os.path.join(cls.out, "metrics.json")) else {}
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.out, ignore_errors=True)
+
+    def test_completes_with_every_waypoint_reached(self):
+        self.assertEqual(self.flown.returncode, 0, self.flown.stderr[-3000:])
+        self.assertTrue(self.metrics["completed"])
+        self.assertEqual(self.metrics["waypoints_total"], 7)
+        self.assertEqual(self.metrics["waypoints_reached"], 7)
+        # ended because the last waypoint was accepted, well before the sample cap
+        self.assertLess(self.metrics["ticks"], 6000)
+        self.assertEqual(len(self.rows), self.metrics["ticks"])
+        self.assertEqual([int(r["seq"]) for r in self.rows], list(range(len(self.rows))))
+
+    def test_each_waypoint_accepted_inside_its_circle(self):
+        distances = self.metrics["waypoint_accept_distance_m"]
+        self.assertEqual(len(distances), 7)
+        for d in distances:
+            self.assertLessEqual(d, ACCEPTANCE_RADIUS_M + 1e-9)
+
+    def test_rudder_never_beyond_the_limit(self):
+        self.assertTrue(self.rows)
+        for r in self.rows:
+            self.assertLessEqual(abs(float(r["delta_cmd_rad"])), RUDDER_LIMIT_RAD + 1e-12, r["seq"])
+            self.assertLessEqual(abs(float(r["rudder_rad"])), RUDDER_LIMIT_RAD + 1e-12, r["seq"])
+
+    def test_log_is_bit_identical_to_auv_sim(self):
+        sim_out = m.temp_dir(f"auv_{self.mission}_sim_")
+        try:
+            subprocess.run([m.binary("auv_sim"), self.mission, "--out", sim_out, "--quiet"], check=True, timeout=120)
+            with open(os.path.join(self.out, "log.csv"), "rb") as a, open(os.path.join(sim_out, "log.csv"), "rb") as b:
+                distributed, single = a.read(), b.read()
+            self.assertGreater(len(distributed), 100000)
+            self.assertEqual(distributed, single)
+        finally:
+            shutil.rmtree(sim_out, ignore_errors=True)
+
+
+class Waypoints(WaypointMission, unittest.TestCase):
+    mission = "waypoints"
+
+
+class WaypointsInCurrent(WaypointMission, unittest.TestCase):
+    mission = "waypoints_current"
+
+    def test_the_current_pushes_the_vehicle_off_the_legs(self):
+        # 1 m/s across the legs: pure pursuit of the waypoints bends the track (paper: MSE ~800 m^2),
+        # far more than without current (< 1 m^2 here); the current is really applied.
+        self.assertGreater(self.metrics["cross_track_mse_m2"], 50.0)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=m.parse_args(sys.argv))
