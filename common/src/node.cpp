@@ -33,6 +33,9 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   }
   s.dds.domain_id = static_cast<int>(cli.integer_or("domain", default_domain, 0, 232));
   s.dds.qos_file = cli.value_or("qos", "");
+  const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
+  s.dds.participant_profile =
+      cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;

@@ -5,9 +5,13 @@
   tuned here without rebuilding. Loaded explicitly by each process (option - -qos, or the environment
   variable FASTRTPS_DEFAULT_PROFILES_FILE, else this file).
 
-  This default keeps DDS on this host: no builtin transports (they multicast discovery on every
-  interface), only shared memory and UDPv4 bound to 127.0.0.1. Multi-host layouts are opt-in:
-  auv_qos_network.xml and auv_qos_discovery_server.xml.
+  The default participant profile, auv_participant, keeps DDS on this host: no builtin transports
+  (they multicast discovery on every interface), only shared memory and UDPv4 bound to 127.0.0.1.
+  Several hosts (containers, network namespaces, a vehicle and a shore PC) are opt-in: select the
+  participant profile auv_participant_network (option - -participant-profile, or the environment
+  variable AUV_PARTICIPANT_PROFILE). It uses UDPv4 on every interface of the host and multicast
+  discovery, and no shared memory: processes in different containers or network namespaces may
+  share /dev/shm, which would otherwise carry the data around the network under test.
 
   Timing is chosen for the 2 Hz loop (T = 0.5 s):
   - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes;
@@ -31,6 +35,10 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>auv_udp_any</transport_id>
+        <type>UDPv4</type>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -57,6 +65,22 @@
               <udpv4><address>127.0.0.1</address></udpv4>
             </locator>
           </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Opt-in, several hosts: UDPv4 on every interface, multicast discovery, no shared memory. -->
+    <participant profile_name="auv_participant_network">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>auv_udp_any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
         </builtin>
       </rtps>
     </participant>

@@ -18,6 +18,8 @@ auv_integration_test(BridgeSwap test_bridge_swap.py 64)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
 add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
+# Several hosts: each process in its own network namespace, opt-in network QoS profile (needs root).
+auv_integration_test(MultiHostNetns test_multihost_netns.py 67)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
 add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)
