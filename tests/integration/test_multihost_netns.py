@@ -20,8 +20,25 @@ def ip(*args):
     subprocess.run(["ip", *args], check=True, capture_output=True, text=True, timeout=30)
 
 
-@unittest.skipUnless(os.geteuid() == 0, "needs root to create network namespaces (ip netns)")
-@unittest.skipUnless(shutil.which("ip"), "needs iproute2 (ip)")
+def netns_unavailable():
+    """Why network namespaces cannot be made here (None when they can): root is not enough inside an
+    unprivileged container."""
+    if os.geteuid() != 0:
+        return "needs root to create network namespaces (ip netns)"
+    if not shutil.which("ip"):
+        return "needs iproute2 (ip)"
+    probe = f"auvprobe{os.getpid()}"
+    made = subprocess.run(["ip", "netns", "add", probe], capture_output=True, text=True, timeout=30)
+    if made.returncode != 0:
+        return "cannot create a network namespace here: " + made.stderr.strip()
+    subprocess.run(["ip", "netns", "del", probe], capture_output=True, timeout=30)
+    return None
+
+
+UNAVAILABLE = netns_unavailable()
+
+
+@unittest.skipIf(UNAVAILABLE, UNAVAILABLE)
 class MultiHostOverNetworkNamespaces(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
