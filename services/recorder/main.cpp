@@ -32,7 +32,10 @@ auv::ProgramInfo program_info() {
       "row per tick, every field, SI units), DIR/timing.csv (wall-clock receive and solve times),\n"
       "DIR/metrics.json (rewritten every second and at the end, atomically) and DIR/mission.yaml\n"
       "(the mission flown). Rows are flushed as they are written: a killed run keeps every tick it\n"
-      "had. A row is written once its tick is final: the next tick's state is in, or it is the last.\n"
+      "had. A row is written once its tick is final: the next tick's state is in, or it is the last;\n"
+      "a tick still missing samples (or holding a failsafe command) 1 s after the next state is\n"
+      "written as it is, the samples that never came NaN and flagged in the column missing\n"
+      "(1 contact, 2 reference, 4 rudder).\n"
       "A tick still incomplete when 50 later ticks (or the last one) are complete is skipped and counted\n"
       "(incomplete_ticks). Exits 0 after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
       "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
@@ -54,6 +57,10 @@ auv::ProgramInfo program_info() {
 
 constexpr int kExitStopped = 3;
 constexpr std::uint64_t kSkipAfter = 50;  // later complete ticks before an incomplete one is skipped
+// How long after the next tick's state a provisional tick is written as it is. Samples of different
+// writers are not ordered: the MPC's rudder(k) may reach us after the plant's state(k+1). They are
+// milliseconds apart; a process that is down is much longer away.
+constexpr auto kGrace = std::chrono::seconds(1);
 
 struct Pending {
   std::optional<auv::msg::VehicleState> state;
@@ -61,7 +68,10 @@ struct Pending {
   std::optional<auv::msg::HeadingReference> ref;
   std::optional<auv::msg::RudderCommand> rudder;
   auv::recorder::TickTiming timing;
+  Clock::time_point state_arrival{};
   bool complete() const { return state && contact && ref && rudder; }
+  // Still waiting for something: a sample, or the real answer behind a failsafe command.
+  bool provisional() const { return !complete() || rudder->failsafe(); }
 };
 
 }  // namespace
@@ -112,7 +122,13 @@ int main(int argc, char** argv) {
         return &pending[seq];
       };
       while (auto m = state_reader.take())
-        if (auto* p = slot(m->seq())) { if (!p->state) p->timing.state_rx_ns = now_ns; p->state = *m; }
+        if (auto* p = slot(m->seq())) {
+          if (!p->state) {
+            p->timing.state_rx_ns = now_ns;
+            p->state_arrival = Clock::now();
+          }
+          p->state = *m;
+        }
       while (auto m = target_reader.take())
         if (auto* p = slot(m->seq())) p->contact = *m;
       while (auto m = ref_reader.take())
@@ -127,12 +143,21 @@ int main(int argc, char** argv) {
       while (next && !completed) {
         auto it = pending.find(*next);
         // A tick is final once the plant has moved on (the next state is in) or it is the last:
-        // until then a failsafe rudder may still be replaced by the real answer.
+        // until then a failsafe rudder may still be replaced by the real answer. A tick the plant
+        // left without some of its samples (a process was down) is written with what is there.
         const auto following = pending.find(*next + 1);
-        const bool final_tick = it != pending.end() && it->second.ref && it->second.ref->mission_complete();
-        const bool moved_on = following != pending.end() && following->second.state;
-        if (it != pending.end() && it->second.complete() && (final_tick || moved_on)) {
-          auv::recorder::TickRecord t{*it->second.state, *it->second.contact, *it->second.ref, *it->second.rudder};
+        const bool final_tick = it != pending.end() && it->second.complete() && it->second.ref->mission_complete();
+        const bool moved_on = following != pending.end() && following->second.state &&
+                              (!it->second.provisional() || Clock::now() - following->second.state_arrival >= kGrace);
+        if (it != pending.end() && it->second.state && (final_tick || moved_on)) {
+          const Pending& p = it->second;
+          auv::recorder::TickRecord t;
+          t.state = *p.state;
+          t.contact = p.contact ? *p.contact : auv::recorder::missing_contact(t.state);
+          t.ref = p.ref ? *p.ref : auv::recorder::missing_ref(t.state);
+          t.rudder = p.rudder ? *p.rudder : auv::recorder::missing_rudder(t.state);
+          t.missing = (p.contact ? 0 : auv::recorder::kMissingContact) | (p.ref ? 0 : auv::recorder::kMissingRef) |
+                      (p.rudder ? 0 : auv::recorder::kMissingRudder);
           it->second.timing.solve_time_us = t.rudder.solve_time_us();
           log.write(t, it->second.timing);
           last = t;

@@ -22,12 +22,58 @@ double percentile(std::vector<double> v, double p) {
   return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
+namespace {
+template <typename Msg>
+Msg stamped_like(const msg::VehicleState& s) {
+  Msg m;
+  m.vehicle_id(s.vehicle_id());
+  m.seq(s.seq());
+  m.stamp(s.stamp());
+  return m;
+}
+}  // namespace
+
+msg::TargetContact missing_contact(const msg::VehicleState& s) {
+  auto c = stamped_like<msg::TargetContact>(s);
+  const double nan = std::nan("");
+  c.x(nan);
+  c.y(nan);
+  c.range(nan);
+  c.bearing(nan);
+  c.valid(false);
+  return c;
+}
+
+msg::HeadingReference missing_ref(const msg::VehicleState& s) {
+  auto r = stamped_like<msg::HeadingReference>(s);
+  const double nan = std::nan("");
+  r.psi_ref(nan);
+  r.mode(msg::MODE_HOLD);
+  r.los_angle(nan);
+  r.waypoint_index(-1);
+  r.cross_track_error(nan);
+  return r;
+}
+
+msg::RudderCommand missing_rudder(const msg::VehicleState& s) {
+  auto u = stamped_like<msg::RudderCommand>(s);
+  const double nan = std::nan("");
+  u.delta(nan);
+  u.cost(nan);
+  u.optimal_cost(nan);
+  u.solve_time_us(nan);
+  u.failsafe(true);
+  return u;
+}
+
 Metrics::Metrics(const MissionConfig& mission) : mission_(mission) {}
 
 void Metrics::add(const TickRecord& t, const TickTiming& timing) {
   ++ticks_;
   last_stamp_ = t.state.stamp();
+  if (t.missing) ++rows_with_missing_;
   if (t.rudder.failsafe() || (t.state.status() & msg::STATUS_FAILSAFE_RUDDER)) ++failsafe_ticks_;
+  if (t.missing & kMissingRudder) return;  // nothing commanded, nothing to average
   rudder_deg_.push_back(rad2deg(t.rudder.delta()));
   if (timing.solve_time_us > 0) solve_us_.push_back(timing.solve_time_us);
   if (std::isfinite(t.rudder.optimal_cost()) && t.rudder.optimal_cost() > 1e-12 &&
@@ -87,6 +133,7 @@ Summary Metrics::summary() const {
   s.ratio_p99 = percentile(ratio_, 99);
   s.solve_us_p50 = percentile(solve_us_, 50);
   s.failsafe_ticks = failsafe_ticks_;
+  s.rows_with_missing = rows_with_missing_;
   return s;
 }
 
@@ -98,7 +145,9 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
     << "  \"mission\": \"" << mission_.name << "\",\n"
     << "  \"ticks\": " << ticks_ << ",\n"
     << "  \"completed\": " << (completed ? "true" : "false") << ",\n"
-    << "  \"incomplete_ticks\": " << incomplete_ticks << ",\n"
+    << "  \"incomplete_ticks\": " << incomplete_ticks + rows_with_missing_ << ",\n"
+    << "  \"ticks_missing_samples\": " << rows_with_missing_ << ",\n"
+    << "  \"ticks_skipped\": " << incomplete_ticks << ",\n"
     << "  \"mission_time_s\": " << num(ticks_ ? last_stamp_ + mission_.sample_period_s : 0.0) << ",\n"
     << "  \"sample_period_s\": " << num(mission_.sample_period_s) << ",\n"
     << "  \"guidance_law\": \"" << to_string(mission_.guidance.law) << "\",\n"
@@ -141,7 +190,7 @@ const char* MissionLog::header() {
   return "seq,stamp_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,p_radps,phi_rad,rudder_rad,status,"
          "target_x_m,target_y_m,target_valid,target_range_m,target_bearing_rad,"
          "psi_ref_rad,mode,los_angle_rad,waypoint_index,waypoints_reached,cross_track_error_m,"
-         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe";
+         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe,missing";
 }
 
 MissionLog::MissionLog(const MissionConfig& mission, const std::string& out_dir)
@@ -171,13 +220,13 @@ void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
                "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u,"
                "%.17g,%.17g,%d,%.17g,%.17g,"
                "%.17g,%u,%.17g,%d,%u,%.17g,"
-               "%d,%.17g,%u,%.17g,%.17g,%d\n",
+               "%d,%.17g,%u,%.17g,%.17g,%d,%u\n",
                static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(),
                s.v(), s.r(), s.p(), s.phi(), s.rudder(), s.status(), c.x(), c.y(),
                c.valid() ? 1 : 0, c.range(), c.bearing(), r.psi_ref(), r.mode(), r.los_angle(),
                r.waypoint_index(), r.waypoints_reached(), r.cross_track_error(),
                r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(), u.optimal_cost(),
-               u.failsafe() ? 1 : 0);
+               u.failsafe() ? 1 : 0, t.missing);
   std::fprintf(timing_, "%llu,%.3f,%lld,%lld\n", static_cast<unsigned long long>(s.seq()),
                timing.solve_time_us, static_cast<long long>(timing.state_rx_ns),
                static_cast<long long>(timing.rudder_rx_ns));

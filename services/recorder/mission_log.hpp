@@ -13,12 +13,24 @@
 
 namespace auv::recorder {
 
+// Bits of TickRecord::missing: samples of the tick that never arrived (the row then carries NaN for
+// their values). The plant moved on without them: a process was down, or a sample was lost.
+constexpr std::uint32_t kMissingContact = 1;
+constexpr std::uint32_t kMissingRef = 2;
+constexpr std::uint32_t kMissingRudder = 4;
+
 struct TickRecord {
   msg::VehicleState state;
   msg::TargetContact contact;
   msg::HeadingReference ref;
   msg::RudderCommand rudder;
+  std::uint32_t missing = 0;
 };
+
+// Placeholders for samples that never arrived: NaN values, so nothing reads as a real measurement.
+msg::TargetContact missing_contact(const msg::VehicleState& s);
+msg::HeadingReference missing_ref(const msg::VehicleState& s);
+msg::RudderCommand missing_rudder(const msg::VehicleState& s);
 
 // Wall-clock facts of one tick, in CLOCK_MONOTONIC ns (0 when unknown).
 struct TickTiming {
@@ -37,6 +49,7 @@ struct Summary {
   double ratio_p50 = 0, ratio_p99 = 0;
   double solve_us_p50 = 0;
   std::uint64_t failsafe_ticks = 0;
+  std::uint64_t rows_with_missing = 0;
 };
 
 // The figures of metrics.json, accumulated tick by tick. Pure computation.
@@ -53,6 +66,7 @@ class Metrics {
   MissionConfig mission_;
   std::uint64_t ticks_ = 0;
   std::uint64_t failsafe_ticks_ = 0;
+  std::uint64_t rows_with_missing_ = 0;
   std::vector<double> rudder_deg_, solve_us_, ratio_, xte2_, offset_;
   std::uint32_t waypoints_reached_ = 0;
   std::vector<double> accept_distance_m_;
