@@ -16,13 +16,7 @@ std::vector<CliOption> node_cli_options() {
 
 NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   NodeSetup s;
-  const std::string path = resolve_mission_path(cli, cli.positional().at(0));
-  try {
-    s.mission = load_mission(path);
-  } catch (const ConfigError& e) {
-    std::cerr << program << ": configuration error: " << e.what() << "\n";
-    std::exit(kExitConfigError);
-  }
+  s.mission = load_mission_or_exit(cli, program);
   const char* env_domain = std::getenv("AUV_DOMAIN_ID");
   long default_domain = 0;
   if (env_domain && *env_domain) {

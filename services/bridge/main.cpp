@@ -58,7 +58,7 @@ auv::ProgramInfo program_info() {
   p.options.insert(p.options.begin(),
                    {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                     {"device", "TTY", "serial link: the tty to open instead of link.serial.bridge_device"},
-                    {"clock", "MODE", "lockstep or realtime (default: the mission's mission.clock)"}});
+                    auv::clock_cli_option()});
   return p;
 }
 
@@ -133,11 +133,7 @@ int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   auv::NodeSetup setup = auv::setup_node(cli, info.name);
-  if (auto c = cli.value("clock")) {
-    if (*c == "lockstep") setup.mission.clock = auv::ClockMode::kLockstep;
-    else if (*c == "realtime") setup.mission.clock = auv::ClockMode::kRealtime;
-    else cli.usage_error("--clock expects lockstep or realtime, got '" + *c + "'");
-  }
+  auv::apply_clock_option(cli, setup.mission);
   auv::link::LinkConfig link;
   try {
     link = auv::link::load_link_config(auv::link::resolve_link_path(cli.value_or("link", "udp")));

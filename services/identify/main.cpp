@@ -171,15 +171,7 @@ int main(int argc, char** argv) {
   if (const auto s = cli.value("structure"); s && !id::parse_structure(*s, &structure))
     cli.usage_error("option --structure expects full or yaw-rate, got '" + *s + "'");
 
-  const std::string mission_arg = cli.positional()[0];
-  const std::string mission_path = auv::resolve_mission_path(cli, mission_arg);
-  auv::MissionConfig mission;
-  try {
-    mission = auv::load_mission(mission_path);
-  } catch (const auv::ConfigError& e) {
-    std::cerr << "auv_identify: configuration error: " << e.what() << "\n";
-    return auv::kExitConfigError;
-  }
+  const auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
   const double amplitude_deg = parse_amplitude(cli, rad2deg(mission.vehicle.rudder_limit_rad));
   const double amplitude = auv::deg2rad(amplitude_deg);
   const double T = mission.sample_period_s;

@@ -40,7 +40,7 @@ auv::ProgramInfo program_info() {
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();
   p.options.insert(p.options.begin(),
-                   {"clock", "MODE", "lockstep or realtime (default: the mission's mission.clock)"});
+                   auv::clock_cli_option());
   return p;
 }
 
@@ -50,11 +50,7 @@ int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   auv::NodeSetup setup = auv::setup_node(cli, info.name);
-  if (auto c = cli.value("clock")) {
-    if (*c == "lockstep") setup.mission.clock = auv::ClockMode::kLockstep;
-    else if (*c == "realtime") setup.mission.clock = auv::ClockMode::kRealtime;
-    else cli.usage_error("--clock expects lockstep or realtime, got '" + *c + "'");
-  }
+  auv::apply_clock_option(cli, setup.mission);
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);

@@ -113,14 +113,7 @@ std::vector<double> parse_values(const auv::CommandLine& cli, const std::string&
 int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
-  const std::string mission_path = auv::resolve_mission_path(cli, cli.positional()[0]);
-  auv::MissionConfig mission;
-  try {
-    mission = auv::load_mission(mission_path);
-  } catch (const auv::ConfigError& e) {
-    std::cerr << "auv_sim: configuration error: " << e.what() << "\n";
-    return auv::kExitConfigError;
-  }
+  auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
   mission.mpc.ga.seed = static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
   mkdir("results", 0755);

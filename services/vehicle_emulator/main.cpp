@@ -49,7 +49,7 @@ auv::ProgramInfo program_info() {
               auv::link::example_link_yaml();
   p.options = {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                {"device", "TTY", "serial link: the tty to open instead of link.serial.vehicle_device"},
-               {"clock", "MODE", "lockstep or realtime (default: the mission's mission.clock)"}};
+               auv::clock_cli_option()};
   return p;
 }
 
@@ -58,21 +58,15 @@ auv::ProgramInfo program_info() {
 int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
-  const std::string mission_path = auv::resolve_mission_path(cli, cli.positional()[0]);
-  auv::MissionConfig mission;
+  auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
   auv::link::LinkConfig link;
   try {
-    mission = auv::load_mission(mission_path);
     link = auv::link::load_link_config(auv::link::resolve_link_path(cli.value_or("link", "udp")));
   } catch (const auv::ConfigError& e) {
     std::cerr << info.name << ": configuration error: " << e.what() << "\n";
     return auv::kExitConfigError;
   }
-  if (auto c = cli.value("clock")) {
-    if (*c == "lockstep") mission.clock = auv::ClockMode::kLockstep;
-    else if (*c == "realtime") mission.clock = auv::ClockMode::kRealtime;
-    else cli.usage_error("--clock expects lockstep or realtime, got '" + *c + "'");
-  }
+  auv::apply_clock_option(cli, mission);
   if (auto d = cli.value("device")) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.vehicle_device = *d;

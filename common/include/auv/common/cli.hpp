@@ -56,6 +56,15 @@ class CommandLine {
 // config/missions/<name>.yaml of the repository. Exits with a usage error when nothing is found.
 std::string resolve_mission_path(const CommandLine& cli, const std::string& name_or_path);
 
+// The mission named by the first positional argument, loaded strictly; on a bad file, prints the
+// file, key and reason and exits with kExitConfigError (before any DDS entity exists).
+struct MissionConfig;
+MissionConfig load_mission_or_exit(const CommandLine& cli, const std::string& program);
+
+// The option --clock lockstep|realtime (for the vehicle-side programs), applied over the mission's.
+CliOption clock_cli_option();
+void apply_clock_option(const CommandLine& cli, MissionConfig& mission);
+
 // The annotated default mission file, embedded at build time (for --example).
 const char* example_mission_yaml();
 
