@@ -37,7 +37,8 @@ auv::ProgramInfo program_info() {
       "written as it is, the samples that never came NaN and flagged in the column missing\n"
       "(1 contact, 2 reference, 4 rudder).\n"
       "A tick still incomplete when 50 later ticks (or the last one) are complete is skipped and counted\n"
-      "(incomplete_ticks). Exits 0 after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
+      "(ticks_skipped; incomplete_ticks counts those and the rows with missing samples). Exits 0\n"
+      "after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
       "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
       "The progress line (--progress) goes to stderr, everything else to stdout.";
   p.interface =
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
 
     std::map<std::uint64_t, Pending> pending;
     std::optional<std::uint64_t> next;  // next seq to write
-    std::uint64_t incomplete = 0;
+    std::uint64_t skipped = 0;  // ticks never written (no state, or abandoned)
     bool completed = false;
     auto last_metrics = Clock::now(), last_progress = Clock::now() - 1s;
     auv::recorder::TickRecord last{};
@@ -146,7 +147,9 @@ int main(int argc, char** argv) {
         // until then a failsafe rudder may still be replaced by the real answer. A tick the plant
         // left without some of its samples (a process was down) is written with what is there.
         const auto following = pending.find(*next + 1);
-        const bool final_tick = it != pending.end() && it->second.complete() && it->second.ref->mission_complete();
+        const bool final_tick = it != pending.end() && it->second.state && it->second.ref &&
+                                it->second.ref->mission_complete() &&
+                                (!it->second.provisional() || Clock::now() - it->second.state_arrival >= kGrace);
         const bool moved_on = following != pending.end() && following->second.state &&
                               (!it->second.provisional() || Clock::now() - following->second.state_arrival >= kGrace);
         if (it != pending.end() && it->second.state && (final_tick || moved_on)) {
@@ -179,7 +182,7 @@ int main(int argc, char** argv) {
         if (later_complete < kSkipAfter && !end_is_in) break;
         std::cout << "auv_recorder: tick " << *next << " never completed; skipped" << std::endl;
         if (it != pending.end()) pending.erase(it);
-        ++incomplete;
+        ++skipped;
         ++*next;
       }
 
@@ -193,11 +196,11 @@ int main(int argc, char** argv) {
         last_progress = now;
       }
       if (now - last_metrics > 1s) {
-        log.write_metrics(false, incomplete);
+        log.write_metrics(false, skipped);
         last_metrics = now;
       }
     }
-    log.write_metrics(completed, incomplete);
+    log.write_metrics(completed, skipped);
     if (progress) std::fprintf(stderr, "\n");
     std::cout << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out
               << (completed ? " (mission complete)" : " (stopped before the end)") << std::endl;

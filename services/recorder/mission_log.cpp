@@ -137,7 +137,7 @@ Summary Metrics::summary() const {
   return s;
 }
 
-std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const {
+std::string Metrics::json(bool completed, std::uint64_t skipped_ticks) const {
   const Summary sum = summary();
   std::ostringstream o;
   const bool cable = mission_.guidance.law != GuidanceLaw::kWaypoints;
@@ -145,9 +145,9 @@ std::string Metrics::json(bool completed, std::uint64_t incomplete_ticks) const 
     << "  \"mission\": \"" << mission_.name << "\",\n"
     << "  \"ticks\": " << ticks_ << ",\n"
     << "  \"completed\": " << (completed ? "true" : "false") << ",\n"
-    << "  \"incomplete_ticks\": " << incomplete_ticks + rows_with_missing_ << ",\n"
+    << "  \"incomplete_ticks\": " << skipped_ticks + rows_with_missing_ << ",\n"
     << "  \"ticks_missing_samples\": " << rows_with_missing_ << ",\n"
-    << "  \"ticks_skipped\": " << incomplete_ticks << ",\n"
+    << "  \"ticks_skipped\": " << skipped_ticks << ",\n"
     << "  \"mission_time_s\": " << num(ticks_ ? last_stamp_ + mission_.sample_period_s : 0.0) << ",\n"
     << "  \"sample_period_s\": " << num(mission_.sample_period_s) << ",\n"
     << "  \"guidance_law\": \"" << to_string(mission_.guidance.law) << "\",\n"
@@ -235,8 +235,8 @@ void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
   metrics_.add(t, timing);
 }
 
-void MissionLog::write_metrics(bool completed, std::uint64_t incomplete_ticks) {
-  write_file_atomically(dir_ + "/metrics.json", metrics_.json(completed, incomplete_ticks));
+void MissionLog::write_metrics(bool completed, std::uint64_t skipped_ticks) {
+  write_file_atomically(dir_ + "/metrics.json", metrics_.json(completed, skipped_ticks));
 }
 
 }  // namespace auv::recorder

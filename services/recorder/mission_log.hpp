@@ -59,7 +59,7 @@ class Metrics {
   void add(const TickRecord& t, const TickTiming& timing);
   Summary summary() const;
   // The JSON document (SI units unless the key says otherwise).
-  std::string json(bool completed, std::uint64_t incomplete_ticks) const;
+  std::string json(bool completed, std::uint64_t skipped_ticks) const;
   std::uint64_t ticks() const { return ticks_; }
 
  private:
@@ -86,7 +86,7 @@ class MissionLog {
   // Appends a row to each file and flushes, so that a killed run keeps every tick written.
   void write(const TickRecord& t, const TickTiming& timing);
   // Writes metrics.json atomically (called periodically and at the end).
-  void write_metrics(bool completed, std::uint64_t incomplete_ticks);
+  void write_metrics(bool completed, std::uint64_t skipped_ticks);
   const Metrics& metrics() const { return metrics_; }
 
   static const char* header();
