@@ -2,6 +2,7 @@
 # Installs the Debian packages this project builds and runs with, only those that are missing.
 # Safe to call on every build: when everything is present it does nothing and prints nothing.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; echo "Usage: scripts/bootstrap.sh"; exit 0 ;; esac
 
 PACKAGES=(
   build-essential cmake pkg-config

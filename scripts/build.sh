@@ -3,6 +3,7 @@
 # Usage: scripts/build.sh [BUILD_DIR]     (default: build/ in the repository)
 # Called by run_mission.sh, test.sh and bench.sh; prints the compiler output only when it fails.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; -*) echo "build: unknown option $1" >&2; exit 2 ;; esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
 
