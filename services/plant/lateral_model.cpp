@@ -37,9 +37,14 @@ LateralModel build_lateral_model(const VehicleParams& veh, double U) {
           0, 1, 0, 0, 0,
           Kuv * U, (Kur + mzg) * U, 0, Kup * U, -mgbg,
           0, 0, 0, 1, 0;
-  // The published derivatives are those of the whole steering set; each of the N surfaces driven by
-  // the one command gives 1/N of it, so the column of the command is their sum.
-  lm.G << Yuud * U * U, Nuud * U * U, 0, Kuud * U * U, 0;
+  // The paper steers with the upper and lower bow canards, both driven by one command. The published
+  // derivatives are those of the whole steering set: each of the N surfaces gives 1/N of them.
+  const int n = veh.steering_surfaces;
+  Vector5 whole;
+  whole << Yuud * U * U, Nuud * U * U, 0, Kuud * U * U, 0;
+  lm.G_surfaces = (whole / n).replicate(1, n);
+  lm.surfaces_per_command = Eigen::VectorXd::Ones(n);
+  lm.G = lm.G_surfaces * lm.surfaces_per_command;
   const Eigen::FullPivLU<Matrix5> lu(lm.E);
   if (!lu.isInvertible()) throw std::invalid_argument("the mass matrix E of " + veh.name + " is singular");
   lm.A = lu.solve(lm.F);

@@ -195,3 +195,14 @@ TEST(RudderFailsafe, HoldsOneTickThenNeutralThenResumes) {
   EXPECT_DOUBLE_EQ(d.command, -0.1);
   EXPECT_FALSE(d.failsafe);
 }
+
+TEST(LateralModel, BothCanardsAreDrivenByTheOneCommand) {
+  // Two surfaces, each half of the published derivative; one command deflects both.
+  const VehicleParams v = mission().vehicle;
+  ASSERT_EQ(v.steering_surfaces, 2);
+  const LateralModel m = build_lateral_model(v, 1.5);
+  ASSERT_EQ(m.G_surfaces.cols(), 2);
+  EXPECT_NEAR(m.G_surfaces(1, 0), 0.5 * m.G(1), 1e-9);
+  EXPECT_NEAR(m.G_surfaces(1, 1), 0.5 * m.G(1), 1e-9);
+  EXPECT_NEAR(m.G(1), -991.89 * 1.5 * 1.5, 0.05 * 2.25);
+}
