@@ -28,6 +28,10 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
 
+if(AUV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(AUV_BUILD_TESTS)
   enable_testing()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

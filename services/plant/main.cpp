@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "auv/common/angles.hpp"
 #include "auv/common/node.hpp"
@@ -41,6 +43,8 @@ auv::ProgramInfo program_info() {
   p.options = auv::node_cli_options();
   p.options.insert(p.options.begin(),
                    auv::clock_cli_option());
+  p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
+                                         "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
   return p;
 }
 
@@ -52,6 +56,14 @@ int main(int argc, char** argv) {
   auv::NodeSetup setup = auv::setup_node(cli, info.name);
   auv::apply_clock_option(cli, setup.mission);
   const auv::MissionConfig& mission = setup.mission;
+  // --timing: when state(k) was first published and when rudder(k) was taken (benchmarks only).
+  const std::optional<std::string> timing_file = cli.value("timing");
+  struct TickTimes {
+    std::uint64_t seq;
+    std::int64_t state_pub_ns, rudder_rx_ns;
+  };
+  std::vector<TickTimes> timing;
+  if (timing_file) timing.reserve(mission.ticks);
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
   try {
@@ -82,6 +94,7 @@ int main(int argc, char** argv) {
       ack_window.before_tick(state_writer, plant.seq());
       const auv::msg::VehicleState state = plant.state();
       const auv::msg::TargetContact contact = plant.contact();
+      if (timing_file) timing.push_back({plant.seq(), auv::monotonic_ns(), 0});
       state_writer.write(state);
       target_writer.write(contact);
 
@@ -98,7 +111,10 @@ int main(int argc, char** argv) {
           if (plant.accept(*m)) cmd = *m;
           else if (m->seq() == plant.seq()) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
         }
-        if (cmd) break;
+        if (cmd) {
+          if (timing_file) timing.back().rudder_rx_ns = auv::monotonic_ns();
+          break;
+        }
         const auto t = Clock::now();
         if (t >= until) break;
         if (!realtime && t >= resend_at) {
@@ -117,6 +133,12 @@ int main(int argc, char** argv) {
               << rudder_reader.deadline_misses() << " rudder deadline misses";
     if (realtime) std::cerr << ", max tick lateness " << clock.max_lateness_ns() / 1000 << " us";
     std::cerr << std::endl;
+    if (timing_file) {
+      std::string csv = "seq,state_pub_mono_ns,rudder_rx_mono_ns\n";
+      for (const TickTimes& t : timing)
+        csv += std::to_string(t.seq) + "," + std::to_string(t.state_pub_ns) + "," + std::to_string(t.rudder_rx_ns) + "\n";
+      auv::write_file_atomically(*timing_file, csv);
+    }
     // Stay on the bus until stopped, so readers keep the last state and the run ends cleanly.
     while (!auv::stop_requested()) signal.wait_until(Clock::now() + 100ms);
     return auv::kExitOk;

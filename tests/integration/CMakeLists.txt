@@ -27,5 +27,9 @@ add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files
 set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
+# scripts/bench.sh --quick yields every figure, as numbers with baselines and ratios (no speed is
+# asserted); the bench takes nine domains from the one given, here 90..98.
+auv_integration_test(BenchSmoke test_bench_smoke.py 90)
+set_tests_properties(BenchSmoke PROPERTIES LABELS "integration;bench")
 add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)
 set_tests_properties(PlotMission PROPERTIES LABELS integration TIMEOUT 300)

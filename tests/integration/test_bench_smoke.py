@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Smoke test of the benchmark suite: `scripts/bench.sh --quick` runs to the end and produces every
+figure it promises, as numbers, each with its baseline and ratio. Speeds are never asserted here:
+a benchmark is not a timed test (targets are judged from a full run, see README "Benchmarks").
+
+    /usr/bin/python3 tests/integration/test_bench_smoke.py --build-dir DIR [--domain N] [unittest args]
+
+The bench uses nine DDS domains from N on (N..N+8)."""
+import glob
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import unittest
+
+import missions as m
+
+BENCH = os.path.join(m.ROOT, "scripts", "bench.sh")
+KEYS = ["ga_step_us_p50", "ga_warm_step_us_p50", "qp_step_us_p50", "floor_shm_us_p99",
+        "floor_udp_us_p99", "loop_us_p50", "loop_us_p99", "lockstep_ticks_per_s", "sim_ticks_per_s",
+        "realtime_jitter_us_p99", "deadline_misses", "startup_s", "rss_mb_max"]
+
+
+def is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+class BenchSmoke(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_bench_")
+        cls.out = os.path.join(cls.dir, "bench")
+        cls.bench = subprocess.run([BENCH, "--quick", "--no-build", "--build-dir", m.Context.build_dir,
+                                  "--out", cls.out, "--domain", str(m.Context.domain)],
+                                 capture_output=True, text=True, timeout=500)
+        cls.result = None
+        latest = os.path.join(cls.out, "latest.json")
+        if os.path.exists(latest):
+            with open(latest) as f:
+                cls.result = json.load(f)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_runs_to_the_end(self):
+        self.assertEqual(self.bench.returncode, 0, self.bench.stderr[-3000:])
+
+    def test_every_key_is_a_number(self):
+        self.assertIsNotNone(self.result, "no latest.json: " + self.bench.stderr[-3000:])
+        for k in KEYS:
+            self.assertIn(k, self.result)
+            self.assertTrue(is_number(self.result[k]), f"{k} = {self.result[k]!r}")
+
+    def test_every_figure_has_a_baseline_and_a_ratio(self):
+        self.assertIsNotNone(self.result, "no latest.json")
+        figures = {f["key"]: f for f in self.result["figures"]}
+        for k in KEYS:
+            self.assertIn(k, figures)
+        for key, f in figures.items():
+            self.assertTrue(is_number(f["value"]), key)
+            self.assertTrue(is_number(f["baseline"]), key)
+            self.assertIn("ratio", f, key)
+            if f["baseline"]:
+                self.assertTrue(is_number(f["ratio"]), key)
+                self.assertAlmostEqual(f["ratio"], f["value"] / f["baseline"], delta=1e-9 * abs(f["ratio"]) + 1e-12)
+
+    def test_the_table_is_printed_and_written(self):
+        header = re.compile(r"^\| figure \| value \| baseline[^|]*\| ratio \|", re.M)
+        self.assertRegex(self.bench.stdout, header)
+        reports = glob.glob(os.path.join(self.out, "*.md"))
+        self.assertEqual(len(reports), 1, reports)
+        with open(reports[0]) as f:
+            text = f.read()
+        self.assertRegex(text, header)
+        for k in KEYS:
+            self.assertIn(f"(`{k}`)", text)
+
+
+class UdpProfile(unittest.TestCase):
+    """config/qos/auv_qos_udp_only.xml is auv_qos.xml without the shared-memory transport: the UDP
+    floor is measured with the same QoS, and the two files cannot drift apart unseen."""
+
+    def profiles(self, name):
+        with open(os.path.join(m.ROOT, "config", "qos", name)) as f:
+            text = f.read()
+        text = re.sub(r"<!--.*?-->", "", text, flags=re.S)
+        return [ln.strip() for ln in text.splitlines() if ln.strip()]
+
+    def test_differs_only_by_the_shm_transport(self):
+        shm = self.profiles("auv_qos.xml")
+        udp = self.profiles("auv_qos_udp_only.xml")
+        removed = ["<transport_descriptor>", "<transport_id>auv_shm</transport_id>", "<type>SHM</type>",
+                   "</transport_descriptor>", "<transport_id>auv_shm</transport_id>"]
+        for line in removed:
+            shm.remove(line)
+        self.assertEqual(shm, udp)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=m.parse_args(sys.argv))
