@@ -16,6 +16,7 @@ std::vector<CliOption> dds_cli_options() {
   return {
       {"domain", "N", "DDS domain id (default: $AUV_DOMAIN_ID, else 0)"},
       {"qos", "FILE", "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml)"},
+      {"security-dir", "DIR", "DDS-Security credentials from scripts/make_security.sh (default: $AUV_SECURITY_DIR, else none)"},
       {"participant-profile", "NAME", "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else auv_participant: this host only; auv_participant_network: several hosts)"},
   };
 }

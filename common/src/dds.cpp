@@ -1,5 +1,8 @@
 #include "auv/common/dds.hpp"
 
+#include <unistd.h>
+
+#include <climits>
 #include <cstdlib>
 
 #include <fastrtps/log/Log.h>
@@ -40,6 +43,32 @@ void load_profiles_once(const std::string& qos_file) {
   loaded = qos_file;
 }
 
+// PKI-DH authentication, signed governance and permissions, AES-GCM: the builtin plugins. The
+// file URIs must be absolute, which is why they are set here rather than in the committed XML.
+void add_security(eprosima::fastdds::dds::DomainParticipantQos& pqos, const std::string& dir,
+                  const std::string& name) {
+  char* real = realpath(dir.c_str(), nullptr);
+  if (!real) throw DdsError("security folder " + dir + " not found (make it with scripts/make_security.sh)");
+  const std::string base = real;
+  std::free(real);
+  const std::string files[] = {base + "/ca_cert.pem", base + "/" + name + "_cert.pem", base + "/" + name + "_key.pem",
+                               base + "/governance.p7s", base + "/permissions.p7s"};
+  for (const auto& f : files)
+    if (access(f.c_str(), R_OK) != 0) throw DdsError("security: cannot read " + f);
+  auto& props = pqos.properties().properties();
+  auto add = [&](const std::string& key, const std::string& value) { props.emplace_back(key, value); };
+  const std::string uri = "file://";
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", uri + files[0]);
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri + files[1]);
+  add("dds.sec.auth.builtin.PKI-DH.private_key", uri + files[2]);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri + files[0]);
+  add("dds.sec.access.builtin.Access-Permissions.governance", uri + files[3]);
+  add("dds.sec.access.builtin.Access-Permissions.permissions", uri + files[4]);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 void Signal::notify() {
@@ -72,6 +101,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name) {
       ReturnCode_t::RETCODE_OK)
     throw DdsError("participant profile '" + options.participant_profile + "' not found in " + qos);
   pqos.name(name);
+  if (!options.security_dir.empty()) add_security(pqos, options.security_dir, name);
   participant_ = factory->create_participant(options.domain_id, pqos);
   if (!participant_)
     throw DdsError("cannot create the DDS participant '" + name + "' in domain " +

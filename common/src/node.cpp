@@ -27,6 +27,8 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   }
   s.dds.domain_id = static_cast<int>(cli.integer_or("domain", default_domain, 0, 232));
   s.dds.qos_file = cli.value_or("qos", "");
+  const char* env_security = std::getenv("AUV_SECURITY_DIR");
+  s.dds.security_dir = cli.value_or("security-dir", env_security ? env_security : "");
   const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
   s.dds.participant_profile =
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");

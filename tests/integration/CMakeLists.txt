@@ -22,6 +22,8 @@ add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 2
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Several hosts: each process in its own network namespace, opt-in network QoS profile (needs root).
 auv_integration_test(MultiHostNetns test_multihost_netns.py 67)
+# DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
+auv_integration_test(Security test_security.py 69)
 # The docker files parse (no engine needed); skipped without docker-compose.
 add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files.sh)
 set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)

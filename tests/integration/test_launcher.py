@@ -82,6 +82,29 @@ class Launcher(unittest.TestCase):
         self.assertIn("mpc.ga.population", flown.stderr)
         self.assertIn("out of range", flown.stderr)
 
+    def test_more_participants_on_the_domain_do_not_hide_ours(self):
+        # Host-local discovery is unicast to the first participant IDs: four extra participants
+        # (monitors, second recorders) must not push one of the mission's out of reach.
+        env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
+        extra = []
+        for i in range(4):
+            out = os.path.join(self.dir, f"extra{i}")
+            log = open(os.path.join(self.dir, f"extra{i}.log"), "w")
+            extra.append((out, subprocess.Popen([m.binary("auv_recorder"), "cable_tracking_paper", "--out", out],
+                                                env=env, stdout=log, stderr=subprocess.STDOUT)))
+        try:
+            flown = m.run_mission("cable_tracking_paper", self.out, timeout=120)
+            self.assertEqual(flown.returncode, 0, flown.stderr[-2000:])
+            self.assertEqual(m.read_metrics(self.out)["ticks"], 300)
+            for out, p in extra:  # they completed too: everyone heard everyone
+                self.assertEqual(p.wait(timeout=30), 0)
+                self.assertEqual(m.rows_in(os.path.join(out, "log.csv")), 300)
+        finally:
+            for _, p in extra:  # only the processes this test started, by PID
+                if p.poll() is None:
+                    p.kill()
+                    p.wait(timeout=10)
+
     def test_unknown_mission_name_is_exit_code_2(self):
         flown = m.run_mission("no_such_mission", self.out, timeout=60)
         self.assertEqual(flown.returncode, 2)

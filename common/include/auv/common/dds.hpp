@@ -39,6 +39,9 @@ struct DdsOptions {
   int domain_id = 0;
   std::string qos_file;  // empty: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml
   std::string participant_profile = "auv_participant";
+  // DDS-Security credentials (scripts/make_security.sh); empty: no security. The participant's name
+  // selects its identity: <dir>/<name>_cert.pem and _key.pem.
+  std::string security_dir;
 };
 
 // The default QoS file of the repository (config/qos/auv_qos.xml).

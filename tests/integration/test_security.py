@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""DDS-Security (config/security, scripts/make_security.sh): a mission flown with credentials
+completes, while on the same domain a recorder without credentials, and one whose certificate comes
+from another CA, receive nothing; a valid identity without permission for a topic cannot even create
+its reader. Skipped, saying why, without openssl."""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import unittest
+
+import missions as m
+
+MAKE = os.path.join(m.ROOT, "scripts", "make_security.sh")
+
+
+@unittest.skipUnless(shutil.which("openssl"), "needs openssl to make the credentials")
+class SecuredMission(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.spies = {}
+        try:
+            cls.fly_with_spies()
+        except Exception:
+            cls.tearDownClass()  # unittest does not call it when setUpClass fails
+            raise
+
+    @classmethod
+    def fly_with_spies(cls):
+        cls.dir = m.temp_dir("auv_security_")
+        cls.trusted, cls.other_ca = os.path.join(cls.dir, "trusted"), os.path.join(cls.dir, "other_ca")
+        subprocess.run([MAKE, cls.trusted], check=True, capture_output=True, timeout=60)
+        subprocess.run([MAKE, cls.other_ca, "--ca-name", "some other CA"], check=True, capture_output=True, timeout=60)
+        env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
+        env.pop("AUV_SECURITY_DIR", None)
+        for name, creds in (("no_credentials", None), ("other_ca", cls.other_ca)):
+            out = os.path.join(cls.dir, "spy_" + name)
+            cmd = [m.binary("auv_recorder"), "cable_tracking_paper", "--out", out]
+            if creds:
+                cmd += ["--security-dir", creds]
+            # To a file, not a pipe: Fast DDS logs every refused handshake, and a full pipe would block it.
+            log = open(os.path.join(cls.dir, f"spy_{name}.log"), "w")
+            cls.spies[name] = (out, subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
+        cls.out = os.path.join(cls.dir, "secured")
+        secured_env = dict(env, AUV_SECURITY_DIR=cls.trusted)
+        cls.flown = subprocess.run(m.launcher_command("cable_tracking_paper", cls.out), env=secured_env,
+                                   capture_output=True, text=True, timeout=120)
+        for _, (_, p) in cls.spies.items():  # only the processes this test started, by PID
+            p.send_signal(signal.SIGTERM)
+        for _, (_, p) in cls.spies.items():
+            p.wait(timeout=20)
+        cls.spy_output = {}
+        for n in cls.spies:
+            with open(os.path.join(cls.dir, f"spy_{n}.log")) as f:
+                cls.spy_output[n] = f.read()[-2000:]
+
+    @classmethod
+    def tearDownClass(cls):
+        for _, (_, p) in cls.spies.items():
+            if p.poll() is None:
+                p.kill()
+                p.wait(timeout=10)
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_the_credentialed_mission_completes(self):
+        self.assertEqual(self.flown.returncode, 0, self.flown.stderr[-3000:])
+        metrics = m.read_metrics(self.out)
+        self.assertTrue(metrics["completed"])
+        self.assertEqual(metrics["ticks"], 300)
+
+    def test_a_participant_without_credentials_receives_nothing(self):
+        out, _ = self.spies["no_credentials"]
+        self.assertEqual(m.rows_in(os.path.join(out, "log.csv")), 0, self.spy_output["no_credentials"])
+
+    def test_a_certificate_of_another_ca_receives_nothing(self):
+        out, _ = self.spies["other_ca"]
+        self.assertEqual(m.rows_in(os.path.join(out, "log.csv")), 0, self.spy_output["other_ca"])
+
+    def test_an_identity_without_permission_cannot_read(self):
+        # Guidance's valid identity posing as the recorder: it may read state and target, not the
+        # heading reference or the rudder, so the recorder cannot create its readers.
+        posing = os.path.join(self.dir, "posing")
+        shutil.copytree(self.trusted, posing)
+        for ext in ("_cert.pem", "_key.pem"):
+            shutil.copy(os.path.join(posing, "auv_guidance" + ext), os.path.join(posing, "auv_recorder" + ext))
+        env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain))
+        run = subprocess.run([m.binary("auv_recorder"), "cable_tracking_paper", "--out", os.path.join(self.dir, "posing_out"),
+                              "--security-dir", posing], env=env, capture_output=True, text=True, timeout=60)
+        self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
+        self.assertIn("cannot create the reader of auv/heading_ref", run.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=m.parse_args(sys.argv))
