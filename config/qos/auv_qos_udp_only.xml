@@ -11,9 +11,14 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
+      <!-- Discovery on this host is unicast to the well-known ports of the first participant IDs;
+           Fast DDS probes maxInitialPeersRange of them (default 4), and a fifth participant in the
+           domain (a monitor, a second recorder) would push one of ours out of reach. 32 is room
+           for many, at the cost of a few more initial announcements. -->
       <transport_descriptor>
         <transport_id>auv_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

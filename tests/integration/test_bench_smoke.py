@@ -15,6 +15,7 @@ import shutil
 import subprocess
 import sys
 import unittest
+import xml.etree.ElementTree as ET
 
 import missions as m
 
@@ -84,20 +85,27 @@ class UdpProfile(unittest.TestCase):
     """config/qos/auv_qos_udp_only.xml is auv_qos.xml without the shared-memory transport: the UDP
     floor is measured with the same QoS, and the two files cannot drift apart unseen."""
 
-    def profiles(self, name):
-        with open(os.path.join(m.ROOT, "config", "qos", name)) as f:
-            text = f.read()
-        text = re.sub(r"<!--.*?-->", "", text, flags=re.S)
-        return [ln.strip() for ln in text.splitlines() if ln.strip()]
+    NS = "{http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles}"
+
+    def tree(self, name):
+        return ET.parse(os.path.join(m.ROOT, "config", "qos", name)).getroot()  # comments dropped
+
+    def shape(self, e):
+        return (e.tag, sorted(e.attrib.items()), (e.text or "").strip(), [self.shape(c) for c in e])
 
     def test_differs_only_by_the_shm_transport(self):
-        shm = self.profiles("auv_qos.xml")
-        udp = self.profiles("auv_qos_udp_only.xml")
-        removed = ["<transport_descriptor>", "<transport_id>auv_shm</transport_id>", "<type>SHM</type>",
-                   "</transport_descriptor>", "<transport_id>auv_shm</transport_id>"]
-        for line in removed:
-            shm.remove(line)
-        self.assertEqual(shm, udp)
+        shm, udp = self.tree("auv_qos.xml"), self.tree("auv_qos_udp_only.xml")
+        removed = 0
+        for parent in shm.iter():
+            for child in list(parent):
+                ids = [t.text for t in child.iter(self.NS + "transport_id")]
+                if (child.tag == self.NS + "transport_descriptor" and ids == ["auv_shm"]) or \
+                   (child.tag == self.NS + "transport_id" and child.text == "auv_shm"):
+                    parent.remove(child)
+                    removed += 1
+        self.assertGreaterEqual(removed, 2, "auv_qos.xml has no shared-memory transport any more")
+        self.assertEqual(self.shape(shm), self.shape(udp))
+        self.assertNotIn("auv_shm", ET.tostring(udp, encoding="unicode"))
 
 
 if __name__ == "__main__":
