@@ -2,6 +2,7 @@
 // the target contact of the same tick are in, it publishes that tick's heading reference.
 #include <chrono>
 #include <iostream>
+#include <mutex>
 #include <optional>
 
 #include "auv/common/node.hpp"
@@ -58,8 +59,11 @@ int main(int argc, char** argv) {
     std::optional<auv::msg::VehicleState> state;
     std::optional<auv::msg::TargetContact> contact;
     std::optional<auv::msg::HeadingReference> answered;  // the last reference published
-    while (!auv::stop_requested()) {
-      signal.wait_until(Clock::now() + 100ms);
+    // One step: take what arrived, answer the tick if its inputs are in. Runs in the DDS listener
+    // thread as data arrives (no wake-up of the main thread on the loop's path), or in the main
+    // loop when the listener found the step busy.
+    std::mutex step_mutex;
+    auto step = [&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
         if (!guidance.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf or another vehicle)"); continue; }
@@ -70,15 +74,28 @@ int main(int argc, char** argv) {
         if (!guidance.valid(*c)) { log.warn("target", "rejected a target sample (NaN/inf or another vehicle)"); continue; }
         contact = *c;
       }
-      if (!state) continue;
+      if (!state) return;
       if (answered && answered->seq() == state->seq()) {
         if (fresh_state) ref_writer.write(*answered);  // the plant asks again: same answer
-        continue;
+        return;
       }
       const bool need_contact = guidance.needs_contact();
-      if (need_contact && (!contact || contact->seq() != state->seq())) continue;
+      if (need_contact && (!contact || contact->seq() != state->seq())) return;
       answered = guidance.step(*state, need_contact ? &*contact : nullptr);
       ref_writer.write(*answered);
+    };
+    auto step_in_listener = [&] {
+      std::unique_lock<std::mutex> lock(step_mutex, std::try_to_lock);
+      if (!lock) return false;  // the main loop is stepping: it is woken to step again
+      step();
+      return true;
+    };
+    state_reader.on_data(step_in_listener);
+    target_reader.on_data(step_in_listener);
+    while (!auv::stop_requested()) {
+      signal.wait_until(Clock::now() + 100ms);
+      std::lock_guard<std::mutex> lock(step_mutex);
+      step();
     }
     std::cerr << "auv_guidance: stopped after tick " << (answered ? answered->seq() : 0) << ", "
               << guidance.rejected() << " rejected samples" << std::endl;

@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -185,6 +186,14 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
+  // Work to do in the DDS listener thread when data arrives: a node that answers there saves the
+  // wake-up of its main thread, one context switch per hop. The handler returns false when it could
+  // not do the work (then the Signal wakes the main thread, as without a handler). Set it once.
+  void on_data(std::function<bool()> handler) {
+    handler_ = std::move(handler);
+    has_handler_.store(true, std::memory_order_release);
+  }
+
   // The next unread sample, oldest first; nullopt when there is none.
   std::optional<Msg> take() {
     Msg m;
@@ -204,7 +213,10 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override { signal_.notify(); }
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    if (has_handler_.load(std::memory_order_acquire) && handler_()) return;
+    signal_.notify();
+  }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     matched_ = s.current_count;
@@ -218,6 +230,8 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   }
   Participant& participant_;
   Signal& signal_;
+  std::function<bool()> handler_;
+  std::atomic<bool> has_handler_{false};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint32_t> deadline_misses_{0};

@@ -43,7 +43,7 @@ bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds
 // repair. Realtime never waits on a reader: logging must not hold up control.
 class LockstepAckWindow {
  public:
-  static constexpr std::uint64_t kWindow = 64;
+  static constexpr std::uint64_t kWindow = 500;
   explicit LockstepAckWindow(bool lockstep) : lockstep_(lockstep) {}
   // Call before publishing the first state of tick seq (repeats of the same tick do not wait).
   template <typename Msg>
