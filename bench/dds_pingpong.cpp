@@ -355,6 +355,8 @@ int main(int argc, char** argv) {
   const char* env_domain = std::getenv("AUV_DOMAIN_ID");
   dds.domain_id = static_cast<int>(cli.integer_or("domain", env_domain ? std::atol(env_domain) : 0, 0, 232));
   dds.qos_file = cli.value_or("qos", "");
+  const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
+  dds.participant_profile = cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   const long count = cli.integer_or("count", 2000, 1, 100000000);
   const long warmup = cli.integer_or("warmup", 100, 0, 100000000);
   const std::int64_t period_ns = 1000000LL * cli.integer_or("period-ms", 0, 0, 60000);

@@ -4,7 +4,7 @@ the same run:
 - the cores (Google Benchmark, bench/core_bench.cpp): GA MPC step cold and warm, exact QP step, plant
   and guidance steps, and their floors (the GA's cost evaluations alone, an unconstrained solve);
 - the DDS floor (bench/dds_pingpong.cpp): a ping-pong between two processes on the project's topics
-  and profiles, shared memory then UDP (config/qos/auv_qos_udp_only.xml); then the same through the
+  and profiles, shared memory then UDP (participant profile auv_participant_udp_loopback); then the same through the
   nodes' wake-up path, and a 3-hop chain shaped like the loop;
 - the real processes (as scripts/run_mission.sh starts them, auv_plant with --timing): a 300-tick
   lockstep mission (loop latency, throughput), a longer one (CPU per tick, by difference), one without
@@ -33,7 +33,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 QOS_DEFAULT = os.path.join(ROOT, "config", "qos", "auv_qos.xml")
-QOS_UDP = os.path.join(ROOT, "config", "qos", "auv_qos_udp_only.xml")
+UDP_PROFILE = "auv_participant_udp_loopback"  # config/qos/auv_qos.xml without shared memory
 PERIOD_S = 0.5
 DOMAINS = 9  # DDS domains used, from --domain on: one per phase
 ACK_WINDOW = 64  # auv::LockstepAckWindow::kWindow (common/include/auv/common/node.hpp)
@@ -181,12 +181,12 @@ def core_benchmarks(build, out, quick):
     return res, data.get("context", {})
 
 
-def start_pingpong(run, build, out, domain, label, qos=QOS_DEFAULT, wakeup="listener", hops=2,
+def start_pingpong(run, build, out, domain, label, participant="auv_participant", wakeup="listener", hops=2,
                    count=1000, warmup=100, period_ms=0):
     """Starts pong (and relay) and ping; returns ping and the others."""
     exe = os.path.join(build, "bench", "auv_bench_pingpong")
     env = node_env(domain)
-    common = ["--qos", qos, "--wakeup", wakeup, "--hops", str(hops)]
+    common = ["--qos", QOS_DEFAULT, "--participant-profile", participant, "--wakeup", wakeup, "--hops", str(hops)]
     others = [run.start("pong", [exe, "pong", *common], os.path.join(out, f"{label}_pong.log"), env)]
     if hops == 3:
         others.append(run.start("relay", [exe, "relay", *common], os.path.join(out, f"{label}_relay.log"), env))
@@ -455,7 +455,7 @@ def main(argv):
     cores, gb_context = core_benchmarks(build, work, quick)
     tx0 = tx_packets_off_loopback()
     shm = floor(build, work, d, "floor_shm", count=n_floor, warmup=n_warm)
-    udp = floor(build, work, d + 1, "floor_udp", qos=QOS_UDP, count=n_floor, warmup=n_warm)
+    udp = floor(build, work, d + 1, "floor_udp", participant=UDP_PROFILE, count=n_floor, warmup=n_warm)
     shm_sig = floor(build, work, d + 2, "floor_shm_signal", wakeup="signal", count=n_floor, warmup=n_warm)
     chain = floor(build, work, d + 3, "chain3_shm_signal", wakeup="signal", hops=3, count=n_floor, warmup=n_warm)
     paper = os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")

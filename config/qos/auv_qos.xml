@@ -75,6 +75,32 @@
       </rtps>
     </participant>
 
+    <!-- This host, UDP only (no shared memory): for measuring the UDP path (bench) or capturing it. -->
+    <participant profile_name="auv_participant_udp_loopback">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>auv_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator>
+              <udpv4><address>127.0.0.1</address></udpv4>
+            </locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4><address>127.0.0.1</address></udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Opt-in, several hosts: UDPv4 on every interface, multicast discovery, no shared memory. -->
     <participant profile_name="auv_participant_network">
       <rtps>

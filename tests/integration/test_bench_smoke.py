@@ -82,30 +82,34 @@ class BenchSmoke(unittest.TestCase):
 
 
 class UdpProfile(unittest.TestCase):
-    """config/qos/auv_qos_udp_only.xml is auv_qos.xml without the shared-memory transport: the UDP
-    floor is measured with the same QoS, and the two files cannot drift apart unseen."""
+    """The UDP floor is measured with the participant profile auv_participant_udp_loopback of
+    config/qos/auv_qos.xml: the default participant without the shared-memory transport, and the
+    same endpoint profiles (one file: nothing to drift apart)."""
 
     NS = "{http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles}"
 
-    def tree(self, name):
-        return ET.parse(os.path.join(m.ROOT, "config", "qos", name)).getroot()  # comments dropped
+    def participant(self, root, name):
+        found = [p for p in root.iter(self.NS + "participant") if p.get("profile_name") == name]
+        self.assertEqual(len(found), 1, name)
+        return found[0]
 
     def shape(self, e):
         return (e.tag, sorted(e.attrib.items()), (e.text or "").strip(), [self.shape(c) for c in e])
 
-    def test_differs_only_by_the_shm_transport(self):
-        shm, udp = self.tree("auv_qos.xml"), self.tree("auv_qos_udp_only.xml")
-        removed = 0
-        for parent in shm.iter():
-            for child in list(parent):
-                ids = [t.text for t in child.iter(self.NS + "transport_id")]
-                if (child.tag == self.NS + "transport_descriptor" and ids == ["auv_shm"]) or \
-                   (child.tag == self.NS + "transport_id" and child.text == "auv_shm"):
-                    parent.remove(child)
-                    removed += 1
-        self.assertGreaterEqual(removed, 2, "auv_qos.xml has no shared-memory transport any more")
-        self.assertEqual(self.shape(shm), self.shape(udp))
-        self.assertNotIn("auv_shm", ET.tostring(udp, encoding="unicode"))
+    def test_is_the_default_participant_without_shared_memory(self):
+        root = ET.parse(os.path.join(m.ROOT, "config", "qos", "auv_qos.xml")).getroot()
+        default = self.participant(root, "auv_participant")
+        udp = self.participant(root, "auv_participant_udp_loopback")
+        ids = lambda p: [t.text for t in p.iter(self.NS + "transport_id")]
+        self.assertEqual(ids(default), ["auv_shm", "auv_udp_loopback"])
+        self.assertEqual(ids(udp), ["auv_udp_loopback"])
+        # everything else (discovery, locators) the same
+        for p in (default, udp):
+            for transports in p.iter(self.NS + "userTransports"):
+                for t in list(transports):
+                    transports.remove(t)
+            p.attrib.pop("profile_name")
+        self.assertEqual(self.shape(default), self.shape(udp))
 
 
 if __name__ == "__main__":
