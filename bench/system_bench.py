@@ -36,7 +36,16 @@ QOS_DEFAULT = os.path.join(ROOT, "config", "qos", "auv_qos.xml")
 UDP_PROFILE = "auv_participant_udp_loopback"  # config/qos/auv_qos.xml without shared memory
 PERIOD_S = 0.5
 DOMAINS = 9  # DDS domains used, from --domain on: one per phase
-ACK_WINDOW = 64  # auv::LockstepAckWindow::kWindow (common/include/auv/common/node.hpp)
+def ack_window():
+    """auv::LockstepAckWindow::kWindow, read from common/include/auv/common/node.hpp (one source)."""
+    with open(os.path.join(ROOT, "common", "include", "auv", "common", "node.hpp")) as f:
+        found = re.search(r"kWindow\s*=\s*(\d+)", f.read())
+    if not found:
+        raise RuntimeError("kWindow not found in common/include/auv/common/node.hpp")
+    return int(found.group(1))
+
+
+ACK_WINDOW = ack_window()
 
 # The figures scripts/bench.sh promises in latest.json.
 KEYS = ["ga_step_us_p50", "ga_warm_step_us_p50", "qp_step_us_p50", "floor_shm_us_p99",
@@ -321,7 +330,7 @@ def heartbeat_period_us(qos_file, profile="state_writer"):
 
 def lockstep_figures(rows):
     """Loop latencies of ticks 1.. (tick 0 closes discovery), throughput after discovery, and the
-    stalls of the acknowledgment window (every LockstepAckWindow::kWindow = 64 ticks)."""
+    stalls of the acknowledgment window (every LockstepAckWindow::kWindow ticks)."""
     loop = loop_latencies_us(rows[1:])
     span_s = (rows[-1]["rudder_rx_mono_ns"] - rows[0]["rudder_rx_mono_ns"]) / 1e9
     rate = (len(rows) - 1) / span_s
