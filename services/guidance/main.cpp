@@ -2,7 +2,6 @@
 // the target contact of the same tick are in, it publishes that tick's heading reference.
 #include <chrono>
 #include <iostream>
-#include <mutex>
 #include <optional>
 
 #include "auv/common/node.hpp"
@@ -59,11 +58,8 @@ int main(int argc, char** argv) {
     std::optional<auv::msg::VehicleState> state;
     std::optional<auv::msg::TargetContact> contact;
     std::optional<auv::msg::HeadingReference> answered;  // the last reference published
-    // One step: take what arrived, answer the tick if its inputs are in. Runs in the DDS listener
-    // thread as data arrives (no wake-up of the main thread on the loop's path), or in the main
-    // loop when the listener found the step busy.
-    std::mutex step_mutex;
-    auto step = [&] {
+    // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
+    auv::ListenerStepper stepper([&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
         if (!guidance.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf or another vehicle)"); continue; }
@@ -83,20 +79,10 @@ int main(int argc, char** argv) {
       if (need_contact && (!contact || contact->seq() != state->seq())) return;
       answered = guidance.step(*state, need_contact ? &*contact : nullptr);
       ref_writer.write(*answered);
-    };
-    auto step_in_listener = [&] {
-      std::unique_lock<std::mutex> lock(step_mutex, std::try_to_lock);
-      if (!lock) return false;  // the main loop is stepping: it is woken to step again
-      step();
-      return true;
-    };
-    state_reader.on_data(step_in_listener);
-    target_reader.on_data(step_in_listener);
-    while (!auv::stop_requested()) {
-      signal.wait_until(Clock::now() + 100ms);
-      std::lock_guard<std::mutex> lock(step_mutex);
-      step();
-    }
+    });
+    state_reader.on_data(stepper.handler());
+    target_reader.on_data(stepper.handler());
+    stepper.run_until_stopped(signal, 100ms);
     std::cerr << "auv_guidance: stopped after tick " << (answered ? answered->seq() : 0) << ", "
               << guidance.rejected() << " rejected samples" << std::endl;
     return auv::kExitOk;

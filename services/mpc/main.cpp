@@ -2,7 +2,6 @@
 // reference of the same tick are in, it solves paper Eq. 16 and publishes that tick's rudder command.
 #include <chrono>
 #include <iostream>
-#include <mutex>
 #include <optional>
 
 #include "auv/common/node.hpp"
@@ -65,10 +64,8 @@ int main(int argc, char** argv) {
     auto last_progress = Clock::now();  // last time a tick was answered or an input arrived
     std::uint64_t failsafes = 0;
     // One step: take what arrived, answer the tick if its state and reference are in, else (after a
-    // deadline) the failsafe. Runs in the DDS listener thread as data arrives (no wake-up of the
-    // main thread on the loop's path), or in the main loop on its watchdog period.
-    std::mutex step_mutex;
-    auto step = [&] {
+    // deadline) the failsafe; the main loop's period is the watchdog's (see ListenerStepper).
+    auv::ListenerStepper stepper([&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
         if (!mpc.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf, |r| >= 10 rad/s or another vehicle)"); continue; }
@@ -100,20 +97,10 @@ int main(int argc, char** argv) {
         log.warn("failsafe", "no state or reference for tick " + std::to_string(state->seq()) +
                                  " within the deadline: neutral rudder (failsafe)");
       }
-    };
-    auto step_in_listener = [&] {
-      std::unique_lock<std::mutex> lock(step_mutex, std::try_to_lock);
-      if (!lock) return false;  // the main loop is stepping: it is woken to step again
-      step();
-      return true;
-    };
-    state_reader.on_data(step_in_listener);
-    ref_reader.on_data(step_in_listener);
-    while (!auv::stop_requested()) {
-      signal.wait_until(Clock::now() + 50ms);
-      std::lock_guard<std::mutex> lock(step_mutex);
-      step();
-    }
+    });
+    state_reader.on_data(stepper.handler());
+    ref_reader.on_data(stepper.handler());
+    stepper.run_until_stopped(signal, 50ms);
     std::cerr << "auv_mpc: stopped after tick " << (answered ? answered->seq() : 0) << ", " << failsafes
               << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;
     return auv::kExitOk;

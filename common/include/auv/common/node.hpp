@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <string>
 
 #include "auv/common/cli.hpp"
@@ -36,6 +38,36 @@ bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds
     if (writer.wait_for_readers(n, std::chrono::milliseconds(100))) return true;
   return writer.matched() >= n;
 }
+
+// Runs an event-driven node's step (take what arrived, answer what can be answered) in the DDS
+// listener thread as data arrives, which saves the main thread's wake-up on the loop's path, or in
+// the main loop when the listener finds the step busy (it never blocks the listener) and on the
+// main loop's period (watchdogs). One step at a time.
+class ListenerStepper {
+ public:
+  explicit ListenerStepper(std::function<void()> step) : step_(std::move(step)) {}
+  // For Reader::on_data.
+  std::function<bool()> handler() {
+    return [this] {
+      std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+      if (!lock) return false;  // the main loop is stepping: the Signal wakes it to step again
+      step_();
+      return true;
+    };
+  }
+  // Steps whenever signalled, and at least every period, until a stop is requested.
+  void run_until_stopped(dds::Signal& signal, std::chrono::milliseconds period) {
+    while (!stop_requested()) {
+      signal.wait_until(std::chrono::steady_clock::now() + period);
+      std::lock_guard<std::mutex> lock(mutex_);
+      step_();
+    }
+  }
+
+ private:
+  std::function<void()> step_;
+  std::mutex mutex_;
+};
 
 // Lockstep runs far faster than real time and the recorder is not in the loop. Every window ticks
 // the vehicle-side process (plant or bridge) waits until every reader has acknowledged the states
