@@ -80,10 +80,29 @@ int main(int argc, char** argv) {
         !auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout))
       log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
                           "timeout; starting anyway");
+    // A writer that has matched a reader does not mean the reader has matched it back yet: the
+    // first sample on such a path waits for a heartbeat to be repaired (50-150 ms seen, on any hop).
+    // So tick 0 goes out once before the mission starts, and the mission starts when every reader
+    // has acknowledged it and the loop has closed on it (rudder(0) is back): every path is then open.
+    // A repeated tick is answered the same, so the repeat at tick 0 changes nothing.
+    const std::int64_t tick0_ns = auv::monotonic_ns();  // mission time starts when tick 0 first went out
+    state_writer.write(plant.state());
+    target_writer.write(plant.contact());
+    const auto handshake_until = Clock::now() + setup.startup_timeout;
+    while (!auv::stop_requested() && Clock::now() < handshake_until &&
+           !(state_writer.wait_for_acknowledgments(100ms) && target_writer.wait_for_acknowledgments(100ms))) {
+    }
+    bool loop_closed = false;
+    while (!auv::stop_requested() && !loop_closed && Clock::now() < handshake_until) {
+      signal.wait_until(std::min(handshake_until, Clock::now() + 100ms));
+      while (auto m = rudder_reader.take()) loop_closed = loop_closed || plant.accept(*m);
+    }
+    if (!loop_closed && !auv::stop_requested())
+      log.warn("startup", "no rudder command for tick 0 within the start-up timeout; starting anyway");
 
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(mission.sample_period_s * 1e9));
-    auv::PeriodicClock clock(auv::monotonic_ns(), period.count());
+    auv::PeriodicClock clock(tick0_ns, period.count());
     auv::LockstepAckWindow ack_window(!realtime);
     std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ")"

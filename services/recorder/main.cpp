@@ -62,6 +62,9 @@ constexpr std::uint64_t kSkipAfter = 50;  // later complete ticks before an inco
 // writers are not ordered: the MPC's rudder(k) may reach us after the plant's state(k+1). They are
 // milliseconds apart; a process that is down is much longer away.
 constexpr auto kGrace = std::chrono::seconds(1);
+// Between notifications, drain anyway this often: the first sample of a run sometimes comes with no
+// listener notification (seen as tick 0 taken at the next periodic drain), and this bounds that.
+constexpr auto kFallbackPeriod = std::chrono::milliseconds(10);
 
 struct Pending {
   std::optional<auv::msg::VehicleState> state;
@@ -116,7 +119,7 @@ int main(int argc, char** argv) {
     bool have_last = false;
 
     while (!completed && !auv::stop_requested()) {
-      signal.wait_until(Clock::now() + 100ms);
+      signal.wait_until(Clock::now() + kFallbackPeriod);
       const std::int64_t now_ns = auv::monotonic_ns();
       auto slot = [&](std::uint64_t seq) -> Pending* {
         if (next && seq < *next) return nullptr;  // already written (a re-sent sample)
