@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     });
     state_reader.on_data(stepper.handler());
     target_reader.on_data(stepper.handler());
-    stepper.run_until_stopped(signal, auv::ListenerStepper::kFallbackPeriod);
+    stepper.run_until_stopped(signal, 100ms);
     std::cerr << "auv_guidance: stopped after tick " << (answered ? answered->seq() : 0) << ", "
               << guidance.rejected() << " rejected samples" << std::endl;
     return auv::kExitOk;

@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     });
     state_reader.on_data(stepper.handler());
     ref_reader.on_data(stepper.handler());
-    stepper.run_until_stopped(signal, auv::ListenerStepper::kFallbackPeriod);
+    stepper.run_until_stopped(signal, 50ms);  // the failsafe watchdog's granularity
     std::cerr << "auv_mpc: stopped after tick " << (answered ? answered->seq() : 0) << ", " << failsafes
               << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;
     return auv::kExitOk;

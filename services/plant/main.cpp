@@ -85,7 +85,6 @@ int main(int argc, char** argv) {
     // So tick 0 goes out once before the mission starts, and the mission starts when every reader
     // has acknowledged it and the loop has closed on it (rudder(0) is back): every path is then open.
     // A repeated tick is answered the same, so the repeat at tick 0 changes nothing.
-    const std::int64_t tick0_ns = auv::monotonic_ns();  // mission time starts when tick 0 first went out
     state_writer.write(plant.state());
     target_writer.write(plant.contact());
     const auto handshake_until = Clock::now() + setup.startup_timeout;
@@ -99,6 +98,7 @@ int main(int argc, char** argv) {
     }
     if (!loop_closed && !auv::stop_requested())
       log.warn("startup", "no rudder command for tick 0 within the start-up timeout; starting anyway");
+    const std::int64_t tick0_ns = auv::monotonic_ns();  // the mission clock starts with every path open
 
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(mission.sample_period_s * 1e9));

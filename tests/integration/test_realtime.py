@@ -17,6 +17,12 @@ PERIOD_NS = 500_000_000
 TOLERANCE_NS = 20_000_000
 
 
+# Tick 0 goes out twice: once as the plant's start-up handshake (the loop is closed once before the
+# mission clock starts), then at the clock's start; the recorder keeps the first arrival, so the
+# spacing is measured from tick 1 on.
+FIRST_TIMED_TICK = 1
+
+
 class RealtimeClock(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -38,13 +44,14 @@ class RealtimeClock(unittest.TestCase):
     def test_ticks_are_half_a_second_apart(self):
         received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)]
         self.assertEqual(len(received), TICKS)
-        for k, (a, b) in enumerate(zip(received, received[1:])):
+        received = received[FIRST_TIMED_TICK:]
+        for k, (a, b) in enumerate(zip(received, received[1:]), start=FIRST_TIMED_TICK):
             self.assertLess(abs((b - a) - PERIOD_NS), TOLERANCE_NS, f"ticks {k} and {k + 1}: {(b - a) / 1e6:.3f} ms apart")
 
     def test_no_drift_over_the_run(self):
-        received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)]
+        received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)][FIRST_TIMED_TICK:]
         span = received[-1] - received[0]
-        self.assertLess(abs(span - (TICKS - 1) * PERIOD_NS), TOLERANCE_NS, f"span {span / 1e9:.4f} s")
+        self.assertLess(abs(span - (len(received) - 1) * PERIOD_NS), TOLERANCE_NS, f"span {span / 1e9:.4f} s")
 
     def test_no_failsafe_in_realtime(self):
         # At 2 Hz every rudder command arrives well within its deadline.

@@ -45,10 +45,6 @@ bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds
 // main loop's period (watchdogs). One step at a time.
 class ListenerStepper {
  public:
-  // The main loop steps at least this often: the first sample of a run sometimes comes with no
-  // listener notification (seen as a 50-100 ms first loop), and this bounds that; it is also the
-  // granularity of a node's watchdog. About 100 idle wake-ups a second.
-  static constexpr std::chrono::milliseconds kFallbackPeriod{10};
 
   explicit ListenerStepper(std::function<void()> step) : step_(std::move(step)) {}
   // For Reader::on_data.
