@@ -8,7 +8,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test
 foreach(src ${unit_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ${core_libs} auv_common GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${core_libs} auv_dds GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE AUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endforeach()

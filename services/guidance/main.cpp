@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     std::optional<auv::msg::TargetContact> contact;
     std::optional<auv::msg::HeadingReference> answered;  // the last reference published
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
-    auv::ListenerStepper stepper([&] {
+    auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
         if (!guidance.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf or another vehicle)"); continue; }
@@ -80,8 +80,6 @@ int main(int argc, char** argv) {
       answered = guidance.step(*state, need_contact ? &*contact : nullptr);
       ref_writer.write(*answered);
     });
-    state_reader.on_data(stepper.handler());
-    target_reader.on_data(stepper.handler());
     stepper.run_until_stopped(signal, 100ms);
     std::cerr << "auv_guidance: stopped after tick " << (answered ? answered->seq() : 0) << ", "
               << guidance.rejected() << " rejected samples" << std::endl;

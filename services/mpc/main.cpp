@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     std::uint64_t failsafes = 0;
     // One step: take what arrived, answer the tick if its state and reference are in, else (after a
     // deadline) the failsafe; the main loop's period is the watchdog's (see ListenerStepper).
-    auv::ListenerStepper stepper([&] {
+    auv::ListenerStepper stepper({&state_reader, &ref_reader}, [&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
         if (!mpc.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf, |r| >= 10 rad/s or another vehicle)"); continue; }
@@ -98,8 +98,6 @@ int main(int argc, char** argv) {
                                  " within the deadline: neutral rudder (failsafe)");
       }
     });
-    state_reader.on_data(stepper.handler());
-    ref_reader.on_data(stepper.handler());
     stepper.run_until_stopped(signal, 50ms);  // the failsafe watchdog's granularity
     std::cerr << "auv_mpc: stopped after tick " << (answered ? answered->seq() : 0) << ", " << failsafes
               << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;

@@ -171,8 +171,39 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   std::condition_variable match_cv_;
 };
 
+// The part of every reader that a node's callbacks attach to. A handler runs in the DDS listener
+// thread under a mutex, so detach() returns only once no call is in progress and none can start:
+// whoever attached a handler detaches it before anything the handler touches is destroyed (see
+// ListenerStepper), and the reader detaches whatever is left before it is deleted.
+class ReaderBase {
+ public:
+  virtual ~ReaderBase() = default;
+  // Work to do in the DDS listener thread when data arrives: a node that answers there saves the
+  // wake-up of its main thread, one context switch per hop. The handler returns false when it could
+  // not do the work (then the Signal wakes the main thread, as without a handler).
+  void attach(std::function<bool()> handler) {
+    std::lock_guard<std::mutex> lock(handler_mutex_);
+    handler_ = std::move(handler);
+  }
+  void detach() {
+    std::lock_guard<std::mutex> lock(handler_mutex_);
+    handler_ = nullptr;
+  }
+
+ protected:
+  // True when a handler ran and did the work.
+  bool run_handler() {
+    std::lock_guard<std::mutex> lock(handler_mutex_);
+    return handler_ && handler_();
+  }
+
+ private:
+  std::mutex handler_mutex_;
+  std::function<bool()> handler_;
+};
+
 template <typename Msg>
-class Reader : private eprosima::fastdds::dds::DataReaderListener {
+class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderListener {
  public:
   Reader(Participant& p, Signal& signal,
          const std::string& profile = TopicTraits<Msg>::kReaderProfile)
@@ -182,17 +213,13 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName +
                      " from QoS profile '" + profile + "' (is it in the QoS file?)");
   }
-  ~Reader() override { participant_.subscriber()->delete_datareader(reader_); }
+  ~Reader() override {
+    detach();
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
-
-  // Work to do in the DDS listener thread when data arrives: a node that answers there saves the
-  // wake-up of its main thread, one context switch per hop. The handler returns false when it could
-  // not do the work (then the Signal wakes the main thread, as without a handler). Set it once.
-  void on_data(std::function<bool()> handler) {
-    handler_ = std::move(handler);
-    has_handler_.store(true, std::memory_order_release);
-  }
 
   // The next unread sample, oldest first; nullopt when there is none.
   std::optional<Msg> take() {
@@ -214,7 +241,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
 
  private:
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    if (has_handler_.load(std::memory_order_acquire) && handler_()) return;
+    if (run_handler()) return;
     signal_.notify();
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
@@ -230,8 +257,6 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   }
   Participant& participant_;
   Signal& signal_;
-  std::function<bool()> handler_;
-  std::atomic<bool> has_handler_{false};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint32_t> deadline_misses_{0};

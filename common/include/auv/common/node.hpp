@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "auv/common/cli.hpp"
 #include "auv/common/dds.hpp"
@@ -43,19 +44,28 @@ bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds
 // listener thread as data arrives, which saves the main thread's wake-up on the loop's path, or in
 // the main loop when the listener finds the step busy (it never blocks the listener) and on the
 // main loop's period (watchdogs). One step at a time.
+// Lifetime: the readers are given at construction, so they exist before the stepper and are
+// destroyed after it; the destructor detaches from every reader, waiting for a call in progress,
+// before the step (and whatever it captured) is destroyed. Declare the stepper after everything its
+// step touches, and no DDS callback can reach a destroyed object.
 class ListenerStepper {
  public:
-
-  explicit ListenerStepper(std::function<void()> step) : step_(std::move(step)) {}
-  // For Reader::on_data.
-  std::function<bool()> handler() {
-    return [this] {
-      std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-      if (!lock) return false;  // the main loop is stepping: the Signal wakes it to step again
-      step_();
-      return true;
-    };
+  ListenerStepper(std::vector<dds::ReaderBase*> readers, std::function<void()> step)
+      : readers_(std::move(readers)), step_(std::move(step)) {
+    for (dds::ReaderBase* r : readers_)
+      r->attach([this] {
+        std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+        if (!lock) return false;  // the main loop is stepping: the Signal wakes it to step again
+        step_();
+        return true;
+      });
   }
+  ~ListenerStepper() {
+    for (dds::ReaderBase* r : readers_) r->detach();
+  }
+  ListenerStepper(const ListenerStepper&) = delete;
+  ListenerStepper& operator=(const ListenerStepper&) = delete;
+
   // Steps whenever signalled, and at least every period, until a stop is requested.
   void run_until_stopped(dds::Signal& signal, std::chrono::milliseconds period) {
     while (!stop_requested()) {
@@ -66,6 +76,7 @@ class ListenerStepper {
   }
 
  private:
+  std::vector<dds::ReaderBase*> readers_;
   std::function<void()> step_;
   std::mutex mutex_;
 };
