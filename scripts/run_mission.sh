@@ -28,8 +28,12 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
 
 Results: DIR/log.csv (one row per tick), DIR/timing.csv, DIR/metrics.json, DIR/mission.yaml,
 DIR/*.png (trajectory, heading, rudder, offset or cross-track), DIR/logs/<process>.log.
-Exit codes: 0 mission complete, 1 a process failed or the mission timed out, 2 bad arguments or
-configuration, 130 interrupted.
+DIR/events.csv (what the processes reported). The last line says how the mission ended (metrics.json
+outcome) and why.
+Exit codes: 0 goal reached, 3 tick limit (flown to the end, the goal not reached), 4 aborted (a
+process ended the mission for a stated reason: a stall, a non-finite state, a failed start-up, a full
+disk...), 1 a process failed or the launcher's timeout expired, 2 bad arguments or configuration,
+130 interrupted.
 USAGE
 }
 
@@ -91,7 +95,10 @@ export AUV_DOMAIN_ID=$domain AUV_PARENT_PID=$$
 common=("$mission_file")
 [ -n "$qos" ] && common+=(--qos "$qos")
 
-pids=() names=()
+pids=() names=() tee_pids=()
+# Each process's output goes through scripts/lib/log_tail.py: to its log file, and its last lines
+# into a tmpfs folder, so the reason a process failed is shown even when the results disk is full.
+tails=$(mktemp -d -p "$( [ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")" auv-run.XXXXXX)
 stop_all() {
   local pid
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
@@ -105,21 +112,34 @@ stop_all() {
   done
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
 }
-on_interrupt() { trap - INT TERM; echo; echo "run_mission: interrupted, stopping the processes" >&2; stop_all; wait 2>/dev/null || true; exit 130; }
+cleanup() { stop_all; rm -rf "$tails"; }
+on_interrupt() { trap - INT TERM; echo; echo "run_mission: interrupted, stopping the processes" >&2; stop_all; wait 2>/dev/null || true; rm -rf "$tails"; exit 130; }
 trap on_interrupt INT TERM
-trap 'stop_all' EXIT
+trap cleanup EXIT
 
-start() {  # start NAME COMMAND...: output to DIR/logs/NAME.log
-  local n=$1; shift
-  "$@" >"$out/logs/$n.log" 2>&1 &
+start() {  # start NAME [--echo] COMMAND...: output to DIR/logs/NAME.log (through log_tail.py)
+  local n=$1 echo=""; shift
+  if [ "$1" = --echo ]; then echo=--echo; shift; fi
+  mkfifo "$tails/$n.fifo"
+  /usr/bin/python3 "$root/scripts/lib/log_tail.py" "$out/logs/$n.log" "$tails/$n" $echo <"$tails/$n.fifo" &
+  tee_pids+=($!)
+  if [ -n "$echo" ]; then "$@" >"$tails/$n.fifo" 2>&1 & else "$@" >"$tails/$n.fifo" 2>&1 & fi
   pids+=($!); names+=("$n")
 }
 name_of() { local i; for i in "${!pids[@]}"; do if [ "${pids[$i]}" = "$1" ]; then echo "${names[$i]}"; fi; done; }
+tail_of() {  # the last lines a process printed, once its output has been read to the end (bounded)
+  local i
+  for i in "${!pids[@]}"; do
+    if [ "${names[$i]}" = "$1" ]; then
+      for _ in $(seq 1 50); do kill -0 "${tee_pids[$i]}" 2>/dev/null || break; sleep 0.05; done
+    fi
+  done
+  tail -n "${2:-5}" "$tails/$1" 2>/dev/null | sed 's/^/    /'
+}
 echo "run_mission: $name, clock ${clock:-as in the mission file}, DDS domain $domain, results in $out" >&2
-# The recorder's progress line (its stderr) goes to the terminal, the rest of its output to its log.
-"$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress >"$out/logs/auv_recorder.log" &
-recorder=$!
-pids+=($recorder); names+=(auv_recorder)
+# The recorder's progress line goes to the terminal as well as to its log.
+start auv_recorder --echo "$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress
+recorder=${pids[-1]}
 start auv_guidance "$bin/guidance/auv_guidance" "${common[@]}"
 start auv_mpc "$bin/mpc/auv_mpc" "${common[@]}"
 plant_args=("${common[@]}")
@@ -148,29 +168,49 @@ fi
 
 # Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
 # sleeps rather than a long-lived timer process: nothing of ours outlives a killed launcher.
-status=0 finished="" rc=0
+status=0 finished="" rc=0 cause=""
 deadline=$((SECONDS + timeout))
+ended() {  # ended PID: true when it has exited; its code in rc
+  kill -0 "$1" 2>/dev/null && return 1
+  set +e; wait "$1"; rc=$?; set -e
+  return 0
+}
 while [ -z "$finished" ]; do
   for pid in "${pids[@]}"; do
-    if ! kill -0 "$pid" 2>/dev/null; then
-      finished=$pid
-      set +e; wait "$pid"; rc=$?; set -e
-      break
-    fi
+    if ended "$pid"; then finished=$pid; break; fi
   done
   [ -n "$finished" ] && break
   if [ $SECONDS -ge $deadline ]; then finished=timeout; break; fi
   sleep 0.1
 done
+signal_name() { [ "$1" -gt 128 ] && kill -l $(($1 - 128)) 2>/dev/null | sed 's/^/killed by SIG/'; }
 if [ "$finished" = timeout ]; then
-  echo "run_mission: timed out after $timeout s" >&2; status=1
-elif [ "$finished" = "$recorder" ] && [ $rc -eq 0 ]; then
-  :  # mission complete
-else
+  cause="the launcher's timeout of $timeout s expired"
+  echo "run_mission: $cause" >&2; status=1
+elif [ "$finished" != "$recorder" ] && [ $rc -eq 4 ]; then
+  # The process ended the mission for a reason it published on auv/event: the recorder ends the
+  # mission with that reason by itself (bounded wait).
   who=$(name_of "$finished")
-  echo "run_mission: $who exited early with code $rc; its log ($out/logs/$who.log) ends with:" >&2
-  tail -n 5 "$out/logs/$who.log" | sed 's/^/    /' >&2
+  echo "run_mission: $who aborted the mission; its output ends with:" >&2
+  tail_of "$who" >&2
+  for _ in $(seq 1 50); do ended "$recorder" && break; sleep 0.1; done
+  kill -0 "$recorder" 2>/dev/null && cause="$who aborted the mission (exit code 4)"
+  status=4
+elif [ "$finished" != "$recorder" ]; then
+  who=$(name_of "$finished")
+  how=$(signal_name $rc); how=${how:-code $rc}
+  cause="$who exited early with $how"
+  echo "run_mission: $cause; its output ($out/logs/$who.log) ends with:" >&2
+  tail_of "$who" >&2
   if [ $rc -eq 2 ]; then status=2; else status=1; fi
+else
+  case $rc in
+    0|3|4) status=$rc ;;
+    2) status=2; echo "run_mission: auv_recorder rejected the configuration:" >&2; tail_of auv_recorder >&2 ;;
+    *) how=$(signal_name $rc); cause="auv_recorder failed with ${how:-code $rc}"; status=1
+       echo "run_mission: $cause; its output ends with:" >&2; tail_of auv_recorder >&2 ;;
+  esac
+  [ $rc -eq 4 ] && { echo "run_mission: auv_recorder ended the mission early; its output ends with:" >&2; tail_of auv_recorder 3 >&2; }
 fi
 
 # Stop the others and collect every exit code: each must stop cleanly (0) on SIGTERM.
@@ -180,6 +220,7 @@ for i in "${!pids[@]}"; do
   set +e; wait "${pids[$i]}"; rc=$?; set -e
   if [ $rc -ne 0 ] && [ "${names[$i]}" != auv_recorder ] && [ $status -eq 0 ]; then
     echo "run_mission: ${names[$i]} exited with code $rc (log: $out/logs/${names[$i]}.log)" >&2; status=1
+    cause="${names[$i]} exited with code $rc when stopped"
   fi
 done
 pids=()
@@ -192,24 +233,9 @@ if [ -n "$socat_pid" ]; then
 fi
 wait 2>/dev/null || true
 
-if [ -f "$out/metrics.json" ]; then
-  /usr/bin/env python3 - "$out/metrics.json" <<'PY' >&2 || true
-import json, sys
-m = json.load(open(sys.argv[1]))
-def f(v, unit):
-    return "n/a" if v is None else f"{v:.2f}{unit}"
-r = m["rudder_deg"]
-line = (f"run_mission: {m['mission']}: {m['ticks']} ticks, completed {m['completed']}, "
-        f"rudder std {f(r['std'], ' deg')}, max |rudder| {f(r['max_abs'], ' deg')}")
-if "offset_error_m" in m:
-    o = m["offset_error_m"]
-    line += f", offset error final {f(o['final'], ' m')} (rms last 100: {f(o['rms_last_100'], ' m')})"
-if m.get("waypoints_total"):
-    line += (f", cross-track MSE {f(m['cross_track_mse_m2'], ' m^2')}, "
-             f"waypoints {m['waypoints_reached']}/{m['waypoints_total']}")
-print(line)
-PY
-fi
+# The summary, and the outcome: the recorder's, unless the launcher knows better (a process failed,
+# the timeout expired), in which case metrics.json is amended (atomically) to say so.
+outcome_line=$(/usr/bin/python3 "$root/scripts/lib/mission_outcome.py" "$out/metrics.json" "$cause") || true
 if [ $plots -eq 1 ] && [ -s "$out/log.csv" ]; then
   if [ -x "$root/scripts/plot_mission.py" ]; then
     /usr/bin/python3 "$root/scripts/plot_mission.py" "$out" >&2 || { echo "run_mission: plotting failed" >&2; status=1; }
@@ -218,4 +244,6 @@ if [ $plots -eq 1 ] && [ -s "$out/log.csv" ]; then
   fi
 fi
 echo "run_mission: results in $out" >&2
+# The last line: how the mission ended, and why.
+echo "run_mission: $name: ${outcome_line:-outcome unknown}" >&2
 exit $status

@@ -87,6 +87,9 @@ MissionConfig load_mission(const std::string& path) {
   m.clock = mis.choice("clock", {"lockstep", "realtime"}) == "realtime" ? ClockMode::kRealtime
                                                                          : ClockMode::kLockstep;
   m.vehicle_id = static_cast<std::uint32_t>(mis.integer("vehicle_id", 0, 0xffffffffLL));
+  m.stall_timeout_s = mis.number_or("stall_timeout_s", 10.0, 1.0, 3600.0);
+  if (m.stall_timeout_s <= 2 * m.sample_period_s)
+    mis.fail("stall_timeout_s", "must be longer than two sample periods (" + std::to_string(2 * m.sample_period_s) + " s)");
 
   const std::string vehicle_file = root.path("vehicle");
   m.vehicle = load_vehicle(vehicle_file);
@@ -125,6 +128,11 @@ MissionConfig load_mission(const std::string& path) {
     m.guidance.navigation_constant = g.number("navigation_constant", 0.01, 100);
     m.guidance.bias_m = g.number("bias_m", -kBig, kBig);
     m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples", 0, 100000000));
+    if (root.has("goal")) {
+      const ConfigSection goal = root.section("goal");
+      m.goal.offset_tolerance_m = goal.number("offset_tolerance_m", 0.001, 1e6);
+      m.goal.hold_s = goal.number("hold_s", 0, 1e9);
+    }
   } else {
     m.guidance.law = GuidanceLaw::kWaypoints;
     for (const ConfigSection& w : g.sections("waypoints"))

@@ -37,15 +37,16 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   return s;
 }
 
-void RateLimitedLog::warn(const std::string& key, const std::string& text) {
+unsigned long RateLimitedLog::warn(const std::string& key, const std::string& text) {
   const auto now = std::chrono::steady_clock::now();
   auto& entry = last_[key];
   ++entry.second;
-  if (entry.second > 1 && now - entry.first < interval_) return;
+  if (entry.second > 1 && now - entry.first < interval_) return 0;
   std::cerr << program_ << ": " << text;
   if (entry.second > 1) std::cerr << " (" << entry.second << " so far)";
   std::cerr << std::endl;
   entry.first = now;
+  return entry.second;
 }
 
 }  // namespace auv

@@ -1,5 +1,6 @@
 #include "auv/common/runtime.hpp"
 
+#include <fcntl.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -8,8 +9,7 @@
 #include <ctime>
 #include <cerrno>
 #include <cstdio>
-#include <fstream>
-#include <stdexcept>
+#include <cstring>
 
 namespace auv {
 namespace {
@@ -56,16 +56,71 @@ std::int64_t PeriodicClock::sleep_until_tick(std::uint64_t k) {
   return late;
 }
 
+namespace {
+std::string system_error_text(const std::string& what, const std::string& path) {
+  return "cannot " + what + " " + path + ": " + std::strerror(errno);
+}
+
+// Writes all of data to fd; false (errno set) when it could not.
+bool write_all(int fd, const char* data, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, data, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    if (w == 0) {
+      errno = EIO;
+      return false;
+    }
+    data += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw StorageError(system_error_text("create", tmp));
+  if (!write_all(fd, content.data(), content.size())) {
+    const std::string why = system_error_text("write", tmp);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw StorageError(why);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  if (::close(fd) != 0) {
+    const std::string why = system_error_text("write", tmp);
+    ::unlink(tmp.c_str());
+    throw StorageError(why);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = system_error_text("rename " + tmp + " to", path);
+    ::unlink(tmp.c_str());
+    throw StorageError(why);
+  }
+}
+
+RecordFile::RecordFile(std::string path) : path_(std::move(path)) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw StorageError(system_error_text("create", path_));
+}
+
+RecordFile::~RecordFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RecordFile::append(const std::string& record) {
+  if (write_all(fd_, record.data(), record.size())) {
+    size_ += static_cast<long long>(record.size());
+    return;
+  }
+  const std::string why = system_error_text("write", path_);
+  // Cut the torn record off, so the file ends with the last whole one.
+  if (::ftruncate(fd_, size_) != 0 || ::lseek(fd_, size_, SEEK_SET) < 0)
+    throw StorageError(why + "; cutting it back to its last whole record failed too: " + std::strerror(errno));
+  throw StorageError(why);
 }
 
 }  // namespace auv

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- DDS-Security permissions of the AUV system: each process may publish and subscribe only the
-     topics of its interface (least privilege). Subjects are the RFC 2253 form of the certificates
+     topics of its interface (least privilege); every process reports on auv/event and auv/counters,
+     which only the recorder reads. Subjects are the RFC 2253 form of the certificates
      that scripts/make_security.sh issues ("/O=AUV pipeline tracker/CN=<process>").
      scripts/make_security.sh signs this file with the CA (S/MIME) into permissions.p7s. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -11,7 +12,7 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/state</topic><topic>auv/target</topic></topics></publish>
+        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
         <subscribe><topics><topic>auv/rudder</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -21,7 +22,7 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/state</topic><topic>auv/target</topic></topics></publish>
+        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
         <subscribe><topics><topic>auv/rudder</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -31,7 +32,7 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/heading_ref</topic></topics></publish>
+        <publish><topics><topic>auv/heading_ref</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
         <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -41,7 +42,7 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/rudder</topic></topics></publish>
+        <publish><topics><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
         <subscribe><topics><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -51,7 +52,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/heading_ref</topic><topic>auv/rudder</topic></topics></subscribe>
+        <publish><topics><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
+        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/heading_ref</topic><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>

@@ -1,45 +1,58 @@
-// auv_recorder: subscribes to every topic and writes the mission log. A row is written when the four
-// samples of a tick are in, in seq order, and flushed at once; metrics.json is rewritten every
-// second and at the end. Exits 0 after the tick marked mission_complete.
+// auv_recorder: subscribes to every topic of one vehicle and writes its mission log. The rules
+// (which samples make a row, when it is final, what is a discontinuity or a stall) are the
+// TickAssembler's; this node moves samples in and rows, events and metrics out, and decides how the
+// mission ended: its goal reached, its ticks run out, or aborted, with the reason.
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
-#include <map>
-#include <optional>
+#include <sstream>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "mission_log.hpp"
+#include "tick_assembler.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+namespace rec = auv::recorder;
 
 auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_recorder";
-  p.summary = "the mission log: every topic to CSV, plus the metrics summary";
+  p.summary = "the mission log: every topic to CSV, the processes' events, and the metrics with the outcome";
   p.usage = "auv_recorder MISSION --out DIR [--progress] [options]";
   p.description =
       "MISSION is a name in config/missions/ or a path to a mission file. Writes DIR/log.csv (one\n"
       "row per tick, every field, SI units), DIR/timing.csv (wall-clock receive and solve times),\n"
-      "DIR/metrics.json (rewritten every second and at the end, atomically) and DIR/mission.yaml\n"
-      "(the mission flown). Rows are flushed as they are written: a killed run keeps every tick it\n"
-      "had. A row is written once its tick is final: the next tick's state is in, or it is the last;\n"
-      "a tick still missing samples (or holding a failsafe command) 1 s after the next state is\n"
-      "written as it is, the samples that never came NaN and flagged in the column missing\n"
-      "(1 contact, 2 reference, 4 rudder).\n"
-      "A tick still incomplete when 50 later ticks (or the last one) are complete is skipped and counted\n"
-      "(ticks_skipped; incomplete_ticks counts those and the rows with missing samples). Exits 0\n"
-      "after the tick marked mission_complete; on SIGINT/SIGTERM it\n"
-      "writes metrics with completed = false and exits 3. Exit codes: 1 failure, 2 bad configuration.\n"
+      "DIR/events.csv (what the processes reported on auv/event), DIR/metrics.json (rewritten every\n"
+      "second and at the end, atomically) and DIR/mission.yaml (the mission flown). Rows are written\n"
+      "whole and at once: a killed run keeps every tick it had; on a full disk the files end with their\n"
+      "last whole row, metrics.json keeps its last complete version, and the recorder ends the mission\n"
+      "naming the file and the error.\n"
+      "A row is written once its tick is final: the next tick's state is in, or it is the last; a tick\n"
+      "still missing samples (or holding a failsafe command) 1 s after the next state is written as it\n"
+      "is, the samples that never came NaN and flagged in the column missing (1 contact, 2 reference,\n"
+      "4 rudder). A tick still incomplete when 50 later ticks (or the last one) are complete is skipped\n"
+      "and counted (ticks_skipped). The column discontinuity flags a jump no vehicle can make (1) and a\n"
+      "new source of auv/state (2); a state that goes back in ticks ends the log there.\n"
+      "How it ends (metrics.json outcome and reason, and the exit code):\n"
+      "  goal_reached (0)  the tick marked mission_complete is written and the mission's goal is met\n"
+      "  tick_limit (3)    the last tick is written, the goal is not met\n"
+      "  aborted (4)       a process published an abort on auv/event (its reason is kept), no new\n"
+      "                    auv/state for mission.stall_timeout_s + 2 s, the flight went back or has two\n"
+      "                    sources, the disk is full, or SIGINT/SIGTERM before the end\n"
+      "Exit codes also: 1 failure, 2 bad configuration.\n"
       "The progress line (--progress) goes to stderr, everything else to stdout.";
   p.interface =
       "auv_recorder\n"
@@ -47,36 +60,31 @@ auv::ProgramInfo program_info() {
       "  reads  auv/target       auv::msg::TargetContact    profile recorder_reader\n"
       "  reads  auv/heading_ref  auv::msg::HeadingReference profile recorder_reader\n"
       "  reads  auv/rudder       auv::msg::RudderCommand    profile recorder_reader\n"
-      "  writes DIR/log.csv, DIR/timing.csv, DIR/metrics.json, DIR/mission.yaml\n";
+      "  reads  auv/event        auv::msg::MissionEvent     profile event_reader\n"
+      "  reads  auv/counters     auv::msg::ProcessCounters  profile counters_reader\n"
+      "  writes auv/event, auv/counters (its own: storage faults, ticks written)\n"
+      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n";
   p.example = std::string("# auv_recorder reads the whole mission file (for the metrics):\n") +
               auv::example_mission_yaml();
   p.options = auv::dds_cli_options();
+  p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
   p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
                                        {"progress", "", "show a progress line on stderr"}});
   return p;
 }
 
-constexpr int kExitStopped = 3;
-constexpr std::uint64_t kSkipAfter = 50;  // later complete ticks before an incomplete one is skipped
-// How long after the next tick's state a provisional tick is written as it is. Samples of different
-// writers are not ordered: the MPC's rudder(k) may reach us after the plant's state(k+1). They are
-// milliseconds apart; a process that is down is much longer away.
-constexpr auto kGrace = std::chrono::seconds(1);
 // Between notifications, drain anyway this often: the first sample of a run sometimes comes with no
 // listener notification (seen as tick 0 taken at the next periodic drain), and this bounds that.
 constexpr auto kFallbackPeriod = std::chrono::milliseconds(10);
 
-struct Pending {
-  std::optional<auv::msg::VehicleState> state;
-  std::optional<auv::msg::TargetContact> contact;
-  std::optional<auv::msg::HeadingReference> ref;
-  std::optional<auv::msg::RudderCommand> rudder;
-  auv::recorder::TickTiming timing;
-  Clock::time_point state_arrival{};
-  bool complete() const { return state && contact && ref && rudder; }
-  // Still waiting for something: a sample, or the real answer behind a failsafe command.
-  bool provisional() const { return !complete() || rudder->failsafe(); }
-};
+double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
+
+// A stable number per writer, for the assembler's source rule.
+std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& h) {
+  std::uint64_t v = 1469598103934665603ULL;
+  for (int i = 0; i < 16; ++i) v = (v ^ h.value[i]) * 1099511628211ULL;
+  return v;
+}
 
 }  // namespace
 
@@ -93,121 +101,118 @@ int main(int argc, char** argv) {
   }
   const bool progress = cli.flag("progress");
   auv::install_stop_handlers();
+  rec::MissionOutcome outcome;
   try {
     {
       std::ifstream src(mission.file);
-      std::ofstream dst(*out + "/mission.yaml");
-      dst << src.rdbuf();
+      std::ostringstream text;
+      text << src.rdbuf();
+      auv::write_file_atomically(*out + "/mission.yaml", text.str());
     }
-    auv::recorder::MissionLog log(mission, *out);
-    log.write_metrics(false, 0);
-    auv::dds::DdsOptions dds = setup.dds;
-    auv::dds::Participant participant(dds, "auv_recorder");
+    rec::MissionLog log(mission, *out);
+    log.write_metrics(outcome, 0);
+    auv::dds::Participant participant(setup.dds, "auv_recorder");
     auv::dds::Signal signal;
     const char* prof = "recorder_reader";
     auv::dds::Reader<auv::msg::VehicleState> state_reader(participant, signal, prof);
     auv::dds::Reader<auv::msg::TargetContact> target_reader(participant, signal, prof);
     auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal, prof);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal, prof);
+    auv::dds::Reader<auv::msg::MissionEvent> event_reader(participant, signal);
+    auv::dds::Reader<auv::msg::ProcessCounters> counters_reader(participant, signal);
+    auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
+    rec::TickAssembler assembler(rec::assembler_params(
+        mission, std::chrono::duration<double>(setup.startup_timeout).count()));
 
-    std::map<std::uint64_t, Pending> pending;
-    std::optional<std::uint64_t> next;  // next seq to write
-    std::uint64_t skipped = 0;  // ticks never written (no state, or abandoned)
-    bool completed = false;
     auto last_metrics = Clock::now(), last_progress = Clock::now() - 1s;
-    auv::recorder::TickRecord last{};
-    bool have_last = false;
-
-    while (!completed && !auv::stop_requested()) {
-      signal.wait_until(Clock::now() + kFallbackPeriod);
-      const std::int64_t now_ns = auv::monotonic_ns();
-      auto slot = [&](std::uint64_t seq) -> Pending* {
-        if (next && seq < *next) return nullptr;  // already written (a re-sent sample)
-        return &pending[seq];
-      };
-      while (auto m = state_reader.take())
-        if (auto* p = slot(m->seq())) {
-          if (!p->state) {
-            p->timing.state_rx_ns = now_ns;
-            p->state_arrival = Clock::now();
-          }
-          p->state = *m;
-        }
-      while (auto m = target_reader.take())
-        if (auto* p = slot(m->seq())) p->contact = *m;
-      while (auto m = ref_reader.take())
-        if (auto* p = slot(m->seq())) p->ref = *m;
-      while (auto m = rudder_reader.take())
-        if (auto* p = slot(m->seq())) {
-          // A failsafe answer may be followed by the real one for the same tick: keep the real one.
-          if (!p->rudder || p->rudder->failsafe()) { p->rudder = *m; p->timing.rudder_rx_ns = now_ns; }
-        }
-      if (!next && !pending.empty()) next = pending.begin()->first;  // joined late: start where data starts
-
-      while (next && !completed) {
-        auto it = pending.find(*next);
-        // A tick is final once the plant has moved on (the next state is in) or it is the last:
-        // until then a failsafe rudder may still be replaced by the real answer. A tick the plant
-        // left without some of its samples (a process was down) is written with what is there.
-        const auto following = pending.find(*next + 1);
-        const bool final_tick = it != pending.end() && it->second.state && it->second.ref &&
-                                it->second.ref->mission_complete() &&
-                                (!it->second.provisional() || Clock::now() - it->second.state_arrival >= kGrace);
-        const bool moved_on = following != pending.end() && following->second.state &&
-                              (!it->second.provisional() || Clock::now() - following->second.state_arrival >= kGrace);
-        if (it != pending.end() && it->second.state && (final_tick || moved_on)) {
-          const Pending& p = it->second;
-          auv::recorder::TickRecord t;
-          t.state = *p.state;
-          t.contact = p.contact ? *p.contact : auv::recorder::missing_contact(t.state);
-          t.ref = p.ref ? *p.ref : auv::recorder::missing_ref(t.state);
-          t.rudder = p.rudder ? *p.rudder : auv::recorder::missing_rudder(t.state);
-          t.missing = (p.contact ? 0 : auv::recorder::kMissingContact) | (p.ref ? 0 : auv::recorder::kMissingRef) |
-                      (p.rudder ? 0 : auv::recorder::kMissingRudder);
-          it->second.timing.solve_time_us = t.rudder.solve_time_us();
-          log.write(t, it->second.timing);
-          last = t;
-          have_last = true;
-          completed = t.ref.mission_complete();
-          pending.erase(it);
-          ++*next;
-          continue;
-        }
-        // Skip a tick that will not complete: enough later ticks are complete already, or the
-        // mission's last tick is in (nothing will come after it).
-        std::uint64_t later_complete = 0;
-        bool end_is_in = false;
-        for (const auto& [seq, p] : pending)
-          if (seq > *next && p.complete()) {
-            ++later_complete;
-            end_is_in = end_is_in || p.ref->mission_complete();
-          }
-        if (later_complete < kSkipAfter && !end_is_in) break;
-        std::cout << "auv_recorder: tick " << *next << " never completed; skipped" << std::endl;
-        if (it != pending.end()) pending.erase(it);
-        ++skipped;
-        ++*next;
+    std::optional<rec::TickRecord> last;
+    auto finish = [&](rec::Outcome o, const std::string& reason) {
+      if (outcome.outcome != rec::Outcome::kInProgress) return;
+      outcome.outcome = o;
+      outcome.reason = reason;
+    };
+    auto write_rows = [&](const std::vector<rec::Row>& rows) {
+      for (const rec::Row& r : rows) {
+        log.write(r.record, r.timing);
+        last = r.record;
       }
+    };
+    const auto counters = [&] {
+      return auv::Health::Counters{{"ticks_written", log.metrics().ticks()},
+                                   {"ticks_skipped", assembler.skipped()},
+                                   {"discontinuities", assembler.discontinuities()},
+                                   {"foreign_samples", assembler.foreign_samples()}};
+    };
 
-      const auto now = Clock::now();
-      if (progress && have_last && (now - last_progress > 200ms || completed)) {
-        std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %8.1f m  heading error %6.1f deg  rudder %6.1f deg ",
-                     mission.name.c_str(), static_cast<unsigned long long>(last.state.seq() + 1),
-                     static_cast<unsigned long long>(mission.ticks), last.state.x(), last.state.y(),
-                     auv::rad2deg(auv::angle_diff(last.state.psi(), last.ref.psi_ref())),
-                     auv::rad2deg(last.rudder.delta()));
-        last_progress = now;
+    try {
+      while (outcome.outcome == rec::Outcome::kInProgress) {
+        if (auv::stop_requested()) {
+          finish(rec::Outcome::kAborted, "the recorder was stopped (SIGINT/SIGTERM) before the mission's end");
+          break;
+        }
+        signal.wait_until(Clock::now() + kFallbackPeriod);
+        const std::int64_t now_ns = auv::monotonic_ns();
+        const double now_s = seconds_now();
+        while (auto m = state_reader.take_sample()) assembler.on_state(m->msg, writer_id(m->writer), now_s, now_ns);
+        while (auto m = target_reader.take()) assembler.on_contact(*m);
+        while (auto m = ref_reader.take()) assembler.on_ref(*m);
+        while (auto m = rudder_reader.take()) assembler.on_rudder(*m, now_ns);
+        while (auto m = counters_reader.take())
+          if (m->vehicle_id() == mission.vehicle_id) log.set_process_counters(*m);
+        while (auto m = event_reader.take()) {
+          if (m->vehicle_id() != mission.vehicle_id) continue;
+          log.write_event(*m);
+          if (m->severity() == auv::msg::EVENT_ABORT) finish(rec::Outcome::kAborted, m->source().to_string() + ": " + m->text().to_string());
+        }
+
+        write_rows(assembler.take_final_rows(now_s));
+        for (std::uint64_t seq : assembler.take_skipped_announcements())
+          std::cout << "auv_recorder: tick " << seq << " never completed; skipped" << std::endl;
+        for (const std::string& note : assembler.take_discontinuity_notes())
+          health.warn(assembler.last_seq().value_or(0), "discontinuity", note);
+        assembler.check_stall(now_s);
+        if (!assembler.failure().empty()) finish(rec::Outcome::kAborted, "auv_recorder: " + assembler.failure());
+        if (assembler.complete()) {
+          const rec::MissionOutcome end = log.metrics().judge_end();
+          finish(end.outcome, end.reason);
+        }
+
+        const auto now = Clock::now();
+        if (progress && last && (now - last_progress > 200ms || assembler.complete())) {
+          std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %8.1f m  heading error %6.1f deg  rudder %6.1f deg ",
+                       mission.name.c_str(), static_cast<unsigned long long>(last->state.seq() + 1),
+                       static_cast<unsigned long long>(mission.ticks), last->state.x(), last->state.y(),
+                       auv::rad2deg(auv::angle_diff(last->state.psi(), last->ref.psi_ref())),
+                       auv::rad2deg(last->rudder.delta()));
+          last_progress = now;
+        }
+        if (now - last_metrics > 1s) {
+          log.write_metrics(outcome, assembler.skipped());
+          health.publish_counters(assembler.last_seq().value_or(0), counters());
+          last_metrics = now;
+        }
       }
-      if (now - last_metrics > 1s) {
-        log.write_metrics(false, skipped);
-        last_metrics = now;
-      }
+      // An early end keeps every tick that has a state, as it is.
+      if (!assembler.complete()) write_rows(assembler.take_remaining_rows());
+      log.write_metrics(outcome, assembler.skipped());
+    } catch (const auv::StorageError& e) {
+      // The disk is full (or failing): what is on it is whole, and the person running the mission
+      // must hear why it ends. metrics.json keeps its last complete version.
+      const std::string why = std::string("storage: ") + e.what() + "; the log ends with its last whole row (tick " +
+                              (last ? std::to_string(last->state.seq()) : std::string("none")) + ")";
+      std::cerr << "\nauv_recorder: " << why << std::endl;
+      health.abort(assembler.last_seq().value_or(0), "storage", why);
+      health.flush(1s);
+      return rec::kExitAborted;
     }
-    log.write_metrics(completed, skipped);
+    health.publish_counters(assembler.last_seq().value_or(0), counters(), true);
     if (progress) std::fprintf(stderr, "\n");
-    std::cout << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out
-              << (completed ? " (mission complete)" : " (stopped before the end)") << std::endl;
-    return completed ? auv::kExitOk : kExitStopped;
+    std::cout << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out << "; outcome "
+              << rec::to_string(outcome.outcome) << ": " << outcome.reason << std::endl;
+    return rec::exit_code(outcome.outcome);
+  } catch (const auv::StorageError& e) {
+    std::cerr << "auv_recorder: storage: " << e.what() << std::endl;
+    return rec::kExitAborted;
   } catch (const std::exception& e) {
     std::cerr << "auv_recorder: " << e.what() << std::endl;
     return auv::kExitFailure;

@@ -66,12 +66,37 @@ msg::RudderCommand missing_rudder(const msg::VehicleState& s) {
   return u;
 }
 
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::kGoalReached: return "goal_reached";
+    case Outcome::kTickLimit: return "tick_limit";
+    case Outcome::kAborted: return "aborted";
+    default: return "in_progress";
+  }
+}
+
+int exit_code(Outcome o) {
+  switch (o) {
+    case Outcome::kGoalReached: return 0;
+    case Outcome::kTickLimit: return kExitTickLimit;
+    default: return kExitAborted;
+  }
+}
+
 Metrics::Metrics(const MissionConfig& mission) : mission_(mission) {}
 
 void Metrics::add(const TickRecord& t, const TickTiming& timing) {
   ++ticks_;
   last_stamp_ = t.state.stamp();
+  last_seq_ = t.state.seq();
+  const bool held = t.ref.mode() == msg::MODE_PURSUIT_BIASED && !(t.missing & kMissingRef) &&
+                    std::abs(t.ref.cross_track_error()) <= mission_.goal.offset_tolerance_m;
+  held_ticks_ = held ? held_ticks_ + 1 : 0;
   if (t.missing) ++rows_with_missing_;
+  if (t.discontinuity) {
+    ++discontinuities_;
+    if (discontinuity_ticks_.size() < 100) discontinuity_ticks_.push_back(t.state.seq());
+  }
   if (t.rudder.failsafe() || (t.state.status() & msg::STATUS_FAILSAFE_RUDDER)) ++failsafe_ticks_;
   if (t.missing & kMissingRudder) return;  // nothing commanded, nothing to average
   rudder_deg_.push_back(rad2deg(t.rudder.delta()));
@@ -88,7 +113,56 @@ void Metrics::add(const TickRecord& t, const TickTiming& timing) {
     const Waypoint& w = wps[waypoints_reached_];
     accept_distance_m_.push_back(std::hypot(w.x_m - t.state.x(), w.y_m - t.state.y()));
     ++waypoints_reached_;
+    last_waypoint_seq_ = t.state.seq();
   }
+}
+
+void Metrics::add_event(const msg::MissionEvent& e) {
+  ++events_by_code_[e.source().to_string() + "." + e.code().to_string()];
+  if (e.severity() == msg::EVENT_ABORT && aborts_.size() < 20) aborts_.push_back(e.source().to_string() + ": " + e.text().to_string());
+}
+
+void Metrics::set_process_counters(const msg::ProcessCounters& c) {
+  auto& entry = processes_[c.source().to_string()];
+  entry.first = c.seq();
+  entry.second.clear();
+  for (const auto& k : c.counters()) entry.second.emplace_back(k.name().to_string(), k.value());
+}
+
+MissionOutcome Metrics::judge_end() const {
+  MissionOutcome o;
+  char text[320];
+  const auto& wps = mission_.guidance.waypoints;
+  if (mission_.guidance.law == GuidanceLaw::kWaypoints) {
+    const bool all = waypoints_reached_ >= wps.size();
+    if (all)
+      std::snprintf(text, sizeof text, "%u/%zu waypoints reached (the last at tick %llu)", waypoints_reached_,
+                    wps.size(), static_cast<unsigned long long>(last_waypoint_seq_));
+    else
+      std::snprintf(text, sizeof text, "%u/%zu waypoints reached when the mission's %llu ticks ran out",
+                    waypoints_reached_, wps.size(), static_cast<unsigned long long>(mission_.ticks));
+    o.outcome = all ? Outcome::kGoalReached : Outcome::kTickLimit;
+    o.reason = text;
+    return o;
+  }
+  // Cable: the offset reached and held over the last hold_s of the mission.
+  const auto need = static_cast<std::uint64_t>(std::ceil(mission_.goal.hold_s / mission_.sample_period_s - 1e-9));
+  const double final_error = offset_.empty() ? std::nan("") : offset_.back();
+  const double held_s = static_cast<double>(held_ticks_) * mission_.sample_period_s;
+  if (held_ticks_ >= need && need <= ticks_) {
+    std::snprintf(text, sizeof text, "the offset error stayed within %g m over the last %g s (final %.2f m)",
+                  mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error);
+    o.outcome = Outcome::kGoalReached;
+  } else {
+    std::snprintf(text, sizeof text,
+                  "the offset error was not held within %g m over the last %g s when the mission's %llu ticks "
+                  "ran out (final %.2f m, within the tolerance for the last %g s)",
+                  mission_.goal.offset_tolerance_m, mission_.goal.hold_s,
+                  static_cast<unsigned long long>(mission_.ticks), final_error, held_s);
+    o.outcome = Outcome::kTickLimit;
+  }
+  o.reason = text;
+  return o;
 }
 
 namespace {
@@ -134,17 +208,40 @@ Summary Metrics::summary() const {
   s.solve_us_p50 = percentile(solve_us_, 50);
   s.failsafe_ticks = failsafe_ticks_;
   s.rows_with_missing = rows_with_missing_;
+  s.discontinuities = discontinuities_;
   return s;
 }
 
-std::string Metrics::json(bool completed, std::uint64_t skipped_ticks) const {
+namespace {
+// A JSON string literal: quotes, backslashes and control characters escaped.
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+}  // namespace
+
+std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_ticks) const {
   const Summary sum = summary();
   std::ostringstream o;
   const bool cable = mission_.guidance.law != GuidanceLaw::kWaypoints;
   o << "{\n"
     << "  \"mission\": \"" << mission_.name << "\",\n"
     << "  \"ticks\": " << ticks_ << ",\n"
-    << "  \"completed\": " << (completed ? "true" : "false") << ",\n"
+    << "  \"outcome\": \"" << to_string(outcome.outcome) << "\",\n"
+    << "  \"reason\": " << quoted(outcome.reason) << ",\n"
+    << "  \"completed\": " << (outcome.outcome == Outcome::kGoalReached ? "true" : "false") << ",\n"
     << "  \"incomplete_ticks\": " << skipped_ticks + rows_with_missing_ << ",\n"
     << "  \"ticks_missing_samples\": " << rows_with_missing_ << ",\n"
     << "  \"ticks_skipped\": " << skipped_ticks << ",\n"
@@ -174,7 +271,10 @@ std::string Metrics::json(bool completed, std::uint64_t skipped_ticks) const {
   if (cable)
     o << "  \"offset_error_m\": {\"final\": " << num(sum.offset_final_m)
       << ", \"rms_last_100\": " << num(sum.offset_rms_last_100_m)
-      << ", \"bias_m\": " << num(mission_.guidance.bias_m) << "},\n";
+      << ", \"bias_m\": " << num(mission_.guidance.bias_m)
+      << ", \"goal_tolerance\": " << num(mission_.goal.offset_tolerance_m)
+      << ", \"goal_hold_s\": " << num(mission_.goal.hold_s)
+      << ", \"held_s\": " << num(static_cast<double>(held_ticks_) * mission_.sample_period_s) << "},\n";
   o << "  \"mpc_solve_us\": {\"p50\": " << num(sum.solve_us_p50) << ", \"p99\": "
     << num(percentile(solve_us_, 99)) << ", \"max\": "
     << num(solve_us_.empty() ? std::nan("") : *std::max_element(solve_us_.begin(), solve_us_.end())) << "},\n";
@@ -182,7 +282,30 @@ std::string Metrics::json(bool completed, std::uint64_t skipped_ticks) const {
     o << "  \"ga_qp_cost_ratio\": {\"p50\": " << num(sum.ratio_p50) << ", \"p99\": "
       << num(sum.ratio_p99) << ", \"max\": "
       << num(*std::max_element(ratio_.begin(), ratio_.end())) << "},\n";
-  o << "  \"failsafe_ticks\": " << failsafe_ticks_ << "\n}\n";
+  o << "  \"discontinuities\": " << discontinuities_ << ",\n"
+    << "  \"discontinuity_ticks\": [";
+  for (std::size_t i = 0; i < discontinuity_ticks_.size(); ++i) o << (i ? ", " : "") << discontinuity_ticks_[i];
+  o << "],\n"
+    << "  \"events\": {";
+  bool first = true;
+  for (const auto& [code, n] : events_by_code_) {
+    o << (first ? "" : ", ") << quoted(code) << ": " << n;
+    first = false;
+  }
+  o << "},\n"
+    << "  \"aborts\": [";
+  for (std::size_t i = 0; i < aborts_.size(); ++i) o << (i ? ", " : "") << quoted(aborts_[i]);
+  o << "],\n"
+    << "  \"processes\": {";
+  first = true;
+  for (const auto& [source, entry] : processes_) {
+    o << (first ? "" : ", ") << "\n    " << quoted(source) << ": {\"seq\": " << entry.first;
+    for (const auto& [name, value] : entry.second) o << ", " << quoted(name) << ": " << value;
+    o << "}";
+    first = false;
+  }
+  o << (processes_.empty() ? "" : "\n  ") << "},\n"
+    << "  \"failsafe_ticks\": " << failsafe_ticks_ << "\n}\n";
   return o.str();
 }
 
@@ -190,24 +313,20 @@ const char* MissionLog::header() {
   return "seq,stamp_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,p_radps,phi_rad,rudder_rad,status,"
          "target_x_m,target_y_m,target_valid,target_range_m,target_bearing_rad,"
          "psi_ref_rad,mode,los_angle_rad,waypoint_index,waypoints_reached,cross_track_error_m,"
-         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe,missing";
+         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe,missing,discontinuity";
 }
+
+const char* MissionLog::events_header() { return "seq,stamp_s,source,severity,code,text"; }
 
 MissionLog::MissionLog(const MissionConfig& mission, const std::string& out_dir)
-    : dir_(out_dir), metrics_(mission) {
-  log_ = std::fopen((dir_ + "/log.csv").c_str(), "w");
-  timing_ = std::fopen((dir_ + "/timing.csv").c_str(), "w");
-  if (!log_ || !timing_)
-    throw std::runtime_error("cannot create the log files in " + dir_ + ": " + std::strerror(errno));
-  std::fprintf(log_, "%s\n", header());
-  std::fprintf(timing_, "seq,solve_time_us,state_rx_mono_ns,rudder_rx_mono_ns\n");
-  std::fflush(log_);
-  std::fflush(timing_);
-}
-
-MissionLog::~MissionLog() {
-  if (log_) std::fclose(log_);
-  if (timing_) std::fclose(timing_);
+    : dir_(out_dir),
+      log_(out_dir + "/log.csv"),
+      timing_(out_dir + "/timing.csv"),
+      events_(out_dir + "/events.csv"),
+      metrics_(mission) {
+  log_.append(std::string(header()) + "\n");
+  timing_.append("seq,solve_time_us,state_rx_mono_ns,rudder_rx_mono_ns\n");
+  events_.append(std::string(events_header()) + "\n");
 }
 
 void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
@@ -216,27 +335,50 @@ void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
   const auto& c = t.contact;
   const auto& r = t.ref;
   const auto& u = t.rudder;
-  std::fprintf(log_,
-               "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u,"
-               "%.17g,%.17g,%d,%.17g,%.17g,"
-               "%.17g,%u,%.17g,%d,%u,%.17g,"
-               "%d,%.17g,%u,%.17g,%.17g,%d,%u\n",
-               static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(),
-               s.v(), s.r(), s.p(), s.phi(), s.rudder(), s.status(), c.x(), c.y(),
-               c.valid() ? 1 : 0, c.range(), c.bearing(), r.psi_ref(), r.mode(), r.los_angle(),
-               r.waypoint_index(), r.waypoints_reached(), r.cross_track_error(),
-               r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(), u.optimal_cost(),
-               u.failsafe() ? 1 : 0, t.missing);
-  std::fprintf(timing_, "%llu,%.3f,%lld,%lld\n", static_cast<unsigned long long>(s.seq()),
-               timing.solve_time_us, static_cast<long long>(timing.state_rx_ns),
-               static_cast<long long>(timing.rudder_rx_ns));
-  std::fflush(log_);
-  std::fflush(timing_);
+  char row[2048];
+  std::snprintf(row, sizeof row,
+                "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u,"
+                "%.17g,%.17g,%d,%.17g,%.17g,"
+                "%.17g,%u,%.17g,%d,%u,%.17g,"
+                "%d,%.17g,%u,%.17g,%.17g,%d,%u,%u\n",
+                static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(), s.v(), s.r(),
+                s.p(), s.phi(), s.rudder(), s.status(), c.x(), c.y(), c.valid() ? 1 : 0, c.range(), c.bearing(),
+                r.psi_ref(), r.mode(), r.los_angle(), r.waypoint_index(), r.waypoints_reached(),
+                r.cross_track_error(), r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(),
+                u.optimal_cost(), u.failsafe() ? 1 : 0, t.missing, t.discontinuity);
+  char trow[160];
+  std::snprintf(trow, sizeof trow, "%llu,%.3f,%lld,%lld\n", static_cast<unsigned long long>(s.seq()),
+                timing.solve_time_us, static_cast<long long>(timing.state_rx_ns),
+                static_cast<long long>(timing.rudder_rx_ns));
+  log_.append(row);
+  timing_.append(trow);
   metrics_.add(t, timing);
 }
 
-void MissionLog::write_metrics(bool completed, std::uint64_t skipped_ticks) {
-  write_file_atomically(dir_ + "/metrics.json", metrics_.json(completed, skipped_ticks));
+namespace {
+// A CSV field: quoted, with inner quotes doubled, newlines flattened.
+std::string csv_field(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"') o += "\"\"";
+    else if (c == '\n' || c == '\r') o += ' ';
+    else o += c;
+  }
+  return o + "\"";
+}
+}  // namespace
+
+void MissionLog::write_event(const msg::MissionEvent& e) {
+  metrics_.add_event(e);
+  char head[96];
+  std::snprintf(head, sizeof head, "%llu,%.17g,", static_cast<unsigned long long>(e.seq()), e.stamp());
+  events_.append(std::string(head) + csv_field(e.source().to_string()) + "," +
+                 (e.severity() == msg::EVENT_ABORT ? "abort" : "warning") + "," + csv_field(e.code().to_string()) + "," +
+                 csv_field(e.text().to_string()) + "\n");
+}
+
+void MissionLog::write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks) {
+  write_file_atomically(dir_ + "/metrics.json", metrics_.json(outcome, skipped_ticks));
 }
 
 }  // namespace auv::recorder

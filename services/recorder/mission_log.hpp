@@ -4,12 +4,15 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/runtime.hpp"
 
 namespace auv::recorder {
 
@@ -25,6 +28,7 @@ struct TickRecord {
   msg::HeadingReference ref;
   msg::RudderCommand rudder;
   std::uint32_t missing = 0;
+  std::uint32_t discontinuity = 0;  // bits of tick_assembler.hpp: a jump, or a new source of auv/state
 };
 
 // Placeholders for samples that never arrived: NaN values, so nothing reads as a real measurement.
@@ -39,6 +43,20 @@ struct TickTiming {
   std::int64_t rudder_rx_ns = 0;
 };
 
+// How a mission ended. in_progress only in the metrics.json written while it flies.
+enum class Outcome { kInProgress, kGoalReached, kTickLimit, kAborted };
+const char* to_string(Outcome o);  // in_progress, goal_reached, tick_limit, aborted
+// The exit code of auv_recorder, auv_sim and run_mission.sh for that outcome: 0 goal reached,
+// 3 tick limit (flown to the end, goal not reached), 4 aborted.
+int exit_code(Outcome o);
+constexpr int kExitTickLimit = 3;
+constexpr int kExitAborted = 4;
+
+struct MissionOutcome {
+  Outcome outcome = Outcome::kInProgress;
+  std::string reason;  // for a person: why, with the figures that decided it
+};
+
 // The headline figures of a run (NaN where they do not apply).
 struct Summary {
   std::uint64_t ticks = 0;
@@ -50,6 +68,7 @@ struct Summary {
   double solve_us_p50 = 0;
   std::uint64_t failsafe_ticks = 0;
   std::uint64_t rows_with_missing = 0;
+  std::uint64_t discontinuities = 0;
 };
 
 // The figures of metrics.json, accumulated tick by tick. Pure computation.
@@ -58,43 +77,65 @@ class Metrics {
   explicit Metrics(const MissionConfig& mission);
   void add(const TickRecord& t, const TickTiming& timing);
   Summary summary() const;
+  // What the processes reported (auv/event, auv/counters), for metrics.json.
+  void add_event(const msg::MissionEvent& e);
+  void set_process_counters(const msg::ProcessCounters& c);
+  // The outcome of a mission that has flown its last tick (the goal, or the tick limit).
+  MissionOutcome judge_end() const;
   // The JSON document (SI units unless the key says otherwise).
-  std::string json(bool completed, std::uint64_t skipped_ticks) const;
+  std::string json(const MissionOutcome& outcome, std::uint64_t skipped_ticks) const;
   std::uint64_t ticks() const { return ticks_; }
+  // The last tick added.
+  std::uint64_t last_seq() const { return last_seq_; }
 
  private:
   MissionConfig mission_;
   std::uint64_t ticks_ = 0;
   std::uint64_t failsafe_ticks_ = 0;
   std::uint64_t rows_with_missing_ = 0;
+  std::uint64_t discontinuities_ = 0;
+  std::vector<std::uint64_t> discontinuity_ticks_;
   std::vector<double> rudder_deg_, solve_us_, ratio_, xte2_, offset_;
   std::uint32_t waypoints_reached_ = 0;
   std::vector<double> accept_distance_m_;
   double last_stamp_ = 0;
+  std::uint64_t last_seq_ = 0;
+  std::uint64_t held_ticks_ = 0;  // cable: trailing ticks biased with |offset error| within the goal's tolerance
+  std::uint64_t last_waypoint_seq_ = 0;
+  std::map<std::string, std::uint64_t> events_by_code_;  // "auv_plant.missed"
+  std::vector<std::string> aborts_;                      // "auv_plant: text"
+  std::map<std::string, std::pair<std::uint64_t, std::vector<std::pair<std::string, std::uint64_t>>>> processes_;
 };
 
 // Percentile by linear interpolation between order statistics (p in [0, 100]); NaN when empty.
 double percentile(std::vector<double> v, double p);
 
+// The results files of one vehicle's flight. Every write is whole or not at all: on a storage error
+// (disk full) the files end with their last whole row, metrics.json keeps its last complete
+// version, and StorageError names the file and the reason.
 class MissionLog {
  public:
-  // Creates out_dir/log.csv and out_dir/timing.csv (out_dir must exist).
+  // Creates out_dir/log.csv, timing.csv and events.csv (out_dir must exist).
   MissionLog(const MissionConfig& mission, const std::string& out_dir);
-  ~MissionLog();
   MissionLog(const MissionLog&) = delete;
   MissionLog& operator=(const MissionLog&) = delete;
-  // Appends a row to each file and flushes, so that a killed run keeps every tick written.
+  // Appends a row to log.csv and timing.csv, each reaching the kernel at once, so that a killed
+  // run keeps every tick written.
   void write(const TickRecord& t, const TickTiming& timing);
+  // Appends the event to events.csv and counts it.
+  void write_event(const msg::MissionEvent& e);
+  void set_process_counters(const msg::ProcessCounters& c) { metrics_.set_process_counters(c); }
   // Writes metrics.json atomically (called periodically and at the end).
-  void write_metrics(bool completed, std::uint64_t skipped_ticks);
+  void write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks);
   const Metrics& metrics() const { return metrics_; }
+  const std::string& dir() const { return dir_; }
 
   static const char* header();
+  static const char* events_header();
 
  private:
   std::string dir_;
-  std::FILE* log_ = nullptr;
-  std::FILE* timing_ = nullptr;
+  RecordFile log_, timing_, events_;
   Metrics metrics_;
 };
 

@@ -33,7 +33,9 @@ auv::ProgramInfo program_info() {
       "--sweep flies the mission once per value, each into DIR/<key>-<value>/, and prints a table:\n"
       "  seed=A..B or seed=A,B,C     GA seeds (mpc.ga.seed)\n"
       "  current=V1,V2,...           current speeds [m/s] (direction as in the mission)\n"
-      "Exit codes: 0 done (every run completed), 1 failure, 2 bad command line or configuration.";
+      "The last line on stderr says how the mission ended (metrics.json outcome) and why.\n"
+      "Exit codes: 0 goal reached (a sweep: every run), 3 tick limit (flown to the end, goal not\n"
+      "reached), 4 aborted, 1 failure, 2 bad command line or configuration.";
   p.interface =
       "auv_sim uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
@@ -47,7 +49,7 @@ auv::ProgramInfo program_info() {
 }
 
 struct Flight {
-  bool completed = false;
+  auv::recorder::MissionOutcome outcome;
   double seconds = 0;
   auv::recorder::Summary summary;
 };
@@ -61,7 +63,8 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
   auv::recorder::MissionLog log(mission, out);
   const auto t0 = std::chrono::steady_clock::now();
   Flight f;
-  while (!f.completed && plant.seq() < mission.ticks) {
+  bool end = false;
+  while (!end && plant.seq() < mission.ticks) {
     auv::recorder::TickRecord t;
     t.state = plant.state();
     t.contact = plant.contact();
@@ -70,14 +73,15 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     auv::recorder::TickTiming timing;
     timing.solve_time_us = t.rudder.solve_time_us();
     log.write(t, timing);
-    f.completed = t.ref.mission_complete();
+    end = t.ref.mission_complete();
     plant.advance(&t.rudder);
-    if (!quiet && (plant.seq() % 100 == 0 || f.completed))
+    if (!quiet && (plant.seq() % 100 == 0 || end))
       std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %7.1f m", mission.name.c_str(),
                    static_cast<unsigned long long>(plant.seq()),
                    static_cast<unsigned long long>(mission.ticks), t.state.x(), t.state.y());
   }
-  log.write_metrics(f.completed, 0);
+  f.outcome = log.metrics().judge_end();
+  log.write_metrics(f.outcome, 0);
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.summary = log.metrics().summary();
   return f;
@@ -130,16 +134,19 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n",
                      mission.name.c_str(), static_cast<unsigned long long>(f.summary.ticks), f.seconds,
                      static_cast<double>(f.summary.ticks) / f.seconds, out.c_str());
-      return f.completed ? auv::kExitOk : auv::kExitFailure;
+      // The last line says how the mission ended and why, whatever else was printed.
+      std::fprintf(stderr, "auv_sim: %s: outcome %s: %s\n", mission.name.c_str(), auv::recorder::to_string(f.outcome.outcome),
+                   f.outcome.reason.c_str());
+      return auv::recorder::exit_code(f.outcome.outcome);
     }
     const auto eq = sweep->find('=');
     const std::string key = sweep->substr(0, eq);
     if (eq == std::string::npos || (key != "seed" && key != "current"))
       cli.usage_error("--sweep expects seed=VALUES or current=VALUES, got '" + *sweep + "'");
     const std::vector<double> values = parse_values(cli, sweep->substr(eq + 1));
-    std::printf("| %s | ticks | completed | cross-track MSE [m^2] | rudder std [deg] | waypoints | offset final [m] | GA/QP p50 | GA/QP p99 |\n"
+    std::printf("| %s | ticks | outcome | cross-track MSE [m^2] | rudder std [deg] | waypoints | offset final [m] | GA/QP p50 | GA/QP p99 |\n"
                 "|---|---|---|---|---|---|---|---|---|\n", key == "seed" ? "seed" : "current [m/s]");
-    bool all = true;
+    auv::recorder::Outcome worst = auv::recorder::Outcome::kGoalReached;
     for (double v : values) {
       auv::MissionConfig m = mission;
       char label[64];
@@ -154,14 +161,16 @@ int main(int argc, char** argv) {
       mkdir(dir.c_str(), 0755);
       const Flight f = fly(m, dir, true);
       const auto& r = f.summary;
-      all = all && f.completed;
+      if (auv::recorder::exit_code(f.outcome.outcome) > auv::recorder::exit_code(worst)) worst = f.outcome.outcome;
       std::printf("| %s | %llu | %s | %.2f | %.2f | %u/%u | %.2f | %.3f | %.2f |\n", label,
-                  static_cast<unsigned long long>(r.ticks), f.completed ? "yes" : "NO", r.cross_track_mse_m2,
+                  static_cast<unsigned long long>(r.ticks), auv::recorder::to_string(f.outcome.outcome), r.cross_track_mse_m2,
                   r.rudder_std_deg, r.waypoints_reached, r.waypoints_total, r.offset_final_m, r.ratio_p50,
                   r.ratio_p99);
       std::fflush(stdout);
     }
-    return all ? auv::kExitOk : auv::kExitFailure;
+    std::fprintf(stderr, "auv_sim: %s: sweep of %zu runs, worst outcome %s\n", mission.name.c_str(), values.size(),
+                 auv::recorder::to_string(worst));
+    return auv::recorder::exit_code(worst);
   } catch (const std::exception& e) {
     std::cerr << "auv_sim: " << e.what() << "\n";
     return auv::kExitFailure;

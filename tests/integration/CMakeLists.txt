@@ -11,6 +11,13 @@ function(auv_integration_test name script domain)
 endfunction()
 
 auv_integration_test(CableTrackingLockstep test_cable_tracking.py 60)
+
+# Faults of issue 8: each observation of a silent failure, now a truthful outcome (label fault).
+function(auv_fault_test name script domain)
+  auv_integration_test(${name} ${script} ${domain} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "integration;fault")
+endfunction()
+auv_fault_test(FaultTickLimit test_fault_outcome.py 70)
 auv_integration_test(MissionLauncher test_launcher.py 61)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).

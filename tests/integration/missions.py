@@ -12,6 +12,18 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 LAUNCHER = os.path.join(ROOT, "scripts", "run_mission.sh")
 
 
+# Exit codes of the launcher, auv_sim and auv_recorder for how a mission ended.
+EXIT_GOAL_REACHED, EXIT_TICK_LIMIT, EXIT_ABORTED = 0, 3, 4
+
+
+def assert_flown_to_its_tick_limit(test, metrics, ticks):
+    """A mission too short to reach its goal (a 300-tick cable run): every tick flown, and the
+    outcome says the ticks ran out, not success."""
+    test.assertEqual(metrics["ticks"], ticks)
+    test.assertEqual(metrics["outcome"], "tick_limit", metrics.get("reason"))
+    test.assertIs(metrics["completed"], False)
+
+
 class Context:
     """Set from the command line by each test script: the build tree and a DDS domain of its own."""
     build_dir = os.path.join(ROOT, "build")

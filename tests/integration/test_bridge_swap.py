@@ -29,6 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 MISSION = "cable_tracking_paper"  # 300 ticks: the paper's run
 STATUS_FAILSAFE_RUDDER, STATUS_HARDWARE, STATUS_LINK_LOST = 1, 8, 16  # idl/auv_msgs.idl
 RUN_TIMEOUT_S = 180
+EXIT_TICK_LIMIT = 3  # auv_recorder: every tick flown, the goal not reached (the paper's run ends short)
 
 
 class Context:
@@ -128,7 +129,7 @@ def finish(run, during=None):
         pass
     finally:
         codes = run.stop()
-    if codes != {name: 0 for name, _ in run.procs}:
+    if codes != {name: (EXIT_TICK_LIMIT if name == "auv_recorder" else 0) for name, _ in run.procs}:
         raise AssertionError("exit codes %s; outputs:\n%s" % (
             codes, "\n".join("-- %s\n%s" % (n, run.output(n)[-1500:]) for n, _ in run.procs)))
     return codes

@@ -94,10 +94,10 @@ class Launcher(unittest.TestCase):
                                                 env=env, stdout=log, stderr=subprocess.STDOUT)))
         try:
             flown = m.run_mission("cable_tracking_paper", self.out, timeout=120)
-            self.assertEqual(flown.returncode, 0, flown.stderr[-2000:])
-            self.assertEqual(m.read_metrics(self.out)["ticks"], 300)
-            for out, p in extra:  # they completed too: everyone heard everyone
-                self.assertEqual(p.wait(timeout=30), 0)
+            self.assertEqual(flown.returncode, m.EXIT_TICK_LIMIT, flown.stderr[-2000:])
+            m.assert_flown_to_its_tick_limit(self, m.read_metrics(self.out), 300)
+            for out, p in extra:  # they recorded it to the end too: everyone heard everyone
+                self.assertEqual(p.wait(timeout=30), m.EXIT_TICK_LIMIT)
                 self.assertEqual(m.rows_in(os.path.join(out, "log.csv")), 300)
         finally:
             for _, p in extra:  # only the processes this test started, by PID

@@ -111,10 +111,9 @@ class MultiHostOverNetworkNamespaces(unittest.TestCase):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_mission_completes_across_the_namespaces(self):
-        self.assertEqual(self.recorder_rc, 0)
+        self.assertEqual(self.recorder_rc, m.EXIT_TICK_LIMIT)
         metrics = m.read_metrics(self.out)
-        self.assertTrue(metrics["completed"])
-        self.assertEqual(metrics["ticks"], 300)
+        m.assert_flown_to_its_tick_limit(self, metrics, 300)
         self.assertEqual(metrics["incomplete_ticks"], 0)
 
     def test_every_process_talked_over_its_link(self):
@@ -127,7 +126,8 @@ class MultiHostOverNetworkNamespaces(unittest.TestCase):
     def test_log_is_bit_identical_to_auv_sim(self):
         sim_out = os.path.join(self.dir, "sim")
         os.makedirs(sim_out)
-        subprocess.run([m.binary("auv_sim"), MISSION, "--out", sim_out, "--quiet"], check=True, timeout=60)
+        sim = subprocess.run([m.binary("auv_sim"), MISSION, "--out", sim_out, "--quiet"], timeout=60)
+        self.assertEqual(sim.returncode, m.EXIT_TICK_LIMIT)
         with open(os.path.join(self.out, "log.csv"), "rb") as a, open(os.path.join(sim_out, "log.csv"), "rb") as b:
             self.assertEqual(a.read(), b.read())
 

@@ -36,10 +36,11 @@ class RealtimeClock(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
-    def test_completes_with_every_tick(self):
-        self.assertEqual(self.flown.returncode, 0, self.flown.stderr[-3000:])
+    def test_flies_every_tick(self):
+        # 20 ticks cannot reach the cable's offset: the launcher says the ticks ran out (exit 3)
+        self.assertEqual(self.flown.returncode, m.EXIT_TICK_LIMIT, self.flown.stderr[-3000:])
         self.assertEqual(len(m.read_log(self.out)), TICKS)
-        self.assertTrue(m.read_metrics(self.out)["completed"])
+        m.assert_flown_to_its_tick_limit(self, m.read_metrics(self.out), TICKS)
 
     def test_ticks_are_half_a_second_apart(self):
         received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.out)]

@@ -73,7 +73,7 @@ class RestartedProcessRejoins(unittest.TestCase):
         self.rows = m.read_log(self.out)
 
     def test_mission_completes_with_every_tick(self):
-        self.assertEqual(self.recorder_rc, 0)
+        self.assertEqual(self.recorder_rc, m.EXIT_TICK_LIMIT)  # 40 ticks: short of the offset
         self.assertEqual(len(self.rows), TICKS)
         self.assertEqual([int(r["seq"]) for r in self.rows], list(range(TICKS)))
         metrics = m.read_metrics(self.out)

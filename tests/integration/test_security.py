@@ -64,10 +64,9 @@ class SecuredMission(unittest.TestCase):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_the_credentialed_mission_completes(self):
-        self.assertEqual(self.flown.returncode, 0, self.flown.stderr[-3000:])
-        metrics = m.read_metrics(self.out)
-        self.assertTrue(metrics["completed"])
-        self.assertEqual(metrics["ticks"], 300)
+        # the paper's 300 ticks end short of the offset: exit 3, every tick flown
+        self.assertEqual(self.flown.returncode, m.EXIT_TICK_LIMIT, self.flown.stderr[-3000:])
+        m.assert_flown_to_its_tick_limit(self, m.read_metrics(self.out), 300)
 
     def test_a_participant_without_credentials_receives_nothing(self):
         out, _ = self.spies["no_credentials"]

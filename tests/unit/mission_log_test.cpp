@@ -44,7 +44,7 @@ TEST(Metrics, RudderStatisticsAndOffsetError) {
   // 50 unbiased ticks, then 200 biased ones whose offset error decays to 0.5 m.
   for (std::uint64_t k = 0; k < 50; ++k) metrics.add(tick(k, k % 2 ? 10 : -10, 0, 100), {});
   for (std::uint64_t k = 50; k < 250; ++k) metrics.add(tick(k, k % 2 ? 10 : -10, 1, k < 150 ? 3.0 : 0.5), {});
-  const std::string j = metrics.json(true, 0);
+  const std::string j = metrics.json({Outcome::kGoalReached, "test"}, 0);
   EXPECT_EQ(metrics.ticks(), 250u);
   EXPECT_NEAR(json_number(j, "mean"), 0.0, 1e-9);
   EXPECT_NEAR(json_number(j, "max_abs"), 10.0, 1e-9);
@@ -67,5 +67,74 @@ TEST(Metrics, CountsFailsafeTicks) {
   t.rudder.failsafe(false);
   t.state.status(msg::STATUS_FAILSAFE_RUDDER);
   metrics.add(t, {});
-  EXPECT_NEAR(json_number(metrics.json(false, 0), "failsafe_ticks"), 2, 0);
+  EXPECT_NEAR(json_number(metrics.json({}, 0), "failsafe_ticks"), 2, 0);
+}
+
+TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
+  MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  m.goal.offset_tolerance_m = 1.0;
+  m.goal.hold_s = 10.0;  // 20 ticks at T = 0.5 s
+  Metrics held(m), late(m), lost(m);
+  for (std::uint64_t k = 0; k < 100; ++k) {
+    held.add(tick(k, 0, 1, k < 80 ? 5.0 : 0.9), {});   // within 1 m for the last 20 ticks
+    late.add(tick(k, 0, 1, k < 81 ? 5.0 : 0.9), {});   // only for the last 19
+    lost.add(tick(k, 0, k == 90 ? 3 : 1, 0.1), {});    // the target lost (hold mode) at tick 90
+  }
+  const MissionOutcome a = held.judge_end();
+  EXPECT_EQ(a.outcome, Outcome::kGoalReached) << a.reason;
+  const MissionOutcome b = late.judge_end();
+  EXPECT_EQ(b.outcome, Outcome::kTickLimit) << b.reason;
+  EXPECT_NE(b.reason.find("9.5 s"), std::string::npos) << b.reason;
+  EXPECT_EQ(lost.judge_end().outcome, Outcome::kTickLimit);
+  const std::string j = b.reason.empty() ? "" : late.json(b, 0);
+  EXPECT_NE(j.find("\"outcome\": \"tick_limit\""), std::string::npos);
+  EXPECT_NE(j.find("\"completed\": false"), std::string::npos);
+}
+
+TEST(Outcome, WaypointGoalIsEveryWaypoint) {
+  const MissionConfig m = load_mission(kRepo + "/config/missions/waypoints.yaml");
+  const auto total = static_cast<std::uint32_t>(m.guidance.waypoints.size());
+  Metrics all(m), some(m);
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    TickRecord t = tick(k, 0, 2, 0);
+    t.ref.waypoints_reached(k == 9 ? total : 2);
+    all.add(t, {});
+    t.ref.waypoints_reached(total - 1);
+    some.add(t, {});
+  }
+  EXPECT_EQ(all.judge_end().outcome, Outcome::kGoalReached);
+  const MissionOutcome o = some.judge_end();
+  EXPECT_EQ(o.outcome, Outcome::kTickLimit);
+  EXPECT_NE(o.reason.find(std::to_string(total - 1) + "/" + std::to_string(total) + " waypoints"), std::string::npos)
+      << o.reason;
+}
+
+TEST(Outcome, ExitCodesAreDocumented) {
+  EXPECT_EQ(exit_code(Outcome::kGoalReached), 0);
+  EXPECT_EQ(exit_code(Outcome::kTickLimit), 3);
+  EXPECT_EQ(exit_code(Outcome::kAborted), 4);
+  EXPECT_STREQ(to_string(Outcome::kAborted), "aborted");
+}
+
+TEST(Metrics, EventsAndProcessCountersReachTheJson) {
+  const MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  Metrics metrics(m);
+  msg::MissionEvent e;
+  e.source("auv_plant");
+  e.code("stall");
+  e.severity(msg::EVENT_ABORT);
+  e.text("no \"rudder\"");
+  metrics.add_event(e);
+  msg::ProcessCounters c;
+  c.source("auv_mpc");
+  c.seq(12);
+  msg::Counter k;
+  k.name("failsafe_commands");
+  k.value(3);
+  c.counters().push_back(k);
+  metrics.set_process_counters(c);
+  const std::string j = metrics.json({Outcome::kAborted, "auv_plant: no \"rudder\""}, 0);
+  EXPECT_NE(j.find("\"auv_plant.stall\": 1"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"auv_mpc\": {\"seq\": 12, \"failsafe_commands\": 3}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"reason\": \"auv_plant: no \\\"rudder\\\"\""), std::string::npos) << j;
 }

@@ -81,6 +81,21 @@ struct TopicTraits<auv::msg::RudderCommand> {
   static constexpr const char* kReaderProfile = "rudder_reader";
 };
 
+template <>
+struct TopicTraits<auv::msg::MissionEvent> {
+  using PubSubType = auv::msg::MissionEventPubSubType;
+  static constexpr const char* kName = "auv/event";
+  static constexpr const char* kWriterProfile = "event_writer";
+  static constexpr const char* kReaderProfile = "event_reader";
+};
+template <>
+struct TopicTraits<auv::msg::ProcessCounters> {
+  using PubSubType = auv::msg::ProcessCountersPubSubType;
+  static constexpr const char* kName = "auv/counters";
+  static constexpr const char* kWriterProfile = "counters_writer";
+  static constexpr const char* kReaderProfile = "counters_reader";
+};
+
 // Wakes a node's loop when any of its readers has data or a status change (deadline missed...).
 class Signal {
  public:
@@ -227,6 +242,22 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) return m;
+    }
+    return std::nullopt;
+  }
+  // The same, with the writer it came from.
+  struct Sample {
+    Msg msg;
+    eprosima::fastdds::dds::InstanceHandle_t writer;
+  };
+  std::optional<Sample> take_sample() {
+    Sample s;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        s.writer = info.publication_handle;
+        return s;
+      }
     }
     return std::nullopt;
   }

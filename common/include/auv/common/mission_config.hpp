@@ -127,6 +127,14 @@ struct MpcParams {
   YawModelParams model;
 };
 
+// When a mission counts as a success (metrics.json outcome goal_reached). Waypoint missions: every
+// waypoint accepted. Cable missions: the offset error held within the tolerance over the last
+// hold_s of the mission.
+struct GoalParams {
+  double offset_tolerance_m = 1.0;
+  double hold_s = 50.0;
+};
+
 struct MissionConfig {
   std::string name;
   std::string file;
@@ -134,6 +142,10 @@ struct MissionConfig {
   std::uint64_t ticks = 0;  // the sample count: the mission ends at the latest on tick ticks-1
   ClockMode clock = ClockMode::kLockstep;
   std::uint32_t vehicle_id = 1;
+  // The loop may not stand still longer than this: the vehicle side ends the mission (aborted)
+  // when no command closes a tick for this long, the recorder when no new state comes.
+  double stall_timeout_s = 10.0;
+  GoalParams goal;
   VehicleParams vehicle;
   PlantParams plant;
   GuidanceParams guidance;

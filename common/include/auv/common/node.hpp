@@ -111,7 +111,9 @@ class RateLimitedLog {
  public:
   explicit RateLimitedLog(std::string program, std::chrono::milliseconds interval = std::chrono::milliseconds(2000))
       : program_(std::move(program)), interval_(interval) {}
-  void warn(const std::string& key, const std::string& text);
+  // Returns how many warnings of this key there have been when the line was printed, 0 when it
+  // was held back.
+  unsigned long warn(const std::string& key, const std::string& text);
 
  private:
   std::string program_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace auv {
@@ -32,7 +33,33 @@ class PeriodicClock {
   std::int64_t max_lateness_ns_ = 0;
 };
 
-// Writes a file atomically (temporary file + rename), so a reader or a killed run never sees half of it.
+// A failed write to the results (disk full, I/O error): names the file and the system's reason.
+class StorageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes a file atomically (temporary file + rename), so a reader or a killed run never sees half of
+// it: on any error the temporary file is removed, the old file stays as it was, and StorageError
+// says why.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// A file written in whole records (CSV rows): each append reaches the kernel at once (a killed
+// run keeps every row written), and one that cannot be written whole (disk full) is cut back, so
+// the file always ends with the last whole record; StorageError then names the file and the reason.
+class RecordFile {
+ public:
+  explicit RecordFile(std::string path);  // creates or truncates; throws StorageError
+  ~RecordFile();
+  RecordFile(const RecordFile&) = delete;
+  RecordFile& operator=(const RecordFile&) = delete;
+  void append(const std::string& record);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  long long size_ = 0;  // bytes of whole records
+};
 
 }  // namespace auv
