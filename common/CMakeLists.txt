@@ -11,6 +11,7 @@ add_custom_command(
 add_library(auv_common STATIC
   src/config_reader.cpp
   src/mission_config.cpp
+  src/lateral_model.cpp
   src/cli.cpp
   src/runtime.cpp
   ${AUV_EXAMPLE_INC})

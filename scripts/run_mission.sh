@@ -183,7 +183,7 @@ while [ -z "$finished" ]; do
   if [ $SECONDS -ge $deadline ]; then finished=timeout; break; fi
   sleep 0.1
 done
-signal_name() { [ "$1" -gt 128 ] && kill -l $(($1 - 128)) 2>/dev/null | sed 's/^/killed by SIG/'; }
+signal_name() { if [ "$1" -gt 128 ]; then kill -l $(($1 - 128)) 2>/dev/null | sed 's/^/killed by SIG/' || true; fi; }
 if [ "$finished" = timeout ]; then
   cause="the launcher's timeout of $timeout s expired"
   echo "run_mission: $cause" >&2; status=1

@@ -1,7 +1,12 @@
 #include "auv/common/config_reader.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -50,10 +55,34 @@ ConfigError::ConfigError(const std::string& file, const std::string& key_path,
       key_path_(key_path),
       reason_(reason) {}
 
+namespace {
+// YAML allows a key twice in a map and yaml-cpp keeps the first silently: a mission file edited by
+// hand must not fly a value other than the one its author last wrote, so a repeat is an error.
+void check_no_duplicate_keys(const std::string& file, const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;  // key -> line (1-based)
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      const std::string child = path.empty() ? key : path + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = seen.emplace(key, line);
+      if (!fresh)
+        throw ConfigError(file, child, "duplicate key, on line " + std::to_string(it->second) + " and on line " +
+                                           std::to_string(line) + " (YAML keeps only the first: write it once)");
+      check_no_duplicate_keys(file, kv.second, child);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_no_duplicate_keys(file, node[i], path + "[" + std::to_string(i) + "]");
+  }
+}
+}  // namespace
+
 ConfigFile::ConfigFile(const std::string& file_path)
     : file_(file_path), read_(std::make_shared<std::set<std::string>>()) {
   const auto slash = file_path.find_last_of('/');
   dir_ = slash == std::string::npos ? "." : file_path.substr(0, slash);
+  if (const std::string why = unreadable_file_reason(file_path); !why.empty()) throw ConfigError(file_path, "", why);
   std::ifstream in(file_path);
   if (!in) throw ConfigError(file_path, "", "cannot open the file");
   try {
@@ -63,6 +92,7 @@ ConfigFile::ConfigFile(const std::string& file_path)
                                          std::to_string(e.mark.line + 1) + ")");
   }
   if (!doc_.IsMap()) throw ConfigError(file_path, "", "the top level must be a map of keys");
+  check_no_duplicate_keys(file_path, doc_, "");
 }
 
 ConfigSection ConfigFile::root() const { return ConfigSection(this, doc_, ""); }
@@ -169,11 +199,22 @@ std::vector<double> ConfigSection::numbers(const std::string& key, double min, d
   return out;
 }
 
+std::string unreadable_file_reason(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return errno == ENOENT ? "no such file: " + path : "cannot read " + path + ": " + std::strerror(errno);
+  if (S_ISDIR(st.st_mode)) return path + " is a directory, expected a file";
+  if (!S_ISREG(st.st_mode)) return path + " is not a regular file";
+  if (::access(path.c_str(), R_OK) != 0) return "cannot read " + path + ": " + std::strerror(errno);
+  return "";
+}
+
 std::string ConfigSection::path(const std::string& key) const {
   const std::string p = text(key);
   if (p.empty()) fail(key, "expected a file path, got an empty text");
-  if (p.front() == '/') return p;
-  return file_->directory() + "/" + p;
+  const std::string full = p.front() == '/' ? p : file_->directory() + "/" + p;
+  if (const std::string why = unreadable_file_reason(full); !why.empty()) fail(key, why);
+  return full;
 }
 
 ConfigSection ConfigSection::section(const std::string& key) const {

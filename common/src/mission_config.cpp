@@ -1,15 +1,80 @@
 #include "auv/common/mission_config.hpp"
 
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "auv/common/angles.hpp"
 #include "auv/common/config_reader.hpp"
+#include "auv/common/lateral_model.hpp"
 
 namespace auv {
 namespace {
 
 constexpr double kBig = 1e9;
+
+std::string complex_text(const std::complex<double>& z) {
+  char buf[96];
+  if (std::abs(z.imag()) < 1e-12) std::snprintf(buf, sizeof buf, "%+.6g", z.real());
+  else std::snprintf(buf, sizeof buf, "%+.6g%+.6gi", z.real(), z.imag());
+  return buf;
+}
+
+// The eigenvalue of m with the largest real part.
+template <typename Matrix>
+std::complex<double> rightmost_eigenvalue(const Matrix& m) {
+  const Eigen::EigenSolver<Matrix> es(m, false);
+  std::complex<double> worst(-1e300, 0);
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
+    if (es.eigenvalues()(i).real() > worst.real()) worst = es.eigenvalues()(i);
+  return worst;
+}
+
+// Marginal stability is allowed (heading is an integrator: an eigenvalue 0); growth is not.
+constexpr double kUnstableAbove = 1e-9;
+
+// A vehicle whose Eq. 17 model is unstable at its speed (a damping coefficient of the wrong sign)
+// would fly states growing without bound into NaN: reject it when loading, naming the eigenvalue.
+void check_vehicle_model(const ConfigSection& s, const VehicleParams& v) {
+  plant::LateralModel lm;
+  try {
+    lm = plant::build_lateral_model(v, v.speed_mps);
+  } catch (const std::invalid_argument& e) {
+    s.fail("prime", e.what());
+  }
+  const std::complex<double> worst = rightmost_eigenvalue(lm.A);
+  if (!std::isfinite(worst.real()) || worst.real() > kUnstableAbove) {
+    char why[320];
+    std::snprintf(why, sizeof why,
+                  "the lateral model E^-1 F (paper Eq. 17) at %g m/s is unstable: eigenvalue %s 1/s (a mode growing "
+                  "by e every %.3g s); is a damping coefficient of the wrong sign?",
+                  v.speed_mps, complex_text(worst).c_str(), 1.0 / worst.real());
+    s.fail("prime", why);
+  }
+}
+
+// The yaw model the MPC predicts with: marginally stable (heading integrates the yaw rate), and the
+// rudder must move it (f, or the pair (e, f), gives control authority).
+void check_yaw_model(const ConfigSection& s, const YawModelParams& m) {
+  Eigen::Matrix2d A;
+  A << m.a, m.b, m.c, m.d;
+  const Eigen::Vector2d B(m.e, m.f);
+  const std::complex<double> worst = rightmost_eigenvalue(A);
+  if (worst.real() > kUnstableAbove)
+    s.fail("", "the yaw model [a b; c d] (paper Eq. 19) is unstable: eigenvalue " + complex_text(worst) +
+                   " 1/s; an MPC predicting with it steers to a divergent forecast");
+  if (std::abs(m.f) < 1e-12)
+    s.fail("f", "f = 0 gives the rudder no control authority over the yaw rate (the MPC could not steer)");
+  Eigen::Matrix2d C;
+  C << B, A * B;
+  if (Eigen::FullPivLU<Eigen::Matrix2d>(C).rank() < 2)
+    s.fail("", "the yaw model is not controllable from the rudder ([B AB] has rank < 2 with B = [e f])");
+}
 
 VehicleParams read_vehicle(const ConfigFile& f) {
   const ConfigSection s = f.root();
@@ -39,6 +104,7 @@ VehicleParams read_vehicle(const ConfigFile& f) {
   v.steering_surfaces = static_cast<int>(st.integer("surfaces", 1, 8));
   v.rudder_limit_rad = st.angle_deg("limit_deg", 1, 60);
   v.rudder_rate_limit_radps = st.angle_deg("rate_limit_deg_per_s", 0.1, 1000);
+  check_vehicle_model(s, v);
   return v;
 }
 
@@ -53,6 +119,7 @@ YawModelParams read_yaw_model(const ConfigFile& f) {
   m.d = s.number("d", -100, 100);
   m.e = s.number("e", -100, 100);
   m.f = s.number("f", -100, 100);
+  check_yaw_model(s, m);
   return m;
 }
 

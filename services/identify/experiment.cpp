@@ -1,6 +1,6 @@
 #include "experiment.hpp"
 
-#include "lateral_model.hpp"
+#include "auv/common/lateral_model.hpp"
 #include "plant_core.hpp"
 #include "prbs.hpp"
 

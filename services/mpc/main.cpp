@@ -4,8 +4,10 @@
 #include <iostream>
 #include <optional>
 
+#include "auv/common/config_reader.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
+#include "mpc_controller.hpp"
 #include "mpc_logic.hpp"
 
 namespace {
@@ -44,6 +46,12 @@ int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   const auv::NodeSetup setup = auv::setup_node(cli, info.name);
+  try {
+    auv::mpc::check_ga_budget(setup.mission);
+  } catch (const auv::ConfigError& e) {
+    std::cerr << info.name << ": configuration error: " << e.what() << std::endl;
+    return auv::kExitConfigError;
+  }
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
   try {

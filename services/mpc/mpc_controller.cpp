@@ -1,10 +1,13 @@
 #include "mpc_controller.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 
 #include <cmath>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/config_reader.hpp"
 #include "auv/common/random.hpp"
 #include "qp_solver.hpp"
 
@@ -64,6 +67,36 @@ MpcOutput MpcController::step(const MpcInput& in) {
   out.course_offset = course_offset_;
   out.delta = std::clamp(out.sequence.front(), -p_.rudder_limit_rad, p_.rudder_limit_rad);
   return out;
+}
+
+void check_ga_budget(const MissionConfig& mission) {
+  const MpcParams& p = mission.mpc;
+  if (p.solver != SolverKind::kGa) return;
+  const MpcProblem prob = make_problem(discretise_zoh(p.model, mission.sample_period_s), p.prediction_horizon,
+                                       p.control_horizon, p.q, p.r, p.rudder_limit_rad, 0.3, 0.0, 0.0, 0.0);
+  // One generation at the configured population, repeated until the clock can tell (a few ms).
+  GaParams probe = p.ga;
+  probe.generations = 1;
+  const GaOptimizer ga(probe);
+  long long evaluations = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = std::chrono::duration<double>::zero();
+  for (std::uint64_t i = 0; elapsed.count() < 0.005; ++i) {
+    evaluations += ga.solve(prob, i).evaluations;
+    elapsed = std::chrono::steady_clock::now() - t0;
+  }
+  const double per_evaluation_s = elapsed.count() / static_cast<double>(evaluations);
+  const double per_tick = static_cast<double>(p.ga.population) * (static_cast<double>(p.ga.generations) + 1.0);
+  const double step_s = per_tick * per_evaluation_s;
+  const double budget_s = 0.5 * mission.sample_period_s;
+  if (step_s <= budget_s) return;
+  char why[400];
+  std::snprintf(why, sizeof why,
+                "population %d x (generations %d + 1) = %.3g cost evaluations per tick, at %.3g us per evaluation "
+                "measured here, take about %.3g s per tick: more than half the sample period (%.3g s), so no tick "
+                "could be answered in time; lower population or generations",
+                p.ga.population, p.ga.generations, per_tick, 1e6 * per_evaluation_s, step_s, budget_s);
+  throw ConfigError(mission.file, "mpc.ga", why);
 }
 
 }  // namespace auv::mpc

@@ -32,6 +32,11 @@ struct MpcOutput {
   double course_offset = 0;  // [rad] offset-free: estimated course over ground minus heading
 };
 
+// Throws ConfigError (key mpc.ga) when the GA's budget (population x (generations + 1) cost
+// evaluations, at the cost per evaluation measured here on this machine) cannot finish within half
+// a sample period: a tick would never be answered in time. Call before any DDS entity exists.
+void check_ga_budget(const MissionConfig& mission);
+
 class MpcController {
  public:
   MpcController(const MpcParams& params, double period_s);

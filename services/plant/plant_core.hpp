@@ -7,7 +7,7 @@
 
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
-#include "lateral_model.hpp"
+#include "auv/common/lateral_model.hpp"
 
 namespace auv::plant {
 

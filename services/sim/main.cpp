@@ -16,6 +16,7 @@
 #include "auv/common/runtime.hpp"
 #include "guidance_logic.hpp"
 #include "mission_log.hpp"
+#include "mpc_controller.hpp"
 #include "mpc_logic.hpp"
 #include "plant_logic.hpp"
 
@@ -118,6 +119,12 @@ int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
+  try {
+    auv::mpc::check_ga_budget(mission);
+  } catch (const auv::ConfigError& e) {
+    std::cerr << info.name << ": configuration error: " << e.what() << std::endl;
+    return auv::kExitConfigError;
+  }
   mission.mpc.ga.seed = static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
   mkdir("results", 0755);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <unistd.h>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -136,13 +138,15 @@ TEST(MissionConfig, CrossChecksAreNamed) {
 
 TEST(MissionConfig, BadReferencedFileNamesThatFile) {
   MissionVariant m("../vehicles/nps_auv.yaml", "no_such_vehicle.yaml");
-  // The relative path is resolved against the mission's directory; the error names the vehicle file.
+  // The relative path is resolved against the mission's directory; the error names the key and
+  // the vehicle file it points to.
   try {
     auv::load_mission(m.path());
     FAIL() << "loaded with a missing vehicle file";
   } catch (const auv::ConfigError& e) {
-    EXPECT_NE(e.file().find("no_such_vehicle.yaml"), std::string::npos);
-    EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
+    EXPECT_EQ(e.key_path(), "vehicle");
+    EXPECT_NE(e.reason().find("no_such_vehicle.yaml"), std::string::npos);
+    EXPECT_NE(e.reason().find("no such file"), std::string::npos);
   }
 }
 
@@ -160,4 +164,86 @@ TEST(MissionConfig, ValuesForTheOtherGuidanceLawAreUnknownKeys) {
   const auto e = expect_error(m);
   EXPECT_EQ(e.key_path(), "guidance.navigation_constant");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
+}
+
+TEST(MissionConfig, DuplicateKeyNamesBothLines) {
+  MissionVariant m("  q: 1.0 ", "  q: 2.0\n  q: 1.0 ");
+  const auv::ConfigError e = expect_error(m);
+  EXPECT_EQ(e.key_path(), "mpc.q");
+  EXPECT_NE(e.reason().find("duplicate key"), std::string::npos) << e.what();
+  EXPECT_TRUE(std::regex_search(e.reason(), std::regex("line [0-9]+ and on line [0-9]+"))) << e.what();
+}
+
+TEST(MissionConfig, PathKeysMustNameARegularFile) {
+  MissionVariant dir("model: ../models/nps_auv_u1_5.yaml", "model: " + kRepo + "/config/models");
+  const auv::ConfigError e = expect_error(dir);
+  EXPECT_EQ(e.key_path(), "mpc.model");
+  EXPECT_NE(e.reason().find("is a directory"), std::string::npos) << e.what();
+  MissionVariant missing("vehicle: ../vehicles/nps_auv.yaml", "vehicle: /nonexistent/vehicle.yaml");
+  const auv::ConfigError f = expect_error(missing);
+  EXPECT_EQ(f.key_path(), "vehicle");
+  EXPECT_NE(f.reason().find("no such file"), std::string::npos) << f.what();
+}
+
+TEST(MissionConfig, GoalAndStallTimeoutAreRead) {
+  MissionVariant m("  vehicle_id: 1\n", "  vehicle_id: 1\n  stall_timeout_s: 5.0\n");
+  const auto mission = auv::load_mission(m.path());
+  EXPECT_DOUBLE_EQ(mission.stall_timeout_s, 5.0);
+  MissionVariant short_stall("  vehicle_id: 1\n", "  vehicle_id: 1\n  stall_timeout_s: 1.0\n");
+  EXPECT_EQ(expect_error(short_stall).key_path(), "mission.stall_timeout_s");
+}
+
+// Model checks: the numbers are legal one by one, the model they make is not.
+class ModelFile {
+ public:
+  ModelFile(const std::string& base, const std::string& from, const std::string& to) : path_(temp_name()) {
+    std::string text = read(kRepo + base);
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(path_) << text;
+  }
+  ~ModelFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  static std::string temp_name() {
+    char name[] = "/tmp/auv_model_test_XXXXXX.yaml";
+    const int fd = mkstemps(name, 5);
+    EXPECT_GE(fd, 0);
+    close(fd);
+    return name;
+  }
+  std::string path_;
+};
+
+auv::ConfigError expect_model_error(const std::function<void()>& load) {
+  try {
+    load();
+  } catch (const auv::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the model loaded although it is invalid";
+  return auv::ConfigError("", "", "");
+}
+
+TEST(ModelChecks, UnstableVehicleIsRejectedNamingTheEigenvalue) {
+  ModelFile v("/config/vehicles/nps_auv.yaml", "  nr: -1.6e-2", "  nr: 1.6e-2");
+  const auv::ConfigError e = expect_model_error([&] { auv::load_vehicle(v.path()); });
+  EXPECT_EQ(e.file(), v.path());
+  EXPECT_EQ(e.key_path(), "prime");
+  EXPECT_TRUE(std::regex_search(e.reason(), std::regex("unstable: eigenvalue \\+[0-9.]+"))) << e.what();
+}
+
+TEST(ModelChecks, YawModelMustBeStableAndSteerable) {
+  ModelFile unstable("/config/models/nps_auv_u1_5.yaml", "d: -0.22002", "d: 0.22002");
+  const auv::ConfigError e = expect_model_error([&] { auv::load_yaw_model(unstable.path()); });
+  EXPECT_NE(e.reason().find("unstable: eigenvalue +0.22002"), std::string::npos) << e.what();
+  ModelFile numb("/config/models/nps_auv_u1_5.yaml", "f: -0.07217", "f: 0.0");
+  const auv::ConfigError f = expect_model_error([&] { auv::load_yaw_model(numb.path()); });
+  EXPECT_EQ(f.key_path(), "f");
+  EXPECT_NE(f.reason().find("no control authority"), std::string::npos) << f.what();
+  // The shipped models pass.
+  auv::load_yaw_model(kRepo + "/config/models/nps_auv_u1_5.yaml");
+  auv::load_vehicle(kRepo + "/config/vehicles/nps_auv.yaml");
 }

@@ -7,7 +7,7 @@
 #include "auv/common/angles.hpp"
 #include "auv/common/mission_config.hpp"
 #include "ga_optimizer.hpp"
-#include "lateral_model.hpp"
+#include "auv/common/lateral_model.hpp"
 #include "mpc_controller.hpp"
 #include "mpc_problem.hpp"
 #include "yaw_model.hpp"

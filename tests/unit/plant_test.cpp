@@ -5,7 +5,7 @@
 
 #include "auv/common/angles.hpp"
 #include "auv/common/mission_config.hpp"
-#include "lateral_model.hpp"
+#include "auv/common/lateral_model.hpp"
 #include "plant_core.hpp"
 
 using namespace auv;

@@ -24,6 +24,10 @@ class ConfigError : public std::runtime_error {
   std::string file_, key_path_, reason_;
 };
 
+// Why path cannot be read as a config file (missing, a directory, not a regular file, no
+// permission), or "" when it can.
+std::string unreadable_file_reason(const std::string& path);
+
 // Exit code of every program when its configuration is rejected (before any DDS entity exists).
 constexpr int kExitConfigError = 2;
 
@@ -42,7 +46,8 @@ class ConfigSection {
   std::string text(const std::string& key) const;
   std::string choice(const std::string& key, const std::vector<std::string>& allowed) const;
   std::vector<double> numbers(const std::string& key, double min, double max) const;
-  // A path relative to the directory of this file (absolute paths are kept).
+  // A path relative to the directory of this file (absolute paths are kept), which must name a
+  // readable regular file.
   std::string path(const std::string& key) const;
   ConfigSection section(const std::string& key) const;
   // Sequences of maps (e.g. a waypoint list).

@@ -1,4 +1,4 @@
-#include "lateral_model.hpp"
+#include "auv/common/lateral_model.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,5 +1,6 @@
 // The lateral (sway / yaw / roll) model of paper Eq. 17, E x' = F x + G u with x = [v r psi p phi],
-// built from a vehicle's prime hydrodynamic coefficients at one forward speed.
+// built from a vehicle's prime hydrodynamic coefficients at one forward speed. The plant flies it;
+// it lives in common because every process checks a mission's vehicle with it when loading the file.
 #pragma once
 
 #include <Eigen/Dense>
