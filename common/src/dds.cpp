@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 
 #include <fastrtps/log/Log.h>
@@ -71,6 +72,48 @@ void add_security(eprosima::fastdds::dds::DomainParticipantQos& pqos, const std:
 
 }  // namespace
 
+std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpoint) {
+  const eprosima::fastrtps::rtps::GUID_t guid = eprosima::fastrtps::rtps::iHandle2GUID(endpoint);
+  char hex[2 * eprosima::fastrtps::rtps::GuidPrefix_t::size + 1];
+  for (std::size_t i = 0; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i)
+    std::snprintf(hex + 2 * i, 3, "%02x", guid.guidPrefix.value[i]);
+  return hex;
+}
+
+namespace {
+std::string prefix_text(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
+  char hex[2 * eprosima::fastrtps::rtps::GuidPrefix_t::size + 1];
+  for (std::size_t i = 0; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i)
+    std::snprintf(hex + 2 * i, 3, "%02x", p.value[i]);
+  return hex;
+}
+}  // namespace
+
+void Participant::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                           eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  const std::string prefix = prefix_text(info.info.m_guid.guidPrefix);
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+    peers_.erase(prefix);
+    return;
+  }
+  const auto& data = info.info.m_userData.getValue();
+  peers_[prefix] = PeerInfo{info.info.m_participantName.to_string(), std::string(data.begin(), data.end())};
+}
+
+std::map<std::string, PeerInfo> Participant::peers() const {
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  return peers_;
+}
+
+std::string Participant::peer_name(const std::string& prefix) const {
+  if (prefix == prefix_) return "this process";
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  const auto it = peers_.find(prefix);
+  return it == peers_.end() ? "a participant not yet discovered" : it->second.name;
+}
+
 void Signal::notify() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -101,11 +144,15 @@ Participant::Participant(const DdsOptions& options, const std::string& name) {
       ReturnCode_t::RETCODE_OK)
     throw DdsError("participant profile '" + options.participant_profile + "' not found in " + qos);
   pqos.name(name);
+  if (!options.user_data.empty())
+    pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(options.user_data.begin(), options.user_data.end()));
   if (!options.security_dir.empty()) add_security(pqos, options.security_dir, name);
-  participant_ = factory->create_participant(options.domain_id, pqos);
+  // The listener hears discovery only (no data callbacks: every reader and writer has its own).
+  participant_ = factory->create_participant(options.domain_id, pqos, this, eprosima::fastdds::dds::StatusMask::none());
   if (!participant_)
     throw DdsError("cannot create the DDS participant '" + name + "' in domain " +
                    std::to_string(options.domain_id));
+  prefix_ = prefix_text(participant_->guid().guidPrefix);
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create the publisher/subscriber");
@@ -113,6 +160,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name) {
 
 Participant::~Participant() {
   if (!participant_) return;
+  participant_->set_listener(nullptr);  // discovery must not call into a participant being destroyed
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

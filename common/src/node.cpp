@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "auv/common/config_reader.hpp"
+#include "auv/common/vehicle_side.hpp"
 
 namespace auv {
 
@@ -32,6 +33,7 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
   s.dds.participant_profile =
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
+  s.dds.user_data = announce(program, s.mission.vehicle_id);
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;

@@ -20,7 +20,10 @@
     backlog; writers keep the last 1000 (500 s at 2 Hz) so that a reliable reader that fell behind
     (the recorder on a loaded machine, a lockstep burst) is repaired instead of losing samples: a
     keep-last-1 writer cannot resend a sample once the next one is written;
-  - transient local, so a process that starts late or restarts gets the current value at once.
+  - transient local, so a process that starts late or restarts gets the current value at once;
+  - liveliness 1 s on state and rudder (asserted every 250 ms): a reader learns within a second that
+    the writer's process is gone (a killed process stays matched until its 5 s participant lease
+    expires), and the plant's and the MPC's reports say so.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -120,6 +123,7 @@
     <!-- auv/state: VehicleState, plant (or bridge) to guidance, MPC and recorder. -->
     <data_writer profile_name="state_writer">
       <qos>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
@@ -133,6 +137,7 @@
     </data_writer>
     <data_reader profile_name="state_reader">
       <qos>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
@@ -194,6 +199,7 @@
     <!-- auv/rudder: RudderCommand, MPC to plant (or bridge) and recorder. -->
     <data_writer profile_name="rudder_writer">
       <qos>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
@@ -207,6 +213,7 @@
     </data_writer>
     <data_reader profile_name="rudder_reader">
       <qos>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>

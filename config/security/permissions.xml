@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- DDS-Security permissions of the AUV system: each process may publish and subscribe only the
      topics of its interface (least privilege); every process reports on auv/event and auv/counters,
-     which only the recorder reads. Subjects are the RFC 2253 form of the certificates
+     which only the recorder reads; the vehicle sides (plant, bridge) also read auv/state and
+     auv/heading_ref at start-up, to see whether a flight of their vehicle is already in progress. Subjects are the RFC 2253 form of the certificates
      that scripts/make_security.sh issues ("/O=AUV pipeline tracker/CN=<process>").
      scripts/make_security.sh signs this file with the CA (S/MIME) into permissions.p7s. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -13,7 +14,7 @@
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
         <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/rudder</topic></topics></subscribe>
+        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -23,7 +24,7 @@
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
         <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/rudder</topic></topics></subscribe>
+        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>

@@ -1,6 +1,10 @@
 // auv_plant: the simulated vehicle as a DDS process. Each tick it publishes the vehicle state and
 // the sonar contact, waits for that tick's rudder command, and integrates one sample period.
 // Lockstep: the next tick starts when the command arrives. Realtime: ticks on the monotonic clock.
+// It is the one source of its vehicle's state: it refuses to start when another vehicle side flies
+// that vehicle or a flight of it is in progress, and it ends the mission (aborted, with the reason
+// on auv/event) when the loop cannot run: a failed start-up, a stall, a state it cannot fly on.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -9,8 +13,10 @@
 #include <vector>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
+#include "auv/common/vehicle_side.hpp"
 #include "plant_logic.hpp"
 
 namespace {
@@ -27,16 +33,27 @@ auv::ProgramInfo program_info() {
       "MISSION is a name in config/missions/ or a path to a mission file. Each tick k the plant\n"
       "publishes auv/state and auv/target with seq k, waits for auv/rudder of seq k, and applies it\n"
       "over [kT, (k+1)T). lockstep: tick k+1 starts as soon as rudder(k) arrives (state(k) is sent\n"
-      "again every 250 ms while waiting). realtime: ticks at absolute deadlines k*T on the monotonic\n"
-      "clock. A missing command is held for one tick, then the rudder goes neutral and the failsafe\n"
-      "bit is set in auv/state until commands return. After the last tick it keeps its last state\n"
-      "published until stopped (SIGINT/SIGTERM). Exit codes: 0 stopped, 1 failure, 2 bad configuration.";
+      "again every 250 ms while waiting; each second it says which tick waits for what and which\n"
+      "readers are matched). realtime: ticks at absolute deadlines k*T on the monotonic clock. A\n"
+      "missing command is held for one tick, then the rudder goes neutral and the failsafe bit is\n"
+      "set in auv/state until commands return. After the last tick it keeps its last state published\n"
+      "until stopped (SIGINT/SIGTERM).\n"
+      "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge flies\n"
+      "this vehicle, or a flight of it is in progress (guidance or the MPC hold a later tick): a\n"
+      "restarted plant would fly it again from tick 0. It aborts the mission (exit 4, the reason on\n"
+      "auv/event for the recorder) when the start-up cannot close the loop within --startup-timeout,\n"
+      "when no command closes a tick for mission.stall_timeout_s, or when the simulated state is not\n"
+      "finite or beyond anything the vehicle can do.\n"
+      "Exit codes: 0 stopped, 1 failure, 2 bad configuration, 4 aborted the mission, 5 refused to start.";
   p.interface =
       "auv_plant (the auv_bridge offers exactly the same interface)\n"
       "  writes auv/state      auv::msg::VehicleState    profile state_writer   every tick\n"
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  every tick\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
+      "  writes auv/event, auv/counters                  what it saw and did (rejections, failsafe, aborts)\n"
+      "  reads  auv/state, auv/heading_ref, auv/rudder   at start-up only, profile recorder_reader: is a\n"
+      "                                                  flight of this vehicle already in progress?\n"
       "  files  MISSION (sections mission, vehicle, plant) and the vehicle file it names\n";
   p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") +
               auv::example_mission_yaml();
@@ -46,6 +63,22 @@ auv::ProgramInfo program_info() {
   p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
                                          "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
   return p;
+}
+
+constexpr int kExitAborted = 4;
+constexpr int kExitRefused = 5;
+
+// "auv_guidance, auv_recorder (missing: auv_mpc)": who is matched against who is expected.
+std::string matched_text(std::vector<std::string> have, const std::vector<std::string>& expected) {
+  std::sort(have.begin(), have.end());
+  std::string text;
+  for (const auto& h : have) text += (text.empty() ? "" : ", ") + h;
+  if (text.empty()) text = "none";
+  std::string missing;
+  for (const auto& e : expected)
+    if (std::find(have.begin(), have.end(), e) == have.end()) missing += (missing.empty() ? "" : ", ") + e;
+  if (!missing.empty()) text += " (missing: " + missing + ")";
+  return text;
 }
 
 }  // namespace
@@ -65,21 +98,123 @@ int main(int argc, char** argv) {
   std::vector<TickTimes> timing;
   if (timing_file) timing.reserve(mission.ticks);
   auv::install_stop_handlers();
-  auv::RateLimitedLog log(info.name);
   try {
     auv::dds::Participant participant(setup.dds, "auv_plant");
+    auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
+    auto abort_mission = [&](std::uint64_t seq, const std::string& code, const std::string& why) {
+      health.abort(seq, code, why);
+      health.flush(2s);  // the recorder must hear why before this process is gone
+      return kExitAborted;
+    };
+
+    // One source of truth per vehicle: look before writing anything.
+    auv::VehicleSideGuard guard(participant, mission.vehicle_id);
+    // Guidance and the MPC of a flight in progress are discovered in milliseconds; 2 s is ample.
+    const std::string in_progress = guard.flight_in_progress(std::min<std::chrono::milliseconds>(setup.startup_timeout, 2s), 150ms);
+    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
+      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
+                << "; one vehicle has one source of state" << std::endl;
+      return kExitRefused;
+    }
+    if (!in_progress.empty()) {
+      // Its vehicle side is gone (else it would have been named above): the flight cannot go on,
+      // and flying it again from tick 0 would splice two flights into one log.
+      std::cerr << "auv_plant: refusing to start: " << in_progress << std::endl;
+      health.abort(0, "restart_refused",
+                   "a restarted auv_plant refused to fly vehicle " + std::to_string(mission.vehicle_id) + " again from "
+                   "tick 0 (" + in_progress + "); the simulated vehicle's state was lost with the plant");
+      health.flush(2s);
+      return kExitRefused;
+    }
+
     auv::dds::Signal signal;
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
     auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
+    const std::vector<std::string> state_readers = setup.with_recorder
+        ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
+        : std::vector<std::string>{"auv_guidance", "auv_mpc"};
+    const std::vector<std::string> target_readers = setup.with_recorder
+        ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
+        : std::vector<std::string>{"auv_guidance"};
+    auto links = [&] {
+      return "auv/state readers: " + matched_text(state_writer.matched_participants(), state_readers) +
+             "; auv/target readers: " + matched_text(target_writer.matched_participants(), target_readers) +
+             "; auv/rudder writers: " + matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
+    };
+    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0;
+    auto counters = [&] {
+      return auv::Health::Counters{{"ticks_flown", plant.seq()},
+                                   {"failsafe_ticks", plant.failsafe_ticks()},
+                                   {"missed_commands", missed},
+                                   {"rejected_invalid_commands", plant.rejected()},
+                                   {"stale_commands", stale},
+                                   {"future_commands", future},
+                                   {"foreign_commands", foreign},
+                                   {"lockstep_failsafe_waits", failsafe_waits},
+                                   {"rudder_deadline_misses", rudder_reader.deadline_misses()}};
+    };
+    // Takes the commands that arrived; the one that answers the tick, and every other named for what it is.
+    auto take_commands = [&]() -> std::optional<auv::msg::RudderCommand> {
+      std::optional<auv::msg::RudderCommand> answer;
+      while (auto m = rudder_reader.take()) {
+        const auto v = plant.verdict(*m);
+        const std::string tick = std::to_string(m->seq());
+        switch (v) {
+          case auv::plant::CommandVerdict::kAccepted:
+            answer = *m;
+            break;
+          case auv::plant::CommandVerdict::kPastTick:
+            ++stale;  // a repeat of an answered tick is normal; a flood of them is worth a line
+            if (m->seq() + 1 < plant.seq())
+              health.warn(plant.seq(), "stale_command",
+                          "dropped a command for past tick " + tick + " (stale) at tick " + std::to_string(plant.seq()));
+            break;
+          case auv::plant::CommandVerdict::kFutureTick:
+            ++future;
+            health.warn(plant.seq(), "future_command", "dropped a command for tick " + tick + ", not yet started (at tick " +
+                                                           std::to_string(plant.seq()) + ")");
+            break;
+          case auv::plant::CommandVerdict::kOtherVehicle:
+            ++foreign;
+            health.warn(plant.seq(), "foreign_command", "dropped a command for vehicle " + std::to_string(m->vehicle_id()));
+            break;
+          case auv::plant::CommandVerdict::kInvalidValue:
+            health.warn(plant.seq(), "invalid_command", "rejected " + std::string(auv::plant::describe(v)) + " for tick " + tick);
+            break;
+          case auv::plant::CommandVerdict::kFailsafeInLockstep:
+            ++failsafe_waits;
+            health.warn(plant.seq(), "failsafe_command",
+                        "tick " + tick + ": the MPC sent its failsafe command (its inputs were late); lockstep waits for "
+                        "its real answer");
+            break;
+        }
+      }
+      return answer;
+    };
 
-    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it.
+    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it. Only the
+    // loop's own readers are required; without the recorder the flight goes on (unrecorded, said).
     const int extra = setup.with_recorder ? 1 : 0;
-    if (!auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) ||
-        !auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout))
-      log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
-                          "timeout; starting anyway");
+    const bool all_matched = auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) &&
+                             auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout);
+    if (auv::stop_requested()) return auv::kExitOk;
+    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
+      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
+                << "; one vehicle has one source of state" << std::endl;
+      return kExitRefused;
+    }
+    if (!all_matched) {
+      const auto names = state_writer.matched_participants();
+      const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
+                                std::count(names.begin(), names.end(), "auv_mpc") > 0;
+      const std::string seconds = std::to_string(setup.startup_timeout.count() / 1000);
+      if (!loop_can_run)
+        return abort_mission(0, "startup", "start-up: the loop's readers are not all there after " + seconds + " s: " + links());
+      health.warn(0, "startup", "start-up: not every reader is there after " + seconds + " s; flying anyway, since the "
+                                "loop can run: " + links());
+    }
     // A writer that has matched a reader does not mean the reader has matched it back yet: the
     // first sample on such a path waits for a heartbeat to be repaired (50-150 ms seen, on any hop).
     // So tick 0 goes out once before the mission starts, and the mission starts when every reader
@@ -94,20 +229,25 @@ int main(int argc, char** argv) {
     bool loop_closed = false;
     while (!auv::stop_requested() && !loop_closed && Clock::now() < handshake_until) {
       signal.wait_until(std::min(handshake_until, Clock::now() + 100ms));
-      while (auto m = rudder_reader.take()) loop_closed = loop_closed || plant.accept(*m);
+      loop_closed = take_commands().has_value();
     }
-    if (!loop_closed && !auv::stop_requested())
-      log.warn("startup", "no rudder command for tick 0 within the start-up timeout; starting anyway");
+    if (auv::stop_requested()) return auv::kExitOk;
+    if (!loop_closed)
+      return abort_mission(0, "startup", "start-up: the loop did not close: no auv/rudder for tick 0 within " +
+                                             std::to_string(setup.startup_timeout.count() / 1000) + " s (is auv/state "
+                                             "reaching the MPC, and its commands coming back?): " + links());
     const std::int64_t tick0_ns = auv::monotonic_ns();  // the mission clock starts with every path open
 
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(mission.sample_period_s * 1e9));
+    const auto stall = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(mission.stall_timeout_s));
     auv::PeriodicClock clock(tick0_ns, period.count());
     auv::LockstepAckWindow ack_window(!realtime);
     std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ")"
               << std::endl;
 
+    auto last_command_at = Clock::now();  // realtime: when a valid command last closed a tick
     while (!auv::stop_requested() && plant.seq() < mission.ticks) {
       if (realtime) clock.sleep_until_tick(plant.seq());
       ack_window.before_tick(state_writer, plant.seq());
@@ -116,20 +256,19 @@ int main(int argc, char** argv) {
       if (timing_file) timing.push_back({plant.seq(), auv::monotonic_ns(), 0});
       state_writer.write(state);
       target_writer.write(contact);
+      health.publish_counters(plant.seq(), counters());
 
-      // Wait for this tick's command: realtime until just before the next tick is due,
-      // lockstep for as long as the command takes (state re-sent every 250 ms meanwhile).
-      const auto now = Clock::now();
+      // Wait for this tick's command: realtime until just before the next tick is due, lockstep
+      // for as long as it takes up to the stall timeout (state re-sent every 250 ms, and each
+      // second a line saying what is missing).
+      const auto started = Clock::now();
       const auto until = realtime
-          ? now + std::chrono::nanoseconds(clock.tick_time_ns(plant.seq() + 1) - auv::monotonic_ns()) - 2ms
-          : now + std::chrono::seconds(3600);
-      auto resend_at = now + 250ms;
+          ? started + std::chrono::nanoseconds(clock.tick_time_ns(plant.seq() + 1) - auv::monotonic_ns()) - 2ms
+          : started + stall;
+      auto resend_at = started + 250ms, report_at = started + 1s;
       std::optional<auv::msg::RudderCommand> cmd;
       while (!cmd && !auv::stop_requested()) {
-        while (auto m = rudder_reader.take()) {
-          if (plant.accept(*m)) cmd = *m;
-          else if (m->seq() == plant.seq()) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
-        }
+        cmd = take_commands();
         if (cmd) {
           if (timing_file) timing.back().rudder_rx_ns = auv::monotonic_ns();
           break;
@@ -141,15 +280,36 @@ int main(int argc, char** argv) {
           target_writer.write(contact);
           resend_at = t + 250ms;
         }
-        signal.wait_until(std::min(until, realtime ? until : resend_at));
+        if (!realtime && t >= report_at) {
+          const auto waited = std::chrono::duration_cast<std::chrono::seconds>(t - started).count();
+          health.warn(plant.seq(), "waiting", "tick " + std::to_string(plant.seq()) + ": no auv/rudder for it for " +
+                                                  std::to_string(waited) + " s (lockstep waits); " + links());
+          report_at = t + 1s;
+        }
+        signal.wait_until(std::min({until, realtime ? until : resend_at, realtime ? until : report_at}));
       }
       if (auv::stop_requested()) break;
-      if (!cmd) log.warn("missed", "no rudder command for tick " + std::to_string(plant.seq()) + " in time");
-      plant.advance(cmd ? &*cmd : nullptr);
+      if (!cmd && !realtime)
+        return abort_mission(plant.seq(), "stall", "stall: no auv/rudder for tick " + std::to_string(plant.seq()) +
+                                                        " within mission.stall_timeout_s = " +
+                                                        std::to_string(static_cast<int>(mission.stall_timeout_s)) +
+                                                        " s (lockstep): " + links());
+      if (cmd && !cmd->failsafe()) last_command_at = Clock::now();  // a failsafe command does not steer
+      if (!cmd) {
+        ++missed;
+        health.warn(plant.seq(), "missed", "no rudder command for tick " + std::to_string(plant.seq()) + " in time");
+        if (Clock::now() - last_command_at > stall)
+          return abort_mission(plant.seq(), "stall", "stall: no valid rudder command for " +
+                                                          std::to_string(static_cast<int>(mission.stall_timeout_s)) +
+                                                          " s (mission.stall_timeout_s, realtime, rudder neutral): " + links());
+      }
+      if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr); !fault.empty())
+        return abort_mission(plant.seq(), "non_finite_state", fault);
     }
+    health.publish_counters(plant.seq(), counters(), true);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks()
-              << " failsafe ticks, " << plant.rejected() << " rejected commands, "
-              << rudder_reader.deadline_misses() << " rudder deadline misses";
+              << " failsafe ticks, " << plant.rejected() << " invalid commands, " << stale << " stale, " << future
+              << " for future ticks, " << rudder_reader.deadline_misses() << " rudder deadline misses";
     if (realtime) std::cerr << ", max tick lateness " << clock.max_lateness_ns() / 1000 << " us";
     std::cerr << std::endl;
     if (timing_file) {

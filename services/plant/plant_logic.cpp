@@ -1,6 +1,7 @@
 #include "plant_logic.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "auv/common/angles.hpp"
 
@@ -48,16 +49,56 @@ msg::TargetContact PlantLogic::contact() {
   return m;
 }
 
-bool PlantLogic::accept(const msg::RudderCommand& cmd) {
-  if (cmd.vehicle_id() != mission_.vehicle_id || cmd.seq() != seq_) return false;  // not ours / stale
-  if (!std::isfinite(cmd.delta()) || std::abs(cmd.delta()) > deg2rad(90.0)) {
-    ++rejected_;
-    return false;
+const char* describe(CommandVerdict v) {
+  switch (v) {
+    case CommandVerdict::kAccepted: return "a command for this tick";
+    case CommandVerdict::kOtherVehicle: return "a command for another vehicle";
+    case CommandVerdict::kPastTick: return "a command for a past tick (stale)";
+    case CommandVerdict::kFutureTick: return "a command for a tick not yet started";
+    case CommandVerdict::kInvalidValue: return "a command whose rudder is NaN, inf or beyond 90 deg";
+    default: return "a failsafe command (the MPC's watchdog): lockstep waits for the real answer";
   }
-  return !(cmd.failsafe() && mission_.clock == ClockMode::kLockstep);
 }
 
-void PlantLogic::advance(const msg::RudderCommand* cmd) {
+CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd) {
+  if (cmd.vehicle_id() != mission_.vehicle_id) return CommandVerdict::kOtherVehicle;
+  if (cmd.seq() < seq_) return CommandVerdict::kPastTick;
+  if (cmd.seq() > seq_) return CommandVerdict::kFutureTick;
+  if (!std::isfinite(cmd.delta()) || std::abs(cmd.delta()) > deg2rad(90.0)) {
+    ++rejected_;
+    return CommandVerdict::kInvalidValue;
+  }
+  if (cmd.failsafe() && mission_.clock == ClockMode::kLockstep) return CommandVerdict::kFailsafeInLockstep;
+  return CommandVerdict::kAccepted;
+}
+
+namespace {
+std::string state_fault(const VehicleTruth& t, double speed_mps) {
+  const double v = t.lateral(kV), r = t.lateral(kR), psi = t.lateral(kPsi), p = t.lateral(kP), phi = t.lateral(kPhi);
+  char text[320];
+  if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(v) && std::isfinite(r) && std::isfinite(psi) &&
+        std::isfinite(p) && std::isfinite(phi) && std::isfinite(t.rudder))) {
+    std::snprintf(text, sizeof text,
+                  "the simulated state is not finite at t = %.1f s (x %g, y %g, v %g, r %g, psi %g, p %g, phi %g): the "
+                  "integration diverged (inner_steps too few for the sample period?)",
+                  t.t, t.x, t.y, v, r, psi, p, phi);
+    return text;
+  }
+  // Far beyond anything the vehicle can do: sway faster than five times its speed, yaw or roll rate
+  // above 10 rad/s, rolled past 90 deg. The integration diverged before it reached infinity.
+  const double max_sway = 5.0 * speed_mps + 1.0;
+  if (std::abs(v) > max_sway || std::abs(r) > 10.0 || std::abs(p) > 10.0 || std::abs(phi) > deg2rad(90.0)) {
+    std::snprintf(text, sizeof text,
+                  "the simulated state is impossible at t = %.1f s (v %.3g m/s, r %.3g rad/s, p %.3g rad/s, phi %.3g deg): "
+                  "the integration diverged (inner_steps too few for the sample period?)",
+                  t.t, v, r, p, rad2deg(phi));
+    return text;
+  }
+  return "";
+}
+}  // namespace
+
+std::string PlantLogic::advance(const msg::RudderCommand* cmd) {
   const bool received = cmd != nullptr && !cmd->failsafe();
   const RudderFailsafe::Decision d = failsafe_.decide(received, received ? cmd->delta() : 0.0);
   const StepReport rep = sim_.step(d.command, mission_.sample_period_s);
@@ -67,6 +108,7 @@ void PlantLogic::advance(const msg::RudderCommand* cmd) {
   if (rep.rate_limited) status_ |= msg::STATUS_RUDDER_RATE_LIMITED;
   ++seq_;
   measured_ = noise_.measure(sim_.truth());
+  return state_fault(sim_.truth(), mission_.vehicle.speed_mps);
 }
 
 }  // namespace auv::plant

@@ -3,12 +3,24 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "plant_core.hpp"
 
 namespace auv::plant {
+
+// What a rudder command is to the tick in hand, so that every rejection is named for its cause.
+enum class CommandVerdict {
+  kAccepted,            // answers this tick: applied
+  kOtherVehicle,        // for another vehicle
+  kPastTick,            // for a tick already flown (stale: a restarted MPC answering the old tick, a repeat)
+  kFutureTick,          // for a tick not yet started (a confused or hostile writer)
+  kInvalidValue,        // NaN, inf or beyond 90 deg: counted in rejected(), never applied
+  kFailsafeInLockstep,  // the MPC's wall-clock watchdog fired: lockstep waits for the real answer
+};
+const char* describe(CommandVerdict v);  // for the log: "a command for a past tick (stale)"
 
 class PlantLogic {
  public:
@@ -23,9 +35,12 @@ class PlantLogic {
   // Bad values are counted in rejected() and never applied. In lockstep a failsafe command (the
   // MPC's watchdog fired on the wall clock) is not an answer: the tick waits for the real one, so
   // a slow start-up can never change the trajectory. In realtime it counts as a missing command.
-  bool accept(const msg::RudderCommand& cmd);
+  bool accept(const msg::RudderCommand& cmd) { return verdict(cmd) == CommandVerdict::kAccepted; }
+  CommandVerdict verdict(const msg::RudderCommand& cmd);
   // Applies this tick's command (nullptr: none arrived in time) over one period: seq advances.
-  void advance(const msg::RudderCommand* cmd);
+  // Returns why the new state cannot be flown on (non-finite, or beyond anything the vehicle can
+  // do: the integration diverged), empty when it is sound. The state is then not to be published.
+  std::string advance(const msg::RudderCommand* cmd);
 
   const VehicleSimulator& simulator() const { return sim_; }
   std::uint64_t rejected() const { return rejected_; }

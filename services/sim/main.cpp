@@ -75,13 +75,16 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     timing.solve_time_us = t.rudder.solve_time_us();
     log.write(t, timing);
     end = t.ref.mission_complete();
-    plant.advance(&t.rudder);
+    if (const std::string fault = plant.advance(&t.rudder); !fault.empty() && !end) {
+      f.outcome = {auv::recorder::Outcome::kAborted, "auv_sim: " + fault};
+      break;
+    }
     if (!quiet && (plant.seq() % 100 == 0 || end))
       std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %7.1f m", mission.name.c_str(),
                    static_cast<unsigned long long>(plant.seq()),
                    static_cast<unsigned long long>(mission.ticks), t.state.x(), t.state.y());
   }
-  f.outcome = log.metrics().judge_end();
+  if (f.outcome.outcome == auv::recorder::Outcome::kInProgress) f.outcome = log.metrics().judge_end();
   log.write_metrics(f.outcome, 0);
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.summary = log.metrics().summary();

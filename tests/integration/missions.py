@@ -4,6 +4,7 @@ import csv
 import json
 import os
 import re
+import signal
 import subprocess
 import tempfile
 import time
@@ -43,7 +44,8 @@ def run_mission(mission, out, *extra, timeout=300):
 
 def binary(name):
     folder = {"auv_sim": "sim", "auv_plant": "plant", "auv_mpc": "mpc",
-              "auv_guidance": "guidance", "auv_recorder": "recorder"}[name]
+              "auv_guidance": "guidance", "auv_recorder": "recorder", "auv_bridge": "bridge",
+              "auv_vehicle_emulator": "vehicle_emulator"}[name]
     return os.path.join(Context.build_dir, "services", folder, name)
 
 
@@ -141,3 +143,53 @@ def parse_args(argv):
 
 def temp_dir(prefix):
     return tempfile.mkdtemp(prefix=prefix)
+
+
+class Flight:
+    """The processes of one mission started directly (no launcher), so a test can kill, restart or
+    pause any of them. Each process's output goes to DIR/<name>-<n>.log; every process dies with
+    the test (AUV_PARENT_PID: the nodes set PR_SET_PDEATHSIG)."""
+
+    def __init__(self, directory, mission, domain=None, extra_env=None):
+        self.dir = directory
+        self.mission = mission
+        self.out = os.path.join(directory, "out")
+        self.env = dict(os.environ, AUV_DOMAIN_ID=str(Context.domain if domain is None else domain),
+                        AUV_PARENT_PID=str(os.getpid()), **(extra_env or {}))
+        self.procs = []  # (name, Popen, log path)
+
+    def start(self, name, *extra):
+        log = os.path.join(self.dir, f"{name}-{len(self.procs)}.log")
+        args = [binary(name), self.mission, *extra]
+        if name == "auv_recorder" and "--out" not in extra:
+            args += ["--out", self.out]
+        with open(log, "w") as f:
+            p = subprocess.Popen(args, env=self.env, stdout=f, stderr=subprocess.STDOUT)
+        self.procs.append((name, p, log))
+        return p
+
+    def start_all(self, *extra):
+        """Recorder, guidance, MPC and plant, as the launcher starts them."""
+        return {n: self.start(n, *extra) for n in ("auv_recorder", "auv_guidance", "auv_mpc", "auv_plant")}
+
+    def rows(self):
+        return rows_in(os.path.join(self.out, "log.csv"))
+
+    def output(self, proc):
+        for _, p, log in self.procs:
+            if p is proc:
+                with open(log) as f:
+                    return f.read()
+        return ""
+
+    def stop_all(self, timeout=10):
+        for _, p, _ in self.procs:
+            if p.poll() is None:
+                p.send_signal(signal.SIGCONT)  # a paused process must hear the SIGTERM
+                p.terminate()
+        for _, p, _ in self.procs:
+            try:
+                p.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait(timeout=10)

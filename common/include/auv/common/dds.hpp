@@ -5,6 +5,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -43,7 +44,19 @@ struct DdsOptions {
   // DDS-Security credentials (scripts/make_security.sh); empty: no security. The participant's name
   // selects its identity: <dir>/<name>_cert.pem and _key.pem.
   std::string security_dir;
+  // Announced to every other participant in discovery (USER_DATA): who this process is, for
+  // theirs to tell (see Participant::peers and node.cpp's announcement).
+  std::string user_data;
 };
+
+// Another participant of the domain, as discovery announced it.
+struct PeerInfo {
+  std::string name;       // the participant name: auv_plant, auv_mpc...
+  std::string user_data;  // its DdsOptions::user_data
+};
+
+// The participant a reader or writer handle belongs to (its GUID prefix, in hex).
+std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpoint);
 
 // The default QoS file of the repository (config/qos/auv_qos.xml).
 std::string default_qos_file();
@@ -109,12 +122,70 @@ class Signal {
   bool pending_ = false;
 };
 
-class Participant {
+// The remote endpoints matched with one of ours, kept from the matched-status callbacks (Fast DDS
+// 2.9 does not implement get_matched_subscriptions / get_matched_publications).
+class MatchedEndpoints {
+ public:
+  void update(int current_count, int change, const eprosima::fastdds::dds::InstanceHandle_t& last) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    count_ = current_count;
+    if (change > 0) endpoints_[key(last)] = {participant_of(last), true};
+    if (change < 0) endpoints_.erase(key(last));
+  }
+  // A matched writer whose liveliness (QoS) was lost or regained.
+  void set_alive(const eprosima::fastdds::dds::InstanceHandle_t& h, bool alive) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = endpoints_.find(key(h));
+    if (it != endpoints_.end()) it->second.alive = alive;
+  }
+  // Matched endpoints whose liveliness is lost, by participant prefix.
+  bool alive(const std::string& prefix) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [k, e] : endpoints_)
+      if (e.prefix == prefix && !e.alive) return false;
+    return true;
+  }
+  int count() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+  // One entry per matched endpoint: the GUID prefix of its participant.
+  std::vector<std::string> prefixes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::string> out;
+    for (const auto& [k, e] : endpoints_) out.push_back(e.prefix);
+    return out;
+  }
+
+ private:
+  struct Endpoint {
+    std::string prefix;
+    bool alive = true;
+  };
+  static std::string key(const eprosima::fastdds::dds::InstanceHandle_t& h) {
+    std::uint64_t v = 0;
+    for (int i = 12; i < 16; ++i) v = (v << 8) | h.value[i];
+    return participant_of(h) + "/" + std::to_string(v);
+  }
+  mutable std::mutex mutex_;
+  int count_ = 0;
+  std::map<std::string, Endpoint> endpoints_;
+};
+
+class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
  public:
   Participant(const DdsOptions& options, const std::string& name);
-  ~Participant();
+  ~Participant() override;
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
+
+  // This participant's GUID prefix (hex), as participant_of() gives it for its endpoints.
+  const std::string& prefix() const { return prefix_; }
+  // The other participants discovery knows now (they are removed when they leave or their lease
+  // expires), by GUID prefix.
+  std::map<std::string, PeerInfo> peers() const;
+  // The name of the participant with that prefix ("" when unknown).
+  std::string peer_name(const std::string& prefix) const;
 
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
@@ -128,6 +199,11 @@ class Participant {
  private:
   eprosima::fastdds::dds::Topic* topic_for(const std::string& name,
                                            eprosima::fastdds::dds::TypeSupport type);
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  mutable std::mutex peers_mutex_;
+  std::map<std::string, PeerInfo> peers_;
+  std::string prefix_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -149,12 +225,12 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   Writer& operator=(const Writer&) = delete;
 
   bool write(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
-  int matched() const { return matched_.load(); }
+  int matched() const { return matched_.count(); }
   // Waits until at least n readers are matched on this writer's side (only then does a reliable
   // write reach them all), or until the timeout. Returns whether they are.
   bool wait_for_readers(int n, std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(match_mutex_);
-    return match_cv_.wait_for(lock, timeout, [&] { return matched_.load() >= n; });
+    return match_cv_.wait_for(lock, timeout, [&] { return matched_.count() >= n; });
   }
   // Waits until every matched reliable reader has acknowledged every sample written, or the timeout.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
@@ -164,13 +240,19 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
     return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
   }
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
+  // The names of the participants whose readers are matched now.
+  std::vector<std::string> matched_participants() const {
+    std::vector<std::string> names;
+    for (const auto& p : matched_.prefixes()) names.push_back(participant_.peer_name(p));
+    return names;
+  }
 
  private:
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
     {
       std::lock_guard<std::mutex> lock(match_mutex_);
-      matched_ = s.current_count;
+      matched_.update(s.current_count, s.current_count_change, s.last_subscription_handle);
     }
     match_cv_.notify_all();
   }
@@ -180,7 +262,7 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   }
   Participant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  std::atomic<int> matched_{0};
+  MatchedEndpoints matched_;
   std::atomic<std::uint32_t> deadline_misses_{0};
   std::mutex match_mutex_;
   std::condition_variable match_cv_;
@@ -261,8 +343,18 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     }
     return std::nullopt;
   }
-  int matched() const { return matched_.load(); }
+  int matched() const { return matched_.count(); }
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
+  // The participants (GUID prefix) whose writers are matched now.
+  std::vector<std::string> matched_writer_prefixes() const { return matched_.prefixes(); }
+  // The names of the participants whose writers are matched now; "(not alive)" after a name
+  // whose writer's liveliness was lost (a process killed: its match lasts until its lease expires).
+  std::vector<std::string> matched_participants() const {
+    std::vector<std::string> names;
+    for (const auto& p : matched_.prefixes())
+      names.push_back(participant_.peer_name(p) + (matched_.alive(p) ? "" : " (not alive)"));
+    return names;
+  }
   // The requested deadline of this reader's profile [s]; infinite when it has none.
   double deadline_s() const {
     const auto& d = reader_->get_qos().deadline().period;
@@ -277,7 +369,13 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
-    matched_ = s.current_count;
+    matched_.update(s.current_count, s.current_count_change, s.last_publication_handle);
+    signal_.notify();
+  }
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+    if (s.alive_count_change < 0) matched_.set_alive(s.last_publication_handle, false);
+    if (s.alive_count_change > 0) matched_.set_alive(s.last_publication_handle, true);
     signal_.notify();
   }
   void on_requested_deadline_missed(
@@ -289,7 +387,7 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   Participant& participant_;
   Signal& signal_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::atomic<int> matched_{0};
+  MatchedEndpoints matched_;
   std::atomic<std::uint32_t> deadline_misses_{0};
 };
 

@@ -1,0 +1,50 @@
+// The rules that keep one source of truth per vehicle: auv_plant and auv_bridge are the only
+// writers of a vehicle's auv/state, so before writing anything each checks that no other vehicle
+// side flies that vehicle and that no flight of it is in progress (a restarted auv_plant would fly
+// it again from tick 0 at the initial position: it refuses instead). Every process announces who it
+// is in discovery (announce()), which is how the vehicle sides see each other.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "auv/common/dds.hpp"
+
+namespace auv {
+
+// What a process announces of itself in discovery (DDS USER_DATA), as text:
+// "auv program=auv_plant vehicle=1 pid=123 started_ns=1765... side=vehicle".
+struct Announcement {
+  std::string program;
+  std::uint32_t vehicle_id = 0;
+  long pid = 0;
+  std::int64_t started_ns = 0;  // CLOCK_REALTIME at start: comparable between hosts
+  bool vehicle_side = false;    // auv_plant or auv_bridge
+};
+std::string announce(const std::string& program, std::uint32_t vehicle_id);
+std::optional<Announcement> parse_announcement(const std::string& user_data);
+// This process's start time as announce() gives it.
+std::int64_t process_started_ns();
+
+class VehicleSideGuard {
+ public:
+  VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id);
+  // Another vehicle side of this vehicle that started before this one (ties: the smaller GUID
+  // prefix wins), described for a person; "" when there is none.
+  std::string earlier_vehicle_side() const;
+  // A flight of this vehicle already in progress on the bus: guidance or the MPC hold a tick past 0
+  // (their transient local samples), or a vehicle side writes its state. Waits until the writers of
+  // auv/heading_ref and auv/rudder are matched (at most timeout), then listens for window (a few of
+  // their heartbeat periods), before anything is written. "" when none; else who holds which tick.
+  std::string flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window);
+
+ private:
+  dds::Participant& participant_;
+  std::uint32_t vehicle_id_;
+  std::int64_t started_ns_;
+};
+
+}  // namespace auv

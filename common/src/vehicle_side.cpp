@@ -1,0 +1,108 @@
+#include "auv/common/vehicle_side.hpp"
+
+#include <unistd.h>
+
+#include <ctime>
+#include <sstream>
+#include <thread>
+
+#include "auv/common/runtime.hpp"
+
+namespace auv {
+
+std::int64_t process_started_ns() {
+  static const std::int64_t started = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+  }();
+  return started;
+}
+
+std::string announce(const std::string& program, std::uint32_t vehicle_id) {
+  const bool vehicle_side = program == "auv_plant" || program == "auv_bridge";
+  std::ostringstream o;
+  o << "auv program=" << program << " vehicle=" << vehicle_id << " pid=" << getpid()
+    << " started_ns=" << process_started_ns() << " side=" << (vehicle_side ? "vehicle" : "control");
+  return o.str();
+}
+
+std::optional<Announcement> parse_announcement(const std::string& user_data) {
+  std::istringstream in(user_data);
+  std::string word;
+  if (!(in >> word) || word != "auv") return std::nullopt;
+  Announcement a;
+  bool have_vehicle = false, have_start = false;
+  while (in >> word) {
+    const auto eq = word.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = word.substr(0, eq), value = word.substr(eq + 1);
+    try {
+      if (key == "program") a.program = value;
+      else if (key == "vehicle") { a.vehicle_id = static_cast<std::uint32_t>(std::stoul(value)); have_vehicle = true; }
+      else if (key == "pid") a.pid = std::stol(value);
+      else if (key == "started_ns") { a.started_ns = std::stoll(value); have_start = true; }
+      else if (key == "side") a.vehicle_side = value == "vehicle";
+    } catch (const std::exception&) {
+      return std::nullopt;  // not ours to trust
+    }
+  }
+  if (!have_vehicle || !have_start) return std::nullopt;
+  return a;
+}
+
+VehicleSideGuard::VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id)
+    : participant_(participant), vehicle_id_(vehicle_id), started_ns_(process_started_ns()) {}
+
+std::string VehicleSideGuard::earlier_vehicle_side() const {
+  for (const auto& [prefix, peer] : participant_.peers()) {
+    const auto a = parse_announcement(peer.user_data);
+    if (!a || !a->vehicle_side || a->vehicle_id != vehicle_id_) continue;
+    const bool earlier = a->started_ns < started_ns_ || (a->started_ns == started_ns_ && prefix < participant_.prefix());
+    if (!earlier) continue;
+    std::ostringstream o;
+    o << a->program << " (pid " << a->pid << ", started "
+      << static_cast<double>(started_ns_ - a->started_ns) * 1e-9 << " s before this one)";
+    return o.str();
+  }
+  return "";
+}
+
+std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window) {
+  // Readers of their own, like the recorder's (no deadline, deep history): this is a look, not a loop.
+  dds::Signal signal;
+  dds::Reader<msg::HeadingReference> refs(participant_, signal, "recorder_reader");
+  dds::Reader<msg::RudderCommand> rudders(participant_, signal, "recorder_reader");
+  dds::Reader<msg::VehicleState> states(participant_, signal, "recorder_reader");
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!stop_requested() && std::chrono::steady_clock::now() < until && (refs.matched() < 1 || rudders.matched() < 1))
+    signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+  const auto listen_until = std::chrono::steady_clock::now() + window;
+  std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0;
+  std::string state_writer;
+  while (!stop_requested()) {
+    while (auto r = refs.take())
+      if (r->vehicle_id() == vehicle_id_ && r->seq() > ref_seq) ref_seq = r->seq();
+    while (auto u = rudders.take())
+      if (u->vehicle_id() == vehicle_id_ && u->seq() > rudder_seq) rudder_seq = u->seq();
+    while (auto s = states.take_sample())
+      if (s->msg.vehicle_id() == vehicle_id_) {
+        state_seq = std::max<std::uint64_t>(state_seq, s->msg.seq() + 1);
+        state_writer = participant_.peer_name(dds::participant_of(s->writer));
+      }
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= listen_until) break;
+    signal.wait_until(listen_until);
+  }
+  if (ref_seq == 0 && rudder_seq == 0 && state_seq == 0) return "";
+  std::ostringstream o;
+  o << "a flight of vehicle " << vehicle_id_ << " is in progress:";
+  if (state_seq > 0) o << " " << state_writer << " writes its state (tick " << state_seq - 1 << ");";
+  if (ref_seq > 0) o << " guidance has answered tick " << ref_seq << ";";
+  if (rudder_seq > 0) o << " the MPC has answered tick " << rudder_seq << ";";
+  std::string text = o.str();
+  text.pop_back();
+  return text;
+}
+
+}  // namespace auv
