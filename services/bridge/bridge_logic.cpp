@@ -32,6 +32,32 @@ msg::VehicleState BridgeLogic::state_now() const {
 
 msg::TargetContact BridgeLogic::contact_now() const { return to_contact(*contact_, p_.vehicle_id); }
 
+// Where seq stands against the tick in hand. The mission's ticks are the bridge's own: the first
+// is 0, each later one at most seq_window_ahead past the tick in hand (realtime: plus the periods
+// the bridge has seen pass since, as the vehicle keeps its own clock through a silence), and none
+// at or beyond the mission's tick count.
+BridgeLogic::SeqClass BridgeLogic::classify(std::uint64_t seq, double now_s) const {
+  const std::uint64_t base = tick_.value_or(0);
+  if (tick_ && seq < base) return SeqClass::kPast;
+  if (tick_ && seq == base) return SeqClass::kCurrent;
+  std::uint64_t horizon = base + p_.seq_window_ahead;
+  if (tick_ && p_.realtime && now_s > nav_time_s_) {
+    const double elapsed = std::floor((now_s - nav_time_s_) / p_.sample_period_s);
+    horizon += static_cast<std::uint64_t>(std::min(elapsed, static_cast<double>(p_.ticks)));
+  }
+  if (seq > horizon || seq >= p_.ticks) return SeqClass::kFuture;
+  return SeqClass::kAhead;
+}
+
+// A sentence the sequence rules take: the vehicle is alive.
+void BridgeLogic::hear(double now_s, Actions& a) {
+  last_heard_s_ = now_s;
+  if (link_lost_) {
+    link_lost_ = false;
+    a.link_restored = true;
+  }
+}
+
 void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& a) {
   if (tick_ && !demand_) {
     // The vehicle moved on before this tick was answered; it has applied its own watchdog. Count
@@ -41,10 +67,6 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
     if (d.failsafe) ++failsafe_ticks_;
     ++missed_ticks_;
     a.rudder_missed = true;
-  }
-  if (n.seq >= p_.ticks) {  // beyond the mission
-    done_ = true;
-    return;
   }
   tick_ = n.seq;
   nav_ = n;
@@ -80,34 +102,42 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
     a.unexpected_sentence = true;
     return a;
   }
-  last_heard_s_ = now_s;
-  if (link_lost_) {
-    link_lost_ = false;
-    a.link_restored = true;
-  }
   if (done_) return a;
+  const std::uint64_t seq = std::visit([](const auto& x) { return x.seq; }, s);
+  const SeqClass where = classify(seq, now_s);
+  if (where == SeqClass::kPast || where == SeqClass::kFuture) {
+    // A replay, a confused or a forged sender: never the tick's data, and no sign of life.
+    (where == SeqClass::kPast ? a.past_seq : a.future_seq) = true;
+    ++(where == SeqClass::kPast ? past_seq_ : future_seq_);
+    a.dropped_seq = seq;
+    return a;
+  }
+  hear(now_s, a);
   if (const auto* n = std::get_if<link::NavSentence>(&s)) {
-    if (!tick_ || n->seq > *tick_) {
+    if (where == SeqClass::kAhead) {
       start_tick(*n, now_s, a);
-    } else if (n->seq == *tick_) {
-      if (demand_) a.demand = *demand_;  // the vehicle asks again: its demand was lost on the way
     } else {
-      ++stale_;
-      a.stale_sentence = true;
+      // The vehicle asks again: its demand was lost on the way. Rate-limited, so a replayed
+      // $PAUVN cannot turn into a flood of demands.
+      ++repeated_nav_;
+      if (demand_ && now_s - demand_resent_s_ >= p_.min_demand_resend_s) {
+        a.demand = *demand_;
+        demand_resent_s_ = now_s;
+        ++demand_resends_;
+      }
     }
     return a;
   }
   const auto& c = std::get<link::ContactSentence>(s);
-  if (tick_ && c.seq == *tick_) {
-    if (!contact_) {
-      contact_ = c;
-      a.contact = contact_now();
-    }
-  } else if (!tick_ || c.seq > *tick_) {
-    early_contact_ = c;
+  if (where == SeqClass::kAhead) {
+    early_contact_ = c;  // kept for its tick
+  } else if (!contact_) {
+    contact_ = c;
+    a.contact = contact_now();
   } else {
-    ++stale_;
-    a.stale_sentence = true;
+    ++repeated_seq_;
+    a.repeated_seq = true;
+    a.dropped_seq = seq;
   }
   return a;
 }

@@ -1,6 +1,7 @@
 // auv_bridge at message level: the tick state machine between the vehicle's sentences and the DDS
-// topics, with the plant's rudder failsafe and the link-silence failsafe. Time comes in as an
-// argument (monotonic seconds): no clock, no I/O, no DDS, so every rule is unit-tested.
+// topics, with the plant's rudder failsafe, the link-silence failsafe and the sequence window.
+// Time comes in as an argument (monotonic seconds): no clock, no I/O, no DDS, so every rule is
+// unit-tested.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +21,11 @@ struct Actions {
   std::optional<link::DemandSentence> demand;  // send to the vehicle
   bool rudder_missed = false;    // no rudder command for the tick in time: failsafe decision sent
   bool rejected_command = false; // a rudder command of this tick was NaN, inf or beyond 90 deg
-  bool stale_sentence = false;   // a sentence of an earlier tick (dropped)
+  // Sequence rules (docs/vehicle-protocol.md, "Sequence window"): the sentence was dropped.
+  bool past_seq = false;         // of a tick before the one in hand
+  bool future_seq = false;       // beyond the window ahead of the tick in hand, or beyond the mission
+  bool repeated_seq = false;     // a $PAUVS of the tick in hand, which has its contact already
+  std::uint64_t dropped_seq = 0; // the seq of the sentence dropped by a sequence rule
   bool unexpected_sentence = false;  // a sentence the vehicle does not send (a $PAUVR): dropped
   bool link_lost = false;        // the link just went silent
   bool link_restored = false;    // the vehicle speaks again
@@ -35,6 +40,10 @@ struct BridgeParams {
   double silence_timeout_s = 1.5;
   double demand_lead_s = 0.02;
   double resend_period_s = 0.25;    // lockstep: state(k) re-sent while rudder(k) is awaited, as auv_plant
+  // A sentence is taken for the tick in hand + 1 .. + seq_window_ahead (realtime: plus the ticks
+  // the bridge's clock has seen pass since the tick in hand began); anything further is future_seq.
+  std::uint64_t seq_window_ahead = 3;
+  double min_demand_resend_s = 0.1;  // a repeated $PAUVN re-sends the demand at most this often
 };
 BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_s, double silence_timeout_s,
                            double demand_lead_s);
@@ -60,11 +69,18 @@ class BridgeLogic {
   std::uint64_t failsafe_ticks() const { return failsafe_ticks_; }
   std::uint64_t missed_ticks() const { return missed_ticks_; }
   std::uint64_t rejected_commands() const { return rejected_; }
-  std::uint64_t stale_sentences() const { return stale_; }
+  std::uint64_t past_seq_sentences() const { return past_seq_; }
+  std::uint64_t future_seq_sentences() const { return future_seq_; }
+  std::uint64_t repeated_seq_sentences() const { return repeated_seq_; }
+  std::uint64_t repeated_navigation() const { return repeated_nav_; }  // $PAUVN of the tick in hand again
+  std::uint64_t demand_resends() const { return demand_resends_; }     // demands sent again for those
   std::uint64_t unexpected_sentences() const { return unexpected_; }
   std::uint64_t link_lost_events() const { return link_lost_events_; }
 
  private:
+  enum class SeqClass { kPast, kCurrent, kAhead, kFuture };
+  SeqClass classify(std::uint64_t seq, double now_s) const;
+  void hear(double now_s, Actions& a);
   void start_tick(const link::NavSentence& n, double now_s, Actions& a);
   void answer(const plant::RudderFailsafe::Decision& d, Actions& a);
   msg::VehicleState state_now() const;
@@ -81,8 +97,10 @@ class BridgeLogic {
   bool link_lost_ = false;
   bool done_ = false;
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
-  std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, stale_ = 0,
-                unexpected_ = 0, link_lost_events_ = 0;
+  double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
+  std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
+                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, demand_resends_ = 0, unexpected_ = 0,
+                link_lost_events_ = 0;
 };
 
 // Sentence <-> message, field for field (docs/vehicle-protocol.md).

@@ -186,14 +186,19 @@ int main(int argc, char** argv) {
           log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
       }
-      if (!(a.rudder_missed || a.rejected_command || a.stale_sentence || a.unexpected_sentence || a.link_lost ||
-            a.link_restored))
+      if (!(a.rudder_missed || a.rejected_command || a.past_seq || a.future_seq || a.repeated_seq ||
+            a.unexpected_sentence || a.link_lost || a.link_restored))
         return;
       const std::string tick = std::to_string(bridge.tick());
+      const std::string seq = std::to_string(a.dropped_seq);
       if (a.rudder_missed)
         log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
       if (a.rejected_command) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
-      if (a.stale_sentence) log.warn("stale", "dropped a sentence of a tick before " + tick);
+      if (a.past_seq) log.warn("past_seq", "dropped a sentence of seq " + seq + ", before the tick in hand " + tick + " (past_seq)");
+      if (a.future_seq)
+        log.warn("future_seq", "dropped a sentence of seq " + seq + ", beyond the window ahead of tick " + tick +
+                                   " or the mission's end (future_seq)");
+      if (a.repeated_seq) log.warn("repeated_seq", "dropped a repeated $PAUVS of tick " + seq + " (repeated_seq)");
       if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
       if (a.link_lost)
         log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
@@ -238,8 +243,11 @@ int main(int argc, char** argv) {
               << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
               << " times, " << send_failures << " send failures\n"
               << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
-              << bridge.stale_sentences() << " stale and " << bridge.unexpected_sentences()
-              << " unexpected sentences" << std::endl;
+              << bridge.unexpected_sentences() << " unexpected sentences\n"
+              << "auv_bridge: sequence: past_seq " << bridge.past_seq_sentences() << ", future_seq "
+              << bridge.future_seq_sentences() << ", repeated_seq " << bridge.repeated_seq_sentences()
+              << " (dropped); " << bridge.repeated_navigation() << " repeated navigation sentences, "
+              << bridge.demand_resends() << " demands re-sent" << std::endl;
     return auv::kExitOk;
   } catch (const auv::link::LinkError& e) {
     std::cerr << "auv_bridge: link: " << e.what() << std::endl;

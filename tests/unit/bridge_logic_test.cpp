@@ -1,5 +1,6 @@
 // auv_bridge's tick logic: sentences to topics, the plant's rudder failsafe, the link-silence
-// failsafe, lockstep re-sends, stale and unexpected input, the end of the mission.
+// failsafe, lockstep re-sends, the sequence window (past, future, repeated), unexpected input, the
+// end of the mission.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -256,21 +257,145 @@ TEST(BridgeLogic, NothingIsLostOrFlaggedBeforeTheVehicleFirstSpeaks) {
   EXPECT_FALSE(b.on_rudder(rudder(0, 0.1)).demand);
 }
 
-TEST(BridgeLogic, StaleAndUnexpectedSentencesAreDropped) {
+// Flies ticks 0 .. last (inclusive) in lockstep, each answered, one every 10 ms from t0.
+double fly_to(BridgeLogic& b, std::uint64_t last, double t0 = 0.0) {
+  double t = t0;
+  for (std::uint64_t k = 0; k <= last; ++k, t += 0.01) {
+    b.on_sentence(nav(k), t);
+    b.on_sentence(contact(k), t);
+    b.on_rudder(rudder(k, 0.01));
+  }
+  return t;
+}
+
+TEST(BridgeLogic, PastAndUnexpectedSentencesAreDroppedAndAreNoSignOfLife) {
   BridgeLogic b(params(false));
-  b.on_sentence(nav(5), 0.0);
-  Actions a = b.on_sentence(nav(4), 0.1);
-  EXPECT_TRUE(a.stale_sentence);
-  EXPECT_FALSE(a.state);
-  a = b.on_sentence(contact(3), 0.1);
-  EXPECT_TRUE(a.stale_sentence);
+  fly_to(b, 4);
+  b.on_sentence(nav(5), 0.1);
+  Actions a = b.on_sentence(nav(4), 0.2);
+  EXPECT_TRUE(a.past_seq);
+  EXPECT_EQ(a.dropped_seq, 4u);
+  EXPECT_FALSE(a.state || a.demand);
+  a = b.on_sentence(contact(3), 0.3);
+  EXPECT_TRUE(a.past_seq);
   EXPECT_FALSE(a.contact);
   // A demand seen on the bridge's side (an echoing line) is no sign of life from the vehicle.
   a = b.on_sentence(DemandSentence{5, 2.5, 0.0, false}, 1.0);
   EXPECT_TRUE(a.unexpected_sentence);
-  EXPECT_TRUE(b.on_time(1.61).link_lost);  // 1.5 s after the last sentence of the vehicle (a stale one)
-  EXPECT_EQ(b.stale_sentences(), 2u);
+  // Neither is a past sentence (a replay): the link is lost 1.5 s after the last accepted one.
+  EXPECT_TRUE(b.on_time(1.61).link_lost);
+  EXPECT_EQ(b.past_seq_sentences(), 2u);
   EXPECT_EQ(b.unexpected_sentences(), 1u);
+}
+
+TEST(BridgeLogic, FarFutureSequenceNeitherAdvancesNorEndsTheMission) {
+  // One well-formed $PAUVN far ahead used to end the mission ("mission done") and drop every real
+  // sentence after it as stale.
+  BridgeLogic b(params(false, 100));
+  const double t = fly_to(b, 5);
+  Actions a = b.on_sentence(nav(1000000), t);
+  EXPECT_TRUE(a.future_seq);
+  EXPECT_EQ(a.dropped_seq, 1000000u);
+  EXPECT_FALSE(a.state || a.demand);
+  EXPECT_FALSE(b.done());
+  a = b.on_sentence(nav(50), t);  // inside the mission, far outside the window
+  EXPECT_TRUE(a.future_seq);
+  EXPECT_FALSE(a.state);
+  EXPECT_TRUE(b.on_sentence(contact(99), t).future_seq);
+  EXPECT_EQ(b.tick(), 5u);
+  // The vehicle's real next tick is still taken.
+  a = b.on_sentence(nav(6), t + 0.01);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->seq(), 6u);
+  EXPECT_EQ(b.future_seq_sentences(), 3u);
+  EXPECT_EQ(b.past_seq_sentences(), 0u);
+}
+
+TEST(BridgeLogic, WindowAcceptsAFewTicksAheadForAVehicleThatSkipped) {
+  BridgeLogic b(params(false));  // window 3 ahead of the tick in hand
+  fly_to(b, 2);
+  EXPECT_TRUE(b.on_sentence(nav(6), 1.0).future_seq);  // 2 + 3 < 6
+  const Actions a = b.on_sentence(nav(5), 1.0);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->seq(), 5u);
+  EXPECT_EQ(b.tick(), 5u);
+  EXPECT_TRUE(b.on_sentence(nav(3), 1.0).past_seq);  // the ticks skipped are past now
+}
+
+TEST(BridgeLogic, FirstSentenceMustBeTheStartOfTheMission) {
+  BridgeLogic b(params(false));
+  EXPECT_TRUE(b.on_sentence(nav(50), 0.0).future_seq);
+  EXPECT_TRUE(b.on_sentence(contact(50), 0.0).future_seq);
+  EXPECT_FALSE(b.heard_vehicle());
+  const Actions a = b.on_sentence(nav(0), 0.1);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->seq(), 0u);
+}
+
+TEST(BridgeLogic, MissionEndsAtItsOwnTickCountNeverAtAVehicleSeq) {
+  BridgeLogic b(params(false, 3));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  b.on_sentence(nav(1), 0.1);
+  b.on_rudder(rudder(1, 0.1));
+  // Inside the window but beyond the mission's last tick (2): dropped, and the mission goes on.
+  EXPECT_TRUE(b.on_sentence(nav(3), 0.2).future_seq);
+  EXPECT_FALSE(b.done());
+  b.on_sentence(nav(2), 0.3);
+  b.on_rudder(rudder(2, 0.1));
+  EXPECT_TRUE(b.done());
+}
+
+TEST(BridgeLogic, RepeatedContactIsCountedAndDropped) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  EXPECT_TRUE(b.on_sentence(contact(0), 0.0).contact);
+  const Actions a = b.on_sentence(contact(0), 0.1);
+  EXPECT_TRUE(a.repeated_seq);
+  EXPECT_FALSE(a.contact);
+  EXPECT_EQ(b.repeated_seq_sentences(), 1u);
+}
+
+TEST(BridgeLogic, RepeatedNavigationResendsTheDemandAtMostEveryTenthOfASecond) {
+  // A replay of the tick's own $PAUVN must not turn into a flood of demands towards the vehicle.
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  EXPECT_TRUE(b.on_sentence(nav(0), 0.25).demand);
+  EXPECT_FALSE(b.on_sentence(nav(0), 0.26).demand);
+  EXPECT_FALSE(b.on_sentence(nav(0), 0.34).demand);
+  EXPECT_TRUE(b.on_sentence(nav(0), 0.36).demand);
+  EXPECT_EQ(b.repeated_navigation(), 4u);
+  EXPECT_EQ(b.demand_resends(), 2u);
+}
+
+TEST(BridgeLogic, RealtimeWindowMovesWithTheClockAfterASilence) {
+  // In realtime the vehicle ticks on its own clock: after 10 s of silence it is 20 ticks on.
+  BridgeLogic b(params(true));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  EXPECT_TRUE(b.on_sentence(nav(30), 10.0).future_seq);  // 0 + 20 elapsed + 3 < 30
+  NavSentence n = nav(20);
+  n.x_m = 1.0 + 15.0;  // 10 s at 1.5 m/s
+  const Actions a = b.on_sentence(n, 10.0);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->seq(), 20u);
+  EXPECT_TRUE(b.on_sentence(nav(24), 10.0).future_seq);  // the window starts again from tick 20
+}
+
+TEST(BridgeLogic, ForgedInRangeTickDoesNotDropTheRealOnes) {
+  // A forged $PAUVN of a later tick of the mission used to become the tick in hand, and the
+  // vehicle's real sentences of the ticks between were then dropped as stale.
+  BridgeLogic b(params(false, 100));
+  const double t = fly_to(b, 5);
+  EXPECT_FALSE(b.on_sentence(nav(60), t).state);
+  for (std::uint64_t k = 6; k < 10; ++k) {
+    const Actions a = b.on_sentence(nav(k), t + 0.01 * static_cast<double>(k));
+    ASSERT_TRUE(a.state) << k;
+    EXPECT_EQ(a.state->seq(), k);
+    b.on_rudder(rudder(k, 0.0));
+  }
+  EXPECT_EQ(b.past_seq_sentences(), 0u);
 }
 
 TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
