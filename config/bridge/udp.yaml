@@ -10,6 +10,15 @@ link:
                             # lost, neutral rudder demanded (3 ticks at T = 0.5 s)
   demand_lead_s: 0.02       # [s] realtime: a tick's rudder demand leaves at the latest this long before
                             # the vehicle's next tick (expected one period after its PAUVN arrived)
+  seq_window_ahead: 3       # [ticks] a sentence is taken for the tick in hand + 1 .. + 3 (a vehicle that
+                            # skipped ticks); further ahead, before it or repeated: counted, dropped
+  plausibility:             # a $PAUVN the vehicle cannot reach from the last taken state in the time
+                            # between: published flagged STATUS_IMPLAUSIBLE, not taken (NPS AUV limits)
+    max_water_speed_mps: 3.0        # |(u, v)|: twice the 1.5 m/s the NPS AUV runs at
+    max_ground_speed_mps: 5.0       # position change over time: 3 m/s through the water + 2 m/s of current
+    max_position_jump_m: 5.0        # on top of that: a navigation fix may move the estimate this much
+    max_turn_rate_deg_per_s: 15     # |r| and heading change over time (full rudder turns at 7.2 deg/s)
+    max_rudder_rate_deg_per_s: 30   # actual rudder change over time (the canards slew 20 deg/s)
   udp:
     bridge: {host: 127.0.0.1, port: 10110}    # auv_bridge binds this; the vehicle sends here
     vehicle: {host: 127.0.0.1, port: 10111}   # the vehicle (or auv_vehicle_emulator) binds this

@@ -23,12 +23,14 @@ BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_
 
 BridgeLogic::BridgeLogic(const BridgeParams& p) : p_(p), failsafe_(p.rudder_deadline_s, p.sample_period_s) {}
 
-msg::VehicleState BridgeLogic::state_now() const {
+std::uint32_t BridgeLogic::state_bits() const {
   std::uint32_t extra = msg::STATUS_HARDWARE;
   if (bridge_failsafe_) extra |= msg::STATUS_FAILSAFE_RUDDER;
   if (link_lost_) extra |= msg::STATUS_FAILSAFE_RUDDER | msg::STATUS_LINK_LOST;
-  return to_state(nav_, p_.vehicle_id, extra);
+  return extra;
 }
+
+msg::VehicleState BridgeLogic::state_now() const { return to_state(nav_, p_.vehicle_id, state_bits()); }
 
 msg::TargetContact BridgeLogic::contact_now() const { return to_contact(*contact_, p_.vehicle_id); }
 
@@ -70,6 +72,8 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
   }
   tick_ = n.seq;
   nav_ = n;
+  reference_ = n;
+  flagged_.erase(flagged_.begin(), flagged_.upper_bound(n.seq));
   demand_.reset();
   contact_.reset();
   if (early_contact_ && early_contact_->seq == n.seq) contact_ = early_contact_;
@@ -112,8 +116,21 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
     a.dropped_seq = seq;
     return a;
   }
+  const auto* n = std::get_if<link::NavSentence>(&s);
+  if (n && where == SeqClass::kAhead) {
+    const double dt = reference_ ? static_cast<double>(n->seq - reference_->seq) * p_.sample_period_s : 0.0;
+    a.implausible = link::check_plausibility(reference_ ? &*reference_ : nullptr, *n, dt, p_.plausibility);
+    if (a.implausible) {
+      // Published for what it is, so the log shows it; guidance and the MPC do not use it. The
+      // vehicle's real sentence of that tick is still taken. No sign of life: a vehicle that sends
+      // only nonsense is as good as silent, and the silence failsafe applies.
+      ++implausible_;
+      if (flagged_.insert(n->seq).second) a.state = to_state(*n, p_.vehicle_id, state_bits() | msg::STATUS_IMPLAUSIBLE);
+      return a;
+    }
+  }
   hear(now_s, a);
-  if (const auto* n = std::get_if<link::NavSentence>(&s)) {
+  if (n) {
     if (where == SeqClass::kAhead) {
       start_tick(*n, now_s, a);
     } else {
@@ -165,6 +182,7 @@ Actions BridgeLogic::on_time(double now_s) {
   if (!link_lost_ && now_s - last_heard_s_ > p_.silence_timeout_s) {
     link_lost_ = true;
     ++link_lost_events_;
+    reference_.reset();
     a.link_lost = true;
     a.state = state_now();
     if (!demand_) {

@@ -6,10 +6,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "plant_core.hpp"
+#include "plausibility.hpp"
 #include "vehicle_protocol.hpp"
 
 namespace auv::bridge {
@@ -26,6 +29,9 @@ struct Actions {
   bool future_seq = false;       // beyond the window ahead of the tick in hand, or beyond the mission
   bool repeated_seq = false;     // a $PAUVS of the tick in hand, which has its contact already
   std::uint64_t dropped_seq = 0; // the seq of the sentence dropped by a sequence rule
+  // A $PAUVN the vehicle cannot have reached from the previous state: published flagged
+  // STATUS_IMPLAUSIBLE (once per seq), not taken as the tick's state.
+  std::optional<link::Implausibility> implausible;
   bool unexpected_sentence = false;  // a sentence the vehicle does not send (a $PAUVR): dropped
   bool link_lost = false;        // the link just went silent
   bool link_restored = false;    // the vehicle speaks again
@@ -44,6 +50,7 @@ struct BridgeParams {
   // the bridge's clock has seen pass since the tick in hand began); anything further is future_seq.
   std::uint64_t seq_window_ahead = 3;
   double min_demand_resend_s = 0.1;  // a repeated $PAUVN re-sends the demand at most this often
+  link::PlausibilityLimits plausibility;
 };
 BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_s, double silence_timeout_s,
                            double demand_lead_s);
@@ -74,6 +81,7 @@ class BridgeLogic {
   std::uint64_t repeated_seq_sentences() const { return repeated_seq_; }
   std::uint64_t repeated_navigation() const { return repeated_nav_; }  // $PAUVN of the tick in hand again
   std::uint64_t demand_resends() const { return demand_resends_; }     // demands sent again for those
+  std::uint64_t implausible_states() const { return implausible_; }    // $PAUVN flagged STATUS_IMPLAUSIBLE
   std::uint64_t unexpected_sentences() const { return unexpected_; }
   std::uint64_t link_lost_events() const { return link_lost_events_; }
 
@@ -83,6 +91,7 @@ class BridgeLogic {
   void hear(double now_s, Actions& a);
   void start_tick(const link::NavSentence& n, double now_s, Actions& a);
   void answer(const plant::RudderFailsafe::Decision& d, Actions& a);
+  std::uint32_t state_bits() const;  // the bridge's status bits of the moment
   msg::VehicleState state_now() const;
   msg::TargetContact contact_now() const;
 
@@ -93,14 +102,18 @@ class BridgeLogic {
   std::optional<link::ContactSentence> contact_;        // of the tick in hand
   std::optional<link::ContactSentence> early_contact_;  // of a later tick, came before its nav
   std::optional<link::DemandSentence> demand_;          // the answer of the tick in hand, once sent
+  // The state the next one must be reachable from: the last accepted, none at the start or after
+  // a lost link (so a vehicle whose navigation really jumped is taken again after the silence).
+  std::optional<link::NavSentence> reference_;
+  std::set<std::uint64_t> flagged_;  // seqs published flagged implausible (each once), ahead of the tick
   bool bridge_failsafe_ = false;  // the last decision was the failsafe: flag in the next state
   bool link_lost_ = false;
   bool done_ = false;
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
-                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, demand_resends_ = 0, unexpected_ = 0,
-                link_lost_events_ = 0;
+                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, demand_resends_ = 0, implausible_ = 0,
+                unexpected_ = 0, link_lost_events_ = 0;
 };
 
 // Sentence <-> message, field for field (docs/vehicle-protocol.md).

@@ -56,6 +56,20 @@ LinkConfig load_link_config(const std::string& path) {
       "max_line_length", static_cast<std::int64_t>(longest_valid_sentence()), 65000));
   c.silence_timeout_s = link.number("silence_timeout_s", 0.05, 3600);
   c.demand_lead_s = link.number("demand_lead_s", 0, 10);
+  c.seq_window_ahead = static_cast<std::uint64_t>(link.integer_or("seq_window_ahead", 3, 1, 100));
+  if (link.has("plausibility")) {
+    // Optional, each key defaulting to the NPS AUV's limits (plausibility.hpp); present but wrong is an error.
+    const ConfigSection pl = link.section("plausibility");
+    PlausibilityLimits& l = c.plausibility;
+    constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+    l.max_water_speed_mps = pl.number_or("max_water_speed_mps", l.max_water_speed_mps, 0.1, 100);
+    l.max_ground_speed_mps = pl.number_or("max_ground_speed_mps", l.max_ground_speed_mps, 0.1, 100);
+    l.max_position_jump_m = pl.number_or("max_position_jump_m", l.max_position_jump_m, 0, 1e6);
+    l.max_turn_rate_radps =
+        kRadPerDeg * pl.number_or("max_turn_rate_deg_per_s", l.max_turn_rate_radps / kRadPerDeg, 0.1, 360);
+    l.max_rudder_rate_radps =
+        kRadPerDeg * pl.number_or("max_rudder_rate_deg_per_s", l.max_rudder_rate_radps / kRadPerDeg, 0.1, 1000);
+  }
   if (c.transport == TransportKind::kUdp) {
     const ConfigSection udp = link.section("udp");
     c.udp_bridge = read_endpoint(udp.section("bridge"));

@@ -1,9 +1,13 @@
 // The link configuration shared by auv_bridge and auv_vehicle_emulator (config/bridge/*.yaml):
-// which transport, both ends of it, the line limit and the timeouts. Read strictly.
+// which transport, both ends of it, the line limit, the timeouts, the sequence window, the
+// plausibility limits and the optional key. Read strictly.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+
+#include "plausibility.hpp"
 
 namespace auv::link {
 
@@ -22,6 +26,8 @@ struct LinkConfig {
   std::size_t max_line_length = 512;  // [bytes] without CR LF
   double silence_timeout_s = 1.5;     // no valid sentence for this long: link lost
   double demand_lead_s = 0.02;        // realtime: the demand leaves this long before the vehicle's next tick
+  std::uint64_t seq_window_ahead = 3; // [ticks] a sentence this far ahead of the tick in hand is still taken
+  PlausibilityLimits plausibility;    // what the vehicle can reach in one period
   UdpEndpoint udp_bridge, udp_vehicle;  // UDP: each end binds its own and sends to the other
   int baud = 115200;                    // serial: both ends
   std::string bridge_device, vehicle_device;  // serial: the tty of each end

@@ -155,8 +155,11 @@ int main(int argc, char** argv) {
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
-    auv::bridge::BridgeLogic bridge(auv::bridge::bridge_params(mission, rudder_reader.deadline_s(),
-                                                               link.silence_timeout_s, link.demand_lead_s));
+    auv::bridge::BridgeParams params =
+        auv::bridge::bridge_params(mission, rudder_reader.deadline_s(), link.silence_timeout_s, link.demand_lead_s);
+    params.seq_window_ahead = link.seq_window_ahead;
+    params.plausibility = link.plausibility;
+    auv::bridge::BridgeLogic bridge(params);
 
     // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out.
     const int extra = setup.with_recorder ? 1 : 0;
@@ -186,7 +189,7 @@ int main(int argc, char** argv) {
           log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
       }
-      if (!(a.rudder_missed || a.rejected_command || a.past_seq || a.future_seq || a.repeated_seq ||
+      if (!(a.rudder_missed || a.rejected_command || a.past_seq || a.future_seq || a.repeated_seq || a.implausible ||
             a.unexpected_sentence || a.link_lost || a.link_restored))
         return;
       const std::string tick = std::to_string(bridge.tick());
@@ -199,6 +202,10 @@ int main(int argc, char** argv) {
         log.warn("future_seq", "dropped a sentence of seq " + seq + ", beyond the window ahead of tick " + tick +
                                    " or the mission's end (future_seq)");
       if (a.repeated_seq) log.warn("repeated_seq", "dropped a repeated $PAUVS of tick " + seq + " (repeated_seq)");
+      if (a.implausible)
+        log.warn("implausible", "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
+                                    auv::link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
+                                    "): published flagged STATUS_IMPLAUSIBLE, not taken");
       if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
       if (a.link_lost)
         log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
@@ -246,7 +253,8 @@ int main(int argc, char** argv) {
               << bridge.unexpected_sentences() << " unexpected sentences\n"
               << "auv_bridge: sequence: past_seq " << bridge.past_seq_sentences() << ", future_seq "
               << bridge.future_seq_sentences() << ", repeated_seq " << bridge.repeated_seq_sentences()
-              << " (dropped); " << bridge.repeated_navigation() << " repeated navigation sentences, "
+              << " (dropped); implausible " << bridge.implausible_states() << " (flagged, not taken); "
+              << bridge.repeated_navigation() << " repeated navigation sentences, "
               << bridge.demand_resends() << " demands re-sent" << std::endl;
     return auv::kExitOk;
   } catch (const auv::link::LinkError& e) {

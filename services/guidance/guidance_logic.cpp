@@ -9,7 +9,8 @@ GuidanceLogic::GuidanceLogic(const MissionConfig& mission)
 
 bool GuidanceLogic::valid(const msg::VehicleState& s) {
   const bool ok = s.vehicle_id() == mission_.vehicle_id && std::isfinite(s.x()) &&
-                  std::isfinite(s.y()) && std::isfinite(s.psi());
+                  std::isfinite(s.y()) && std::isfinite(s.psi()) &&
+                  (s.status() & msg::STATUS_IMPLAUSIBLE) == 0;  // auv_bridge: cannot be the vehicle's state
   if (!ok) ++rejected_;
   return ok;
 }

@@ -11,7 +11,8 @@ MpcLogic::MpcLogic(const MissionConfig& mission)
 
 bool MpcLogic::valid(const msg::VehicleState& s) {
   const bool ok = s.vehicle_id() == mission_.vehicle_id && std::isfinite(s.psi()) &&
-                  std::isfinite(s.r()) && std::isfinite(s.rudder()) && std::abs(s.r()) < 10.0;
+                  std::isfinite(s.r()) && std::isfinite(s.rudder()) && std::abs(s.r()) < 10.0 &&
+                  (s.status() & msg::STATUS_IMPLAUSIBLE) == 0;  // auv_bridge: cannot be the vehicle's state
   if (!ok) ++rejected_;
   return ok;
 }

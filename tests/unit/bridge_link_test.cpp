@@ -170,3 +170,24 @@ TEST(LinkConfig, BadValuesNameTheirKey) {
                              "  serial: {baud: 12345, bridge_device: a, vehicle_device: b}\n";
   EXPECT_EQ(config_error(serial), "link.serial.baud");
 }
+
+TEST(LinkConfig, SequenceWindowAndPlausibilityLimitsAreReadStrictly) {
+  const LinkConfig udp = load_link_config(kRepo + "/config/bridge/udp.yaml");
+  const PlausibilityLimits defaults;
+  EXPECT_EQ(udp.seq_window_ahead, 3u);
+  // The shipped file states the defaults (the NPS AUV's), so both say the same.
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_water_speed_mps, defaults.max_water_speed_mps);
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_ground_speed_mps, defaults.max_ground_speed_mps);
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_position_jump_m, defaults.max_position_jump_m);
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_turn_rate_radps, defaults.max_turn_rate_radps);
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_rudder_rate_radps, defaults.max_rudder_rate_radps);
+  const std::string udp_ends = "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  EXPECT_EQ(config_error(kUdpHead + "  seq_window_ahead: 0\n" + udp_ends), "link.seq_window_ahead");
+  EXPECT_EQ(config_error(kUdpHead + "  seq_window_ahead: 1000\n" + udp_ends), "link.seq_window_ahead");
+  EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_turn_rate_deg_per_s: 20}\n" + udp_ends), "(accepted)");
+  EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_water_speed_mps: -1}\n" + udp_ends),
+            "link.plausibility.max_water_speed_mps");
+  EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_position_jump_m: .nan}\n" + udp_ends),
+            "link.plausibility.max_position_jump_m");
+  EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_speed: 3}\n" + udp_ends), "link.plausibility.max_speed");
+}

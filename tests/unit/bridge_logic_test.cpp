@@ -398,6 +398,66 @@ TEST(BridgeLogic, ForgedInRangeTickDoesNotDropTheRealOnes) {
   EXPECT_EQ(b.past_seq_sentences(), 0u);
 }
 
+TEST(BridgeLogic, ImplausibleStateIsPublishedFlaggedOnceAndNotTaken) {
+  BridgeLogic b(params(false));
+  const double t = fly_to(b, 5);
+  NavSentence forged = nav(6);
+  forged.x_m += 500;  // in range for the protocol, not for a vehicle in half a second
+  Actions a = b.on_sentence(forged, t);
+  ASSERT_TRUE(a.implausible);
+  EXPECT_EQ(a.implausible->rule, link::ImplausibleRule::kPositionJump);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->seq(), 6u);
+  EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE | msg::STATUS_IMPLAUSIBLE);
+  EXPECT_EQ(b.tick(), 5u);  // not taken
+  a = b.on_sentence(forged, t);  // again: counted, not published again
+  EXPECT_TRUE(a.implausible);
+  EXPECT_FALSE(a.state);
+  // The vehicle's real sentence of that tick is still taken, and judged against tick 5, not the forgery.
+  a = b.on_sentence(nav(6), t + 0.01);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE);
+  EXPECT_EQ(b.tick(), 6u);
+  EXPECT_EQ(b.implausible_states(), 2u);
+}
+
+TEST(BridgeLogic, ImplausibleStatesAreNoSignOfLife) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  NavSentence n = nav(1);
+  n.r_radps = 1.0;  // 57 deg/s
+  for (double t = 0.25; t < 1.5; t += 0.25) EXPECT_TRUE(b.on_sentence(n, t).implausible);
+  EXPECT_TRUE(b.on_time(1.51).link_lost);
+}
+
+TEST(BridgeLogic, AfterALostLinkTheNextStateIsTakenWithoutThePreviousOne) {
+  // A vehicle whose navigation really jumped (a reset) is not locked out for ever: the silence
+  // failsafe acts, and the first state after it starts afresh.
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  NavSentence moved = nav(1);
+  moved.y_m -= 300;
+  EXPECT_TRUE(b.on_sentence(moved, 0.5).implausible);
+  EXPECT_TRUE(b.on_time(1.6).link_lost);
+  const Actions a = b.on_sentence(moved, 1.75);
+  EXPECT_FALSE(a.implausible);
+  EXPECT_TRUE(a.link_restored);
+  ASSERT_TRUE(a.state);
+  EXPECT_EQ(a.state->y(), moved.y_m);
+}
+
+TEST(BridgeLogic, SkippedTicksWidenWhatIsReachable) {
+  BridgeLogic b(params(false));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  NavSentence n = nav(3);
+  n.x_m = 1.0 + 12.0;  // 12 m in 1.5 s: beyond one period's 7.5 m, within three periods' 12.5 m
+  EXPECT_FALSE(b.on_sentence(n, 0.1).implausible);
+  EXPECT_EQ(b.tick(), 3u);
+}
+
 TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
