@@ -17,6 +17,10 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
               with auv_vehicle_emulator playing the vehicle at the far end of the link)
 --link L      with --plant bridge: udp (default), serial (a socat pty pair stands in for the cable),
               or a link file (config/bridge/*.yaml)
+--link-key F  with --plant bridge: authenticate the link with this pre-shared key, given to both ends
+              (make one with scripts/make_link_key.sh F)
+--vehicle-arg A  with --plant bridge: one more argument for auv_vehicle_emulator (repeatable; e.g. its
+              fault injection, see auv_vehicle_emulator --help)
 --out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it)
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
@@ -34,7 +38,7 @@ USAGE
 }
 
 mission=cable_tracking clock="" out="" domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
-plant=plant link=udp socat_pid=""
+plant=plant link=udp link_key="" vehicle_args=() socat_pid=""
 build_dir=$root/build
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -42,6 +46,8 @@ while [ $# -gt 0 ]; do
     --clock) clock=${2:?--clock needs lockstep or realtime}; shift ;;
     --plant) plant=${2:?--plant needs plant or bridge}; shift ;;
     --link) link=${2:?--link needs udp, serial or a link file}; shift ;;
+    --link-key) link_key=${2:?--link-key needs a key file}; shift ;;
+    --vehicle-arg) vehicle_args+=("${2?--vehicle-arg needs an argument}"); shift ;;
     --out) out=${2:?--out needs a folder}; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift ;;
     --qos) qos=${2:?--qos needs a file}; shift ;;
@@ -130,6 +136,8 @@ if [ "$plant" = bridge ]; then
   emu_args=("$mission_file" --link "$link")
   [ -n "$clock" ] && emu_args+=(--clock "$clock")
   bridge_args=("${plant_args[@]}" --link "$link")
+  if [ -n "$link_key" ]; then emu_args+=(--key "$link_key"); bridge_args+=(--key "$link_key"); fi
+  emu_args+=(${vehicle_args[@]+"${vehicle_args[@]}"})
   if [ "$link" = serial ]; then
     # A pty pair stands in for the serial cable; socat dies with the launcher (pdeathsig).
     setpriv --pdeathsig TERM socat pty,raw,echo=0,link="$out/bridge.tty" pty,raw,echo=0,link="$out/vehicle.tty" \

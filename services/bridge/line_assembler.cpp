@@ -47,6 +47,9 @@ void LineAssembler::end_of_packet(std::vector<LinkEvent>& out) {
   drop_fragment(out);
 }
 
+SentenceReader::SentenceReader(std::size_t max_length, const LinkKey* key)
+    : assembler_(max_length), max_length_(max_length), auth_(key ? std::make_unique<Authenticator>(*key) : nullptr) {}
+
 std::vector<Received> SentenceReader::feed(std::string_view bytes, bool packet_end) {
   events_.clear();
   assembler_.feed(bytes, events_);
@@ -56,10 +59,12 @@ std::vector<Received> SentenceReader::feed(std::string_view bytes, bool packet_e
   for (auto& e : events_) {
     Received r;
     if (e.is_line) {
-      ParseResult p = parse_sentence(e.line, max_length_);
+      ParseResult p = parse_sentence(e.line, max_length_, auth_.get());
       r.sentence = std::move(p.sentence);
       r.error = p.error;
       r.detail = std::move(p.detail);
+      r.tagged = p.tagged;
+      if (r.sentence) r.line = std::move(e.line);
     } else {
       r.error = e.error;
       r.detail = e.error == ParseError::kTooLong ? "a line longer than " + std::to_string(max_length_) + " bytes"

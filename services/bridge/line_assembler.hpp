@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "link_auth.hpp"
 #include "vehicle_protocol.hpp"
 
 namespace auv::link {
@@ -40,18 +42,23 @@ struct Received {
   std::optional<Sentence> sentence;
   ParseError error = ParseError::kTruncated;  // when !sentence
   std::string detail;
+  std::string line;     // with a sentence: the line it came from (without CR LF)
+  bool tagged = false;  // with a sentence: the line carried a tag
 };
 
-// Line assembler + parser: bytes of the link in, sentences and drop reasons out.
+// Line assembler + parser (+ tag check with a key): bytes of the link in, sentences and drop
+// reasons out.
 class SentenceReader {
  public:
-  explicit SentenceReader(std::size_t max_length) : assembler_(max_length), max_length_(max_length) {}
+  // key: the link's key, or null for no authentication. Copied: the reader keeps its own.
+  explicit SentenceReader(std::size_t max_length, const LinkKey* key = nullptr);
   // packet_end: the bytes were one whole datagram.
   std::vector<Received> feed(std::string_view bytes, bool packet_end);
 
  private:
   LineAssembler assembler_;
   std::size_t max_length_;
+  std::unique_ptr<Authenticator> auth_;
   std::vector<LinkEvent> events_;
 };
 

@@ -1,7 +1,13 @@
 #include "link_config.hpp"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "auv/common/config_reader.hpp"
 #include "vehicle_protocol.hpp"
@@ -86,8 +92,56 @@ LinkConfig load_link_config(const std::string& path) {
     if (c.bridge_device.empty()) serial.fail("bridge_device", "expected a tty path");
     if (c.vehicle_device.empty()) serial.fail("vehicle_device", "expected a tty path");
   }
+  if (link.has("auth")) {
+    const ConfigSection auth = link.section("auth");
+    c.key_file = auth.path("key_file");  // relative to the link file
+    if (c.max_line_length < longest_valid_sentence(true))
+      link.fail("max_line_length", "a tagged sentence takes up to " + std::to_string(longest_valid_sentence(true)) +
+                                       " bytes; raise it to at least that");
+  }
   file.check_no_unknown_keys();
   return c;
+}
+
+LinkKey load_link_key(const std::string& path) {
+  const std::string at = "link key file " + path;
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) throw KeyFileError(at + ": " + std::strerror(errno) + " (make one with scripts/make_link_key.sh)");
+  struct stat st {};
+  std::string text;
+  std::string problem;
+  if (fstat(fd, &st) != 0) {
+    problem = std::string("cannot be examined: ") + std::strerror(errno);
+  } else if (!S_ISREG(st.st_mode)) {
+    problem = "is not a regular file";
+  } else if ((st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    problem = std::string("has mode ") + mode + ": group or others can read or change it; chmod 600 " + path;
+  } else if (st.st_size > 8192) {
+    problem = "is longer than 8192 bytes: not a key file";
+  } else {
+    char buf[8193];
+    ssize_t n = 0;
+    while ((n = read(fd, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+    if (n < 0) problem = std::string("cannot be read: ") + std::strerror(errno);
+    volatile char* wipe = buf;
+    for (std::size_t i = 0; i < sizeof buf; ++i) wipe[i] = 0;
+  }
+  close(fd);
+  if (!problem.empty()) throw KeyFileError(at + " " + problem);
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  const std::size_t last = text.find_last_not_of(" \t\r\n");
+  const std::string_view hex = first == std::string::npos ? std::string_view()
+                                                          : std::string_view(text).substr(first, last - first + 1);
+  try {
+    LinkKey key = LinkKey::from_hex(hex);
+    for (char& ch : text) ch = 0;
+    return key;
+  } catch (const std::invalid_argument& e) {
+    for (char& ch : text) ch = 0;
+    throw KeyFileError(at + " is not a key: " + e.what() + " (expected hex digits, as scripts/make_link_key.sh writes)");
+  }
 }
 
 std::string LinkConfig::describe(LinkSide side) const {

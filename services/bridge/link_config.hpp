@@ -5,8 +5,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
+#include "link_auth.hpp"
 #include "plausibility.hpp"
 
 namespace auv::link {
@@ -28,6 +30,7 @@ struct LinkConfig {
   double demand_lead_s = 0.02;        // realtime: the demand leaves this long before the vehicle's next tick
   std::uint64_t seq_window_ahead = 3; // [ticks] a sentence this far ahead of the tick in hand is still taken
   PlausibilityLimits plausibility;    // what the vehicle can reach in one period
+  std::string key_file;               // authentication: the pre-shared key's file; empty: no tags
   UdpEndpoint udp_bridge, udp_vehicle;  // UDP: each end binds its own and sends to the other
   int baud = 115200;                    // serial: both ends
   std::string bridge_device, vehicle_device;  // serial: the tty of each end
@@ -42,6 +45,17 @@ std::string resolve_link_path(const std::string& name_or_path);
 
 // Throws ConfigError (file, key, reason) on the first problem, unknown keys included.
 LinkConfig load_link_config(const std::string& path);
+
+// The link key file cannot be used: it names the file and the reason.
+class KeyFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads the pre-shared key: hex digits (at least 32, i.e. 16 bytes), whitespace around them
+// ignored. Refuses anything but a regular file that only its owner can read or write (mode 0600 or
+// 0400: a key others can read authenticates them too).
+LinkKey load_link_key(const std::string& path);
 
 // The shipped, annotated link files (config/bridge/udp.yaml, serial.yaml), for --example.
 std::string example_link_yaml();

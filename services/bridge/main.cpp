@@ -8,6 +8,7 @@
 #include <deque>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "auv/common/config_reader.hpp"
@@ -58,6 +59,7 @@ auv::ProgramInfo program_info() {
   p.options.insert(p.options.begin(),
                    {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                     {"device", "TTY", "serial link: the tty to open instead of link.serial.bridge_device"},
+                    {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
                     auv::clock_cli_option()});
   return p;
 }
@@ -74,8 +76,8 @@ class LinkPump {
  public:
   static constexpr std::size_t kMaxQueued = 4096;  // a flood of bytes cannot grow memory without bound
 
-  LinkPump(auv::link::Transport& t, std::size_t max_line_length, auv::dds::Signal& signal)
-      : transport_(t), reader_(max_line_length), signal_(signal), thread_([this] { run(); }) {}
+  LinkPump(auv::link::Transport& t, std::size_t max_line_length, const auv::link::LinkKey* key, auv::dds::Signal& signal)
+      : transport_(t), reader_(max_line_length, key), signal_(signal), thread_([this] { run(); }) {}
   ~LinkPump() {
     stop_ = true;
     thread_.join();
@@ -145,6 +147,16 @@ int main(int argc, char** argv) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.bridge_device = *d;
   }
+  if (auto k = cli.value("key")) link.key_file = *k;
+  std::optional<auv::link::LinkKey> key;
+  if (!link.key_file.empty()) {
+    try {
+      key = auv::link::load_link_key(link.key_file);
+    } catch (const auv::link::KeyFileError& e) {
+      std::cerr << info.name << ": configuration error: " << e.what() << "\n";
+      return auv::kExitConfigError;
+    }
+  }
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
@@ -169,8 +181,12 @@ int main(int argc, char** argv) {
                           "timeout; starting anyway");
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
-              << transport->describe() << "; waiting for the vehicle" << std::endl;
+              << transport->describe() << ", "
+              << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
+              << "; waiting for the vehicle" << std::endl;
 
+    std::optional<auv::link::Authenticator> signer;  // tags the demands (this thread only)
+    if (key) signer.emplace(*key);
     auv::LockstepAckWindow ack_window(mission.clock == auv::ClockMode::kLockstep);
     auv::link::ErrorCounts dropped;
     std::uint64_t send_failures = 0;
@@ -184,7 +200,7 @@ int main(int argc, char** argv) {
       if (a.contact) target_writer.write(*a.contact);
       if (a.demand) {
         std::string err;
-        if (!transport->send(auv::link::encode(*a.demand), err)) {
+        if (!transport->send(auv::link::encode(*a.demand, signer ? &*signer : nullptr), err)) {
           ++send_failures;
           log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
@@ -214,7 +230,7 @@ int main(int argc, char** argv) {
     };
 
     {
-      LinkPump pump(*transport, link.max_line_length, signal);
+      LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, signal);
       bool summarised = false;
       while (!auv::stop_requested()) {
         const double next = bridge.next_event_s();

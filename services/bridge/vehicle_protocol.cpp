@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "link_auth.hpp"
+
 namespace auv::link {
 namespace {
 
@@ -198,6 +200,8 @@ const char* to_string(ParseError e) {
     case ParseError::kNotANumber: return "not_a_number";
     case ParseError::kNonFinite: return "non_finite";
     case ParseError::kOutOfRange: return "out_of_range";
+    case ParseError::kUnauthenticated: return "unauthenticated";
+    case ParseError::kBadTag: return "bad_tag";
   }
   return "unknown_error";
 }
@@ -216,14 +220,14 @@ std::string describe_sentences() {
   return o.str();
 }
 
-std::size_t longest_valid_sentence() {
+std::size_t longest_valid_sentence(bool tagged) {
   std::size_t longest = 0;
   for (const auto& s : kSpecs) {
     std::size_t n = 1 + std::string_view(s.address).size() + 3;  // '$', address, "*hh"
     for (const auto& f : s.fields) n += 1 + field_width(f.kind);  // ',' + field
     if (n > longest) longest = n;
   }
-  return longest;
+  return tagged ? longest + 1 + kTagHexDigits : longest;
 }
 
 std::uint8_t nmea_checksum(std::string_view body) {
@@ -232,14 +236,19 @@ std::uint8_t nmea_checksum(std::string_view body) {
   return x;
 }
 
-ParseResult parse_sentence(std::string_view line, std::size_t max_length) {
+ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authenticator* auth) {
   if (line.size() > max_length)
     return failure(ParseError::kTooLong, std::to_string(line.size()) + " bytes, the maximum is " + std::to_string(max_length));
   if (line.empty() || line[0] != '$') return failure(ParseError::kBadFraming, "the line does not start with '$'");
   const std::size_t star = line.find('*');
   if (star == std::string_view::npos) return failure(ParseError::kTruncated, "no '*' checksum trailer");
   const std::string_view body = line.substr(1, star - 1);
-  const std::string_view sum = line.substr(star + 1);
+  std::string_view sum = line.substr(star + 1), tag;
+  const bool tagged = sum.size() > 2 && sum[2] == '*';
+  if (tagged) {
+    tag = sum.substr(3);
+    sum = sum.substr(0, 2);
+  }
   if (sum.size() < 2) return failure(ParseError::kTruncated, "the checksum after '*' is cut short");
   if (sum.size() > 2) return failure(ParseError::kBadFraming, "text after the checksum");
   for (char c : body) {
@@ -254,6 +263,17 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "checksum %c%c, the sentence gives %02X", sum[0], sum[1], expected);
     return failure(ParseError::kBadChecksum, buf);
+  }
+  if (tagged) {
+    bool hex = tag.size() == kTagHexDigits;
+    for (char c : tag) hex = hex && hex_value(c) >= 0;
+    if (!hex) return failure(ParseError::kBadTag, "the tag after the checksum is not 64 hex digits");
+  }
+  if (auth) {
+    // Before any field is read: with a key, nothing of an unauthenticated line is trusted.
+    if (!tagged) return failure(ParseError::kUnauthenticated, "no tag, and this link has a key");
+    if (!auth->verify(line.substr(0, star + 3), tag))
+      return failure(ParseError::kBadTag, "the tag is not the HMAC-SHA256 of the sentence under this link's key");
   }
 
   // Split the body: address, then fields.
@@ -282,6 +302,7 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length) {
     if (auto err = parse_field(spec->fields[i], i, parts[i + 1], v[i])) return *err;
 
   ParseResult r;
+  r.tagged = tagged;
   switch (spec_index) {
     case 0: {
       NavSentence n;
@@ -325,7 +346,7 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length) {
   return r;
 }
 
-std::string encode(const Sentence& s) {
+std::string encode(const Sentence& s, Authenticator* auth) {
   std::string body;
   auto sep = [&] { body += ','; };
   if (const auto* n = std::get_if<NavSentence>(&s)) {
@@ -361,8 +382,10 @@ std::string encode(const Sentence& s) {
     body += d.failsafe ? ",1" : ",0";
   }
   char sum[8];
-  std::snprintf(sum, sizeof sum, "*%02X\r\n", nmea_checksum(body));
-  return "$" + body + sum;
+  std::snprintf(sum, sizeof sum, "*%02X", nmea_checksum(body));
+  std::string line = "$" + body + sum;
+  if (auth) line += "*" + auth->tag_hex(line);
+  return line + "\r\n";
 }
 
 std::uint64_t ErrorCounts::total() const {

@@ -14,6 +14,8 @@
 
 namespace auv::link {
 
+class Authenticator;  // link_auth.hpp
+
 // Why a line from the link was dropped. Every class is counted separately.
 enum class ParseError {
   kTooLong,          // longer than the maximum line length
@@ -26,8 +28,10 @@ enum class ParseError {
   kNotANumber,       // a field that is not a decimal number (or not an integer where one is required)
   kNonFinite,        // a field that is NaN or infinite, or overflows a double
   kOutOfRange,       // a finite value outside its documented range
+  kUnauthenticated,  // the link has a key and the sentence carries no tag
+  kBadTag,           // a tag that is not 64 hex digits, or (with a key) not the sentence's HMAC-SHA256
 };
-constexpr std::size_t kParseErrorCount = 10;
+constexpr std::size_t kParseErrorCount = 12;
 const char* to_string(ParseError e);  // snake_case, as in the logs and the exit summary
 
 // One sentence per tick from the vehicle: where it is and how it moves. Radians and SI units.
@@ -85,21 +89,26 @@ const std::vector<SentenceSpec>& sentence_specs();
 std::string describe_sentences();
 
 // The longest line a valid sentence can take (no terminator): the least max_line_length that works.
-std::size_t longest_valid_sentence();
+// Tagged: with "*" and the 64 hex digits of its tag.
+std::size_t longest_valid_sentence(bool tagged = false);
 
 struct ParseResult {
   std::optional<Sentence> sentence;  // set on success
   ParseError error = ParseError::kBadFraming;  // meaningful when sentence is empty
   std::string detail;                // which field and why, for the log
+  bool tagged = false;               // the line carried a tag (checked only when a key was given)
   bool ok() const { return sentence.has_value(); }
 };
 
-// Parses one line without its CR LF terminator. Never throws; anything but a complete, correct
-// sentence of the table is an error value.
-ParseResult parse_sentence(std::string_view line, std::size_t max_length);
+// Parses one line without its CR LF terminator: "$<body>*hh" or, tagged, "$<body>*hh*<64 hex>".
+// With auth (the link's key), the tag must be there and be the HMAC-SHA256 of "$<body>*hh", checked
+// before any field is read; without, a tag's format is checked and its value is not. Never throws
+// on input; anything but a complete, correct sentence of the table is an error value.
+ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authenticator* auth = nullptr);
 
-// "$<address>,<fields>*HH\r\n" with every real as %.17g, so a double survives the round trip bit for bit.
-std::string encode(const Sentence& s);
+// "$<address>,<fields>*HH\r\n" with every real as %.17g, so a double survives the round trip bit for
+// bit; with auth, tagged: "$<address>,<fields>*HH*<tag>\r\n".
+std::string encode(const Sentence& s, Authenticator* auth = nullptr);
 
 // XOR of the bytes between '$' and '*' (the NMEA 0183 checksum).
 std::uint8_t nmea_checksum(std::string_view body);

@@ -49,6 +49,7 @@ auv::ProgramInfo program_info() {
               auv::link::example_link_yaml();
   p.options = {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                {"device", "TTY", "serial link: the tty to open instead of link.serial.vehicle_device"},
+               {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
                auv::clock_cli_option()};
   return p;
 }
@@ -71,20 +72,35 @@ int main(int argc, char** argv) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.vehicle_device = *d;
   }
+  if (auto k = cli.value("key")) link.key_file = *k;
+  std::optional<auv::link::LinkKey> key;
+  if (!link.key_file.empty()) {
+    try {
+      key = auv::link::load_link_key(link.key_file);
+    } catch (const auv::link::KeyFileError& e) {
+      std::cerr << info.name << ": configuration error: " << e.what() << "\n";
+      return auv::kExitConfigError;
+    }
+  }
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
   try {
     std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kVehicle);
     // The vehicle's watchdog uses the rudder deadline of the default QoS profile (1.5 T), as auv_sim.
     auv::plant::PlantLogic plant(mission, 1.5 * mission.sample_period_s);
-    auv::link::SentenceReader reader(link.max_line_length);
+    auv::link::SentenceReader reader(link.max_line_length, key ? &*key : nullptr);
+    std::optional<auv::link::Authenticator> signer;
+    if (key) signer.emplace(*key);
+    auv::link::Authenticator* const auth = signer ? &*signer : nullptr;
     auv::link::ErrorCounts dropped;
     std::uint64_t demands = 0, failsafe_demands = 0, stale = 0, unexpected = 0, watchdog_ticks = 0, send_failures = 0;
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period_ns = static_cast<std::int64_t>(mission.sample_period_s * 1e9);
     std::optional<auv::PeriodicClock> clock;  // realtime: starts once the bridge has answered tick 0
     std::cerr << info.name << ": playing " << mission.name << " (" << mission.ticks << " ticks, "
-              << auv::to_string(mission.clock) << " clock) over " << transport->describe() << std::endl;
+              << auv::to_string(mission.clock) << " clock) over " << transport->describe() << ", "
+              << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
+              << std::endl;
 
     auto send = [&](const std::string& lines) {
       std::string err;
@@ -97,8 +113,8 @@ int main(int argc, char** argv) {
     while (!auv::stop_requested() && plant.seq() < mission.ticks) {
       const std::uint64_t k = plant.seq();
       if (clock) clock->sleep_until_tick(k);
-      const std::string lines = auv::link::encode(auv::bridge::to_nav(plant.state())) +
-                                auv::link::encode(auv::bridge::to_sentence(plant.contact()));
+      const std::string lines = auv::link::encode(auv::bridge::to_nav(plant.state()), auth) +
+                                auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
       send(lines);
       // Paced: until just before the next tick is due. Unpaced (lockstep, or the start gate):
       // as long as it takes, repeating the sentences every 250 ms in case a datagram was lost.
