@@ -9,7 +9,8 @@ add_library(auv_vehicle_protocol STATIC vehicle_protocol.cpp line_assembler.cpp 
 target_include_directories(auv_vehicle_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_vehicle_protocol PUBLIC OpenSSL::Crypto)
 
-# The link: its config file (strict YAML) and the transports behind one interface.
+# The link: its config file (strict YAML), the transports behind one interface, and the pump that
+# reads the bridge's end on its own thread.
 foreach(kind udp serial)
   set(src ${AUV_SOURCE_DIR}/config/bridge/${kind}.yaml)
   set(inc ${CMAKE_CURRENT_BINARY_DIR}/generated/link_${kind}_example.inc)
@@ -20,7 +21,7 @@ foreach(kind udp serial)
     COMMENT "Embedding config/bridge/${kind}.yaml for --example")
   list(APPEND link_examples ${inc})
 endforeach()
-add_library(auv_vehicle_link STATIC link_config.cpp link_transport.cpp ${link_examples})
+add_library(auv_vehicle_link STATIC link_config.cpp link_transport.cpp link_pump.cpp ${link_examples})
 target_include_directories(auv_vehicle_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(auv_vehicle_link PUBLIC auv_vehicle_protocol auv_common)

@@ -54,6 +54,7 @@ class SentenceReader {
   explicit SentenceReader(std::size_t max_length, const LinkKey* key = nullptr);
   // packet_end: the bytes were one whole datagram.
   std::vector<Received> feed(std::string_view bytes, bool packet_end);
+  bool authenticates() const { return auth_ != nullptr; }
 
  private:
   LineAssembler assembler_;

@@ -66,6 +66,15 @@ UdpTransport::UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer)
     close(fd_);
     throw LinkError(e);
   }
+  // A deep receive buffer: the kernel caps it at net.core.rmem_max (SO_RCVBUFFORCE passes the cap
+  // where the process may, CAP_NET_ADMIN); what it granted is in the description.
+  int want = kReceiveBuffer;
+  if (setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &want, sizeof want) != 0)
+    setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &want, sizeof want);
+  socklen_t len = sizeof receive_buffer_;
+  getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer_, &len);
+  description_ += ", receive buffer " + std::to_string(receive_buffer_ / 1024) + " KiB";
+  buffers_.resize(kBatch * 65536);
 }
 
 UdpTransport::~UdpTransport() {
@@ -83,8 +92,15 @@ ReadResult UdpTransport::receive(std::chrono::milliseconds timeout) {
   ReadResult r;
   const int w = wait_readable(fd_, timeout);
   if (w == 0) return r;
-  char buf[65536];
-  const ssize_t n = w < 0 ? -1 : recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+  mmsghdr msgs[kBatch];
+  iovec iov[kBatch];
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    iov[i] = {buffers_.data() + i * 65536, 65536};
+    msgs[i] = {};
+    msgs[i].msg_hdr.msg_iov = &iov[i];
+    msgs[i].msg_hdr.msg_iovlen = 1;
+  }
+  const int n = w < 0 ? -1 : recvmmsg(fd_, msgs, kBatch, MSG_DONTWAIT, nullptr);
   if (n < 0) {
     // ECONNREFUSED: an earlier datagram found no listener (the peer is not up yet); not fatal.
     if (errno == EAGAIN || errno == EINTR || errno == ECONNREFUSED) return r;
@@ -92,9 +108,13 @@ ReadResult UdpTransport::receive(std::chrono::milliseconds timeout) {
     r.error = os_error("UDP receive");
     return r;
   }
+  if (n == 0) return r;
   r.status = ReadResult::Status::kData;
-  r.bytes.assign(buf, static_cast<std::size_t>(n));
   r.packet_end = true;
+  for (int i = 0; i < n; ++i) {
+    r.bytes.append(buffers_.data() + static_cast<std::size_t>(i) * 65536, msgs[i].msg_len);
+    r.datagram_sizes.push_back(msgs[i].msg_len);
+  }
   return r;
 }
 

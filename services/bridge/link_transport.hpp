@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "link_config.hpp"
 
@@ -20,9 +21,24 @@ class LinkError : public std::runtime_error {
 struct ReadResult {
   enum class Status { kData, kTimeout, kError } status = Status::kTimeout;
   std::string bytes;
-  bool packet_end = false;  // the bytes are one whole datagram: a line left open in it is truncated
+  bool packet_end = false;  // the bytes are whole datagrams: a line left open in one is truncated
+  std::vector<std::size_t> datagram_sizes;  // packet_end: the datagrams back to back in bytes, in order
   std::string error;        // kError: what went wrong (the transport stays usable)
 };
+
+// Calls f(chunk, packet_end) for each datagram of a UDP read, or once for the bytes of a serial read.
+template <typename F>
+void for_each_chunk(const ReadResult& r, F&& f) {
+  if (!r.packet_end) {
+    f(std::string_view(r.bytes), false);
+    return;
+  }
+  std::size_t at = 0;
+  for (std::size_t n : r.datagram_sizes) {
+    f(std::string_view(r.bytes).substr(at, n), true);
+    at += n;
+  }
+}
 
 // Opened by its constructor (LinkError with a message a user can act on), closed by its destructor.
 // receive() and send() may be called from two different threads (one reader, one writer).
@@ -42,17 +58,25 @@ class Transport {
 };
 
 // UDP on IPv4: binds the local endpoint, sends to (and accepts datagrams only from) the peer.
+// Reads every datagram waiting, up to kBatch, in one call (recvmmsg), into a receive buffer of
+// kReceiveBuffer bytes asked of the kernel, so a burst of junk does not overflow the socket before
+// the valid datagrams behind it are read.
 class UdpTransport final : public Transport {
  public:
+  static constexpr std::size_t kBatch = 32;
+  static constexpr int kReceiveBuffer = 4 << 20;
   UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer);
   ~UdpTransport() override;
   bool send(std::string_view bytes, std::string& error) override;
   ReadResult receive(std::chrono::milliseconds timeout) override;
   std::string describe() const override { return description_; }
+  int receive_buffer_bytes() const { return receive_buffer_; }  // as the kernel granted it
 
  private:
   int fd_ = -1;
+  int receive_buffer_ = 0;
   std::string description_;
+  std::vector<char> buffers_;  // kBatch datagrams of up to 64 KiB
 };
 
 // A tty opened raw (8N1, no flow control, no echo) at the given baud rate.

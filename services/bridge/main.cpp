@@ -1,22 +1,18 @@
 // auv_bridge: auv_plant's DDS interface with a real vehicle behind it. The vehicle's navigation and
 // sonar-contact sentences become auv/state and auv/target; auv/rudder goes back as a rudder-demand
 // sentence with the tick's seq. The failsafes are the plant's, plus one for a silent link.
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <iostream>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "bridge_logic.hpp"
-#include "line_assembler.hpp"
 #include "link_config.hpp"
+#include "link_pump.hpp"
 #include "link_transport.hpp"
 
 namespace {
@@ -65,69 +61,6 @@ auv::ProgramInfo program_info() {
 }
 
 double now_s() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
-
-struct Input {
-  auv::link::Received received;
-  double time_s;
-};
-
-// Reads the link on its own thread (the main loop waits on DDS), parses, and queues the results.
-class LinkPump {
- public:
-  static constexpr std::size_t kMaxQueued = 4096;  // a flood of bytes cannot grow memory without bound
-
-  LinkPump(auv::link::Transport& t, std::size_t max_line_length, const auv::link::LinkKey* key, auv::dds::Signal& signal)
-      : transport_(t), reader_(max_line_length, key), signal_(signal), thread_([this] { run(); }) {}
-  ~LinkPump() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::deque<Input> take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::deque<Input> out;
-    out.swap(queue_);
-    return out;
-  }
-  std::uint64_t overflowed() const { return overflowed_; }
-  std::string take_error() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::string e;
-    e.swap(error_);
-    return e;
-  }
-
- private:
-  void run() {
-    while (!stop_) {
-      auv::link::ReadResult r = transport_.receive(100ms);
-      if (r.status == auv::link::ReadResult::Status::kError) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        error_ = r.error;
-        continue;
-      }
-      if (r.status != auv::link::ReadResult::Status::kData) continue;
-      const double t = now_s();
-      auto got = reader_.feed(r.bytes, r.packet_end);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        for (auto& g : got) {
-          if (queue_.size() >= kMaxQueued) { ++overflowed_; continue; }
-          queue_.push_back({std::move(g), t});
-        }
-      }
-      signal_.notify();
-    }
-  }
-  auv::link::Transport& transport_;
-  auv::link::SentenceReader reader_;
-  auv::dds::Signal& signal_;
-  std::mutex mutex_;
-  std::deque<Input> queue_;
-  std::string error_;
-  std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> overflowed_{0};
-  std::thread thread_;  // last: starts once everything it uses exists
-};
 
 }  // namespace
 
@@ -188,7 +121,6 @@ int main(int argc, char** argv) {
     std::optional<auv::link::Authenticator> signer;  // tags the demands (this thread only)
     if (key) signer.emplace(*key);
     auv::LockstepAckWindow ack_window(mission.clock == auv::ClockMode::kLockstep);
-    auv::link::ErrorCounts dropped;
     std::uint64_t send_failures = 0;
     char silence[32];
     std::snprintf(silence, sizeof silence, "%g", link.silence_timeout_s);
@@ -229,8 +161,28 @@ int main(int argc, char** argv) {
       if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
     };
 
+    // The exit summary: every counter of the logic and of the pump, one class per name.
+    auto summary = [&](const auv::link::LinkPump& pump) {
+      const auv::link::ErrorCounts dropped = pump.dropped();
+      std::cerr << "auv_bridge: " << bridge.ticks_answered() << " ticks answered, " << bridge.failsafe_ticks()
+                << " failsafe ticks, " << bridge.missed_ticks() << " missed rudder deadlines, "
+                << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
+                << " times, " << send_failures << " send failures\n"
+                << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
+                << bridge.unexpected_sentences() << " unexpected sentences\n"
+                << "auv_bridge: sequence: past_seq " << bridge.past_seq_sentences() << ", future_seq "
+                << bridge.future_seq_sentences() << ", repeated_seq " << bridge.repeated_seq_sentences()
+                << " (dropped); implausible " << bridge.implausible_states() << " (flagged, not taken); "
+                << bridge.repeated_navigation() << " repeated navigation sentences, " << bridge.demand_resends()
+                << " demands re-sent\n"
+                << "auv_bridge: link input: " << pump.datagrams() << " datagrams, " << pump.bytes() << " bytes, "
+                << pump.sentences() << " sentences, " << pump.duplicates() << " duplicates, " << pump.overflowed()
+                << " overflowed, " << pump.tags_unchecked() << " tags unchecked, " << pump.log_lines_suppressed()
+                << " drop log lines suppressed" << std::endl;
+    };
     {
-      LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, signal);
+      auv::link::LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, [&signal] { signal.notify(); },
+                               info.name);
       bool summarised = false;
       while (!auv::stop_requested()) {
         const double next = bridge.next_event_s();
@@ -240,16 +192,7 @@ int main(int argc, char** argv) {
           wake = std::min(wake, Clock::now() + std::chrono::duration_cast<Clock::duration>(in));
         }
         signal.wait_until(wake);
-        for (const Input& in : pump.take()) {
-          if (in.received.sentence) {
-            act(bridge.on_sentence(*in.received.sentence, in.time_s));
-          } else {
-            dropped.add(in.received.error);
-            log.warn(auv::link::to_string(in.received.error),
-                     std::string("dropped a line from the vehicle (") + auv::link::to_string(in.received.error) +
-                         "): " + in.received.detail);
-          }
-        }
+        for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
         if (const std::string e = pump.take_error(); !e.empty()) log.warn("link", e);
         while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m));
         act(bridge.on_time(now_s()));
@@ -258,20 +201,8 @@ int main(int argc, char** argv) {
           summarised = true;
         }
       }
-      if (pump.overflowed() > 0)
-        std::cerr << "auv_bridge: " << pump.overflowed() << " link inputs dropped on a full queue" << std::endl;
+      summary(pump);
     }
-    std::cerr << "auv_bridge: " << bridge.ticks_answered() << " ticks answered, " << bridge.failsafe_ticks()
-              << " failsafe ticks, " << bridge.missed_ticks() << " missed rudder deadlines, "
-              << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
-              << " times, " << send_failures << " send failures\n"
-              << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
-              << bridge.unexpected_sentences() << " unexpected sentences\n"
-              << "auv_bridge: sequence: past_seq " << bridge.past_seq_sentences() << ", future_seq "
-              << bridge.future_seq_sentences() << ", repeated_seq " << bridge.repeated_seq_sentences()
-              << " (dropped); implausible " << bridge.implausible_states() << " (flagged, not taken); "
-              << bridge.repeated_navigation() << " repeated navigation sentences, "
-              << bridge.demand_resends() << " demands re-sent" << std::endl;
     return auv::kExitOk;
   } catch (const auv::link::LinkError& e) {
     std::cerr << "auv_bridge: link: " << e.what() << std::endl;

@@ -2,6 +2,7 @@
 // of auv_plant, so a hardware-in-the-loop run can be flown and compared on one machine. It speaks
 // only the link protocol (docs/vehicle-protocol.md); it joins no DDS domain.
 #include <chrono>
+#include <deque>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "bridge_logic.hpp"
+#include "fault_injection.hpp"
 #include "line_assembler.hpp"
 #include "link_config.hpp"
 #include "link_transport.hpp"
@@ -26,7 +28,8 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_vehicle_emulator";
   p.summary = "the vehicle at the far end of auv_bridge's link, flown by auv_plant's core";
-  p.usage = "auv_vehicle_emulator MISSION [--link FILE] [--device TTY] [--clock lockstep|realtime]";
+  p.usage = "auv_vehicle_emulator MISSION [--link FILE] [--device TTY] [--key FILE] [--clock lockstep|realtime]\n"
+            "                            [--attack KIND@TICK,...] [--flood RATE:SECONDS@TICK]";
   p.description =
       "MISSION is a name in config/missions/ or a path (sections mission, vehicle, plant: the vehicle\n"
       "it plays is exactly auv_plant's). Each tick k it sends $PAUVN and $PAUVS with seq k, waits for\n"
@@ -37,7 +40,17 @@ auv::ProgramInfo program_info() {
       "STATUS_FAILSAFE_RUDDER in its status field). Bad lines are counted per class, logged\n"
       "(rate-limited) and dropped; the counts are printed at the end of the mission. Stays until\n"
       "SIGINT/SIGTERM. Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command\n"
-      "line or configuration.";
+      "line or configuration.\n"
+      "Fault injection, for the tests of auv_bridge's link (what anyone sending from the vehicle's\n"
+      "address could do), right after the vehicle's own sentences of TICK:\n"
+      "  --attack future@T   a $PAUVN of seq T+1000000 (tagged when the link has a key)\n"
+      "           past@T     a $PAUVN of seq T-10 (tagged when the link has a key)\n"
+      "           forged@T   a $PAUVN of seq T+1, 500 m north of the vehicle, untagged\n"
+      "           badtag@T   the same forgery, tagged under another key\n"
+      "           replay@T   the vehicle's own lines of tick T-5 and of tick T again, byte for byte\n"
+      "           glitch@T   the vehicle's own navigation of tick T 500 m north of the truth (a bad fix)\n"
+      "  --flood RATE:SECONDS@TICK  UDP only: RATE junk datagrams/s for SECONDS from TICK, from the\n"
+      "           vehicle's socket, among its own sentences; prints what it sent.";
   p.interface =
       "auv_vehicle_emulator (no DDS)\n"
       "  link   the vehicle's end of the link file (udp.vehicle, or serial.vehicle_device / --device):\n" +
@@ -50,8 +63,34 @@ auv::ProgramInfo program_info() {
   p.options = {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                {"device", "TTY", "serial link: the tty to open instead of link.serial.vehicle_device"},
                {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
+               {"attack", "KIND@TICK,...", "fault injection: sentences an attacker could send (see above)"},
+               {"flood", "RATE:SECONDS@TICK", "fault injection: a flood of junk datagrams (UDP)"},
                auv::clock_cli_option()};
   return p;
+}
+
+// Sends spec.rate_per_s junk datagrams per second for spec.seconds on the vehicle's own socket (UDP
+// send is safe beside the main thread's), paced on the monotonic clock; stops by itself.
+void run_flood(auv::link::Transport& transport, const auv::emulator::FloodSpec& spec, const std::string& name) {
+  std::cerr << name << ": flood: sending " << spec.rate_per_s << " junk datagrams/s for " << spec.seconds
+            << " s from tick " << spec.tick << std::endl;
+  const auto t0 = Clock::now();
+  const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(spec.seconds));
+  std::uint64_t sent = 0, failed = 0;
+  std::string err;
+  auto next = t0;
+  while (!auv::stop_requested()) {
+    const auto now = Clock::now();
+    if (now >= end) break;
+    const auto due = static_cast<std::uint64_t>(spec.rate_per_s * std::chrono::duration<double>(now - t0).count());
+    for (; sent < due; ++sent)
+      if (!transport.send(auv::emulator::junk_datagram(sent), err)) ++failed;
+    next += 1ms;
+    std::this_thread::sleep_until(next);
+  }
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::cerr << name << ": flood: sent " << sent << " datagrams in " << took << " s (" << (took > 0 ? sent / took : 0)
+            << " datagrams/s), " << failed << " not sent" << std::endl;
 }
 
 }  // namespace
@@ -82,6 +121,15 @@ int main(int argc, char** argv) {
       return auv::kExitConfigError;
     }
   }
+  std::vector<auv::emulator::Attack> attacks;
+  std::optional<auv::emulator::FloodSpec> flood;
+  try {
+    if (auto a = cli.value("attack")) attacks = auv::emulator::parse_attacks(*a);
+    if (auto f = cli.value("flood")) flood = auv::emulator::parse_flood(*f);
+  } catch (const std::invalid_argument& e) {
+    cli.usage_error(e.what());
+  }
+  if (flood && link.transport != auv::link::TransportKind::kUdp) cli.usage_error("--flood needs a UDP link");
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
   try {
@@ -97,6 +145,10 @@ int main(int argc, char** argv) {
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
     const auto period_ns = static_cast<std::int64_t>(mission.sample_period_s * 1e9);
     std::optional<auv::PeriodicClock> clock;  // realtime: starts once the bridge has answered tick 0
+    // Fault injection: a key that is not the link's (bad tags), the lines of the last ticks (replay).
+    auv::link::Authenticator other_key(auv::link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a"));
+    std::deque<std::string> sent_lines;
+    std::thread flooder;
     std::cerr << info.name << ": playing " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock) over " << transport->describe() << ", "
               << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
@@ -113,9 +165,24 @@ int main(int argc, char** argv) {
     while (!auv::stop_requested() && plant.seq() < mission.ticks) {
       const std::uint64_t k = plant.seq();
       if (clock) clock->sleep_until_tick(k);
-      const std::string lines = auv::link::encode(auv::bridge::to_nav(plant.state()), auth) +
-                                auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
+      auv::link::NavSentence nav = auv::bridge::to_nav(plant.state());
+      for (const auto& a : attacks)
+        if (a.tick == k && a.kind == auv::emulator::AttackKind::kGlitch) nav.x_m += auv::emulator::kForgedOffset_m;
+      const std::string lines =
+          auv::link::encode(nav, auth) + auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
       send(lines);
+      sent_lines.push_back(lines);
+      if (sent_lines.size() > 6) sent_lines.pop_front();
+      for (const auto& a : attacks) {
+        if (a.tick != k) continue;
+        const std::string extra = auv::emulator::attack_lines(
+            a.kind, auv::bridge::to_nav(plant.state()), lines, sent_lines.size() == 6 ? sent_lines.front() : "", auth,
+            other_key);
+        if (!extra.empty()) send(extra);
+        std::cerr << info.name << ": fault injection: " << auv::emulator::to_string(a.kind) << " at tick " << k << std::endl;
+      }
+      if (flood && flood->tick == k && !flooder.joinable())
+        flooder = std::thread([&transport, spec = *flood, name = info.name] { run_flood(*transport, spec, name); });
       // Paced: until just before the next tick is due. Unpaced (lockstep, or the start gate):
       // as long as it takes, repeating the sentences every 250 ms in case a datagram was lost.
       const auto until = clock ? Clock::now() + std::chrono::nanoseconds(clock->tick_time_ns(k + 1) - auv::monotonic_ns()) - 2ms
@@ -134,7 +201,11 @@ int main(int argc, char** argv) {
         auv::link::ReadResult r = transport->receive(std::min<std::chrono::milliseconds>(wait, 250ms));
         if (r.status == auv::link::ReadResult::Status::kError) log.warn("link", r.error);
         if (r.status != auv::link::ReadResult::Status::kData) continue;
-        for (const auto& in : reader.feed(r.bytes, r.packet_end)) {
+        std::vector<auv::link::Received> got;
+        auv::link::for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
+          for (auto& g : reader.feed(chunk, packet_end)) got.push_back(std::move(g));
+        });
+        for (const auto& in : got) {
           if (!in.sentence) {
             dropped.add(in.error);
             log.warn(auv::link::to_string(in.error), std::string("dropped a line from the bridge (") +
@@ -165,6 +236,7 @@ int main(int argc, char** argv) {
       plant.advance(cmd ? &*cmd : nullptr);
       if (realtime && !clock) clock.emplace(auv::monotonic_ns(), period_ns);  // tick 1 is due one period from now
     }
+    if (flooder.joinable()) flooder.join();  // bounded: the flood stops by itself (or on SIGTERM)
     std::cerr << info.name << ": " << plant.seq() << " ticks flown, " << demands << " demands applied ("
               << failsafe_demands << " failsafe), " << watchdog_ticks << " ticks without a demand, "
               << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, "

@@ -1,4 +1,5 @@
-// The link transports (UDP on loopback, a serial tty on a pseudo-terminal) and the strict link file.
+// The link transports (UDP on loopback, a serial tty on a pseudo-terminal), the pump's queue and the
+// pump under a flood, the strict link file, and the emulator's fault injection specs.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -9,11 +10,16 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 #include "auv/common/config_reader.hpp"
+#include "fault_injection.hpp"
 #include "link_config.hpp"
+#include "link_pump.hpp"
 #include "link_transport.hpp"
 
 using namespace auv::link;
@@ -44,6 +50,16 @@ ReadResult receive_within(Transport& t, std::chrono::milliseconds total) {
     if (r.status == ReadResult::Status::kData) return r;
   }
   return r;
+}
+
+template <typename F>
+bool wait_until(F condition, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
 }
 
 std::string write_temp(const std::string& text) {
@@ -82,6 +98,81 @@ TEST(UdpTransport, CarriesDatagramsBothWaysOnLoopback) {
   ASSERT_TRUE(bridge.send("$PAUVR,1*00\r\n", err)) << err;
   r = receive_within(vehicle, 2000ms);
   EXPECT_EQ(r.bytes, "$PAUVR,1*00\r\n");
+}
+
+TEST(UdpTransport, ReadsEveryWaitingDatagramInOneCallKeepingTheirBoundaries) {
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
+  UdpTransport bridge(a, b), vehicle(b, a);
+  EXPECT_GE(bridge.receive_buffer_bytes(), 212992);  // at least Linux's default
+  std::string err;
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(vehicle.send("$D" + std::to_string(i) + "\r\n", err)) << err;
+  std::string got;
+  std::vector<std::size_t> sizes;
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  while (sizes.size() < 5 && std::chrono::steady_clock::now() < until) {
+    const ReadResult r = bridge.receive(50ms);
+    if (r.status != ReadResult::Status::kData) continue;
+    EXPECT_TRUE(r.packet_end);
+    for_each_chunk(r, [&](std::string_view chunk, bool end) {
+      EXPECT_TRUE(end);
+      got += std::string(chunk) + "|";
+      sizes.push_back(chunk.size());
+    });
+  }
+  EXPECT_EQ(got, "$D0\r\n|$D1\r\n|$D2\r\n|$D3\r\n|$D4\r\n|");
+}
+
+TEST(SentenceQueue, DropsLinesAlreadyWaitingAndTheOldestWhenFull) {
+  SentenceQueue q(3);
+  const NavSentence n{};
+  q.push(n, "$A", 1.0);
+  q.push(n, "$A", 1.1);  // a replay of a line still waiting says nothing new
+  q.push(n, "$B", 1.2);
+  q.push(n, "$C", 1.3);
+  q.push(n, "$D", 1.4);  // full: $A goes
+  EXPECT_EQ(q.duplicates(), 1u);
+  EXPECT_EQ(q.overflowed(), 1u);
+  const auto got = q.take();
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].time_s, 1.2);
+  EXPECT_EQ(got[2].time_s, 1.4);
+  q.push(n, "$A", 2.0);  // taken lines may come again
+  EXPECT_EQ(q.take().size(), 1u);
+}
+
+TEST(LinkPump, JunkFloodIsCountedWhereItIsReadAndTheVehicleSentencesAllGetThrough) {
+  // 20 000 junk datagrams with 50 valid sentences among them, as fast as this thread can send: every
+  // valid sentence is handed over, every junk line counted by class, none of it queued.
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
+  UdpTransport bridge(a, b), vehicle(b, a);
+  const LinkKey key = LinkKey::from_hex("000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f");
+  Authenticator signer(key);
+  std::atomic<int> notified{0};
+  LinkPump pump(bridge, 512, &key, [&] { ++notified; }, "test");
+  std::string err;
+  std::size_t valid_sent = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    if (i % 400 == 0) {
+      NavSentence n;
+      n.seq = valid_sent++;
+      ASSERT_TRUE(vehicle.send(encode(n, &signer), err)) << err;
+    }
+    vehicle.send(auv::emulator::junk_datagram(i), err);
+  }
+  std::vector<Input> got;
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (got.size() < valid_sent && std::chrono::steady_clock::now() < until) {
+    for (auto& in : pump.take()) got.push_back(std::move(in));
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(got.size(), valid_sent);
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(std::get<NavSentence>(got[i].sentence).seq, i);
+  EXPECT_TRUE(wait_until([&] { return pump.datagrams() >= 20000 + valid_sent; }, 10s));
+  EXPECT_EQ(pump.dropped().total(), 20000u);
+  EXPECT_EQ(pump.dropped()[ParseError::kUnauthenticated], 20000u * 4 / 8);  // classes 0 3 4 5 7 are well framed
+  EXPECT_EQ(pump.dropped()[ParseError::kBadTag], 20000u / 8);
+  EXPECT_EQ(pump.overflowed(), 0u);
+  EXPECT_GT(notified.load(), 0);
 }
 
 TEST(UdpTransport, TimesOutQuietlyAndSurvivesAPeerThatIsNotThere) {
@@ -190,4 +281,51 @@ TEST(LinkConfig, SequenceWindowAndPlausibilityLimitsAreReadStrictly) {
   EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_position_jump_m: .nan}\n" + udp_ends),
             "link.plausibility.max_position_jump_m");
   EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_speed: 3}\n" + udp_ends), "link.plausibility.max_speed");
+}
+
+TEST(FaultInjection, SpecsAreReadStrictly) {
+  const auto attacks = auv::emulator::parse_attacks("future@40,replay@100");
+  ASSERT_EQ(attacks.size(), 2u);
+  EXPECT_EQ(attacks[0].kind, auv::emulator::AttackKind::kFuture);
+  EXPECT_EQ(attacks[1].tick, 100u);
+  EXPECT_THROW(auv::emulator::parse_attacks("future"), std::invalid_argument);
+  EXPECT_THROW(auv::emulator::parse_attacks("nonsense@3"), std::invalid_argument);
+  EXPECT_THROW(auv::emulator::parse_attacks("past@-3"), std::invalid_argument);
+  const auto f = auv::emulator::parse_flood("50000:10@5");
+  EXPECT_EQ(f.rate_per_s, 50000);
+  EXPECT_EQ(f.seconds, 10);
+  EXPECT_EQ(f.tick, 5u);
+  EXPECT_THROW(auv::emulator::parse_flood("50000@5"), std::invalid_argument);
+  EXPECT_THROW(auv::emulator::parse_flood("0:10@5"), std::invalid_argument);
+}
+
+TEST(FaultInjection, AttackLinesAreWhatTheyClaim) {
+  NavSentence n;
+  n.seq = 40;
+  n.stamp_s = 20;
+  n.x_m = 10;
+  n.u_mps = 1.5;
+  Authenticator other(LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a"));
+  auto parsed = [](const std::string& lines) {
+    const ParseResult r = parse_sentence(lines.substr(0, lines.find('\r')), 512);
+    EXPECT_TRUE(r.ok()) << lines << r.detail;
+    return std::get<NavSentence>(*r.sentence);
+  };
+  using auv::emulator::AttackKind;
+  EXPECT_EQ(parsed(auv::emulator::attack_lines(AttackKind::kFuture, n, "", "", nullptr, other)).seq, 1000040u);
+  EXPECT_EQ(parsed(auv::emulator::attack_lines(AttackKind::kPast, n, "", "", nullptr, other)).seq, 30u);
+  const std::string forged = auv::emulator::attack_lines(AttackKind::kForged, n, "", "", nullptr, other);
+  EXPECT_EQ(parsed(forged).seq, 41u);
+  EXPECT_EQ(parsed(forged).x_m, 510.0);
+  EXPECT_EQ(std::count(forged.begin(), forged.end(), '*'), 1);  // untagged
+  const std::string badtag = auv::emulator::attack_lines(AttackKind::kBadTag, n, "", "", nullptr, other);
+  EXPECT_EQ(std::count(badtag.begin(), badtag.end(), '*'), 2);  // tagged (under another key)
+  EXPECT_EQ(auv::emulator::attack_lines(AttackKind::kReplay, n, "now\r\n", "then\r\n", nullptr, other), "then\r\nnow\r\n");
+  // The flood's junk never parses as a sentence of the mission: every line is malformed or of a far tick.
+  for (std::uint64_t i = 0; i < 64; ++i) {
+    const std::string j = auv::emulator::junk_datagram(i);
+    const std::size_t end = j.find('\r');
+    const ParseResult r = parse_sentence(end == std::string::npos ? j : j.substr(0, end), 512);
+    if (r.ok()) EXPECT_GE(std::visit([](const auto& s) { return s.seq; }, *r.sentence), 1000000000u) << j;
+  }
 }

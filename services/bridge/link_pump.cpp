@@ -1,0 +1,146 @@
+#include "link_pump.hpp"
+
+#include <iostream>
+
+#include "auv/common/runtime.hpp"
+
+namespace auv::link {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr auto kLogInterval = 2s;
+
+double now_s() { return 1e-9 * static_cast<double>(monotonic_ns()); }
+
+}  // namespace
+
+void SentenceQueue::push(Sentence s, std::string line, double time_s) {
+  if (waiting_.count(line)) {
+    ++duplicates_;
+    return;
+  }
+  if (queue_.size() >= capacity_) {
+    waiting_.erase(queue_.front().line);
+    queue_.pop_front();
+    ++overflowed_;
+  }
+  waiting_.insert(line);
+  queue_.push_back({{std::move(s), time_s}, std::move(line)});
+}
+
+std::vector<Input> SentenceQueue::take() {
+  std::vector<Input> out;
+  out.reserve(queue_.size());
+  for (auto& e : queue_) out.push_back(std::move(e.input));
+  queue_.clear();
+  waiting_.clear();
+  return out;
+}
+
+LinkPump::LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key,
+                   std::function<void()> notify, std::string program)
+    : transport_(transport),
+      reader_(max_line_length, key),
+      notify_(std::move(notify)),
+      program_(std::move(program)),
+      thread_([this] { run(); }) {}
+
+LinkPump::~LinkPump() {
+  stop_ = true;
+  thread_.join();
+}
+
+std::vector<Input> LinkPump::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.take();
+}
+
+std::string LinkPump::take_error() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string e;
+  e.swap(error_);
+  return e;
+}
+
+ErrorCounts LinkPump::dropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_;
+}
+
+std::uint64_t LinkPump::duplicates() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.duplicates();
+}
+
+std::uint64_t LinkPump::overflowed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.overflowed();
+}
+
+// The text of a drop is built only when it is logged: under a flood that is once per class every 2 s.
+void LinkPump::log_drop(const Received& r, std::chrono::steady_clock::time_point now) {
+  auto& last = last_logged_[static_cast<std::size_t>(r.error)];
+  if (last.time_since_epoch().count() != 0 && now - last < kLogInterval) {
+    ++suppressed_;
+    return;
+  }
+  last = now;
+  std::uint64_t so_far = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    so_far = dropped_[r.error];
+  }
+  // One write per line, so the main thread's log lines do not cut into it.
+  std::cerr << (program_ + ": dropped a line from the vehicle (" + to_string(r.error) + "): " + r.detail + " (" +
+                std::to_string(so_far) + " so far)\n")
+            << std::flush;
+}
+
+void LinkPump::run() {
+  while (!stop_) {
+    ReadResult r = transport_.receive(100ms);
+    if (r.status == ReadResult::Status::kError) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = r.error;
+      continue;
+    }
+    if (r.status != ReadResult::Status::kData) continue;
+    const double t = now_s();
+    const auto now = std::chrono::steady_clock::now();
+    bool queued = false;
+    bytes_ += r.bytes.size();
+    for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
+      ++datagrams_;
+      std::vector<Received> got = reader_.feed(chunk, packet_end);
+      std::vector<const Received*> drops;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (auto& g : got) {
+          if (g.sentence) {
+            ++sentences_;
+            if (g.tagged && !reader_.authenticates()) ++tags_unchecked_;
+            queue_.push(std::move(*g.sentence), std::move(g.line), t);
+            queued = true;
+          } else {
+            dropped_.add(g.error);
+            drops.push_back(&g);
+          }
+        }
+      }
+      for (const Received* d : drops) log_drop(*d, now);
+    });
+    if (tags_unchecked_ > tags_logged_) {
+      auto& last = last_logged_[kParseErrorCount];
+      if (last.time_since_epoch().count() == 0 || now - last >= kLogInterval) {
+        last = now;
+        tags_logged_ = tags_unchecked_;
+        std::cerr << (program_ + ": the vehicle tags its sentences but this link has no key: tags not checked (" +
+                      std::to_string(tags_unchecked_) + " so far)\n")
+                  << std::flush;
+      }
+    }
+    if (queued) notify_();
+  }
+}
+
+}  // namespace auv::link

@@ -1,0 +1,94 @@
+// The receiving side of auv_bridge's link: a thread that reads the transport, assembles, parses and
+// (with a key) authenticates lines, counts and logs what it drops, and hands only well-formed,
+// authenticated sentences to the bridge's main loop. Junk is counted where it is read and never
+// queued, so however much of it arrives it cannot crowd out the vehicle's sentences.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_set>
+#include <vector>
+
+#include "line_assembler.hpp"
+#include "link_transport.hpp"
+
+namespace auv::link {
+
+struct Input {
+  Sentence sentence;
+  double time_s;  // monotonic seconds when its datagram (or bytes) arrived
+};
+
+// The hand-over between the pump and the main loop: valid sentences only, bounded, with lines that
+// are byte for byte already waiting dropped (a replay or a repeat says nothing new), and when full
+// the oldest dropped for the newest. No locking, no clock: LinkPump holds it under its mutex.
+class SentenceQueue {
+ public:
+  explicit SentenceQueue(std::size_t capacity = 1024) : capacity_(capacity) {}
+  void push(Sentence s, std::string line, double time_s);
+  std::vector<Input> take();  // everything waiting, oldest first
+  std::size_t size() const { return queue_.size(); }
+  std::uint64_t duplicates() const { return duplicates_; }  // lines dropped as already waiting
+  std::uint64_t overflowed() const { return overflowed_; }  // sentences dropped for a newer one on a full queue
+
+ private:
+  struct Entry {
+    Input input;
+    std::string line;
+  };
+  std::size_t capacity_;
+  std::deque<Entry> queue_;
+  std::unordered_set<std::string> waiting_;  // the lines in queue_
+  std::uint64_t duplicates_ = 0, overflowed_ = 0;
+};
+
+// Reads on its own thread from construction to destruction. The counters can be read at any time.
+class LinkPump {
+ public:
+  // key: the link's key or null. notify: called (from the pump's thread) when sentences wait.
+  LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key, std::function<void()> notify,
+           std::string program);
+  ~LinkPump();
+  LinkPump(const LinkPump&) = delete;
+  LinkPump& operator=(const LinkPump&) = delete;
+
+  std::vector<Input> take();
+  std::string take_error();  // the last transport error since the previous call, or ""
+
+  ErrorCounts dropped() const;                                // lines dropped by the reader, per class
+  std::uint64_t datagrams() const { return datagrams_; }      // reads (UDP: datagrams) taken from the transport
+  std::uint64_t bytes() const { return bytes_; }
+  std::uint64_t sentences() const { return sentences_; }      // well-formed (and authenticated) sentences
+  std::uint64_t tags_unchecked() const { return tags_unchecked_; }  // tagged sentences on a link without a key
+  std::uint64_t duplicates() const;                           // SentenceQueue::duplicates
+  std::uint64_t overflowed() const;                           // SentenceQueue::overflowed
+  std::uint64_t log_lines_suppressed() const { return suppressed_; }  // drops not logged (rate limit)
+
+ private:
+  void run();
+  void log_drop(const Received& r, std::chrono::steady_clock::time_point now);
+
+  Transport& transport_;
+  SentenceReader reader_;
+  std::function<void()> notify_;
+  std::string program_;
+  mutable std::mutex mutex_;  // queue_, error_, dropped_
+  SentenceQueue queue_;
+  ErrorCounts dropped_;
+  std::string error_;
+  // Per class: when a drop of it was last logged. One line per class every 2 s at most.
+  std::array<std::chrono::steady_clock::time_point, kParseErrorCount + 1> last_logged_{};  // + tags unchecked
+  std::uint64_t tags_logged_ = 0;
+  std::atomic<std::uint64_t> datagrams_{0}, bytes_{0}, sentences_{0}, tags_unchecked_{0}, suppressed_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;  // last: starts once everything it uses exists
+};
+
+}  // namespace auv::link
