@@ -9,6 +9,10 @@ namespace {
 
 using namespace std::chrono_literals;
 constexpr auto kLogInterval = 2s;
+// After reading everything waiting, the pump pauses this long: a flood is then read a millisecond's
+// worth at a time (at most 1000 wake-ups of this thread and of the main loop per second instead of
+// one per datagram), at the cost of at most this much latency on a sentence (T is 500 ms).
+constexpr auto kCoalesce = 1ms;
 
 double now_s() { return 1e-9 * static_cast<double>(monotonic_ns()); }
 
@@ -96,50 +100,63 @@ void LinkPump::log_drop(const Received& r, std::chrono::steady_clock::time_point
             << std::flush;
 }
 
+// Takes one read's lines: valid sentences queued, the rest counted (and logged, rate-limited).
+// Returns whether a sentence was queued.
+bool LinkPump::absorb(const ReadResult& r) {
+  const double t = now_s();
+  const auto now = std::chrono::steady_clock::now();
+  bool queued = false;
+  bytes_ += r.bytes.size();
+  for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
+    ++datagrams_;
+    std::vector<Received> got = reader_.feed(chunk, packet_end);
+    std::vector<const Received*> drops;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& g : got) {
+        if (g.sentence) {
+          ++sentences_;
+          if (g.tagged && !reader_.authenticates()) ++tags_unchecked_;
+          queue_.push(std::move(*g.sentence), std::move(g.line), t);
+          queued = true;
+        } else {
+          dropped_.add(g.error);
+          drops.push_back(&g);
+        }
+      }
+    }
+    for (const Received* d : drops) log_drop(*d, now);
+  });
+  if (tags_unchecked_ > tags_logged_) {
+    auto& last = last_logged_[kParseErrorCount];
+    if (last.time_since_epoch().count() == 0 || now - last >= kLogInterval) {
+      last = now;
+      tags_logged_ = tags_unchecked_;
+      std::cerr << (program_ + ": the vehicle tags its sentences but this link has no key: tags not checked (" +
+                    std::to_string(tags_unchecked_) + " so far)\n")
+                << std::flush;
+    }
+  }
+  return queued;
+}
+
 void LinkPump::run() {
   while (!stop_) {
+    // Wait for data; then read everything waiting without waiting again; hand it over; pause.
     ReadResult r = transport_.receive(100ms);
+    bool queued = false, read = false;
+    while (r.status == ReadResult::Status::kData) {
+      read = true;
+      queued = absorb(r) || queued;
+      if (stop_) break;
+      r = transport_.receive(0ms);
+    }
     if (r.status == ReadResult::Status::kError) {
       std::lock_guard<std::mutex> lock(mutex_);
       error_ = r.error;
-      continue;
-    }
-    if (r.status != ReadResult::Status::kData) continue;
-    const double t = now_s();
-    const auto now = std::chrono::steady_clock::now();
-    bool queued = false;
-    bytes_ += r.bytes.size();
-    for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
-      ++datagrams_;
-      std::vector<Received> got = reader_.feed(chunk, packet_end);
-      std::vector<const Received*> drops;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        for (auto& g : got) {
-          if (g.sentence) {
-            ++sentences_;
-            if (g.tagged && !reader_.authenticates()) ++tags_unchecked_;
-            queue_.push(std::move(*g.sentence), std::move(g.line), t);
-            queued = true;
-          } else {
-            dropped_.add(g.error);
-            drops.push_back(&g);
-          }
-        }
-      }
-      for (const Received* d : drops) log_drop(*d, now);
-    });
-    if (tags_unchecked_ > tags_logged_) {
-      auto& last = last_logged_[kParseErrorCount];
-      if (last.time_since_epoch().count() == 0 || now - last >= kLogInterval) {
-        last = now;
-        tags_logged_ = tags_unchecked_;
-        std::cerr << (program_ + ": the vehicle tags its sentences but this link has no key: tags not checked (" +
-                      std::to_string(tags_unchecked_) + " so far)\n")
-                  << std::flush;
-      }
     }
     if (queued) notify_();
+    if (read || r.status == ReadResult::Status::kError) std::this_thread::sleep_for(kCoalesce);
   }
 }
 

@@ -49,7 +49,9 @@ class SentenceQueue {
   std::uint64_t duplicates_ = 0, overflowed_ = 0;
 };
 
-// Reads on its own thread from construction to destruction. The counters can be read at any time.
+// Reads on its own thread from construction to destruction, in batches: once data is there it
+// reads everything waiting, hands it over, then pauses 1 ms before it waits again. The counters can
+// be read at any time.
 class LinkPump {
  public:
   // key: the link's key or null. notify: called (from the pump's thread) when sentences wait.
@@ -73,6 +75,7 @@ class LinkPump {
 
  private:
   void run();
+  bool absorb(const ReadResult& r);
   void log_drop(const Received& r, std::chrono::steady_clock::time_point now);
 
   Transport& transport_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include "auv/common/config_reader.hpp"
@@ -62,6 +63,25 @@ auv::ProgramInfo program_info() {
 
 double now_s() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 
+// For what a flood can cause thousands of times a second (dropped sentences): at most one line per
+// key every 2 s, like RateLimitedLog, and the text is made only when the line is printed.
+class ThrottledLog {
+ public:
+  explicit ThrottledLog(std::string program) : program_(std::move(program)) {}
+  template <typename MakeText>
+  void warn(const std::string& key, std::uint64_t so_far, MakeText make_text) {
+    const auto now = Clock::now();
+    auto it = last_.find(key);
+    if (it != last_.end() && now - it->second < 2s) return;
+    last_[key] = now;
+    std::cerr << (program_ + ": " + make_text() + " (" + std::to_string(so_far) + " so far)\n") << std::flush;
+  }
+
+ private:
+  std::string program_;
+  std::map<std::string, Clock::time_point> last_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,6 +113,7 @@ int main(int argc, char** argv) {
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
+  ThrottledLog drops(info.name);
   try {
     std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kBridge);
     auv::dds::Participant participant(setup.dds, "auv_bridge");
@@ -141,20 +162,31 @@ int main(int argc, char** argv) {
             a.unexpected_sentence || a.link_lost || a.link_restored))
         return;
       const std::string tick = std::to_string(bridge.tick());
-      const std::string seq = std::to_string(a.dropped_seq);
+      const auto seq = [&a] { return std::to_string(a.dropped_seq); };
       if (a.rudder_missed)
         log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
       if (a.rejected_command) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
-      if (a.past_seq) log.warn("past_seq", "dropped a sentence of seq " + seq + ", before the tick in hand " + tick + " (past_seq)");
+      if (a.past_seq)
+        drops.warn("past_seq", bridge.past_seq_sentences(), [&] {
+          return "dropped a sentence of seq " + seq() + ", before the tick in hand " + tick + " (past_seq)";
+        });
       if (a.future_seq)
-        log.warn("future_seq", "dropped a sentence of seq " + seq + ", beyond the window ahead of tick " + tick +
-                                   " or the mission's end (future_seq)");
-      if (a.repeated_seq) log.warn("repeated_seq", "dropped a repeated $PAUVS of tick " + seq + " (repeated_seq)");
+        drops.warn("future_seq", bridge.future_seq_sentences(), [&] {
+          return "dropped a sentence of seq " + seq() + ", beyond the window ahead of tick " + tick +
+                 " or the mission's end (future_seq)";
+        });
+      if (a.repeated_seq)
+        drops.warn("repeated_seq", bridge.repeated_seq_sentences(),
+                   [&] { return "dropped a repeated $PAUVS of tick " + seq() + " (repeated_seq)"; });
       if (a.implausible)
-        log.warn("implausible", "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
-                                    auv::link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
-                                    "): published flagged STATUS_IMPLAUSIBLE, not taken");
-      if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
+        drops.warn("implausible", bridge.implausible_states(), [&] {
+          return "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
+                 auv::link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
+                 "): published flagged STATUS_IMPLAUSIBLE, not taken";
+        });
+      if (a.unexpected_sentence)
+        drops.warn("unexpected", bridge.unexpected_sentences(),
+                   [] { return std::string("dropped a $PAUVR from the vehicle's side (an echo on the line?)"); });
       if (a.link_lost)
         log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
                                   ": auv/state flagged failsafe + link lost, rudder neutral");
