@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""Attacks on auv_bridge's vehicle link (issue 9), each flown through the launcher
+(scripts/run_mission.sh --plant bridge, lockstep cable_tracking_paper unless said otherwise) with
+auv_vehicle_emulator's fault injection, which puts on the link exactly what anyone who can send
+from the vehicle's address can put there (the bridge's UDP socket accepts nothing else): a far-future
+and a past sequence number, a forged in-range state without and with authentication, a wrongly tagged
+one, a replay, a bad navigation fix, and a key file others can read.
+
+Each run must finish its ticks despite the attack: launcher exit code 0 and metrics.json
+completed; the attack is counted under its own class in the bridge's exit summary (its log); and
+log.csv shows what it was: identical, field for field, to the auv_plant run of the same mission
+(status | STATUS_HARDWARE) where the attack must change nothing, and the STATUS_IMPLAUSIBLE bit on
+the row of a state the vehicle could not have reached.
+    /usr/bin/python3 tests/integration/test_bridge_attacks.py --build-dir DIR [--domain N] [unittest args]
+"""
+import os
+import shutil
+import stat
+import sys
+import unittest
+
+import bridge_link as bl
+import missions as m
+
+MISSION = "cable_tracking_paper"  # 300 ticks, lockstep: deterministic, so compared with auv_plant
+RUN_TIMEOUT_S = 240
+
+
+class LinkAttacks(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        for p in ("bridge/auv_bridge", "vehicle_emulator/auv_vehicle_emulator", "plant/auv_plant"):
+            if not os.access(os.path.join(m.Context.build_dir, "services", p), os.X_OK):
+                raise unittest.SkipTest(p + " is not built in " + m.Context.build_dir)
+        cls.tmp = m.temp_dir("auv_bridge_attacks_")
+        cls.key = bl.make_key(cls.tmp)
+        cls.plant_out = os.path.join(cls.tmp, "plant")
+        flown = m.run_mission(MISSION, cls.plant_out, timeout=RUN_TIMEOUT_S)
+        if flown.returncode != 0:
+            raise AssertionError("the auv_plant reference run failed:\n" + flown.stderr[-3000:])
+        cls.reference = m.read_log(cls.plant_out)
+
+    @classmethod
+    def tearDownClass(cls):
+        if hasattr(cls, "tmp") and not os.environ.get("AUV_KEEP_TEST_OUTPUT"):
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def fly(self, name, attacks="", key=None, mission=MISSION, expect_exit=0):
+        """Flies the mission through the bridge with these attacks; returns (out, summary counts)."""
+        out = os.path.join(self.tmp, name)
+        os.makedirs(out, exist_ok=True)
+        link = bl.write_udp_link(out)
+        vehicle = ["--attack", attacks] if attacks else []
+        flown = m.run_mission(mission, out, *bl.bridge_options(link, key, vehicle), timeout=RUN_TIMEOUT_S)
+        bridge_log = bl.log_of(out, "auv_bridge")
+        self.assertEqual(flown.returncode, expect_exit, "launcher exit code; its stderr:\n%s\nbridge log:\n%s" %
+                         (flown.stderr[-2000:], bridge_log[-3000:]))
+        if expect_exit != 0:
+            return out, None
+        self.assertTrue(m.read_metrics(out)["completed"], "metrics.json: completed")
+        return out, bl.summary(bridge_log)
+
+    def assert_log_is_the_reference(self, out):
+        """Every field of every row as auv_plant's, status | STATUS_HARDWARE: the attack changed nothing."""
+        rows = m.read_log(out)
+        self.assertEqual(len(rows), len(self.reference), "rows")
+        for ref, row in zip(self.reference, rows):
+            self.assertEqual(int(row["status"]), int(ref["status"]) | bl.STATUS_HARDWARE, "status at seq " + ref["seq"])
+            self.assertEqual({k: v for k, v in row.items() if k != "status"},
+                             {k: v for k, v in ref.items() if k != "status"}, "row seq " + ref["seq"])
+
+    def assert_only(self, counts, **expected):
+        """The classes named have exactly these counts; every other attack class is 0."""
+        attack_classes = ("future_seq", "past_seq", "implausible", "unauthenticated", "bad_tag", "link_lost")
+        for k in attack_classes:
+            if k not in expected:
+                self.assertEqual(counts.get(k, 0), 0, "%s: %s" % (k, counts))
+        for k, v in expected.items():
+            self.assertEqual(counts.get(k, 0), v, "%s: %s" % (k, counts))
+        self.assertEqual(counts["ticks_answered"], len(self.reference))
+
+    def test_far_future_seq_is_counted_and_neither_advances_nor_ends_the_mission(self):
+        out, counts = self.fly("future", "future@40")
+        self.assert_only(counts, future_seq=1)
+        self.assert_log_is_the_reference(out)
+
+    def test_past_seq_is_counted_and_dropped(self):
+        out, counts = self.fly("past", "past@60")
+        self.assert_only(counts, past_seq=1)
+        self.assert_log_is_the_reference(out)
+
+    def test_forged_state_without_authentication_is_flagged_implausible_and_not_used(self):
+        # The forgery (seq 81, 500 m off) arrives while tick 80 is in hand: published flagged, rejected
+        # by guidance and the MPC, and the vehicle's real state of tick 81 is still taken, so the
+        # log (which keeps the last state of each tick) is the reference's.
+        out, counts = self.fly("forged_noauth", "forged@80")
+        self.assert_only(counts, implausible=1)
+        self.assert_log_is_the_reference(out)
+        self.assertIn("rejected a state sample", bl.log_of(out, "auv_guidance"))
+
+    def test_forged_or_wrongly_tagged_state_with_authentication_is_rejected_and_counted(self):
+        out, counts = self.fly("forged_auth", "forged@80,badtag@120", key=self.key)
+        self.assert_only(counts, unauthenticated=1, bad_tag=1)
+        self.assert_log_is_the_reference(out)
+        self.assertNotIn("rejected a state sample", bl.log_of(out, "auv_guidance"))  # nothing reached DDS
+
+    def test_replay_with_authentication_falls_to_the_sequence_rules(self):
+        # The vehicle's own tagged lines of tick 95 and of tick 100, sent again at tick 100: the
+        # first two are past; the second two repeat the tick in hand, and are dropped as duplicates
+        # by the pump when the originals are still waiting, or reach the logic as a repeated $PAUVN
+        # and a repeated $PAUVS.
+        out, counts = self.fly("replay_auth", "replay@100", key=self.key)
+        self.assert_only(counts, past_seq=2)
+        self.assertGreaterEqual(counts["duplicates"] + counts["repeated_nav"] + counts["repeated_seq"], 2, counts)
+        self.assert_log_is_the_reference(out)
+
+    def test_key_file_others_can_read_is_refused(self):
+        readable = os.path.join(self.tmp, "readable.key")
+        shutil.copyfile(self.key, readable)
+        os.chmod(readable, 0o644)
+        out, _ = self.fly("readable_key", key=readable, expect_exit=2)
+        text = bl.log_of(out, "auv_bridge") + bl.log_of(out, "auv_vehicle_emulator")
+        self.assertIn(readable, text)
+        self.assertIn("mode 0644", text)
+        self.assertEqual(stat.S_IMODE(os.stat(self.key).st_mode), 0o600, "make_link_key.sh writes 0600")
+
+    def test_bad_navigation_fix_in_realtime_is_flagged_in_the_log(self):
+        # A vehicle whose own navigation reports tick 10 500 m off (a bad fix) in realtime: that state
+        # is published flagged STATUS_IMPLAUSIBLE, so its row in log.csv carries the bit; guidance and
+        # the MPC do not answer it; tick 11 (back on track) is reachable from tick 9 and is taken.
+        ticks = 24
+        mission = m.mission_variant(self.tmp, MISSION, [("  ticks: 300 ", "  ticks: %d " % ticks),
+                                                        ("clock: lockstep", "clock: realtime")], name="glitch_rt")
+        out, counts = self.fly("glitch_rt", "glitch@10", key=self.key, mission=mission)
+        self.assertEqual(counts["implausible"], 1, counts)
+        self.assertEqual(counts["link_lost"], 0, counts)
+        rows = m.read_log(out)
+        flagged = [int(r["seq"]) for r in rows if int(r["status"]) & bl.STATUS_IMPLAUSIBLE]
+        self.assertEqual(flagged, [10], "rows flagged implausible")
+        by_seq = {int(r["seq"]): r for r in rows}
+        self.assertGreater(float(by_seq[10]["x_m"]) - float(by_seq[9]["x_m"]), 490, "the bad fix is what the row shows")
+        self.assertNotEqual(by_seq[10]["missing"], "0", "no reference or rudder answers a flagged state")
+        self.assertEqual(sorted(by_seq), list(range(ticks)), "every tick has its row")
+
+
+def main(argv):
+    unittest.main(argv=m.parse_args(argv), verbosity=2)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
