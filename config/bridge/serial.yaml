@@ -18,6 +18,9 @@ link:
     max_position_jump_m: 5.0        # on top of that: a navigation fix may move the estimate this much
     max_turn_rate_deg_per_s: 15     # |r| and heading change over time (full rudder turns at 7.2 deg/s)
     max_rudder_rate_deg_per_s: 30   # actual rudder change over time (the canards slew 20 deg/s)
+  # auth: {key_file: link.key}  # opt-in: every sentence tagged HMAC-SHA256 under this pre-shared key
+                            # (relative to this file; made by scripts/make_link_key.sh, mode 0600,
+                            # never committed); or --key FILE. See docs/vehicle-protocol.md.
   serial:
     baud: 115200            # 9600 19200 38400 57600 115200 230400 460800 921600. A tick is about
                             # 275 bytes vehicle -> bridge and 45 back: 9600 baud carries 2 Hz at about

@@ -19,6 +19,9 @@ link:
     max_position_jump_m: 5.0        # on top of that: a navigation fix may move the estimate this much
     max_turn_rate_deg_per_s: 15     # |r| and heading change over time (full rudder turns at 7.2 deg/s)
     max_rudder_rate_deg_per_s: 30   # actual rudder change over time (the canards slew 20 deg/s)
+  # auth: {key_file: link.key}  # opt-in: every sentence tagged HMAC-SHA256 under this pre-shared key
+                            # (relative to this file; made by scripts/make_link_key.sh, mode 0600,
+                            # never committed); or --key FILE. See docs/vehicle-protocol.md.
   udp:
     bridge: {host: 127.0.0.1, port: 10110}    # auv_bridge binds this; the vehicle sends here
     vehicle: {host: 127.0.0.1, port: 10111}   # the vehicle (or auv_vehicle_emulator) binds this

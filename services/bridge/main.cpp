@@ -25,7 +25,7 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_bridge";
   p.summary = "auv_plant's DDS interface, talking to a real vehicle over a UDP or serial link";
-  p.usage = "auv_bridge MISSION [--link FILE] [--device TTY] [--clock lockstep|realtime] [options]";
+  p.usage = "auv_bridge MISSION [--link FILE] [--device TTY] [--key FILE] [--clock lockstep|realtime] [options]";
   p.description =
       "Replaces auv_plant for hardware in the loop: same topics, same QoS profiles, same failsafe.\n"
       "MISSION is a name in config/missions/ or a path (vehicle_id, sample period, ticks, clock).\n"
@@ -38,12 +38,19 @@ auv::ProgramInfo program_info() {
       "link.demand_lead_s before the vehicle's next tick. No valid sentence for link.silence_timeout_s:\n"
       "auv/state is flagged STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST and the tick gets a neutral demand.\n"
       "Bad lines (checksum, truncated, too long, missing/extra field, not a number, NaN, out of range,\n"
-      "unknown sentence) are counted per class, logged (rate-limited) and dropped: none reaches DDS.\n"
-      "The counts are printed at exit. Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
+      "unknown sentence; with a key: untagged or wrongly tagged) are counted per class, logged\n"
+      "(rate-limited) and dropped on the link thread: none reaches DDS, and a flood of them cannot\n"
+      "crowd out the vehicle's sentences. The ticks are the bridge's own: a sentence is taken for the\n"
+      "tick in hand + 1 .. + link.seq_window_ahead; past, future and repeated seqs are counted and\n"
+      "dropped. A state the vehicle cannot reach from the previous one (link.plausibility) is published\n"
+      "once with STATUS_IMPLAUSIBLE, counted and not taken. With a key (link.auth.key_file or --key)\n"
+      "every sentence carries an HMAC-SHA256 tag. The counts are printed at exit.\n"
+      "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
       "Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command line or config.";
   p.interface =
       "auv_bridge (the same DDS interface as auv_plant)\n"
-      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE)\n"
+      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE;\n"
+      "                                                  | STATUS_IMPLAUSIBLE on a state that cannot be the vehicle's)\n"
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  each PAUVS\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
