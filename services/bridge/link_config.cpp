@@ -7,7 +7,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
 
 #include "auv/common/config_reader.hpp"
 #include "vehicle_protocol.hpp"
@@ -141,6 +143,17 @@ LinkKey load_link_key(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     for (char& ch : text) ch = 0;
     throw KeyFileError(at + " is not a key: " + e.what() + " (expected hex digits, as scripts/make_link_key.sh writes)");
+  }
+}
+
+std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program) {
+  if (auto k = cli.value("key")) link.key_file = *k;
+  if (link.key_file.empty()) return std::nullopt;
+  try {
+    return load_link_key(link.key_file);
+  } catch (const KeyFileError& e) {
+    std::cerr << program << ": configuration error: " << e.what() << "\n";
+    std::exit(kExitConfigError);
   }
 }
 

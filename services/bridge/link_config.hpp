@@ -5,9 +5,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "auv/common/cli.hpp"
 #include "link_auth.hpp"
 #include "plausibility.hpp"
 
@@ -56,6 +58,11 @@ class KeyFileError : public std::runtime_error {
 // ignored. Refuses anything but a regular file that only its owner can read or write (mode 0600 or
 // 0400: a key others can read authenticates them too).
 LinkKey load_link_key(const std::string& path);
+
+// The key of this program's end: --key FILE (cli) over link.auth.key_file, loaded; none when neither
+// names one. On a key file it cannot use it prints why and exits with kExitConfigError, before any
+// DDS entity or the link exists.
+std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program);
 
 // The shipped, annotated link files (config/bridge/udp.yaml, serial.yaml), for --example.
 std::string example_link_yaml();

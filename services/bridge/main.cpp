@@ -107,16 +107,7 @@ int main(int argc, char** argv) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.bridge_device = *d;
   }
-  if (auto k = cli.value("key")) link.key_file = *k;
-  std::optional<auv::link::LinkKey> key;
-  if (!link.key_file.empty()) {
-    try {
-      key = auv::link::load_link_key(link.key_file);
-    } catch (const auv::link::KeyFileError& e) {
-      std::cerr << info.name << ": configuration error: " << e.what() << "\n";
-      return auv::kExitConfigError;
-    }
-  }
+  const std::optional<auv::link::LinkKey> key = auv::link::load_key_or_exit(cli, link, info.name);
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);

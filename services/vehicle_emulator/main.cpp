@@ -111,16 +111,7 @@ int main(int argc, char** argv) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.vehicle_device = *d;
   }
-  if (auto k = cli.value("key")) link.key_file = *k;
-  std::optional<auv::link::LinkKey> key;
-  if (!link.key_file.empty()) {
-    try {
-      key = auv::link::load_link_key(link.key_file);
-    } catch (const auv::link::KeyFileError& e) {
-      std::cerr << info.name << ": configuration error: " << e.what() << "\n";
-      return auv::kExitConfigError;
-    }
-  }
+  const std::optional<auv::link::LinkKey> key = auv::link::load_key_or_exit(cli, link, info.name);
   std::vector<auv::emulator::Attack> attacks;
   std::optional<auv::emulator::FloodSpec> flood;
   try {

@@ -332,20 +332,6 @@ TEST(BridgeLogic, FirstSentenceMustBeTheStartOfTheMission) {
   EXPECT_EQ(a.state->seq(), 0u);
 }
 
-TEST(BridgeLogic, MissionEndsAtItsOwnTickCountNeverAtAVehicleSeq) {
-  BridgeLogic b(params(false, 3));
-  b.on_sentence(nav(0), 0.0);
-  b.on_rudder(rudder(0, 0.1));
-  b.on_sentence(nav(1), 0.1);
-  b.on_rudder(rudder(1, 0.1));
-  // Inside the window but beyond the mission's last tick (2): dropped, and the mission goes on.
-  EXPECT_TRUE(b.on_sentence(nav(3), 0.2).future_seq);
-  EXPECT_FALSE(b.done());
-  b.on_sentence(nav(2), 0.3);
-  b.on_rudder(rudder(2, 0.1));
-  EXPECT_TRUE(b.done());
-}
-
 TEST(BridgeLogic, RepeatedContactIsCountedAndDropped) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
@@ -468,10 +454,13 @@ TEST(BridgeLogic, ContactBeforeItsNavigationIsKeptForItsTick) {
   EXPECT_EQ(a.contact->seq(), 1u);
 }
 
-TEST(BridgeLogic, MissionEndsAfterItsLastTick) {
+TEST(BridgeLogic, MissionEndsAfterItsLastTickNeverAtAVehicleSeq) {
   BridgeLogic b(params(false, 2));
   b.on_sentence(nav(0), 0.0);
   b.on_rudder(rudder(0, 0.1));
+  EXPECT_FALSE(b.done());
+  // Inside the window but beyond the mission's last tick (1): dropped, and the mission goes on.
+  EXPECT_TRUE(b.on_sentence(nav(2), 0.05).future_seq);
   EXPECT_FALSE(b.done());
   b.on_sentence(nav(1), 0.1);
   b.on_rudder(rudder(1, 0.1));
