@@ -123,9 +123,11 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
     if (a.implausible) {
       // Published for what it is, so the log shows it; guidance and the MPC do not use it. The
       // vehicle's real sentence of that tick is still taken. No sign of life: a vehicle that sends
-      // only nonsense is as good as silent, and the silence failsafe applies.
+      // only nonsense is as good as silent, and the silence failsafe applies. Not published before
+      // the first tick: the recorder's log starts at the first state it sees, which must be tick 0's.
       ++implausible_;
-      if (flagged_.insert(n->seq).second) a.state = to_state(*n, p_.vehicle_id, state_bits() | msg::STATUS_IMPLAUSIBLE);
+      if (tick_ && flagged_.insert(n->seq).second)
+        a.state = to_state(*n, p_.vehicle_id, state_bits() | msg::STATUS_IMPLAUSIBLE);
       return a;
     }
   }

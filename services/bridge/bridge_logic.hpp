@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <optional>
 #include <set>
-#include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
@@ -30,7 +29,7 @@ struct Actions {
   bool repeated_seq = false;     // a $PAUVS of the tick in hand, which has its contact already
   std::uint64_t dropped_seq = 0; // the seq of the sentence dropped by a sequence rule
   // A $PAUVN the vehicle cannot have reached from the previous state: published flagged
-  // STATUS_IMPLAUSIBLE (once per seq), not taken as the tick's state.
+  // STATUS_IMPLAUSIBLE (once per seq, once a tick has been taken), not taken as the tick's state.
   std::optional<link::Implausibility> implausible;
   bool unexpected_sentence = false;  // a sentence the vehicle does not send (a $PAUVR): dropped
   bool link_lost = false;        // the link just went silent

@@ -407,6 +407,20 @@ TEST(BridgeLogic, ImplausibleStateIsPublishedFlaggedOnceAndNotTaken) {
   EXPECT_EQ(b.implausible_states(), 2u);
 }
 
+TEST(BridgeLogic, ImplausibleStateBeforeTheFirstTickIsCountedNotPublished) {
+  // Whoever reads auv/state starts with the first state it sees (the recorder's log does): that must
+  // be tick 0, not a flagged forgery of tick 3.
+  BridgeLogic b(params(false));
+  NavSentence n = nav(3);
+  n.r_radps = 1.0;
+  const Actions a = b.on_sentence(n, 0.0);
+  EXPECT_TRUE(a.implausible);
+  EXPECT_FALSE(a.state);
+  EXPECT_FALSE(b.heard_vehicle());
+  EXPECT_TRUE(b.on_sentence(nav(0), 0.1).state);
+  EXPECT_EQ(b.implausible_states(), 1u);
+}
+
 TEST(BridgeLogic, ImplausibleStatesAreNoSignOfLife) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 0.0);
