@@ -139,7 +139,12 @@ int main(int argc, char** argv) {
     // Fault injection: a key that is not the link's (bad tags), the lines of the last ticks (replay).
     auv::link::Authenticator other_key(auv::link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a"));
     std::deque<std::string> sent_lines;
-    std::thread flooder;
+    struct Joined {  // the flood's thread, joined however this scope is left (it stops by itself)
+      std::thread t;
+      ~Joined() {
+        if (t.joinable()) t.join();
+      }
+    } flooder;
     std::cerr << info.name << ": playing " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock) over " << transport->describe() << ", "
               << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
@@ -172,8 +177,8 @@ int main(int argc, char** argv) {
         if (!extra.empty()) send(extra);
         std::cerr << info.name << ": fault injection: " << auv::emulator::to_string(a.kind) << " at tick " << k << std::endl;
       }
-      if (flood && flood->tick == k && !flooder.joinable())
-        flooder = std::thread([&transport, spec = *flood, name = info.name] { run_flood(*transport, spec, name); });
+      if (flood && flood->tick == k && !flooder.t.joinable())
+        flooder.t = std::thread([&transport, spec = *flood, name = info.name] { run_flood(*transport, spec, name); });
       // Paced: until just before the next tick is due. Unpaced (lockstep, or the start gate):
       // as long as it takes, repeating the sentences every 250 ms in case a datagram was lost.
       const auto until = clock ? Clock::now() + std::chrono::nanoseconds(clock->tick_time_ns(k + 1) - auv::monotonic_ns()) - 2ms
@@ -227,7 +232,7 @@ int main(int argc, char** argv) {
       plant.advance(cmd ? &*cmd : nullptr);
       if (realtime && !clock) clock.emplace(auv::monotonic_ns(), period_ns);  // tick 1 is due one period from now
     }
-    if (flooder.joinable()) flooder.join();  // bounded: the flood stops by itself (or on SIGTERM)
+    if (flooder.t.joinable()) flooder.t.join();  // bounded: the flood stops by itself (or on SIGTERM)
     std::cerr << info.name << ": " << plant.seq() << " ticks flown, " << demands << " demands applied ("
               << failsafe_demands << " failsafe), " << watchdog_ticks << " ticks without a demand, "
               << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, "
