@@ -1,7 +1,15 @@
 #include "link_config.hpp"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 
 #include "auv/common/config_reader.hpp"
 #include "vehicle_protocol.hpp"
@@ -56,6 +64,20 @@ LinkConfig load_link_config(const std::string& path) {
       "max_line_length", static_cast<std::int64_t>(longest_valid_sentence()), 65000));
   c.silence_timeout_s = link.number("silence_timeout_s", 0.05, 3600);
   c.demand_lead_s = link.number("demand_lead_s", 0, 10);
+  c.seq_window_ahead = static_cast<std::uint64_t>(link.integer_or("seq_window_ahead", 3, 1, 100));
+  if (link.has("plausibility")) {
+    // Optional, each key defaulting to the NPS AUV's limits (plausibility.hpp); present but wrong is an error.
+    const ConfigSection pl = link.section("plausibility");
+    PlausibilityLimits& l = c.plausibility;
+    constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+    l.max_water_speed_mps = pl.number_or("max_water_speed_mps", l.max_water_speed_mps, 0.1, 100);
+    l.max_ground_speed_mps = pl.number_or("max_ground_speed_mps", l.max_ground_speed_mps, 0.1, 100);
+    l.max_position_jump_m = pl.number_or("max_position_jump_m", l.max_position_jump_m, 0, 1e6);
+    l.max_turn_rate_radps =
+        kRadPerDeg * pl.number_or("max_turn_rate_deg_per_s", l.max_turn_rate_radps / kRadPerDeg, 0.1, 360);
+    l.max_rudder_rate_radps =
+        kRadPerDeg * pl.number_or("max_rudder_rate_deg_per_s", l.max_rudder_rate_radps / kRadPerDeg, 0.1, 1000);
+  }
   if (c.transport == TransportKind::kUdp) {
     const ConfigSection udp = link.section("udp");
     c.udp_bridge = read_endpoint(udp.section("bridge"));
@@ -72,8 +94,67 @@ LinkConfig load_link_config(const std::string& path) {
     if (c.bridge_device.empty()) serial.fail("bridge_device", "expected a tty path");
     if (c.vehicle_device.empty()) serial.fail("vehicle_device", "expected a tty path");
   }
+  if (link.has("auth")) {
+    const ConfigSection auth = link.section("auth");
+    c.key_file = auth.path("key_file");  // relative to the link file
+    if (c.max_line_length < longest_valid_sentence(true))
+      link.fail("max_line_length", "a tagged sentence takes up to " + std::to_string(longest_valid_sentence(true)) +
+                                       " bytes; raise it to at least that");
+  }
   file.check_no_unknown_keys();
   return c;
+}
+
+LinkKey load_link_key(const std::string& path) {
+  const std::string at = "link key file " + path;
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) throw KeyFileError(at + ": " + std::strerror(errno) + " (make one with scripts/make_link_key.sh)");
+  struct stat st {};
+  std::string text;
+  std::string problem;
+  if (fstat(fd, &st) != 0) {
+    problem = std::string("cannot be examined: ") + std::strerror(errno);
+  } else if (!S_ISREG(st.st_mode)) {
+    problem = "is not a regular file";
+  } else if ((st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    problem = std::string("has mode ") + mode + ": group or others can read or change it; chmod 600 " + path;
+  } else if (st.st_size > 8192) {
+    problem = "is longer than 8192 bytes: not a key file";
+  } else {
+    char buf[8193];
+    ssize_t n = 0;
+    while ((n = read(fd, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+    if (n < 0) problem = std::string("cannot be read: ") + std::strerror(errno);
+    volatile char* wipe = buf;
+    for (std::size_t i = 0; i < sizeof buf; ++i) wipe[i] = 0;
+  }
+  close(fd);
+  if (!problem.empty()) throw KeyFileError(at + " " + problem);
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  const std::size_t last = text.find_last_not_of(" \t\r\n");
+  const std::string_view hex = first == std::string::npos ? std::string_view()
+                                                          : std::string_view(text).substr(first, last - first + 1);
+  try {
+    LinkKey key = LinkKey::from_hex(hex);
+    for (char& ch : text) ch = 0;
+    return key;
+  } catch (const std::invalid_argument& e) {
+    for (char& ch : text) ch = 0;
+    throw KeyFileError(at + " is not a key: " + e.what() + " (expected hex digits, as scripts/make_link_key.sh writes)");
+  }
+}
+
+std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program) {
+  if (auto k = cli.value("key")) link.key_file = *k;
+  if (link.key_file.empty()) return std::nullopt;
+  try {
+    return load_link_key(link.key_file);
+  } catch (const KeyFileError& e) {
+    std::cerr << program << ": configuration error: " << e.what() << "\n";
+    std::exit(kExitConfigError);
+  }
 }
 
 std::string LinkConfig::describe(LinkSide side) const {

@@ -1,21 +1,19 @@
 // auv_bridge: auv_plant's DDS interface with a real vehicle behind it. The vehicle's navigation and
 // sonar-contact sentences become auv/state and auv/target; auv/rudder goes back as a rudder-demand
 // sentence with the tick's seq. The failsafes are the plant's, plus one for a silent link.
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <iostream>
-#include <mutex>
-#include <thread>
+#include <map>
+#include <optional>
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "bridge_logic.hpp"
-#include "line_assembler.hpp"
 #include "link_config.hpp"
+#include "link_pump.hpp"
 #include "link_transport.hpp"
 
 namespace {
@@ -27,7 +25,7 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_bridge";
   p.summary = "auv_plant's DDS interface, talking to a real vehicle over a UDP or serial link";
-  p.usage = "auv_bridge MISSION [--link FILE] [--device TTY] [--clock lockstep|realtime] [options]";
+  p.usage = "auv_bridge MISSION [--link FILE] [--device TTY] [--key FILE] [--clock lockstep|realtime] [options]";
   p.description =
       "Replaces auv_plant for hardware in the loop: same topics, same QoS profiles, same failsafe.\n"
       "MISSION is a name in config/missions/ or a path (vehicle_id, sample period, ticks, clock).\n"
@@ -40,12 +38,19 @@ auv::ProgramInfo program_info() {
       "link.demand_lead_s before the vehicle's next tick. No valid sentence for link.silence_timeout_s:\n"
       "auv/state is flagged STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST and the tick gets a neutral demand.\n"
       "Bad lines (checksum, truncated, too long, missing/extra field, not a number, NaN, out of range,\n"
-      "unknown sentence) are counted per class, logged (rate-limited) and dropped: none reaches DDS.\n"
-      "The counts are printed at exit. Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
+      "unknown sentence; with a key: untagged or wrongly tagged) are counted per class, logged\n"
+      "(rate-limited) and dropped on the link thread: none reaches DDS, and a flood of them cannot\n"
+      "crowd out the vehicle's sentences. The ticks are the bridge's own: a sentence is taken for the\n"
+      "tick in hand + 1 .. + link.seq_window_ahead; past, future and repeated seqs are counted and\n"
+      "dropped. A state the vehicle cannot reach from the previous one (link.plausibility) is published\n"
+      "once with STATUS_IMPLAUSIBLE, counted and not taken. With a key (link.auth.key_file or --key)\n"
+      "every sentence carries an HMAC-SHA256 tag. The counts are printed at exit.\n"
+      "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
       "Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command line or config.";
   p.interface =
       "auv_bridge (the same DDS interface as auv_plant)\n"
-      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE)\n"
+      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE;\n"
+      "                                                  | STATUS_IMPLAUSIBLE on a state that cannot be the vehicle's)\n"
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  each PAUVS\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
@@ -58,73 +63,30 @@ auv::ProgramInfo program_info() {
   p.options.insert(p.options.begin(),
                    {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                     {"device", "TTY", "serial link: the tty to open instead of link.serial.bridge_device"},
+                    {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
                     auv::clock_cli_option()});
   return p;
 }
 
 double now_s() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 
-struct Input {
-  auv::link::Received received;
-  double time_s;
-};
-
-// Reads the link on its own thread (the main loop waits on DDS), parses, and queues the results.
-class LinkPump {
+// For what a flood can cause thousands of times a second (dropped sentences): at most one line per
+// key every 2 s, like RateLimitedLog, and the text is made only when the line is printed.
+class ThrottledLog {
  public:
-  static constexpr std::size_t kMaxQueued = 4096;  // a flood of bytes cannot grow memory without bound
-
-  LinkPump(auv::link::Transport& t, std::size_t max_line_length, auv::dds::Signal& signal)
-      : transport_(t), reader_(max_line_length), signal_(signal), thread_([this] { run(); }) {}
-  ~LinkPump() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::deque<Input> take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::deque<Input> out;
-    out.swap(queue_);
-    return out;
-  }
-  std::uint64_t overflowed() const { return overflowed_; }
-  std::string take_error() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::string e;
-    e.swap(error_);
-    return e;
+  explicit ThrottledLog(std::string program) : program_(std::move(program)) {}
+  template <typename MakeText>
+  void warn(const std::string& key, std::uint64_t so_far, MakeText make_text) {
+    const auto now = Clock::now();
+    auto it = last_.find(key);
+    if (it != last_.end() && now - it->second < 2s) return;
+    last_[key] = now;
+    std::cerr << (program_ + ": " + make_text() + " (" + std::to_string(so_far) + " so far)\n") << std::flush;
   }
 
  private:
-  void run() {
-    while (!stop_) {
-      auv::link::ReadResult r = transport_.receive(100ms);
-      if (r.status == auv::link::ReadResult::Status::kError) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        error_ = r.error;
-        continue;
-      }
-      if (r.status != auv::link::ReadResult::Status::kData) continue;
-      const double t = now_s();
-      auto got = reader_.feed(r.bytes, r.packet_end);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        for (auto& g : got) {
-          if (queue_.size() >= kMaxQueued) { ++overflowed_; continue; }
-          queue_.push_back({std::move(g), t});
-        }
-      }
-      signal_.notify();
-    }
-  }
-  auv::link::Transport& transport_;
-  auv::link::SentenceReader reader_;
-  auv::dds::Signal& signal_;
-  std::mutex mutex_;
-  std::deque<Input> queue_;
-  std::string error_;
-  std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> overflowed_{0};
-  std::thread thread_;  // last: starts once everything it uses exists
+  std::string program_;
+  std::map<std::string, Clock::time_point> last_;
 };
 
 }  // namespace
@@ -145,9 +107,11 @@ int main(int argc, char** argv) {
     if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
     link.bridge_device = *d;
   }
+  const std::optional<auv::link::LinkKey> key = auv::link::load_key_or_exit(cli, link, info.name);
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
   auv::RateLimitedLog log(info.name);
+  ThrottledLog drops(info.name);
   try {
     std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kBridge);
     auv::dds::Participant participant(setup.dds, "auv_bridge");
@@ -155,8 +119,11 @@ int main(int argc, char** argv) {
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
-    auv::bridge::BridgeLogic bridge(auv::bridge::bridge_params(mission, rudder_reader.deadline_s(),
-                                                               link.silence_timeout_s, link.demand_lead_s));
+    auv::bridge::BridgeParams params =
+        auv::bridge::bridge_params(mission, rudder_reader.deadline_s(), link.silence_timeout_s, link.demand_lead_s);
+    params.seq_window_ahead = link.seq_window_ahead;
+    params.plausibility = link.plausibility;
+    auv::bridge::BridgeLogic bridge(params);
 
     // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out.
     const int extra = setup.with_recorder ? 1 : 0;
@@ -166,10 +133,13 @@ int main(int argc, char** argv) {
                           "timeout; starting anyway");
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
-              << transport->describe() << "; waiting for the vehicle" << std::endl;
+              << transport->describe() << ", "
+              << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
+              << "; waiting for the vehicle" << std::endl;
 
+    std::optional<auv::link::Authenticator> signer;  // tags the demands (this thread only)
+    if (key) signer.emplace(*key);
     auv::LockstepAckWindow ack_window(mission.clock == auv::ClockMode::kLockstep);
-    auv::link::ErrorCounts dropped;
     std::uint64_t send_failures = 0;
     char silence[32];
     std::snprintf(silence, sizeof silence, "%g", link.silence_timeout_s);
@@ -181,28 +151,68 @@ int main(int argc, char** argv) {
       if (a.contact) target_writer.write(*a.contact);
       if (a.demand) {
         std::string err;
-        if (!transport->send(auv::link::encode(*a.demand), err)) {
+        if (!transport->send(auv::link::encode(*a.demand, signer ? &*signer : nullptr), err)) {
           ++send_failures;
           log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
       }
-      if (!(a.rudder_missed || a.rejected_command || a.stale_sentence || a.unexpected_sentence || a.link_lost ||
-            a.link_restored))
+      if (!(a.rudder_missed || a.rejected_command || a.past_seq || a.future_seq || a.repeated_seq || a.implausible ||
+            a.unexpected_sentence || a.link_lost || a.link_restored))
         return;
       const std::string tick = std::to_string(bridge.tick());
+      const auto seq = [&a] { return std::to_string(a.dropped_seq); };
       if (a.rudder_missed)
         log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
       if (a.rejected_command) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
-      if (a.stale_sentence) log.warn("stale", "dropped a sentence of a tick before " + tick);
-      if (a.unexpected_sentence) log.warn("unexpected", "dropped a $PAUVR from the vehicle's side (an echo on the line?)");
+      if (a.past_seq)
+        drops.warn("past_seq", bridge.past_seq_sentences(), [&] {
+          return "dropped a sentence of seq " + seq() + ", before the tick in hand " + tick + " (past_seq)";
+        });
+      if (a.future_seq)
+        drops.warn("future_seq", bridge.future_seq_sentences(), [&] {
+          return "dropped a sentence of seq " + seq() + ", beyond the window ahead of tick " + tick +
+                 " or the mission's end (future_seq)";
+        });
+      if (a.repeated_seq)
+        drops.warn("repeated_seq", bridge.repeated_seq_sentences(),
+                   [&] { return "dropped a repeated $PAUVS of tick " + seq() + " (repeated_seq)"; });
+      if (a.implausible)
+        drops.warn("implausible", bridge.implausible_states(), [&] {
+          return "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
+                 auv::link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
+                 "): published flagged STATUS_IMPLAUSIBLE, not taken";
+        });
+      if (a.unexpected_sentence)
+        drops.warn("unexpected", bridge.unexpected_sentences(),
+                   [] { return std::string("dropped a $PAUVR from the vehicle's side (an echo on the line?)"); });
       if (a.link_lost)
         log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
                                   ": auv/state flagged failsafe + link lost, rudder neutral");
       if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
     };
 
+    // The exit summary: every counter of the logic and of the pump, one class per name.
+    auto summary = [&](const auv::link::LinkPump& pump) {
+      const auv::link::ErrorCounts dropped = pump.dropped();
+      std::cerr << "auv_bridge: " << bridge.ticks_answered() << " ticks answered, " << bridge.failsafe_ticks()
+                << " failsafe ticks, " << bridge.missed_ticks() << " missed rudder deadlines, "
+                << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
+                << " times, " << send_failures << " send failures\n"
+                << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
+                << bridge.unexpected_sentences() << " unexpected sentences\n"
+                << "auv_bridge: sequence: past_seq " << bridge.past_seq_sentences() << ", future_seq "
+                << bridge.future_seq_sentences() << ", repeated_seq " << bridge.repeated_seq_sentences()
+                << " (dropped); implausible " << bridge.implausible_states() << " (flagged, not taken); "
+                << bridge.repeated_navigation() << " repeated navigation sentences, " << bridge.demand_resends()
+                << " demands re-sent\n"
+                << "auv_bridge: link input: " << pump.datagrams() << " datagrams, " << pump.bytes() << " bytes, "
+                << pump.sentences() << " sentences, " << pump.duplicates() << " duplicates, " << pump.overflowed()
+                << " overflowed, " << pump.tags_unchecked() << " tags unchecked, " << pump.log_lines_suppressed()
+                << " drop log lines suppressed" << std::endl;
+    };
     {
-      LinkPump pump(*transport, link.max_line_length, signal);
+      auv::link::LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, [&signal] { signal.notify(); },
+                               info.name);
       bool summarised = false;
       while (!auv::stop_requested()) {
         const double next = bridge.next_event_s();
@@ -212,16 +222,7 @@ int main(int argc, char** argv) {
           wake = std::min(wake, Clock::now() + std::chrono::duration_cast<Clock::duration>(in));
         }
         signal.wait_until(wake);
-        for (const Input& in : pump.take()) {
-          if (in.received.sentence) {
-            act(bridge.on_sentence(*in.received.sentence, in.time_s));
-          } else {
-            dropped.add(in.received.error);
-            log.warn(auv::link::to_string(in.received.error),
-                     std::string("dropped a line from the vehicle (") + auv::link::to_string(in.received.error) +
-                         "): " + in.received.detail);
-          }
-        }
+        for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
         if (const std::string e = pump.take_error(); !e.empty()) log.warn("link", e);
         while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m));
         act(bridge.on_time(now_s()));
@@ -230,16 +231,8 @@ int main(int argc, char** argv) {
           summarised = true;
         }
       }
-      if (pump.overflowed() > 0)
-        std::cerr << "auv_bridge: " << pump.overflowed() << " link inputs dropped on a full queue" << std::endl;
+      summary(pump);
     }
-    std::cerr << "auv_bridge: " << bridge.ticks_answered() << " ticks answered, " << bridge.failsafe_ticks()
-              << " failsafe ticks, " << bridge.missed_ticks() << " missed rudder deadlines, "
-              << bridge.rejected_commands() << " rejected commands, link lost " << bridge.link_lost_events()
-              << " times, " << send_failures << " send failures\n"
-              << "auv_bridge: dropped lines: " << dropped.total() << " (" << dropped.summary() << "), "
-              << bridge.stale_sentences() << " stale and " << bridge.unexpected_sentences()
-              << " unexpected sentences" << std::endl;
     return auv::kExitOk;
   } catch (const auv::link::LinkError& e) {
     std::cerr << "auv_bridge: link: " << e.what() << std::endl;
