@@ -1,5 +1,6 @@
 #include "auv/common/node.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
@@ -37,6 +38,18 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;
+}
+
+std::string matched_text(std::vector<std::string> have, const std::vector<std::string>& expected) {
+  std::sort(have.begin(), have.end());
+  std::string text;
+  for (const auto& h : have) text += (text.empty() ? "" : ", ") + h;
+  if (text.empty()) text = "none";
+  std::string missing;
+  for (const auto& e : expected)
+    if (std::find(have.begin(), have.end(), e) == have.end()) missing += (missing.empty() ? "" : ", ") + e;
+  if (!missing.empty()) text += " (missing: " + missing + ")";
+  return text;
 }
 
 unsigned long RateLimitedLog::warn(const std::string& key, const std::string& text) {

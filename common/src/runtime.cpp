@@ -32,6 +32,7 @@ void install_stop_handlers() {
 }
 
 bool stop_requested() { return g_stop != 0; }
+void request_stop() { g_stop = 1; }
 
 std::int64_t monotonic_ns() {
   timespec ts{};

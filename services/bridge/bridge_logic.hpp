@@ -69,6 +69,12 @@ class BridgeLogic {
 
   bool heard_vehicle() const { return tick_.has_value(); }
   bool done() const { return done_; }  // the mission's last tick is answered
+  // Since when (monotonic s) the tick in hand has waited for its rudder command; nullopt when it
+  // has its demand, or there is none in hand.
+  std::optional<double> waiting_since_s() const {
+    if (!tick_ || demand_ || done_) return std::nullopt;
+    return nav_time_s_;
+  }
   bool link_lost() const { return link_lost_; }
   std::uint64_t tick() const { return tick_.value_or(0); }
   std::uint64_t ticks_answered() const { return answered_count_; }

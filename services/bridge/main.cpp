@@ -9,7 +9,9 @@
 #include <optional>
 
 #include "auv/common/config_reader.hpp"
+#include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
+#include "auv/common/vehicle_side.hpp"
 #include "auv/common/runtime.hpp"
 #include "bridge_logic.hpp"
 #include "link_config.hpp"
@@ -70,6 +72,9 @@ auv::ProgramInfo program_info() {
 
 double now_s() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 
+constexpr int kExitAborted = 4;
+constexpr int kExitRefused = 5;
+
 // For what a flood can cause thousands of times a second (dropped sentences): at most one line per
 // key every 2 s, like RateLimitedLog, and the text is made only when the line is printed.
 class ThrottledLog {
@@ -110,11 +115,26 @@ int main(int argc, char** argv) {
   const std::optional<auv::link::LinkKey> key = auv::link::load_key_or_exit(cli, link, info.name);
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
-  auv::RateLimitedLog log(info.name);
   ThrottledLog drops(info.name);
   try {
     std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kBridge);
     auv::dds::Participant participant(setup.dds, "auv_bridge");
+    auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
+    auto abort_mission = [&](std::uint64_t seq, const std::string& code, const std::string& why) {
+      health.abort(seq, code, why);
+      health.flush(2s);  // the recorder must hear why before this process is gone
+      return kExitAborted;
+    };
+    // One source of truth per vehicle. Joining a flight in progress is fine for a bridge (the vehicle
+    // holds the state and its sentences say the tick); a second vehicle side is not.
+    auv::VehicleSideGuard guard(participant, mission.vehicle_id);
+    auto refuse_if_flown = [&]() -> bool {
+      const std::string other = guard.earlier_vehicle_side();
+      if (other.empty()) return false;
+      std::cerr << "auv_bridge: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
+                << "; one vehicle has one source of state" << std::endl;
+      return true;
+    };
     auv::dds::Signal signal;
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
@@ -125,12 +145,35 @@ int main(int argc, char** argv) {
     params.plausibility = link.plausibility;
     auv::bridge::BridgeLogic bridge(params);
 
-    // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out.
+    const std::vector<std::string> state_readers = setup.with_recorder
+        ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
+        : std::vector<std::string>{"auv_guidance", "auv_mpc"};
+    const std::vector<std::string> target_readers = setup.with_recorder
+        ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
+        : std::vector<std::string>{"auv_guidance"};
+    auto links = [&] {
+      return "auv/state readers: " + auv::matched_text(state_writer.matched_participants(), state_readers) +
+             "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
+             "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
+    };
+
+    // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out;
+    // only the loop's own are required (without the recorder the flight goes on, unrecorded, said).
     const int extra = setup.with_recorder ? 1 : 0;
-    if (!auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) ||
-        !auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout))
-      log.warn("startup", "not every reader of auv/state and auv/target is there after the start-up "
-                          "timeout; starting anyway");
+    const bool all_matched = auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) &&
+                             auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout);
+    if (auv::stop_requested()) return auv::kExitOk;
+    if (refuse_if_flown()) return kExitRefused;
+    if (!all_matched) {
+      const auto names = state_writer.matched_participants();
+      const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
+                                std::count(names.begin(), names.end(), "auv_mpc") > 0;
+      const std::string seconds = std::to_string(setup.startup_timeout.count() / 1000);
+      if (!loop_can_run)
+        return abort_mission(0, "startup", "start-up: the loop's readers are not all there after " + seconds + " s: " + links());
+      health.warn(0, "startup", "start-up: not every reader is there after " + seconds + " s; flying anyway, since the "
+                                "loop can run: " + links());
+    }
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
               << transport->describe() << ", "
@@ -153,7 +196,7 @@ int main(int argc, char** argv) {
         std::string err;
         if (!transport->send(auv::link::encode(*a.demand, signer ? &*signer : nullptr), err)) {
           ++send_failures;
-          log.warn("send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
+          health.warn(bridge.tick(), "send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
         }
       }
       if (!(a.rudder_missed || a.rejected_command || a.past_seq || a.future_seq || a.repeated_seq || a.implausible ||
@@ -162,8 +205,8 @@ int main(int argc, char** argv) {
       const std::string tick = std::to_string(bridge.tick());
       const auto seq = [&a] { return std::to_string(a.dropped_seq); };
       if (a.rudder_missed)
-        log.warn("missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
-      if (a.rejected_command) log.warn("reject", "rejected a rudder command (NaN, inf or beyond 90 deg)");
+        health.warn(bridge.tick(), "missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle");
+      if (a.rejected_command) health.warn(bridge.tick(), "invalid_command", "rejected a rudder command (NaN, inf or beyond 90 deg)");
       if (a.past_seq)
         drops.warn("past_seq", bridge.past_seq_sentences(), [&] {
           return "dropped a sentence of seq " + seq() + ", before the tick in hand " + tick + " (past_seq)";
@@ -186,11 +229,38 @@ int main(int argc, char** argv) {
         drops.warn("unexpected", bridge.unexpected_sentences(),
                    [] { return std::string("dropped a $PAUVR from the vehicle's side (an echo on the line?)"); });
       if (a.link_lost)
-        log.warn("link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
+        health.warn(bridge.tick(), "link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
                                   ": auv/state flagged failsafe + link lost, rudder neutral");
-      if (a.link_restored) log.warn("link_restored", "the vehicle speaks again at tick " + tick);
+      if (a.link_restored) health.warn(bridge.tick(), "link_restored", "the vehicle speaks again at tick " + tick);
     };
 
+    // Every counter of the logic and of the pump, one class per name: on auv/counters (metrics.json
+    // processes.auv_bridge) and in the exit summary.
+    auto counters = [&](const auv::link::LinkPump& pump) {
+      auv::Health::Counters c{{"ticks_answered", bridge.ticks_answered()},
+                              {"failsafe_ticks", bridge.failsafe_ticks()},
+                              {"missed_commands", bridge.missed_ticks()},
+                              {"rejected_invalid_commands", bridge.rejected_commands()},
+                              {"link_lost", bridge.link_lost_events()},
+                              {"send_failures", send_failures},
+                              {"unexpected_sentences", bridge.unexpected_sentences()},
+                              {"past_seq", bridge.past_seq_sentences()},
+                              {"future_seq", bridge.future_seq_sentences()},
+                              {"repeated_seq", bridge.repeated_seq_sentences()},
+                              {"implausible", bridge.implausible_states()},
+                              {"repeated_navigation", bridge.repeated_navigation()},
+                              {"demand_resends", bridge.demand_resends()},
+                              {"link_datagrams", pump.datagrams()},
+                              {"link_sentences", pump.sentences()},
+                              {"link_duplicates", pump.duplicates()},
+                              {"link_overflowed", pump.overflowed()},
+                              {"dropped_lines", pump.dropped().total()}};
+      const auv::link::ErrorCounts dropped = pump.dropped();
+      for (std::size_t i = 0; i < auv::link::kParseErrorCount; ++i)
+        c.emplace_back(std::string("dropped_") + auv::link::to_string(static_cast<auv::link::ParseError>(i)),
+                       dropped.by_class[i]);
+      return c;
+    };
     // The exit summary: every counter of the logic and of the pump, one class per name.
     auto summary = [&](const auv::link::LinkPump& pump) {
       const auv::link::ErrorCounts dropped = pump.dropped();
@@ -214,6 +284,8 @@ int main(int argc, char** argv) {
       auv::link::LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, [&signal] { signal.notify(); },
                                info.name);
       bool summarised = false;
+      const double started_s = now_s();
+      double report_at_s = 0;
       while (!auv::stop_requested()) {
         const double next = bridge.next_event_s();
         auto wake = Clock::now() + 100ms;
@@ -223,14 +295,41 @@ int main(int argc, char** argv) {
         }
         signal.wait_until(wake);
         for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
-        if (const std::string e = pump.take_error(); !e.empty()) log.warn("link", e);
+        if (const std::string e = pump.take_error(); !e.empty()) health.warn(bridge.tick(), "link", e);
         while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m));
-        act(bridge.on_time(now_s()));
+        const double t = now_s();
+        act(bridge.on_time(t));
+        health.publish_counters(bridge.tick(), counters(pump));
+        // Liveness, as auv_plant's: the vehicle must speak within the start-up timeout, and a
+        // lockstep tick may wait for its command at most the stall timeout (said each second).
+        if (!bridge.heard_vehicle() && t - started_s > std::chrono::duration<double>(setup.startup_timeout).count()) {
+          summary(pump);
+          return abort_mission(0, "startup", "start-up: no valid sentence from the vehicle within " +
+                                                 std::to_string(setup.startup_timeout.count() / 1000) + " s over " +
+                                                 transport->describe());
+        }
+        if (const auto since = bridge.waiting_since_s(); since && mission.clock == auv::ClockMode::kLockstep) {
+          const double waited = t - *since;
+          if (waited > mission.stall_timeout_s) {
+            summary(pump);
+            return abort_mission(bridge.tick(), "stall", "stall: no auv/rudder for tick " + std::to_string(bridge.tick()) +
+                                                              " within mission.stall_timeout_s = " +
+                                                              std::to_string(static_cast<int>(mission.stall_timeout_s)) +
+                                                              " s (lockstep): " + links());
+          }
+          if (waited >= 1.0 && t >= report_at_s) {
+            health.warn(bridge.tick(), "waiting", "tick " + std::to_string(bridge.tick()) + ": no auv/rudder for it for " +
+                                                      std::to_string(static_cast<int>(waited)) + " s (lockstep waits); " + links());
+            report_at_s = t + 1.0;
+          }
+        }
         if (bridge.done() && !summarised) {
+          health.publish_counters(bridge.tick(), counters(pump), true);  // the final ones
           std::cerr << "auv_bridge: mission done, " << bridge.ticks_answered() << " ticks answered" << std::endl;
           summarised = true;
         }
       }
+      health.publish_counters(bridge.tick(), counters(pump), true);
       summary(pump);
     }
     return auv::kExitOk;

@@ -7,18 +7,21 @@ namespace auv::guidance {
 GuidanceLogic::GuidanceLogic(const MissionConfig& mission)
     : mission_(mission), core_(mission.guidance, mission.ticks, mission.sample_period_s) {}
 
-bool GuidanceLogic::valid(const msg::VehicleState& s) {
-  const bool ok = s.vehicle_id() == mission_.vehicle_id && std::isfinite(s.x()) &&
-                  std::isfinite(s.y()) && std::isfinite(s.psi()) &&
-                  (s.status() & msg::STATUS_IMPLAUSIBLE) == 0;  // auv_bridge: cannot be the vehicle's state
-  if (!ok) ++rejected_;
-  return ok;
+std::string GuidanceLogic::why_rejected(const msg::VehicleState& s) {
+  std::string why;
+  if (s.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(s.vehicle_id()) + ", not this one";
+  else if (s.status() & msg::STATUS_IMPLAUSIBLE) why = "flagged implausible by the vehicle side (not the vehicle's state)";
+  else if (!std::isfinite(s.x()) || !std::isfinite(s.y()) || !std::isfinite(s.psi())) why = "x, y or psi is NaN or inf";
+  if (!why.empty()) ++rejected_;
+  return why;
 }
 
-bool GuidanceLogic::valid(const msg::TargetContact& c) {
-  const bool ok = c.vehicle_id() == mission_.vehicle_id && std::isfinite(c.x()) && std::isfinite(c.y());
-  if (!ok) ++rejected_;
-  return ok;
+std::string GuidanceLogic::why_rejected(const msg::TargetContact& c) {
+  std::string why;
+  if (c.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(c.vehicle_id()) + ", not this one";
+  else if (!std::isfinite(c.x()) || !std::isfinite(c.y())) why = "x or y is NaN or inf";
+  if (!why.empty()) ++rejected_;
+  return why;
 }
 
 msg::HeadingReference GuidanceLogic::step(const msg::VehicleState& s, const msg::TargetContact* c) {

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "guidance_logic.hpp"
@@ -24,12 +25,17 @@ auv::ProgramInfo program_info() {
       "A repeated state(k) gets the same answer again (the plant re-sends while it waits). Without a\n"
       "valid target contact the heading is held. mission_complete is set on the last tick (sample\n"
       "count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
-      "Exit codes: 0 stopped, 1 failure, 2 bad configuration.";
+      "Restarted mid-flight it resumes pure pursuit (no history needed) and says so; in a waypoint\n"
+      "mission it cannot know which waypoints were reached, so it aborts the mission (exit 4). A\n"
+      "state that goes back in ticks (another flight of the vehicle) is not answered; no state for a\n"
+      "deadline mid-mission is reported as the vehicle side missing (auv/event, auv/counters).\n"
+      "Exit codes: 0 stopped, 1 failure, 2 bad configuration, 4 aborted the mission.";
   p.interface =
       "auv_guidance\n"
       "  reads  auv/state        auv::msg::VehicleState     profile state_reader\n"
       "  reads  auv/target       auv::msg::TargetContact    profile target_reader (pure pursuit only)\n"
       "  writes auv/heading_ref  auv::msg::HeadingReference profile heading_ref_writer, one per tick\n"
+      "  writes auv/event, auv/counters                    rejections, a missing vehicle side, aborts\n"
       "  files  MISSION (sections mission, vehicle, guidance)\n";
   p.example = std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") +
               auv::example_mission_yaml();
@@ -43,34 +49,94 @@ int main(int argc, char** argv) {
   const auv::ProgramInfo info = program_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   const auv::NodeSetup setup = auv::setup_node(cli, info.name);
+  const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
-  auv::RateLimitedLog log(info.name);
   try {
     auv::dds::Participant participant(setup.dds, "auv_guidance");
+    auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
     auv::dds::Signal signal;
     auv::dds::Reader<auv::msg::VehicleState> state_reader(participant, signal);
     auv::dds::Reader<auv::msg::TargetContact> target_reader(participant, signal);
     auv::dds::Writer<auv::msg::HeadingReference> ref_writer(participant);
-    auv::guidance::GuidanceLogic guidance(setup.mission);
+    auv::guidance::GuidanceLogic guidance(mission);
     if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
-      log.warn("startup", "not every reader of auv/heading_ref is there after the start-up timeout");
+      health.warn(0, "startup", "not every reader of auv/heading_ref is there after the start-up timeout: " +
+                                    auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));
+    const auto deadline = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(state_reader.deadline_s()));
 
     std::optional<auv::msg::VehicleState> state;
     std::optional<auv::msg::TargetContact> contact;
     std::optional<auv::msg::HeadingReference> answered;  // the last reference published
+    auto last_state_at = Clock::now();
+    bool vehicle_missing = false, went_back_said = false;
+    std::uint64_t vehicle_missing_events = 0, went_back = 0;
+    int exit_code = auv::kExitOk;
+    const auto counters = [&] {
+      return auv::Health::Counters{{"ticks_answered", answered ? answered->seq() + 1 : 0},
+                                   {"rejected_samples", guidance.rejected()},
+                                   {"vehicle_missing_events", vehicle_missing_events},
+                                   {"states_gone_back", went_back}};
+    };
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
     auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
-        if (!guidance.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf or another vehicle)"); continue; }
+        if (const std::string why = guidance.why_rejected(*s); !why.empty()) {
+          health.warn(s->seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s->seq()) + ": " + why);
+          continue;
+        }
+        last_state_at = Clock::now();
+        if (answered && s->seq() + 1 < answered->seq()) {
+          // The vehicle side went back in ticks: a second flight of this vehicle, not ours to answer.
+          ++went_back;
+          if (!went_back_said)
+            health.warn(s->seq(), "state_went_back", "auv/state went back from tick " + std::to_string(answered->seq()) +
+                                                         " to tick " + std::to_string(s->seq()) +
+                                                         " (another flight of this vehicle?): not answered");
+          went_back_said = true;
+          continue;
+        }
+        if (!state && s->seq() > 0) {
+          // Joining a flight in progress (a restart): the pursuit laws need no history, waypoint
+          // following does (which waypoints are reached), and that record died with the process.
+          if (mission.guidance.law == auv::GuidanceLaw::kWaypoints) {
+            health.abort(s->seq(), "joined_mid_flight",
+                         "auv_guidance joined vehicle " + std::to_string(mission.vehicle_id) + "'s waypoint mission at tick " +
+                             std::to_string(s->seq()) + " with no record of the waypoints already reached: it cannot steer "
+                             "it on honestly");
+            exit_code = 4;
+            auv::request_stop();
+            return;
+          }
+          health.warn(s->seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s->seq()) +
+                                                         (mission.guidance.law == auv::GuidanceLaw::kPng
+                                                              ? ": the PNG reference starts again on the line of sight"
+                                                              : ": pure pursuit needs no history"));
+        }
         state = *s;
         fresh_state = true;
+        vehicle_missing = false;
       }
       while (auto c = target_reader.take()) {
-        if (!guidance.valid(*c)) { log.warn("target", "rejected a target sample (NaN/inf or another vehicle)"); continue; }
+        if (const std::string why = guidance.why_rejected(*c); !why.empty()) {
+          health.warn(c->seq(), "rejected_target", "rejected a target sample of tick " + std::to_string(c->seq()) + ": " + why);
+          continue;
+        }
         contact = *c;
       }
+      health.publish_counters(answered ? answered->seq() : 0, counters());
       if (!state) return;
+      // No state at all (not even the lockstep re-sends) for a deadline, mid-mission: the vehicle
+      // side is gone. Said once per gap and counted.
+      if (!vehicle_missing && state->seq() + 1 < mission.ticks && Clock::now() - last_state_at > deadline) {
+        vehicle_missing = true;
+        ++vehicle_missing_events;
+        health.warn(state->seq(), "vehicle_missing", "no auv/state for " +
+                                                         std::to_string(static_cast<int>(1000 * state_reader.deadline_s())) +
+                                                         " ms after tick " + std::to_string(state->seq()) +
+                                                         ": the vehicle side (auv_plant or auv_bridge) is missing");
+      }
       if (answered && answered->seq() == state->seq()) {
         if (fresh_state) ref_writer.write(*answered);  // the plant asks again: same answer
         return;
@@ -79,11 +145,14 @@ int main(int argc, char** argv) {
       if (need_contact && (!contact || contact->seq() != state->seq())) return;
       answered = guidance.step(*state, need_contact ? &*contact : nullptr);
       ref_writer.write(*answered);
+      if (answered->mission_complete()) health.publish_counters(answered->seq(), counters(), true);  // the final ones
     });
     stepper.run_until_stopped(signal, 100ms);
-    std::cerr << "auv_guidance: stopped after tick " << (answered ? answered->seq() : 0) << ", "
-              << guidance.rejected() << " rejected samples" << std::endl;
-    return auv::kExitOk;
+    health.publish_counters(answered ? answered->seq() : 0, counters(), true);
+    health.flush(1s);
+    std::cerr << "auv_guidance: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
+              << ", " << guidance.rejected() << " rejected samples" << std::endl;
+    return exit_code;
   } catch (const std::exception& e) {
     std::cerr << "auv_guidance: " << e.what() << std::endl;
     return auv::kExitFailure;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "auv/common/config_reader.hpp"
+#include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "mpc_controller.hpp"
@@ -26,13 +27,17 @@ auv::ProgramInfo program_info() {
       "model and publishes auv/rudder of seq k (first move, within the rudder limit, with the cost\n"
       "and the solve time). A repeated state(k) gets the same answer again. If the state or the\n"
       "reference of the tick in hand does not come within the state deadline (1.5 T), publishes the\n"
-      "neutral failsafe command (failsafe = true) once per deadline. Runs until stopped.\n"
+      "neutral failsafe command (failsafe = true) once per deadline; with no state at all for a\n"
+      "deadline mid-mission (the vehicle side missing) likewise, for the tick that should have come,\n"
+      "said on auv/event and counted on auv/counters. A state that goes back in ticks (another\n"
+      "flight of the vehicle) is not answered. Runs until stopped.\n"
       "Exit codes: 0 stopped, 1 failure, 2 bad configuration.";
   p.interface =
       "auv_mpc\n"
       "  reads  auv/state        auv::msg::VehicleState     profile state_reader\n"
       "  reads  auv/heading_ref  auv::msg::HeadingReference profile heading_ref_reader\n"
       "  writes auv/rudder       auv::msg::RudderCommand    profile rudder_writer, one per tick\n"
+      "  writes auv/event, auv/counters                    rejections, failsafes, a missing vehicle side\n"
       "  files  MISSION (sections mission, vehicle, mpc) and the yaw-model file it names\n";
   p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") +
               auv::example_mission_yaml();
@@ -53,16 +58,18 @@ int main(int argc, char** argv) {
     return auv::kExitConfigError;
   }
   auv::install_stop_handlers();
-  auv::RateLimitedLog log(info.name);
+  const auv::MissionConfig& mission = setup.mission;
   try {
     auv::dds::Participant participant(setup.dds, "auv_mpc");
+    auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
     auv::dds::Signal signal;
     auv::dds::Reader<auv::msg::VehicleState> state_reader(participant, signal);
     auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
     auv::dds::Writer<auv::msg::RudderCommand> rudder_writer(participant);
-    auv::mpc::MpcLogic mpc(setup.mission);
+    auv::mpc::MpcLogic mpc(mission);
     if (!auv::wait_for_readers(rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
-      log.warn("startup", "not every reader of auv/rudder is there after the start-up timeout");
+      health.warn(0, "startup", "not every reader of auv/rudder is there after the start-up timeout: " +
+                                    auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));
     const auto deadline = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(state_reader.deadline_s()));
 
@@ -70,22 +77,70 @@ int main(int argc, char** argv) {
     std::optional<auv::msg::HeadingReference> ref;
     std::optional<auv::msg::RudderCommand> answered;
     auto last_progress = Clock::now();  // last time a tick was answered or an input arrived
-    std::uint64_t failsafes = 0;
+    auto last_state_at = Clock::now();  // last state sample of any tick (the lockstep re-sends count)
+    auto last_missing_failsafe = Clock::now();
+    std::uint64_t failsafes = 0, vehicle_missing_events = 0, went_back = 0;
+    bool vehicle_missing = false, went_back_said = false;
+    const auto counters = [&] {
+      return auv::Health::Counters{{"ticks_answered", answered && !answered->failsafe() ? answered->seq() + 1 : 0},
+                                   {"failsafe_commands", failsafes},
+                                   {"vehicle_missing_events", vehicle_missing_events},
+                                   {"rejected_samples", mpc.rejected()},
+                                   {"states_gone_back", went_back}};
+    };
     // One step: take what arrived, answer the tick if its state and reference are in, else (after a
     // deadline) the failsafe; the main loop's period is the watchdog's (see ListenerStepper).
     auv::ListenerStepper stepper({&state_reader, &ref_reader}, [&] {
       bool fresh_state = false;
       while (auto s = state_reader.take()) {
-        if (!mpc.valid(*s)) { log.warn("state", "rejected a state sample (NaN/inf, |r| >= 10 rad/s or another vehicle)"); continue; }
+        if (const std::string why = mpc.why_rejected(*s); !why.empty()) {
+          health.warn(s->seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s->seq()) + ": " + why);
+          continue;
+        }
+        last_state_at = Clock::now();
+        if (answered && s->seq() + 1 < answered->seq()) {
+          ++went_back;  // a second flight of this vehicle: not ours to answer
+          if (!went_back_said)
+            health.warn(s->seq(), "state_went_back", "auv/state went back from tick " + std::to_string(answered->seq()) +
+                                                         " to tick " + std::to_string(s->seq()) +
+                                                         " (another flight of this vehicle?): not answered");
+          went_back_said = true;
+          continue;
+        }
+        if (!state && s->seq() > 0 && (mission.mpc.ga.warm_start || mission.mpc.offset_free.enabled))
+          health.warn(s->seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s->seq()) +
+                                                         ": the warm start and the offset-free estimate start afresh");
         if (!state || s->seq() != state->seq()) last_progress = Clock::now();
         state = *s;
         fresh_state = true;
+        vehicle_missing = false;
       }
       while (auto r = ref_reader.take()) {
-        if (!mpc.valid(*r)) { log.warn("ref", "rejected a heading reference (NaN/inf or another vehicle)"); continue; }
+        if (const std::string why = mpc.why_rejected(*r); !why.empty()) {
+          health.warn(r->seq(), "rejected_ref", "rejected a heading reference of tick " + std::to_string(r->seq()) + ": " + why);
+          continue;
+        }
         ref = *r;
       }
+      health.publish_counters(state ? state->seq() : 0, counters());
       if (!state) return;
+      const auto now = Clock::now();
+      // No state at all for a deadline mid-mission: the vehicle side is gone. Say so, and command
+      // neutral (failsafe) for the tick that should have come, once per deadline.
+      if (state->seq() + 1 < mission.ticks && now - last_state_at > deadline && now - last_missing_failsafe > deadline) {
+        if (!vehicle_missing) {
+          ++vehicle_missing_events;
+          health.warn(state->seq(), "vehicle_missing",
+                      "no auv/state for " + std::to_string(static_cast<int>(1000 * state_reader.deadline_s())) +
+                          " ms after tick " + std::to_string(state->seq()) +
+                          ": the vehicle side (auv_plant or auv_bridge) is missing; neutral rudder (failsafe)");
+        }
+        vehicle_missing = true;
+        rudder_writer.write(mpc.failsafe(state->seq() + 1));
+        ++failsafes;
+        last_missing_failsafe = now;
+        return;
+      }
       if (answered && answered->seq() == state->seq() && !answered->failsafe()) {
         if (fresh_state) rudder_writer.write(*answered);  // the plant asks again: same answer
         return;
@@ -93,22 +148,25 @@ int main(int argc, char** argv) {
       if (ref && ref->seq() == state->seq()) {
         answered = mpc.step(*state, *ref);
         rudder_writer.write(*answered);
-        last_progress = Clock::now();
+        last_progress = now;
+        if (ref->mission_complete()) health.publish_counters(answered->seq(), counters(), true);  // the final ones
         return;
       }
       // Inputs of the tick in hand are missing: after one deadline, the neutral failsafe command.
-      if (Clock::now() - last_progress > deadline) {
+      if (now - last_progress > deadline) {
         answered = mpc.failsafe(state->seq());
         rudder_writer.write(*answered);
         ++failsafes;
-        last_progress = Clock::now();
-        log.warn("failsafe", "no state or reference for tick " + std::to_string(state->seq()) +
-                                 " within the deadline: neutral rudder (failsafe)");
+        last_progress = now;
+        health.warn(state->seq(), "failsafe", "no heading reference for tick " + std::to_string(state->seq()) +
+                                                  " within the deadline: neutral rudder (failsafe)");
       }
     });
     stepper.run_until_stopped(signal, 50ms);  // the failsafe watchdog's granularity
-    std::cerr << "auv_mpc: stopped after tick " << (answered ? answered->seq() : 0) << ", " << failsafes
-              << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;
+    health.publish_counters(state ? state->seq() : 0, counters(), true);
+    health.flush(1s);
+    std::cerr << "auv_mpc: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
+              << ", " << failsafes << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;
     return auv::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "auv_mpc: " << e.what() << std::endl;

@@ -9,18 +9,22 @@ namespace auv::mpc {
 MpcLogic::MpcLogic(const MissionConfig& mission)
     : mission_(mission), core_(mission.mpc, mission.sample_period_s) {}
 
-bool MpcLogic::valid(const msg::VehicleState& s) {
-  const bool ok = s.vehicle_id() == mission_.vehicle_id && std::isfinite(s.psi()) &&
-                  std::isfinite(s.r()) && std::isfinite(s.rudder()) && std::abs(s.r()) < 10.0 &&
-                  (s.status() & msg::STATUS_IMPLAUSIBLE) == 0;  // auv_bridge: cannot be the vehicle's state
-  if (!ok) ++rejected_;
-  return ok;
+std::string MpcLogic::why_rejected(const msg::VehicleState& s) {
+  std::string why;
+  if (s.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(s.vehicle_id()) + ", not this one";
+  else if (s.status() & msg::STATUS_IMPLAUSIBLE) why = "flagged implausible by the vehicle side (not the vehicle's state)";
+  else if (!std::isfinite(s.psi()) || !std::isfinite(s.r()) || !std::isfinite(s.rudder())) why = "psi, r or rudder is NaN or inf";
+  else if (std::abs(s.r()) >= 10.0) why = "|r| >= 10 rad/s, beyond any vehicle";
+  if (!why.empty()) ++rejected_;
+  return why;
 }
 
-bool MpcLogic::valid(const msg::HeadingReference& r) {
-  const bool ok = r.vehicle_id() == mission_.vehicle_id && std::isfinite(r.psi_ref());
-  if (!ok) ++rejected_;
-  return ok;
+std::string MpcLogic::why_rejected(const msg::HeadingReference& r) {
+  std::string why;
+  if (r.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(r.vehicle_id()) + ", not this one";
+  else if (!std::isfinite(r.psi_ref())) why = "psi_ref is NaN or inf";
+  if (!why.empty()) ++rejected_;
+  return why;
 }
 
 msg::RudderCommand MpcLogic::step(const msg::VehicleState& s, const msg::HeadingReference& ref) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
@@ -13,8 +14,11 @@ namespace auv::mpc {
 class MpcLogic {
  public:
   explicit MpcLogic(const MissionConfig& mission);
-  bool valid(const msg::VehicleState& s);
-  bool valid(const msg::HeadingReference& r);
+  // Why a sample cannot be used, for the log ("" when it can). Counted in rejected().
+  std::string why_rejected(const msg::VehicleState& s);
+  std::string why_rejected(const msg::HeadingReference& r);
+  bool valid(const msg::VehicleState& s) { return why_rejected(s).empty(); }
+  bool valid(const msg::HeadingReference& r) { return why_rejected(r).empty(); }
   // Solves the tick; the solve time is measured here (wall clock) and reported in the command.
   msg::RudderCommand step(const msg::VehicleState& s, const msg::HeadingReference& ref);
   // The neutral command with the failsafe flag, for a tick whose inputs did not come.

@@ -68,19 +68,6 @@ auv::ProgramInfo program_info() {
 constexpr int kExitAborted = 4;
 constexpr int kExitRefused = 5;
 
-// "auv_guidance, auv_recorder (missing: auv_mpc)": who is matched against who is expected.
-std::string matched_text(std::vector<std::string> have, const std::vector<std::string>& expected) {
-  std::sort(have.begin(), have.end());
-  std::string text;
-  for (const auto& h : have) text += (text.empty() ? "" : ", ") + h;
-  if (text.empty()) text = "none";
-  std::string missing;
-  for (const auto& e : expected)
-    if (std::find(have.begin(), have.end(), e) == have.end()) missing += (missing.empty() ? "" : ", ") + e;
-  if (!missing.empty()) text += " (missing: " + missing + ")";
-  return text;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,9 +126,9 @@ int main(int argc, char** argv) {
         ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
         : std::vector<std::string>{"auv_guidance"};
     auto links = [&] {
-      return "auv/state readers: " + matched_text(state_writer.matched_participants(), state_readers) +
-             "; auv/target readers: " + matched_text(target_writer.matched_participants(), target_readers) +
-             "; auv/rudder writers: " + matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
+      return "auv/state readers: " + auv::matched_text(state_writer.matched_participants(), state_readers) +
+             "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
+             "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
     };
     std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0;
     auto counters = [&] {

@@ -194,6 +194,17 @@ int main(int argc, char** argv) {
       }
       // An early end keeps every tick that has a state, as it is.
       if (!assembler.complete()) write_rows(assembler.take_remaining_rows());
+      // Each process publishes its counters once more as it handles the last tick (or aborts):
+      // wait for those, briefly, so metrics.json holds the final figures.
+      const std::uint64_t last_seq = last ? last->state.seq() : 0;
+      const auto counters_until = Clock::now() + 1s;
+      while (!log.metrics().counters_reached(last_seq) && Clock::now() < counters_until) {
+        signal.wait_until(Clock::now() + kFallbackPeriod);
+        while (auto m = counters_reader.take())
+          if (m->vehicle_id() == mission.vehicle_id) log.set_process_counters(*m);
+        while (auto m = event_reader.take())
+          if (m->vehicle_id() == mission.vehicle_id) log.write_event(*m);
+      }
       log.write_metrics(outcome, assembler.skipped());
     } catch (const auv::StorageError& e) {
       // The disk is full (or failing): what is on it is whole, and the person running the mission

@@ -129,6 +129,12 @@ void Metrics::set_process_counters(const msg::ProcessCounters& c) {
   for (const auto& k : c.counters()) entry.second.emplace_back(k.name().to_string(), k.value());
 }
 
+bool Metrics::counters_reached(std::uint64_t seq) const {
+  for (const auto& [source, entry] : processes_)
+    if (entry.first < seq) return false;
+  return true;
+}
+
 MissionOutcome Metrics::judge_end() const {
   MissionOutcome o;
   char text[320];

@@ -80,6 +80,8 @@ class Metrics {
   // What the processes reported (auv/event, auv/counters), for metrics.json.
   void add_event(const msg::MissionEvent& e);
   void set_process_counters(const msg::ProcessCounters& c);
+  // Every process that reported counters has reported them for tick seq or later.
+  bool counters_reached(std::uint64_t seq) const;
   // The outcome of a mission that has flown its last tick (the goal, or the tick limit).
   MissionOutcome judge_end() const;
   // The JSON document (SI units unless the key says otherwise).

@@ -73,3 +73,19 @@ def summary(text):
     counts.update(datagrams=int(link.group(1)), sentences=int(link.group(3)), duplicates=int(link.group(4)),
                   overflowed=int(link.group(5)))
     return counts
+
+
+# Summary classes and their names in metrics.json processes.auv_bridge (auv/counters).
+METRICS_NAMES = {"future_seq": "future_seq", "past_seq": "past_seq", "repeated_seq": "repeated_seq",
+                 "implausible": "implausible", "link_lost": "link_lost", "ticks_answered": "ticks_answered",
+                 "unauthenticated": "dropped_unauthenticated", "bad_tag": "dropped_bad_tag",
+                 "dropped_total": "dropped_lines", "overflowed": "link_overflowed"}
+
+
+def assert_metrics_show(test, out, counts):
+    """metrics.json says what the bridge's exit summary says: every attack class as what it was."""
+    bridge = m.read_metrics(out)["processes"].get("auv_bridge")
+    test.assertIsNotNone(bridge, "no auv_bridge counters in metrics.json")
+    for summary_name, metrics_name in METRICS_NAMES.items():
+        test.assertEqual(bridge.get(metrics_name, 0), counts.get(summary_name, 0),
+                         "%s in metrics.json: %s" % (metrics_name, bridge))

@@ -6,8 +6,9 @@ from the vehicle's address can put there (the bridge's UDP socket accepts nothin
 and a past sequence number, a forged in-range state without and with authentication, a wrongly tagged
 one, a replay, a bad navigation fix, and a key file others can read.
 
-Each run must finish its ticks despite the attack: launcher exit code 0 and metrics.json
-completed; the attack is counted under its own class in the bridge's exit summary (its log); and
+Each run must fly all its ticks despite the attack (launcher exit 3: these missions are too short
+to reach the goal, and say so); the attack is counted under its own class in the bridge's exit
+summary (its log) and alike in metrics.json (processes.auv_bridge); and
 log.csv shows what it was: identical, field for field, to the auv_plant run of the same mission
 (status | STATUS_HARDWARE) where the attack must change nothing, and the STATUS_IMPLAUSIBLE bit on
 the row of a state the vehicle could not have reached.
@@ -36,7 +37,7 @@ class LinkAttacks(unittest.TestCase):
         cls.key = bl.make_key(cls.tmp)
         cls.plant_out = os.path.join(cls.tmp, "plant")
         flown = m.run_mission(MISSION, cls.plant_out, timeout=RUN_TIMEOUT_S)
-        if flown.returncode != 0:
+        if flown.returncode != m.EXIT_TICK_LIMIT:  # the paper's 300 ticks end short of the offset
             raise AssertionError("the auv_plant reference run failed:\n" + flown.stderr[-3000:])
         cls.reference = m.read_log(cls.plant_out)
 
@@ -45,7 +46,7 @@ class LinkAttacks(unittest.TestCase):
         if hasattr(cls, "tmp") and not os.environ.get("AUV_KEEP_TEST_OUTPUT"):
             shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def fly(self, name, attacks="", key=None, mission=MISSION, expect_exit=0):
+    def fly(self, name, attacks="", key=None, mission=MISSION, expect_exit=m.EXIT_TICK_LIMIT):
         """Flies the mission through the bridge with these attacks; returns (out, summary counts)."""
         out = os.path.join(self.tmp, name)
         os.makedirs(out, exist_ok=True)
@@ -55,10 +56,14 @@ class LinkAttacks(unittest.TestCase):
         bridge_log = bl.log_of(out, "auv_bridge")
         self.assertEqual(flown.returncode, expect_exit, "launcher exit code; its stderr:\n%s\nbridge log:\n%s" %
                          (flown.stderr[-2000:], bridge_log[-3000:]))
-        if expect_exit != 0:
+        if expect_exit != m.EXIT_TICK_LIMIT:
             return out, None
-        self.assertTrue(m.read_metrics(out)["completed"], "metrics.json: completed")
-        return out, bl.summary(bridge_log)
+        # Every tick flown (the goal is out of reach of these short missions), and metrics.json
+        # shows each attack class as the bridge counted it.
+        m.assert_flown_to_its_tick_limit(self, m.read_metrics(out), len(m.read_log(out)))
+        counts = bl.summary(bridge_log)
+        bl.assert_metrics_show(self, out, counts)
+        return out, counts
 
     def assert_log_is_the_reference(self, out):
         """Every field of every row as auv_plant's, status | STATUS_HARDWARE: the attack changed nothing."""

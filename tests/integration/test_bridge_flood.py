@@ -4,7 +4,8 @@ for 10 s from the vehicle's own UDP socket, interleaved with its valid sentences
 realtime mission flown through the launcher (--plant bridge), with authentication on and off.
 
 The link must never count as lost, the vehicle must get every tick's demand, the mission must
-complete (launcher exit 0, metrics.json completed, every row in log.csv, none flagged), every junk
+fly every tick (launcher exit 3, the tick limit of a short mission; metrics.json counting alike;
+every row in log.csv, none flagged), every junk
 datagram must be read and counted as dropped, and the bridge's CPU over the flood (utime + stime
 from /proc/<pid>/stat of the launcher's child auv_bridge) must stay below CPU_BOUND of one core.
     /usr/bin/python3 tests/integration/test_bridge_flood.py --build-dir DIR [--domain N] [unittest args]
@@ -77,7 +78,7 @@ class LinkFlood(unittest.TestCase):
         sent = re.search(r"flood: sent (\d+) datagrams in ([\d.]+) s \(([\d.]+) datagrams/s\)", emulator_log())
         print("\n%s: bridge CPU %.3f of a core over %.2f s of flood, %s datagrams at %s/s" %
               (name, cpu, t1 - t0, sent.group(1), sent.group(3)), file=sys.stderr)
-        self.assertEqual(launcher.returncode, 0, stderr[-3000:])
+        self.assertEqual(launcher.returncode, m.EXIT_TICK_LIMIT, stderr[-3000:])  # flown to its end, short of the goal
         return out, bl.summary(bl.log_of(out, "auv_bridge")), int(sent.group(1)), float(sent.group(3)), cpu
 
     def check(self, name, key):
@@ -87,7 +88,8 @@ class LinkFlood(unittest.TestCase):
         self.assertEqual(counts["ticks_answered"], TICKS, counts)
         self.assertIn("%d ticks flown, %d demands applied (0 failsafe), 0 ticks without a demand" % (TICKS, TICKS),
                       bl.log_of(out, "auv_vehicle_emulator"))
-        self.assertTrue(m.read_metrics(out)["completed"])
+        m.assert_flown_to_its_tick_limit(self, m.read_metrics(out), TICKS)
+        bl.assert_metrics_show(self, out, counts)
         rows = m.read_log(out)
         self.assertEqual([int(r["seq"]) for r in rows], list(range(TICKS)), "every tick in log.csv")
         for r in rows:

@@ -192,7 +192,17 @@ TEST(LinkConfig, AuthSectionNamesTheKeyFileRelativeToTheLinkFile) {
   const std::string link = std::string(dir) + "/link.yaml";
   const std::string head = "link:\n  transport: udp\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
                            "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  // Every path key must name a readable file (the key's own checks, mode and length, come when it
+  // is read).
   std::ofstream(link) << head << "  max_line_length: 512\n  auth: {key_file: link.key}\n";
+  try {
+    load_link_config(link);
+    ADD_FAILURE() << "a key file that does not exist was accepted";
+  } catch (const auv::ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "link.auth.key_file");
+    EXPECT_NE(e.reason().find("no such file"), std::string::npos) << e.what();
+  }
+  std::ofstream(std::string(dir) + "/link.key") << "0123456789abcdef0123456789abcdef";
   EXPECT_EQ(load_link_config(link).key_file, std::string(dir) + "/link.key");
   // A tagged sentence must fit the line limit.
   std::ofstream(link) << head << "  max_line_length: 300\n  auth: {key_file: link.key}\n";
@@ -205,5 +215,6 @@ TEST(LinkConfig, AuthSectionNamesTheKeyFileRelativeToTheLinkFile) {
   std::ofstream(link) << head << "  max_line_length: 300\n";
   EXPECT_TRUE(load_link_config(link).key_file.empty());  // no auth section: no tags
   std::remove(link.c_str());
+  std::remove((std::string(dir) + "/link.key").c_str());
   rmdir(dir);
 }

@@ -16,7 +16,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kDomain = 121;  // no integration test uses it
+constexpr int kDomain = 231;  // no integration test uses it (they use 60..199)
 constexpr int kRounds = 8;  // each a fresh participant: the old code crashed in the first rounds
 
 auv::dds::DdsOptions options() {

@@ -105,6 +105,10 @@ class LockstepAckWindow {
   std::uint64_t last_ = 0;
 };
 
+// "auv_guidance, auv_recorder (missing: auv_mpc)": the participants matched with an endpoint against
+// those the loop expects, for the start-up and stall reports of the vehicle side.
+std::string matched_text(std::vector<std::string> have, const std::vector<std::string>& expected);
+
 // Logs one line on stderr, prefixed with the program name and the mission time, rate-limited by key
 // (at most one line per key every interval), so a flood of bad samples cannot flood the log.
 class RateLimitedLog {

@@ -11,6 +11,8 @@ namespace auv {
 // Installs SIGINT/SIGTERM handlers that only set a flag; loops poll stop_requested().
 void install_stop_handlers();
 bool stop_requested();
+// Asks the process's own loops to stop, as a SIGTERM would (a node that must end itself).
+void request_stop();
 
 // CLOCK_MONOTONIC in ns: one system-wide clock, comparable between processes of this host.
 std::int64_t monotonic_ns();
