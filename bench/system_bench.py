@@ -4,7 +4,8 @@ the same run:
 - the cores (Google Benchmark, bench/core_bench.cpp): GA MPC step cold and warm, exact QP step, plant
   and guidance steps, and their floors (the GA's cost evaluations alone, an unconstrained solve);
 - the DDS floor (bench/dds_pingpong.cpp): a ping-pong between two processes on the project's topics
-  and profiles, shared memory then UDP (participant profile auv_participant_udp_loopback); then the same through the
+  and profiles, over shared memory (the opt-in participant profile auv_participant_shm) and over UDP on
+  127.0.0.1 (auv_participant, the default the nodes use); then, on the default, the same through the
   nodes' wake-up path, and a 3-hop chain shaped like the loop;
 - the real processes (as scripts/run_mission.sh starts them, auv_plant with --timing): a 300-tick
   lockstep mission (loop latency, throughput), a longer one (CPU per tick, by difference), one without
@@ -33,7 +34,8 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 QOS_DEFAULT = os.path.join(ROOT, "config", "qos", "auv_qos.xml")
-UDP_PROFILE = "auv_participant_udp_loopback"  # config/qos/auv_qos.xml without shared memory
+UDP_PROFILE = "auv_participant"  # the default: UDP on 127.0.0.1 (config/qos/auv_qos.xml)
+SHM_PROFILE = "auv_participant_shm"  # opt-in: shared memory + UDP on 127.0.0.1
 PERIOD_S = 0.5
 DOMAINS = 9  # DDS domains used, from --domain on: one per phase
 def ack_window():
@@ -463,10 +465,10 @@ def main(argv):
 
     cores, gb_context = core_benchmarks(build, work, quick)
     tx0 = tx_packets_off_loopback()
-    shm = floor(build, work, d, "floor_shm", count=n_floor, warmup=n_warm)
+    shm = floor(build, work, d, "floor_shm", participant=SHM_PROFILE, count=n_floor, warmup=n_warm)
     udp = floor(build, work, d + 1, "floor_udp", participant=UDP_PROFILE, count=n_floor, warmup=n_warm)
-    shm_sig = floor(build, work, d + 2, "floor_shm_signal", wakeup="signal", count=n_floor, warmup=n_warm)
-    chain = floor(build, work, d + 3, "chain3_shm_signal", wakeup="signal", hops=3, count=n_floor, warmup=n_warm)
+    shm_sig = floor(build, work, d + 2, "floor_signal", wakeup="signal", count=n_floor, warmup=n_warm)
+    chain = floor(build, work, d + 3, "chain3_signal", wakeup="signal", hops=3, count=n_floor, warmup=n_warm)
     paper = os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")
     # The 300-tick mission three times (once in --quick), one after the other on one domain: the
     # throughput is the median run's, the latencies are pooled.
@@ -535,7 +537,8 @@ def main(argv):
     guid, plant_step = c("BM_GuidanceStep"), c("BM_PlantStep")
     compute = plant_step + guid + ga
     loop_p50, loop_p99 = pct(loop, 0.5), pct(loop, 0.99)
-    ideal_p50 = 1.5 * shm["p50_us"] + guid + ga
+    base = udp  # the default profile: what the nodes and the loop run on
+    ideal_p50 = 1.5 * base["p50_us"] + guid + ga
 
     figures = []
 
@@ -560,14 +563,14 @@ def main(argv):
     fig("DDS floor, UDP loopback: round trip p50 [us]", "floor_udp_us_p50", udp["p50_us"], "floor SHM p50", shm["p50_us"])
     fig("DDS floor, UDP loopback: round trip p99 [us]", "floor_udp_us_p99", udp["p99_us"], "floor SHM p99", shm["p99_us"])
     fig("round trip through the nodes' wake-up path (Signal), SHM, p50 [us]", "floor_signal_us_p50",
-        shm_sig["p50_us"], "floor SHM p50", shm["p50_us"])
-    fig("3-hop chain (the loop's hops, no fan-out, no computation), Signal, SHM, p50 [us]",
-        "chain3_us_p50", chain["p50_us"], "floor SHM p50", shm["p50_us"])
+        shm_sig["p50_us"], "floor UDP (default) p50", base["p50_us"])
+    fig("3-hop chain (the loop's hops, no fan-out, no computation), Signal, UDP (default), p50 [us]",
+        "chain3_us_p50", chain["p50_us"], "floor UDP (default) p50", base["p50_us"])
     # The loop
     fig(f"loop p50 [us] (state published -> rudder at the plant, lockstep, {len(loop)} ticks)", "loop_us_p50", loop_p50,
-        "floor SHM p50", shm["p50_us"])
-    fig("loop p99 [us] (lockstep)", "loop_us_p99", loop_p99, "floor SHM p99", shm["p99_us"],
-        "<= 2000 us and <= 3 x floor p99", loop_p99 <= 2000 and loop_p99 <= 3 * shm["p99_us"])
+        "floor UDP (default) p50", base["p50_us"])
+    fig("loop p99 [us] (lockstep)", "loop_us_p99", loop_p99, "floor UDP (default) p99", base["p99_us"],
+        "<= 2000 us and <= 3 x floor p99", loop_p99 <= 2000 and loop_p99 <= 3 * base["p99_us"])
     fig("loop p50 [us] against the ideal: 1.5 floor p50 + guidance + GA MPC step", "loop_vs_ideal_us_p50",
         loop_p50, "ideal", ideal_p50)
     fig("loop p50 [us] against the 3-hop chain + guidance + GA MPC step", "loop_vs_chain_us_p50", loop_p50,
@@ -575,8 +578,8 @@ def main(argv):
     fig("loop p50 [us] without auv_recorder (lockstep)", "loop_without_recorder_us_p50", pct(ls_alone["loop"], 0.5),
         "loop p50 with it", loop_p50)
     fig("loop p50 [us], realtime (processes idle between ticks)", "loop_realtime_us_p50", pct(loop_rt, 0.5),
-        "floor SHM paced at 2 Hz, p50", paced["p50_us"])
-    fig("loop p99 [us], realtime", "loop_realtime_us_p99", pct(loop_rt, 0.99), "floor SHM paced at 2 Hz, p99",
+        "floor UDP (default) paced at 2 Hz, p50", paced["p50_us"])
+    fig("loop p99 [us], realtime", "loop_realtime_us_p99", pct(loop_rt, 0.99), "floor UDP (default) paced at 2 Hz, p99",
         paced["p99_us"])
     fig("first loop [us] (tick 0: discovery still settling), lockstep", "first_loop_us", ls["first_loop_us"],
         "loop p50", loop_p50)
@@ -607,13 +610,13 @@ def main(argv):
         len(rt["rows"]), "0", misses == 0)
     # Start-up and memory
     fig("start-up [s] (launch of the 4 processes -> first tick)", "startup_s", startup,
-        "floor: launch of 2 -> first round trip", shm["startup_s"], "<= 2 s", startup <= 2)
+        "floor: launch of 2 -> first round trip", base["startup_s"], "<= 2 s", startup <= 2)
     fig("launch -> first loop closed (rudder(0) at the plant, lockstep) [s]", "first_loop_closed_s",
         max(r["first_loop_s"] for r in (*locks, lock_long)), "start-up", startup)
     fig("peak RSS, largest process [MB]", "rss_mb_max", max(rss.values()), "floor ping-pong process",
-        shm["rss_mb"], "<= 50 MB", max(rss.values()) <= 50)
+        base["rss_mb"], "<= 50 MB", max(rss.values()) <= 50)
     for name in ("auv_plant", "auv_guidance", "auv_mpc", "auv_recorder"):
-        fig(f"peak RSS {name} [MB]", f"rss_mb_{name[4:]}", rss[name], "floor ping-pong process", shm["rss_mb"])
+        fig(f"peak RSS {name} [MB]", f"rss_mb_{name[4:]}", rss[name], "floor ping-pong process", base["rss_mb"])
 
     values = {f["key"]: f["value"] for f in figures}
     result = {k: values[k] for k in KEYS}
@@ -624,9 +627,9 @@ def main(argv):
         "command": a.command,
         "machine": mach,
         "notes": {
-            "ideal_loop_ratio_p50": ratio(ideal_p50, shm["p50_us"]),
+            "ideal_loop_ratio_p50": ratio(ideal_p50, base["p50_us"]),
             "loop_samples": len(loop),
-            "floor_round_trips": shm["count"],
+            "floor_round_trips": base["count"],
             "floor_shm_lo_tx_packets": shm["lo_tx_packets"],
             "floor_udp_lo_tx_packets": udp["lo_tx_packets"],
             "off_loopback_tx_packets_during_dds": tx1 - tx0,

@@ -6,7 +6,11 @@
   variable FASTRTPS_DEFAULT_PROFILES_FILE, else this file).
 
   The default participant profile, auv_participant, keeps DDS on this host: no builtin transports
-  (they multicast discovery on every interface), only shared memory and UDPv4 bound to 127.0.0.1.
+  (they multicast discovery on every interface), only UDPv4 bound to 127.0.0.1. Not shared memory:
+  in Fast DDS 2.9 a process restarted after a crash or SIGKILL matches its peers over shared memory
+  and then receives nothing (auv_participant_shm below says more), and a restarted process must
+  rejoin the mission; on this machine UDP loopback was also the faster of the two
+  (scripts/bench.sh: round trip p50 84 us against 139 us).
   Several hosts (containers, network namespaces, a vehicle and a shore PC) are opt-in: select the
   participant profile auv_participant_network (option - -participant-profile, or the environment
   variable AUV_PARTICIPANT_PROFILE). It uses UDPv4 on every interface of the host and multicast
@@ -51,11 +55,11 @@
       </transport_descriptor>
     </transport_descriptors>
 
+    <!-- The default: this host only, UDP on 127.0.0.1 (see the header for why not shared memory). -->
     <participant profile_name="auv_participant">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>auv_shm</transport_id>
           <transport_id>auv_udp_loopback</transport_id>
         </userTransports>
         <builtin>
@@ -78,11 +82,16 @@
       </rtps>
     </participant>
 
-    <!-- This host, UDP only (no shared memory): for measuring the UDP path (bench) or capturing it. -->
-    <participant profile_name="auv_participant_udp_loopback">
+    <!-- Opt-in, this host: shared memory and UDP on 127.0.0.1. Fast DDS 2.9's shared-memory transport
+         does not recover from a process killed mid-flight (SIGKILL, a crash): a restarted process
+         matches but receives nothing (eProsima/Fast-DDS issues 2811 and 5053; the zombie-port fix of
+         PR 4728 is not in 2.9). Measured here: 3 of 3 lockstep missions stalled within 10
+         guidance restarts, against 0 of 2 over UDP (tests/integration/test_fault_restart_lockstep.py). -->
+    <participant profile_name="auv_participant_shm">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
+          <transport_id>auv_shm</transport_id>
           <transport_id>auv_udp_loopback</transport_id>
         </userTransports>
         <builtin>
@@ -90,6 +99,7 @@
             <leaseDuration><sec>5</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
+          <!-- Discovery by unicast to the well-known ports of this host: nothing goes to multicast. -->
           <initialPeersList>
             <locator>
               <udpv4><address>127.0.0.1</address></udpv4>

@@ -159,6 +159,12 @@ void TickAssembler::note_jump(const msg::VehicleState& before, Pending& p) {
 
 std::vector<Row> TickAssembler::take_final_rows(double now_s) {
   std::vector<Row> rows;
+  auto emit = [&](Pending& p) {
+    if (last_written_) note_jump(*last_written_, p);
+    rows.push_back(make_row(p));
+    last_written_ = *p.state;
+    complete_ = rows.back().record.ref.mission_complete() && !(rows.back().record.missing & kMissingRef);
+  };
   if (!next_ && !pending_.empty()) next_ = pending_.begin()->first;  // joined late: start where data starts
   while (next_ && !complete_ && failure_.empty()) {
     auto it = pending_.find(*next_);
@@ -172,16 +178,14 @@ std::vector<Row> TickAssembler::take_final_rows(double now_s) {
     const bool moved_on = have && following != pending_.end() && following->second.state &&
                           (!it->second.provisional() || now_s - following->second.state_arrival_s >= p_.grace_s);
     if (final_tick || moved_on) {
-      if (last_written_) note_jump(*last_written_, it->second);
-      rows.push_back(make_row(it->second));
-      last_written_ = *it->second.state;
-      complete_ = rows.back().record.ref.mission_complete() && !(rows.back().record.missing & kMissingRef);
+      emit(it->second);
       pending_.erase(it);
       ++*next_;
       continue;
     }
-    // Give up a tick that will not complete: enough later ticks are complete already, or the
-    // mission's last tick is in (nothing will come after it).
+    // Stop waiting for a tick that will not complete: enough later ticks are complete already, or
+    // the mission's last tick is in (nothing will come after it). With its state it is written as
+    // it is (what never came flagged missing); without one there is nothing to write: skipped.
     std::uint64_t later_complete = 0;
     bool end_is_in = false;
     for (const auto& [seq, p] : pending_)
@@ -190,9 +194,13 @@ std::vector<Row> TickAssembler::take_final_rows(double now_s) {
         end_is_in = end_is_in || p.ref->mission_complete();
       }
     if (later_complete < p_.skip_after && !end_is_in) break;
-    skipped_notes_.push_back(*next_);
+    if (have) {
+      emit(it->second);
+    } else {
+      skipped_notes_.push_back(*next_);
+      ++skipped_;
+    }
     if (it != pending_.end()) pending_.erase(it);
-    ++skipped_;
     ++*next_;
   }
   return rows;

@@ -81,10 +81,10 @@ class BenchSmoke(unittest.TestCase):
             self.assertIn(f"(`{k}`)", text)
 
 
-class UdpProfile(unittest.TestCase):
-    """The UDP floor is measured with the participant profile auv_participant_udp_loopback of
-    config/qos/auv_qos.xml: the default participant without the shared-memory transport, and the
-    same endpoint profiles (one file: nothing to drift apart)."""
+class ShmProfile(unittest.TestCase):
+    """The shared-memory floor is measured with the opt-in participant profile auv_participant_shm
+    of config/qos/auv_qos.xml: the default participant (UDP on 127.0.0.1) with the shared-memory
+    transport added, and the same endpoint profiles (one file: nothing to drift apart)."""
 
     NS = "{http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles}"
 
@@ -96,20 +96,20 @@ class UdpProfile(unittest.TestCase):
     def shape(self, e):
         return (e.tag, sorted(e.attrib.items()), (e.text or "").strip(), [self.shape(c) for c in e])
 
-    def test_is_the_default_participant_without_shared_memory(self):
+    def test_is_the_default_participant_with_shared_memory(self):
         root = ET.parse(os.path.join(m.ROOT, "config", "qos", "auv_qos.xml")).getroot()
         default = self.participant(root, "auv_participant")
-        udp = self.participant(root, "auv_participant_udp_loopback")
+        shm = self.participant(root, "auv_participant_shm")
         ids = lambda p: [t.text for t in p.iter(self.NS + "transport_id")]
-        self.assertEqual(ids(default), ["auv_shm", "auv_udp_loopback"])
-        self.assertEqual(ids(udp), ["auv_udp_loopback"])
+        self.assertEqual(ids(default), ["auv_udp_loopback"])
+        self.assertEqual(ids(shm), ["auv_shm", "auv_udp_loopback"])
         # everything else (discovery, locators) the same
-        for p in (default, udp):
+        for p in (default, shm):
             for transports in p.iter(self.NS + "userTransports"):
                 for t in list(transports):
                     transports.remove(t)
             p.attrib.pop("profile_name")
-        self.assertEqual(self.shape(default), self.shape(udp))
+        self.assertEqual(self.shape(default), self.shape(shm))
 
 
 if __name__ == "__main__":
