@@ -1,6 +1,9 @@
 #include "auv/common/vehicle_side.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <ctime>
 #include <sstream>
@@ -19,10 +22,18 @@ std::int64_t process_started_ns() {
   return started;
 }
 
+namespace {
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+}  // namespace
+
 std::string announce(const std::string& program, std::uint32_t vehicle_id) {
   const bool vehicle_side = program == "auv_plant" || program == "auv_bridge";
   std::ostringstream o;
-  o << "auv program=" << program << " vehicle=" << vehicle_id << " pid=" << getpid()
+  o << "auv program=" << program << " vehicle=" << vehicle_id << " host=" << host_name() << " pid=" << getpid()
     << " started_ns=" << process_started_ns() << " side=" << (vehicle_side ? "vehicle" : "control");
   return o.str();
 }
@@ -39,6 +50,7 @@ std::optional<Announcement> parse_announcement(const std::string& user_data) {
     const std::string key = word.substr(0, eq), value = word.substr(eq + 1);
     try {
       if (key == "program") a.program = value;
+      else if (key == "host") a.host = value;
       else if (key == "vehicle") { a.vehicle_id = static_cast<std::uint32_t>(std::stoul(value)); have_vehicle = true; }
       else if (key == "pid") a.pid = std::stol(value);
       else if (key == "started_ns") { a.started_ns = std::stoll(value); have_start = true; }
@@ -58,6 +70,7 @@ std::string VehicleSideGuard::earlier_vehicle_side() const {
   for (const auto& [prefix, peer] : participant_.peers()) {
     const auto a = parse_announcement(peer.user_data);
     if (!a || !a->vehicle_side || a->vehicle_id != vehicle_id_) continue;
+    if (a->host == host_name() && a->pid > 0 && kill(static_cast<pid_t>(a->pid), 0) != 0 && errno == ESRCH) continue;
     const bool earlier = a->started_ns < started_ns_ || (a->started_ns == started_ns_ && prefix < participant_.prefix());
     if (!earlier) continue;
     std::ostringstream o;

@@ -21,6 +21,7 @@ auv_fault_test(FaultTickLimit test_fault_outcome.py 70)
 auv_fault_test(FaultBadConfig test_fault_config.py 71)
 auv_fault_test(FaultLockstepStall test_fault_stall.py 72)
 auv_fault_test(FaultRestartLockstep test_fault_restart_lockstep.py 75)
+auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
 auv_integration_test(MissionLauncher test_launcher.py 61)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).

@@ -16,10 +16,11 @@
 namespace auv {
 
 // What a process announces of itself in discovery (DDS USER_DATA), as text:
-// "auv program=auv_plant vehicle=1 pid=123 started_ns=1765... side=vehicle".
+// "auv program=auv_plant vehicle=1 host=name pid=123 started_ns=1765... side=vehicle".
 struct Announcement {
   std::string program;
   std::uint32_t vehicle_id = 0;
+  std::string host;
   long pid = 0;
   std::int64_t started_ns = 0;  // CLOCK_REALTIME at start: comparable between hosts
   bool vehicle_side = false;    // auv_plant or auv_bridge
@@ -33,7 +34,8 @@ class VehicleSideGuard {
  public:
   VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id);
   // Another vehicle side of this vehicle that started before this one (ties: the smaller GUID
-  // prefix wins), described for a person; "" when there is none.
+  // prefix wins), described for a person; "" when there is none. One on this host whose process is
+  // gone (killed: discovery keeps it until its lease expires) does not count.
   std::string earlier_vehicle_side() const;
   // A flight of this vehicle already in progress on the bus: guidance or the MPC hold a tick past 0
   // (their transient local samples), or a vehicle side writes its state. Waits until the writers of
