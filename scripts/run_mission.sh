@@ -176,7 +176,7 @@ fi
 
 # Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
 # sleeps rather than a long-lived timer process: nothing of ours outlives a killed launcher.
-status=0 finished="" rc=0 cause=""
+status=0 finished="" rc=0 cause="" fallback=""
 deadline=$((SECONDS + timeout))
 ended() {  # ended PID: true when it has exited; its code in rc
   kill -0 "$1" 2>/dev/null && return 1
@@ -218,7 +218,12 @@ else
     *) how=$(signal_name $rc); cause="auv_recorder failed with ${how:-code $rc}"; status=1
        echo "run_mission: $cause; its output ends with:" >&2; tail_of auv_recorder >&2 ;;
   esac
-  [ $rc -eq 4 ] && { echo "run_mission: auv_recorder ended the mission early; its output ends with:" >&2; tail_of auv_recorder 3 >&2; }
+  if [ $rc -eq 4 ]; then
+    echo "run_mission: auv_recorder ended the mission early; its output ends with:" >&2
+    tail_of auv_recorder 3 >&2
+    # If it could not say why in metrics.json (a full disk), its last line says it.
+    fallback=$(tail_of auv_recorder 1 | sed 's/^ *//')
+  fi
 fi
 
 # Stop the others and collect every exit code: each must stop cleanly (0) on SIGTERM.
@@ -243,10 +248,10 @@ wait 2>/dev/null || true
 
 # The summary, and the outcome: the recorder's, unless the launcher knows better (a process failed,
 # the timeout expired), in which case metrics.json is amended (atomically) to say so.
-outcome_line=$(/usr/bin/python3 "$root/scripts/lib/mission_outcome.py" "$out/metrics.json" "$cause") || true
+outcome_line=$(/usr/bin/python3 "$root/scripts/lib/mission_outcome.py" "$out/metrics.json" "$cause" "$fallback") || true
 if [ $plots -eq 1 ] && [ -s "$out/log.csv" ]; then
   if [ -x "$root/scripts/plot_mission.py" ]; then
-    /usr/bin/python3 "$root/scripts/plot_mission.py" "$out" >&2 || { echo "run_mission: plotting failed" >&2; status=1; }
+    /usr/bin/python3 "$root/scripts/plot_mission.py" "$out" >&2 || { echo "run_mission: plotting failed" >&2; [ $status -eq 0 ] && status=1; }
   else
     echo "run_mission: scripts/plot_mission.py not found; no plots" >&2
   fi

@@ -3,14 +3,20 @@
 launcher knows a cause the recorder could not (a process failed, the launcher's timeout expired),
 amends metrics.json, atomically, to outcome aborted with that cause.
 
-Usage: mission_outcome.py METRICS_JSON [CAUSE]"""
+Usage: mission_outcome.py METRICS_JSON [CAUSE [FALLBACK]]
+FALLBACK: why the recorder ended the mission early, from its last line, for when metrics.json could
+not say it (a full disk keeps its last complete version, still in_progress)."""
 import json, os, sys
-path, cause = sys.argv[1], (sys.argv[2] if len(sys.argv) > 2 else "")
+path = sys.argv[1]
+cause = sys.argv[2] if len(sys.argv) > 2 else ""
+fallback = sys.argv[3] if len(sys.argv) > 3 else ""
 try:
     m = json.load(open(path))
 except (OSError, ValueError) as e:
-    print(f"outcome aborted: {cause or 'no metrics.json (' + str(e) + ')'}")
+    print(f"outcome aborted: {cause or fallback or 'no metrics.json (' + str(e) + ')'}")
     sys.exit(0)
+if m.get("outcome") == "in_progress" and fallback and not cause:
+    m["outcome"], m["reason"] = "aborted", fallback  # only in the line: metrics.json stays as it is
 def f(v, unit):
     return "n/a" if v is None else f"{v:.2f}{unit}"
 r = m["rudder_deg"]

@@ -22,6 +22,8 @@ auv_fault_test(FaultBadConfig test_fault_config.py 71)
 auv_fault_test(FaultLockstepStall test_fault_stall.py 72)
 auv_fault_test(FaultRestartLockstep test_fault_restart_lockstep.py 75)
 auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
+auv_fault_test(FaultFullDisk test_fault_full_disk.py 77)
+set_tests_properties(FaultFullDisk PROPERTIES SKIP_RETURN_CODE 77)
 auv_integration_test(MissionLauncher test_launcher.py 61)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).
@@ -38,7 +40,7 @@ auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
 add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Several hosts: each process in its own network namespace, opt-in network QoS profile (needs root).
-auv_integration_test(MultiHostNetns test_multihost_netns.py 67)
+auv_integration_test(MultiHostNetns test_multihost_netns.py 67 SKIP_RETURN_CODE 77)
 # DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
 auv_integration_test(Security test_security.py 69)
 # The docker files parse (no engine needed); skipped without docker-compose.

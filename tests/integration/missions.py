@@ -5,6 +5,7 @@ import json
 import os
 import re
 import signal
+import sys
 import subprocess
 import tempfile
 import time
@@ -193,3 +194,19 @@ class Flight:
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait(timeout=10)
+
+
+EXIT_SKIPPED = 77  # ctest's SKIP_RETURN_CODE of the tests that need what a machine may not have
+
+
+def main(argv):
+    """unittest.main, but a run in which everything was skipped exits 77, so that ctest shows the
+    test as skipped (with the reason in its output), not as passed."""
+    import unittest
+    program = unittest.main(argv=parse_args(argv), exit=False)
+    result = program.result
+    if result.skipped and len(result.skipped) >= result.testsRun and not (result.failures or result.errors):
+        for _, why in result.skipped:
+            print(f"skipped: {why}", file=sys.stderr)
+        sys.exit(EXIT_SKIPPED)
+    sys.exit(0 if result.wasSuccessful() else 1)

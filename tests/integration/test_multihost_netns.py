@@ -133,4 +133,4 @@ class MultiHostOverNetworkNamespaces(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=m.parse_args(sys.argv))
+    m.main(sys.argv)
