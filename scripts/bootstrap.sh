@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
-  socat iproute2 procps
+  socat iproute2 procps nftables
 )
 
 missing=()

@@ -24,6 +24,8 @@ auv_fault_test(FaultRestartLockstep test_fault_restart_lockstep.py 75)
 auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
 auv_fault_test(FaultFullDisk test_fault_full_disk.py 77)
 set_tests_properties(FaultFullDisk PROPERTIES SKIP_RETURN_CODE 77)
+# 20 % packet loss on every link between four network namespaces, realtime (50 s).
+auv_fault_test(FaultLossNetns test_fault_loss_netns.py 78 SKIP_RETURN_CODE 77)
 auv_integration_test(MissionLauncher test_launcher.py 61)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).

@@ -11,103 +11,42 @@ import sys
 import unittest
 
 import missions as m
+import netns
 
 NODES = [("rec", "auv_recorder"), ("gui", "auv_guidance"), ("mpc", "auv_mpc"), ("pla", "auv_plant")]
 MISSION = "cable_tracking_paper"
 
 
-def ip(*args):
-    subprocess.run(["ip", *args], check=True, capture_output=True, text=True, timeout=30)
-
-
-def netns_unavailable():
-    """Why network namespaces cannot be made here (None when they can): root is not enough inside an
-    unprivileged container."""
-    if os.geteuid() != 0:
-        return "needs root to create network namespaces (ip netns)"
-    if not shutil.which("ip"):
-        return "needs iproute2 (ip)"
-    probe = f"auvprobe{os.getpid()}"
-    made = subprocess.run(["ip", "netns", "add", probe], capture_output=True, text=True, timeout=30)
-    if made.returncode != 0:
-        return "cannot create a network namespace here: " + made.stderr.strip()
-    subprocess.run(["ip", "netns", "del", probe], capture_output=True, timeout=30)
-    return None
-
-
-UNAVAILABLE = netns_unavailable()
+UNAVAILABLE = netns.unavailable()
 
 
 @unittest.skipIf(UNAVAILABLE, UNAVAILABLE)
 class MultiHostOverNetworkNamespaces(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.prefix = f"auvt{os.getpid()}"
-        cls.namespaces = []
+        cls.hosts = netns.Hosts(f"auvt{os.getpid()}", [short for short, _ in NODES])
         cls.dir = m.temp_dir("auv_netns_")
-        cls.procs = []
         try:
-            cls.build_network()
+            cls.hosts.build()
             cls.fly()
         except Exception:
             cls.tearDownClass()
             raise
 
     @classmethod
-    def build_network(cls):
-        hub = cls.prefix + "hub"
-        ip("netns", "add", hub)
-        cls.namespaces.append(hub)
-        ip("-n", hub, "link", "add", "br0", "type", "bridge")
-        ip("-n", hub, "link", "set", "br0", "up")
-        for i, (short, _) in enumerate(NODES, start=1):
-            ns, inner, outer = cls.prefix + short, f"v{cls.prefix}{short}", f"h{cls.prefix}{short}"
-            ip("netns", "add", ns)
-            cls.namespaces.append(ns)
-            ip("link", "add", inner, "type", "veth", "peer", "name", outer)
-            ip("link", "set", inner, "netns", ns)
-            ip("link", "set", outer, "netns", hub)
-            ip("-n", hub, "link", "set", outer, "master", "br0", "up")
-            ip("-n", ns, "addr", "add", f"10.77.0.{i}/24", "dev", inner)
-            ip("-n", ns, "link", "set", inner, "up")
-            ip("-n", ns, "link", "set", "lo", "up")
-            ip("-n", ns, "route", "add", "224.0.0.0/4", "dev", inner)  # DDS discovery multicast
-
-    @classmethod
     def fly(cls):
         cls.out = os.path.join(cls.dir, "out")
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARTICIPANT_PROFILE="auv_participant_network",
                    AUV_PARENT_PID=str(os.getpid()))
-        for short, name in NODES:
-            cmd = ["ip", "netns", "exec", cls.prefix + short, m.binary(name), MISSION]
-            if name == "auv_recorder":
-                cmd += ["--out", cls.out]
-            log = open(os.path.join(cls.dir, name + ".log"), "w")
-            cls.procs.append((name, subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)))
-        recorder = cls.procs[0][1]
-        cls.recorder_rc = recorder.wait(timeout=120)
-        cls.counters = {short: cls.rx_packets(short) for short, _ in NODES}
-
-    @classmethod
-    def rx_packets(cls, short):
-        out = subprocess.run(["ip", "-n", cls.prefix + "hub", "-s", "link", "show", f"h{cls.prefix}{short}"],
-                             capture_output=True, text=True, check=True).stdout.splitlines()
-        rx = next(i for i, line in enumerate(out) if line.strip().startswith("RX:"))
-        return int(out[rx + 1].split()[1])
+        procs = [cls.hosts.start(short, name, MISSION, *(["--out", cls.out] if name == "auv_recorder" else []),
+                                 env=env, log=os.path.join(cls.dir, name + ".log"))
+                 for short, name in NODES]
+        cls.recorder_rc = procs[0].wait(timeout=120)
+        cls.counters = {short: cls.hosts.rx_packets(short) for short, _ in NODES}
 
     @classmethod
     def tearDownClass(cls):
-        for _, p in cls.procs:  # only the processes this test started, by PID
-            if p.poll() is None:
-                p.terminate()
-        for _, p in cls.procs:
-            try:
-                p.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=10)
-        for ns in reversed(cls.namespaces):
-            subprocess.run(["ip", "netns", "del", ns], capture_output=True, timeout=30)
+        cls.hosts.remove()
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_mission_completes_across_the_namespaces(self):
