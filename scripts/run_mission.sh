@@ -21,6 +21,10 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
               (make one with scripts/make_link_key.sh F)
 --vehicle-arg A  with --plant bridge: one more argument for auv_vehicle_emulator (repeatable; e.g. its
               fault injection, see auv_vehicle_emulator --help)
+--vehicle N   the vehicle to fly (default: the mission's mission.vehicle_id); its processes share the
+              DDS partition vehicle_N and hear no other vehicle. Refused (exit 5) when another launch
+              already serves that vehicle on the domain.
+--start X,Y,PSI_DEG  start position [m, m] and heading [deg] (default: the mission's plant.initial)
 --out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it)
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
@@ -36,13 +40,13 @@ DIR/events.csv (what the processes reported). The last line says how the mission
 outcome) and why.
 Exit codes: 0 goal reached, 3 tick limit (flown to the end, the goal not reached), 4 aborted (a
 process ended the mission for a stated reason: a stall, a non-finite state, a failed start-up, a full
-disk...), 1 a process failed or the launcher's timeout expired, 2 bad arguments or configuration,
-130 interrupted.
+disk...), 5 refused (the vehicle is already served on the domain), 1 a process failed or the
+launcher's timeout expired, 2 bad arguments or configuration, 130 interrupted.
 USAGE
 }
 
 mission=cable_tracking clock="" out="" domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
-plant=plant link=udp link_key="" vehicle_args=() socat_pid=""
+plant=plant link=udp link_key="" vehicle_args=() socat_pid="" vehicle="" start_at=""
 build_dir=$root/build
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -53,6 +57,8 @@ while [ $# -gt 0 ]; do
     --link-key) link_key=${2:?--link-key needs a key file}; shift ;;
     --vehicle-arg) vehicle_args+=("${2?--vehicle-arg needs an argument}"); shift ;;
     --out) out=${2:?--out needs a folder}; shift ;;
+    --vehicle) vehicle=${2:?--vehicle needs a number}; shift ;;
+    --start) start_at=${2:?--start needs X,Y,PSI_DEG}; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift ;;
     --qos) qos=${2:?--qos needs a file}; shift ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift ;;
@@ -67,6 +73,7 @@ done
 case "$clock" in ""|lockstep|realtime) ;; *) echo "run_mission: --clock expects lockstep or realtime, got '$clock'" >&2; exit 2 ;; esac
 case "$plant" in plant|bridge) ;; *) echo "run_mission: --plant expects plant or bridge, got '$plant'" >&2; exit 2 ;; esac
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "run_mission: --domain expects 0..232, got '$domain'" >&2; exit 2; }
+[ -z "$vehicle" ] || [[ "$vehicle" =~ ^[0-9]+$ ]] || { echo "run_mission: --vehicle expects a vehicle id (0, 1, 2...), got '$vehicle'" >&2; exit 2; }
 
 if [ -f "$mission" ]; then mission_file=$(cd "$(dirname "$mission")" && pwd)/$(basename "$mission")
 elif [ -f "$root/config/missions/$mission.yaml" ]; then mission_file=$root/config/missions/$mission.yaml
@@ -100,11 +107,18 @@ fi
 export AUV_DOMAIN_ID=$domain AUV_PARENT_PID=$$
 common=("$mission_file")
 [ -n "$qos" ] && common+=(--qos "$qos")
+[ -n "$vehicle" ] && common+=(--vehicle "$vehicle")
 
 pids=() names=() tee_pids=()
 # Each process's output goes through scripts/lib/log_tail.py: to its log file, and its last lines
 # into a tmpfs folder, so the reason a process failed is shown even when the results disk is full.
-tails=$(mktemp -d -p "$( [ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")" auv-run.XXXXXX)
+tails_root=$( [ -d /dev/shm ] && [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")
+for stale in "$tails_root"/auv-run.*.*; do  # left by a launcher that was SIGKILLed: its PID is gone
+  [ -d "$stale" ] || continue
+  owner=${stale#"$tails_root"/auv-run.}; owner=${owner%%.*}
+  [[ "$owner" =~ ^[0-9]+$ ]] && ! kill -0 "$owner" 2>/dev/null && rm -rf "$stale"
+done
+tails=$(mktemp -d -p "$tails_root" "auv-run.$$.XXXXXX")
 stop_all() {
   local pid
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
@@ -142,7 +156,13 @@ tail_of() {  # the last lines a process printed, once its output has been read t
   done
   tail -n "${2:-5}" "$tails/$1" 2>/dev/null | sed 's/^/    /'
 }
-echo "run_mission: $name, clock ${clock:-as in the mission file}, DDS domain $domain, results in $out" >&2
+echo "run_mission: $name, clock ${clock:-as in the mission file}, DDS domain $domain${vehicle:+, vehicle $vehicle}, results in $out" >&2
+# One set of processes per vehicle: refuse before starting any when this vehicle is already served.
+set +e; "$bin/recorder/auv_recorder" "${common[@]}" --preflight; rc=$?; set -e
+if [ $rc -ne 0 ]; then
+  [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
+  exit $rc
+fi
 # The recorder's progress line goes to the terminal as well as to its log.
 start auv_recorder --echo "$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress
 recorder=${pids[-1]}
@@ -150,11 +170,13 @@ start auv_guidance "$bin/guidance/auv_guidance" "${common[@]}"
 start auv_mpc "$bin/mpc/auv_mpc" "${common[@]}"
 plant_args=("${common[@]}")
 [ -n "$clock" ] && plant_args+=(--clock "$clock")
+[ -n "$start_at" ] && [ "$plant" = plant ] && plant_args+=(--start "$start_at")
 if [ "$plant" = bridge ]; then
   # Hardware in the loop: auv_bridge takes auv_plant's place on DDS; the emulator plays the vehicle
   # at the far end of the link (it joins no DDS domain).
   emu_args=("$mission_file" --link "$link")
   [ -n "$clock" ] && emu_args+=(--clock "$clock")
+  [ -n "$start_at" ] && emu_args+=(--start "$start_at")
   bridge_args=("${plant_args[@]}" --link "$link")
   if [ -n "$link_key" ]; then emu_args+=(--key "$link_key"); bridge_args+=(--key "$link_key"); fi
   emu_args+=(${vehicle_args[@]+"${vehicle_args[@]}"})
@@ -210,7 +232,7 @@ elif [ "$finished" != "$recorder" ]; then
   cause="$who exited early with $how"
   echo "run_mission: $cause; its output ($out/logs/$who.log) ends with:" >&2
   tail_of "$who" >&2
-  if [ $rc -eq 2 ]; then status=2; else status=1; fi
+  case $rc in 2) status=2 ;; 5) status=5 ;; *) status=1 ;; esac
 else
   case $rc in
     0|3|4) status=$rc ;;

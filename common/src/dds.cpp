@@ -80,6 +80,12 @@ std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpo
   return hex;
 }
 
+std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& h) {
+  std::uint64_t v = 1469598103934665603ULL;  // FNV-1a over the 16 bytes of the GUID
+  for (int i = 0; i < 16; ++i) v = (v ^ h.value[i]) * 1099511628211ULL;
+  return v == 0 ? 1 : v;  // 0 means "none"
+}
+
 namespace {
 std::string prefix_text(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
   char hex[2 * eprosima::fastrtps::rtps::GuidPrefix_t::size + 1];
@@ -153,8 +159,14 @@ Participant::Participant(const DdsOptions& options, const std::string& name) {
     throw DdsError("cannot create the DDS participant '" + name + "' in domain " +
                    std::to_string(options.domain_id));
   prefix_ = prefix_text(participant_->guid().guidPrefix);
-  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  eprosima::fastdds::dds::PublisherQos pub_qos = eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT;
+  eprosima::fastdds::dds::SubscriberQos sub_qos = eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT;
+  if (!options.partition.empty()) {
+    pub_qos.partition().push_back(options.partition.c_str());
+    sub_qos.partition().push_back(options.partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(pub_qos);
+  subscriber_ = participant_->create_subscriber(sub_qos);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create the publisher/subscriber");
 }
 

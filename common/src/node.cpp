@@ -35,10 +35,13 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   s.dds.participant_profile =
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   s.dds.user_data = announce(program, s.mission.vehicle_id);
+  s.dds.partition = vehicle_partition(s.mission.vehicle_id);
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;
 }
+
+std::string vehicle_partition(std::uint32_t vehicle_id) { return "vehicle_" + std::to_string(vehicle_id); }
 
 std::string matched_text(std::vector<std::string> have, const std::vector<std::string>& expected) {
   std::sort(have.begin(), have.end());

@@ -5,7 +5,9 @@
 
 #include <cerrno>
 
+#include <algorithm>
 #include <ctime>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -64,21 +66,36 @@ std::optional<Announcement> parse_announcement(const std::string& user_data) {
 }
 
 VehicleSideGuard::VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id)
-    : participant_(participant), vehicle_id_(vehicle_id), started_ns_(process_started_ns()) {}
+    : participant_(participant), vehicle_id_(vehicle_id) {}
 
-std::string VehicleSideGuard::earlier_vehicle_side() const {
-  for (const auto& [prefix, peer] : participant_.peers()) {
+std::string earlier_peer(const dds::Participant& participant, std::uint32_t vehicle_id,
+                         const std::vector<std::string>& programs) {
+  const std::int64_t started_ns = process_started_ns();
+  for (const auto& [prefix, peer] : participant.peers()) {
     const auto a = parse_announcement(peer.user_data);
-    if (!a || !a->vehicle_side || a->vehicle_id != vehicle_id_) continue;
+    if (!a || a->vehicle_id != vehicle_id) continue;
+    if (std::find(programs.begin(), programs.end(), a->program) == programs.end()) continue;
     if (a->host == host_name() && a->pid > 0 && kill(static_cast<pid_t>(a->pid), 0) != 0 && errno == ESRCH) continue;
-    const bool earlier = a->started_ns < started_ns_ || (a->started_ns == started_ns_ && prefix < participant_.prefix());
+    const bool earlier = a->started_ns < started_ns || (a->started_ns == started_ns && prefix < participant.prefix());
     if (!earlier) continue;
     std::ostringstream o;
-    o << a->program << " (pid " << a->pid << ", started "
-      << static_cast<double>(started_ns_ - a->started_ns) * 1e-9 << " s before this one)";
+    o << a->program << " (pid " << a->pid << " on " << a->host << ", started "
+      << static_cast<double>(started_ns - a->started_ns) * 1e-9 << " s before this one)";
     return o.str();
   }
   return "";
+}
+
+bool refuse_second_instance(const dds::Participant& participant, const std::string& program, std::uint32_t vehicle_id) {
+  const std::string other = earlier_peer(participant, vehicle_id, {program});
+  if (other.empty()) return false;
+  std::cerr << program << ": refusing to start: vehicle " << vehicle_id << " is already served by " << other
+            << "; one vehicle has one " << program << std::endl;
+  return true;
+}
+
+std::string VehicleSideGuard::earlier_vehicle_side() const {
+  return earlier_peer(participant_, vehicle_id_, {"auv_plant", "auv_bridge"});
 }
 
 std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window) {

@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- DDS-Security permissions of the AUV system: each process may publish and subscribe only the
      topics of its interface (least privilege); every process reports on auv/event and auv/counters,
-     which only the recorder reads; the vehicle sides (plant, bridge) also read auv/state and
+     which only the recorder reads; every rule is for the vehicle partitions vehicle_* (each vehicle's
+     processes publish and subscribe in the partition vehicle_<id>); the vehicle sides (plant, bridge) also read auv/state and
      auv/heading_ref at start-up, to see whether a flight of their vehicle is already in progress. Subjects are the RFC 2253 form of the certificates
      that scripts/make_security.sh issues ("/O=AUV pipeline tracker/CN=<process>").
      scripts/make_security.sh signs this file with the CA (S/MIME) into permissions.p7s. -->
@@ -13,8 +14,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
+        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
+        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -23,8 +24,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
+        <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
+        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -33,8 +34,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/heading_ref</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic></topics></subscribe>
+        <publish><topics><topic>auv/heading_ref</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
+        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -43,8 +44,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/state</topic><topic>auv/heading_ref</topic></topics></subscribe>
+        <publish><topics><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
+        <subscribe><topics><topic>auv/state</topic><topic>auv/heading_ref</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -53,8 +54,8 @@
       <validity><not_before>2025-01-01T00:00:00</not_before><not_after>2035-01-01T00:00:00</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>auv/event</topic><topic>auv/counters</topic></topics></publish>
-        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/heading_ref</topic><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics></subscribe>
+        <publish><topics><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
+        <subscribe><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/heading_ref</topic><topic>auv/rudder</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>

@@ -30,7 +30,12 @@ std::uint32_t BridgeLogic::state_bits() const {
   return extra;
 }
 
-msg::VehicleState BridgeLogic::state_now() const { return to_state(nav_, p_.vehicle_id, state_bits()); }
+msg::VehicleState BridgeLogic::state_now() const {
+  msg::VehicleState s = to_state(nav_, p_.vehicle_id, state_bits());
+  s.applied_seq(flown_.none ? msg::APPLIED_NONE : flown_.seq);
+  s.applied_writer(flown_.none ? 0 : flown_.writer);
+  return s;
+}
 
 msg::TargetContact BridgeLogic::contact_now() const { return to_contact(*contact_, p_.vehicle_id); }
 
@@ -65,11 +70,13 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
     // The vehicle moved on before this tick was answered; it has applied its own watchdog. Count
     // the tick as missed so the failsafe decision of the next one is the plant's.
     const auto d = failsafe_.decide(false, 0.0);
+    applied_ = failsafe_.applied(false, 0, 0, d);
     bridge_failsafe_ = d.failsafe;
     if (d.failsafe) ++failsafe_ticks_;
     ++missed_ticks_;
     a.rudder_missed = true;
   }
+  if (tick_) flown_ = applied_;  // the answer of the tick before is what flew up to this one
   tick_ = n.seq;
   nav_ = n;
   reference_ = n;
@@ -84,7 +91,9 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
   if (contact_) a.contact = contact_now();
 }
 
-void BridgeLogic::answer(const plant::RudderFailsafe::Decision& d, Actions& a) {
+void BridgeLogic::answer(const plant::RudderFailsafe::Decision& d, Actions& a, bool received, std::uint64_t cmd_seq,
+                         std::uint64_t writer) {
+  applied_ = failsafe_.applied(received, cmd_seq, writer, d);
   link::DemandSentence s;
   s.seq = *tick_;
   s.stamp_s = nav_.stamp_s;
@@ -161,7 +170,7 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
   return a;
 }
 
-Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd) {
+Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd, std::uint64_t writer) {
   Actions a;
   if (!tick_ || demand_ || done_) return a;
   if (cmd.vehicle_id() != p_.vehicle_id || cmd.seq() != *tick_) return a;  // not ours, or stale
@@ -173,8 +182,13 @@ Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd) {
   // As auv_plant: in lockstep a failsafe command (the MPC's wall-clock watchdog) is no answer, the
   // tick waits for the real one; in realtime it counts as a missing command.
   if (cmd.failsafe() && !p_.realtime) return a;
+  if (!source_.admits(writer)) {
+    ++second_writer_;
+    a.second_writer = true;
+    return a;
+  }
   const bool received = !cmd.failsafe();
-  answer(failsafe_.decide(received, received ? cmd.delta() : 0.0), a);
+  answer(failsafe_.decide(received, received ? cmd.delta() : 0.0), a, received, cmd.seq(), writer);
   return a;
 }
 

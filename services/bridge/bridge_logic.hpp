@@ -34,6 +34,7 @@ struct Actions {
   bool unexpected_sentence = false;  // a sentence the vehicle does not send (a $PAUVR): dropped
   bool link_lost = false;        // the link just went silent
   bool link_restored = false;    // the vehicle speaks again
+  bool second_writer = false;    // a command from a second writer of auv/rudder: not applied
 };
 
 struct BridgeParams {
@@ -61,7 +62,12 @@ class BridgeLogic {
   // A valid sentence from the vehicle, received at now_s.
   Actions on_sentence(const link::Sentence& s, double now_s);
   // A sample of auv/rudder.
-  Actions on_rudder(const msg::RudderCommand& cmd);
+  // writer: which DDS writer it came from (dds::writer_id); see plant::CommandSource.
+  Actions on_rudder(const msg::RudderCommand& cmd, std::uint64_t writer = 1);
+  // The commanding writer is gone (liveliness lost, unmatched): the next to answer takes over.
+  void release_writer() { source_.release(); }
+  std::optional<std::uint64_t> commanding_writer() const { return source_.locked(); }
+  std::uint64_t second_writer_commands() const { return second_writer_; }
   // Deadlines: the realtime rudder deadline, the lockstep re-send, the link silence.
   Actions on_time(double now_s);
   // When on_time next has something to do (monotonic seconds); +inf when nothing is pending.
@@ -95,13 +101,18 @@ class BridgeLogic {
   SeqClass classify(std::uint64_t seq, double now_s) const;
   void hear(double now_s, Actions& a);
   void start_tick(const link::NavSentence& n, double now_s, Actions& a);
-  void answer(const plant::RudderFailsafe::Decision& d, Actions& a);
+  // The decision for the tick in hand; received/cmd_seq/writer: the command it was made from.
+  void answer(const plant::RudderFailsafe::Decision& d, Actions& a, bool received = false, std::uint64_t cmd_seq = 0,
+              std::uint64_t writer = 0);
   std::uint32_t state_bits() const;  // the bridge's status bits of the moment
   msg::VehicleState state_now() const;
   msg::TargetContact contact_now() const;
 
   BridgeParams p_;
   plant::RudderFailsafe failsafe_;
+  plant::CommandSource source_;     // one writer of auv/rudder commands the vehicle (as auv_plant)
+  plant::AppliedCommand applied_;   // what flies over the tick in hand's period (its answer)
+  plant::AppliedCommand flown_;     // what flew over the period before the tick in hand (in its state)
   std::optional<std::uint64_t> tick_;  // seq of the tick in hand (none before the vehicle spoke)
   link::NavSentence nav_{};
   std::optional<link::ContactSentence> contact_;        // of the tick in hand
@@ -117,7 +128,7 @@ class BridgeLogic {
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
-                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, demand_resends_ = 0, implausible_ = 0,
+                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, second_writer_ = 0, demand_resends_ = 0, implausible_ = 0,
                 unexpected_ = 0, link_lost_events_ = 0;
 };
 

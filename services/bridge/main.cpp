@@ -250,6 +250,7 @@ int main(int argc, char** argv) {
                               {"implausible", bridge.implausible_states()},
                               {"repeated_navigation", bridge.repeated_navigation()},
                               {"demand_resends", bridge.demand_resends()},
+                              {"second_writer_commands", bridge.second_writer_commands()},
                               {"link_datagrams", pump.datagrams()},
                               {"link_sentences", pump.sentences()},
                               {"link_duplicates", pump.duplicates()},
@@ -296,7 +297,23 @@ int main(int argc, char** argv) {
         signal.wait_until(wake);
         for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
         if (const std::string e = pump.take_error(); !e.empty()) health.warn(bridge.tick(), "link", e);
-        while (auto m = rudder_reader.take()) act(bridge.on_rudder(*m));
+        if (const auto w = bridge.commanding_writer(); w && !rudder_reader.writer_live(*w)) {
+          bridge.release_writer();
+          health.warn(bridge.tick(), "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
+                                                                   std::to_string(mission.vehicle_id) +
+                                                                   " is gone; the next to answer takes over");
+        }
+        while (auto m = rudder_reader.take_sample()) {
+          const std::uint64_t writer = auv::dds::writer_id(m->writer);
+          const auv::bridge::Actions a = bridge.on_rudder(m->msg, writer);
+          if (a.second_writer)
+            health.warn(bridge.tick(), "second_writer",
+                        "did not apply a command for tick " + std::to_string(m->msg.seq()) + " from a second writer of "
+                        "auv/rudder (" + rudder_reader.writer_participant(writer) + "): vehicle " +
+                            std::to_string(mission.vehicle_id) + " is commanded by " +
+                            rudder_reader.writer_participant(*bridge.commanding_writer()));
+          act(a);
+        }
         const double t = now_s();
         act(bridge.on_time(t));
         health.publish_counters(bridge.tick(), counters(pump));

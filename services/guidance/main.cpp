@@ -7,6 +7,7 @@
 #include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
+#include "auv/common/vehicle_side.hpp"
 #include "guidance_logic.hpp"
 
 namespace {
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
     if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
       health.warn(0, "startup", "not every reader of auv/heading_ref is there after the start-up timeout: " +
                                     auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));
+    // One auv_guidance per vehicle: a second one (another launch of the same vehicle) must not answer.
+    if (auv::refuse_second_instance(participant, "auv_guidance", mission.vehicle_id)) return 5;
     const auto deadline = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(state_reader.deadline_s()));
 
@@ -136,6 +139,7 @@ int main(int argc, char** argv) {
                                                          std::to_string(static_cast<int>(1000 * state_reader.deadline_s())) +
                                                          " ms after tick " + std::to_string(state->seq()) +
                                                          ": the vehicle side (auv_plant or auv_bridge) is missing");
+        health.publish_counters(state->seq(), counters(), true);  // the mission may be ending: say it now
       }
       if (answered && answered->seq() == state->seq()) {
         if (fresh_state) ref_writer.write(*answered);  // the plant asks again: same answer

@@ -8,6 +8,7 @@
 #include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
+#include "auv/common/vehicle_side.hpp"
 #include "mpc_controller.hpp"
 #include "mpc_logic.hpp"
 
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
     if (!auv::wait_for_readers(rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
       health.warn(0, "startup", "not every reader of auv/rudder is there after the start-up timeout: " +
                                     auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));
+    // One auv_mpc per vehicle: a second one (another launch of the same vehicle) must not answer.
+    if (auv::refuse_second_instance(participant, "auv_mpc", mission.vehicle_id)) return 5;
     const auto deadline = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(state_reader.deadline_s()));
 
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
         rudder_writer.write(mpc.failsafe(state->seq() + 1));
         ++failsafes;
         last_missing_failsafe = now;
+        health.publish_counters(state->seq(), counters(), true);  // the mission may be ending: say it now
         return;
       }
       if (answered && answered->seq() == state->seq() && !answered->failsafe()) {

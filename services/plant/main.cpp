@@ -58,8 +58,7 @@ auv::ProgramInfo program_info() {
   p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();
-  p.options.insert(p.options.begin(),
-                   auv::clock_cli_option());
+  p.options.insert(p.options.begin(), {auv::clock_cli_option(), auv::start_cli_option()});
   p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
                                          "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
   return p;
@@ -130,7 +129,8 @@ int main(int argc, char** argv) {
              "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
              "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
     };
-    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0;
+    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0, second_writer = 0,
+                  writer_changes = 0;
     auto counters = [&] {
       return auv::Health::Counters{{"ticks_flown", plant.seq()},
                                    {"failsafe_ticks", plant.failsafe_ticks()},
@@ -140,17 +140,39 @@ int main(int argc, char** argv) {
                                    {"future_commands", future},
                                    {"foreign_commands", foreign},
                                    {"lockstep_failsafe_waits", failsafe_waits},
+                                   {"second_writer_commands", second_writer},
+                                   {"commanding_writer_changes", writer_changes},
                                    {"rudder_deadline_misses", rudder_reader.deadline_misses()}};
     };
-    // Takes the commands that arrived; the one that answers the tick, and every other named for what it is.
+    // Takes the commands that arrived; the one that answers the tick (and its writer), and every
+    // other named for what it is. The commanding writer gone (an MPC killed: its liveliness lost
+    // within 1 s), the next to answer takes over, said once.
+    std::uint64_t answer_writer = 0;
     auto take_commands = [&]() -> std::optional<auv::msg::RudderCommand> {
+      if (const auto w = plant.commanding_writer(); w && !rudder_reader.writer_live(*w)) {
+        plant.release_writer();
+        ++writer_changes;
+        health.warn(plant.seq(), "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
+                                                               std::to_string(mission.vehicle_id) + " is gone; the next to "
+                                                               "answer takes over");
+      }
       std::optional<auv::msg::RudderCommand> answer;
-      while (auto m = rudder_reader.take()) {
-        const auto v = plant.verdict(*m);
+      while (auto sample = rudder_reader.take_sample()) {
+        const auv::msg::RudderCommand* m = &sample->msg;
+        const std::uint64_t writer = auv::dds::writer_id(sample->writer);
+        const auto v = plant.verdict(*m, writer);
         const std::string tick = std::to_string(m->seq());
         switch (v) {
           case auv::plant::CommandVerdict::kAccepted:
             answer = *m;
+            answer_writer = writer;
+            break;
+          case auv::plant::CommandVerdict::kSecondWriter:
+            ++second_writer;
+            health.warn(plant.seq(), "second_writer",
+                        "did not apply a command for tick " + tick + " from a second writer of auv/rudder (" +
+                            rudder_reader.writer_participant(writer) + "): vehicle " + std::to_string(mission.vehicle_id) +
+                            " is commanded by " + rudder_reader.writer_participant(*plant.commanding_writer()));
             break;
           case auv::plant::CommandVerdict::kPastTick:
             ++stale;  // a repeat of an answered tick is normal; a flood of them is worth a line
@@ -290,7 +312,7 @@ int main(int argc, char** argv) {
                                                           std::to_string(static_cast<int>(mission.stall_timeout_s)) +
                                                           " s (mission.stall_timeout_s, realtime, rudder neutral): " + links());
       }
-      if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr); !fault.empty())
+      if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr, answer_writer); !fault.empty())
         return abort_mission(plant.seq(), "non_finite_state", fault);
     }
     health.publish_counters(plant.seq(), counters(), true);

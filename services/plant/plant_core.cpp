@@ -116,4 +116,17 @@ RudderFailsafe::Decision RudderFailsafe::decide(bool received, double command) {
   return d;
 }
 
+AppliedCommand RudderFailsafe::applied(bool received, std::uint64_t seq, std::uint64_t writer, const Decision& d) {
+  AppliedCommand a;
+  if (d.failsafe) {
+    a.none = true;
+  } else if (received) {
+    a = {seq, writer, false};
+  } else {
+    a = last_applied_;  // held: the last command flies one more period
+  }
+  if (received) last_applied_ = {seq, writer, false};
+  return a;
+}
+
 }  // namespace auv::plant

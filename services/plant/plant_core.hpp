@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
@@ -79,6 +80,31 @@ class MeasurementNoise {
 
 // What the plant applies when a tick's rudder command is missing: hold the last command while it is
 // younger than the deadline, then neutral with the failsafe flag, until commands return.
+// One source of commands per vehicle: the vehicle side applies the commands of one writer of
+// auv/rudder, the first whose command it took; another writer's are rejected (counted) while that
+// one lives. When it is gone (its liveliness lost, unmatched: an MPC restarted), the node releases
+// it and the next writer to answer takes over.
+class CommandSource {
+ public:
+  // Whether commands of this writer may be applied (locks onto it when none is locked).
+  bool admits(std::uint64_t writer) {
+    if (!locked_) locked_ = writer;
+    return *locked_ == writer;
+  }
+  void release() { locked_.reset(); }
+  std::optional<std::uint64_t> locked() const { return locked_; }
+
+ private:
+  std::optional<std::uint64_t> locked_;
+};
+
+// Which command flew over a period, for VehicleState.applied_seq / applied_writer.
+struct AppliedCommand {
+  std::uint64_t seq = 0;
+  std::uint64_t writer = 0;
+  bool none = true;  // the failsafe put the rudder to neutral: no command flew
+};
+
 class RudderFailsafe {
  public:
   // deadline_s: the rudder reader's deadline (QoS); period_s: the sample period.
@@ -89,12 +115,16 @@ class RudderFailsafe {
   };
   // Call once per tick: received tells whether this tick's command arrived, command is its value.
   Decision decide(bool received, double command);
+  // Which command the last decision applied: the one received, the one held, or none (neutral).
+  // received/seq/writer describe this tick's command as given to decide.
+  AppliedCommand applied(bool received, std::uint64_t seq, std::uint64_t writer, const Decision& d);
   std::uint64_t failsafe_ticks() const { return failsafe_ticks_; }
 
  private:
   int hold_ticks_;  // how many consecutive missing ticks the last command may still be held
   int missing_ = 0;
   double last_ = 0;
+  AppliedCommand last_applied_;
   std::uint64_t failsafe_ticks_ = 0;
 };
 

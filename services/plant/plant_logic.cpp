@@ -32,6 +32,8 @@ msg::VehicleState PlantLogic::state() const {
   s.phi(t.lateral(kPhi));
   s.rudder(t.rudder);
   s.status(status_);
+  s.applied_seq(applied_.none ? msg::APPLIED_NONE : applied_.seq);
+  s.applied_writer(applied_.none ? 0 : applied_.writer);
   return s;
 }
 
@@ -56,11 +58,12 @@ const char* describe(CommandVerdict v) {
     case CommandVerdict::kPastTick: return "a command for a past tick (stale)";
     case CommandVerdict::kFutureTick: return "a command for a tick not yet started";
     case CommandVerdict::kInvalidValue: return "a command whose rudder is NaN, inf or beyond 90 deg";
+    case CommandVerdict::kSecondWriter: return "a command from a second writer of auv/rudder (another MPC for this vehicle)";
     default: return "a failsafe command (the MPC's watchdog): lockstep waits for the real answer";
   }
 }
 
-CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd) {
+CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t writer) {
   if (cmd.vehicle_id() != mission_.vehicle_id) return CommandVerdict::kOtherVehicle;
   if (cmd.seq() < seq_) return CommandVerdict::kPastTick;
   if (cmd.seq() > seq_) return CommandVerdict::kFutureTick;
@@ -69,6 +72,7 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd) {
     return CommandVerdict::kInvalidValue;
   }
   if (cmd.failsafe() && mission_.clock == ClockMode::kLockstep) return CommandVerdict::kFailsafeInLockstep;
+  if (!source_.admits(writer)) return CommandVerdict::kSecondWriter;
   return CommandVerdict::kAccepted;
 }
 
@@ -98,9 +102,10 @@ std::string state_fault(const VehicleTruth& t, double speed_mps) {
 }
 }  // namespace
 
-std::string PlantLogic::advance(const msg::RudderCommand* cmd) {
+std::string PlantLogic::advance(const msg::RudderCommand* cmd, std::uint64_t writer) {
   const bool received = cmd != nullptr && !cmd->failsafe();
   const RudderFailsafe::Decision d = failsafe_.decide(received, received ? cmd->delta() : 0.0);
+  applied_ = failsafe_.applied(received, received ? cmd->seq() : 0, writer, d);
   const StepReport rep = sim_.step(d.command, mission_.sample_period_s);
   status_ = 0;
   if (d.failsafe) status_ |= msg::STATUS_FAILSAFE_RUDDER;

@@ -19,6 +19,7 @@ enum class CommandVerdict {
   kFutureTick,          // for a tick not yet started (a confused or hostile writer)
   kInvalidValue,        // NaN, inf or beyond 90 deg: counted in rejected(), never applied
   kFailsafeInLockstep,  // the MPC's wall-clock watchdog fired: lockstep waits for the real answer
+  kSecondWriter,        // from another writer of auv/rudder than the one commanding this vehicle
 };
 const char* describe(CommandVerdict v);  // for the log: "a command for a past tick (stale)"
 
@@ -35,12 +36,19 @@ class PlantLogic {
   // Bad values are counted in rejected() and never applied. In lockstep a failsafe command (the
   // MPC's watchdog fired on the wall clock) is not an answer: the tick waits for the real one, so
   // a slow start-up can never change the trajectory. In realtime it counts as a missing command.
-  bool accept(const msg::RudderCommand& cmd) { return verdict(cmd) == CommandVerdict::kAccepted; }
-  CommandVerdict verdict(const msg::RudderCommand& cmd);
+  // writer: which DDS writer the command came from (dds::writer_id); one writer commands the
+  // vehicle at a time (CommandSource): another's commands are kSecondWriter while it lives.
+  bool accept(const msg::RudderCommand& cmd, std::uint64_t writer = 1) {
+    return verdict(cmd, writer) == CommandVerdict::kAccepted;
+  }
+  CommandVerdict verdict(const msg::RudderCommand& cmd, std::uint64_t writer = 1);
+  // The commanding writer is gone (liveliness lost, unmatched): the next writer to answer takes over.
+  void release_writer() { source_.release(); }
+  std::optional<std::uint64_t> commanding_writer() const { return source_.locked(); }
   // Applies this tick's command (nullptr: none arrived in time) over one period: seq advances.
   // Returns why the new state cannot be flown on (non-finite, or beyond anything the vehicle can
   // do: the integration diverged), empty when it is sound. The state is then not to be published.
-  std::string advance(const msg::RudderCommand* cmd);
+  std::string advance(const msg::RudderCommand* cmd, std::uint64_t writer = 1);
 
   const VehicleSimulator& simulator() const { return sim_; }
   std::uint64_t rejected() const { return rejected_; }
@@ -56,6 +64,8 @@ class PlantLogic {
   std::uint32_t status_ = 0;
   std::uint64_t rejected_ = 0;
   Measurement measured_{};
+  CommandSource source_;
+  AppliedCommand applied_;  // over the period that ended at this tick: in state()
 };
 
 }  // namespace auv::plant

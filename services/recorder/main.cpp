@@ -18,6 +18,7 @@
 #include "auv/common/health.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
+#include "auv/common/vehicle_side.hpp"
 #include "mission_log.hpp"
 #include "tick_assembler.hpp"
 
@@ -69,7 +70,9 @@ auv::ProgramInfo program_info() {
   p.options = auv::dds_cli_options();
   p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
   p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
-                                       {"progress", "", "show a progress line on stderr"}});
+                                       {"progress", "", "show a progress line on stderr"},
+                                       {"preflight", "", "only check that no process serves this vehicle on the domain yet "
+                                                         "(exit 0; 5 naming them when some do), then exit"}});
   return p;
 }
 
@@ -79,13 +82,6 @@ constexpr auto kFallbackPeriod = std::chrono::milliseconds(10);
 
 double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 
-// A stable number per writer, for the assembler's source rule.
-std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& h) {
-  std::uint64_t v = 1469598103934665603ULL;
-  for (int i = 0; i < 16; ++i) v = (v ^ h.value[i]) * 1099511628211ULL;
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,6 +89,29 @@ int main(int argc, char** argv) {
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   const auv::NodeSetup setup = auv::setup_node(cli, info.name);
   const auv::MissionConfig& mission = setup.mission;
+  if (cli.flag("preflight")) {
+    // Before a launch: is this vehicle already served on the domain (another launch of it)?
+    auv::install_stop_handlers();
+    try {
+      auv::dds::DdsOptions dds = setup.dds;
+      dds.user_data = auv::announce("auv_preflight", mission.vehicle_id);
+      auv::dds::Participant participant(dds, "auv_recorder");  // its identity, under DDS-Security
+      auv::dds::Signal signal;
+      signal.wait_until(Clock::now() + 500ms);  // discovery on one host answers in milliseconds
+      std::string served;
+      for (const char* program : {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc"}) {
+        const std::string who = auv::earlier_peer(participant, mission.vehicle_id, {program});
+        if (!who.empty()) served += (served.empty() ? "" : ", ") + who;
+      }
+      if (served.empty()) return auv::kExitOk;
+      std::cerr << "auv_recorder: preflight: vehicle " << mission.vehicle_id << " is already served on DDS domain "
+                << setup.dds.domain_id << " by " << served << "; one vehicle has one set of processes" << std::endl;
+      return 5;
+    } catch (const std::exception& e) {
+      std::cerr << "auv_recorder: preflight: " << e.what() << std::endl;
+      return auv::kExitFailure;
+    }
+  }
   const auto out = cli.value("out");
   if (!out) cli.usage_error("--out DIR is required");
   if (mkdir(out->c_str(), 0755) != 0 && errno != EEXIST) {
@@ -153,10 +172,10 @@ int main(int argc, char** argv) {
         signal.wait_until(Clock::now() + kFallbackPeriod);
         const std::int64_t now_ns = auv::monotonic_ns();
         const double now_s = seconds_now();
-        while (auto m = state_reader.take_sample()) assembler.on_state(m->msg, writer_id(m->writer), now_s, now_ns);
+        while (auto m = state_reader.take_sample()) assembler.on_state(m->msg, auv::dds::writer_id(m->writer), now_s, now_ns);
         while (auto m = target_reader.take()) assembler.on_contact(*m);
         while (auto m = ref_reader.take()) assembler.on_ref(*m);
-        while (auto m = rudder_reader.take()) assembler.on_rudder(*m, now_ns);
+        while (auto m = rudder_reader.take_sample()) assembler.on_rudder(m->msg, now_ns, auv::dds::writer_id(m->writer));
         while (auto m = counters_reader.take())
           if (m->vehicle_id() == mission.vehicle_id) log.set_process_counters(*m);
         while (auto m = event_reader.take()) {

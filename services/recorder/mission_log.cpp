@@ -319,7 +319,7 @@ const char* MissionLog::header() {
   return "seq,stamp_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,p_radps,phi_rad,rudder_rad,status,"
          "target_x_m,target_y_m,target_valid,target_range_m,target_bearing_rad,"
          "psi_ref_rad,mode,los_angle_rad,waypoint_index,waypoints_reached,cross_track_error_m,"
-         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe,missing,discontinuity";
+         "mission_complete,delta_cmd_rad,solver,cost,optimal_cost,failsafe,missing,discontinuity,applied_seq";
 }
 
 const char* MissionLog::events_header() { return "seq,stamp_s,source,severity,code,text"; }
@@ -331,7 +331,7 @@ MissionLog::MissionLog(const MissionConfig& mission, const std::string& out_dir)
       events_(out_dir + "/events.csv"),
       metrics_(mission) {
   log_.append(std::string(header()) + "\n");
-  timing_.append("seq,solve_time_us,state_rx_mono_ns,rudder_rx_mono_ns\n");
+  timing_.append("seq,solve_time_us,state_rx_mono_ns,rudder_rx_mono_ns,rudder_writer\n");
   events_.append(std::string(events_header()) + "\n");
 }
 
@@ -346,16 +346,17 @@ void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
                 "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u,"
                 "%.17g,%.17g,%d,%.17g,%.17g,"
                 "%.17g,%u,%.17g,%d,%u,%.17g,"
-                "%d,%.17g,%u,%.17g,%.17g,%d,%u,%u\n",
+                "%d,%.17g,%u,%.17g,%.17g,%d,%u,%u,%lld\n",
                 static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(), s.v(), s.r(),
                 s.p(), s.phi(), s.rudder(), s.status(), c.x(), c.y(), c.valid() ? 1 : 0, c.range(), c.bearing(),
                 r.psi_ref(), r.mode(), r.los_angle(), r.waypoint_index(), r.waypoints_reached(),
                 r.cross_track_error(), r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(),
-                u.optimal_cost(), u.failsafe() ? 1 : 0, t.missing, t.discontinuity);
+                u.optimal_cost(), u.failsafe() ? 1 : 0, t.missing, t.discontinuity,
+                s.applied_seq() == msg::APPLIED_NONE ? -1LL : static_cast<long long>(s.applied_seq()));
   char trow[160];
-  std::snprintf(trow, sizeof trow, "%llu,%.3f,%lld,%lld\n", static_cast<unsigned long long>(s.seq()),
+  std::snprintf(trow, sizeof trow, "%llu,%.3f,%lld,%lld,%016llx\n", static_cast<unsigned long long>(s.seq()),
                 timing.solve_time_us, static_cast<long long>(timing.state_rx_ns),
-                static_cast<long long>(timing.rudder_rx_ns));
+                static_cast<long long>(timing.rudder_rx_ns), static_cast<unsigned long long>(timing.rudder_writer));
   log_.append(row);
   timing_.append(trow);
   metrics_.add(t, timing);

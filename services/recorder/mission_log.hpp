@@ -41,6 +41,7 @@ struct TickTiming {
   double solve_time_us = 0;
   std::int64_t state_rx_ns = 0;
   std::int64_t rudder_rx_ns = 0;
+  std::uint64_t rudder_writer = 0;  // which writer the row's command came from (dds::writer_id; 0: none)
 };
 
 // How a mission ended. in_progress only in the metrics.json written while it flies.

@@ -108,30 +108,54 @@ void TickAssembler::on_ref(const msg::HeadingReference& r) {
   if (Pending* p = slot(r.seq())) p->ref = r;
 }
 
-void TickAssembler::on_rudder(const msg::RudderCommand& u, std::int64_t now_ns) {
+void TickAssembler::on_rudder(const msg::RudderCommand& u, std::int64_t now_ns, std::uint64_t writer) {
   if (u.vehicle_id() != p_.vehicle_id) {
     ++foreign_;
     return;
   }
   if (Pending* p = slot(u.seq())) {
     // A failsafe answer may be followed by the real one for the same tick: keep the real one.
-    if (!p->rudder || p->rudder->failsafe()) {
-      p->rudder = u;
-      p->timing.rudder_rx_ns = now_ns;
-    }
+    auto it = p->rudders.find(writer);
+    if (it == p->rudders.end() || it->second.first.failsafe()) p->rudders[writer] = {u, now_ns};
   }
 }
 
-Row TickAssembler::make_row(Pending& p) const {
+std::uint64_t TickAssembler::applied_by(std::uint64_t seq) const {
+  const auto next = pending_.find(seq + 1);
+  if (next == pending_.end() || !next->second.state) return 0;
+  const msg::VehicleState& s = *next->second.state;
+  return s.applied_seq() == seq ? s.applied_writer() : 0;
+}
+
+Row TickAssembler::make_row(Pending& p, std::uint64_t applied) const {
   Row row;
   TickRecord& t = row.record;
+  // The command of the row: the one the vehicle side applied when its state says which; else a
+  // real answer before a failsafe one (the only writer, in a sound flight).
+  const std::pair<msg::RudderCommand, std::int64_t>* chosen = nullptr;
+  std::uint64_t chosen_writer = 0;
+  if (applied != 0) {
+    const auto it = p.rudders.find(applied);
+    if (it != p.rudders.end()) {
+      chosen = &it->second;
+      chosen_writer = applied;
+    }
+  } else {
+    for (const auto& [w, r] : p.rudders)
+      if (!chosen || (chosen->first.failsafe() && !r.first.failsafe())) {
+        chosen = &r;
+        chosen_writer = w;
+      }
+  }
   t.state = *p.state;
   t.contact = p.contact ? *p.contact : missing_contact(t.state);
   t.ref = p.ref ? *p.ref : missing_ref(t.state);
-  t.rudder = p.rudder ? *p.rudder : missing_rudder(t.state);
-  t.missing = (p.contact ? 0 : kMissingContact) | (p.ref ? 0 : kMissingRef) | (p.rudder ? 0 : kMissingRudder);
+  t.rudder = chosen ? chosen->first : missing_rudder(t.state);
+  t.missing = (p.contact ? 0 : kMissingContact) | (p.ref ? 0 : kMissingRef) | (chosen ? 0 : kMissingRudder);
   t.discontinuity = p.discontinuity;
   row.timing = p.timing;
+  row.timing.rudder_rx_ns = chosen ? chosen->second : 0;
+  row.timing.rudder_writer = chosen_writer;
   row.timing.solve_time_us = t.rudder.solve_time_us();
   return row;
 }
@@ -161,7 +185,7 @@ std::vector<Row> TickAssembler::take_final_rows(double now_s) {
   std::vector<Row> rows;
   auto emit = [&](Pending& p) {
     if (last_written_) note_jump(*last_written_, p);
-    rows.push_back(make_row(p));
+    rows.push_back(make_row(p, applied_by(p.state->seq())));
     last_written_ = *p.state;
     complete_ = rows.back().record.ref.mission_complete() && !(rows.back().record.missing & kMissingRef);
   };
@@ -211,7 +235,7 @@ std::vector<Row> TickAssembler::take_remaining_rows() {
   for (auto& [seq, p] : pending_) {
     if (!p.state || (next_ && seq < *next_)) continue;
     if (last_written_) note_jump(*last_written_, p);
-    rows.push_back(make_row(p));
+    rows.push_back(make_row(p, applied_by(seq)));
     last_written_ = *p.state;
   }
   pending_.clear();

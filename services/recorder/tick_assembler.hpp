@@ -22,7 +22,7 @@ constexpr std::uint32_t kSourceChanged = 2;  // auv/state comes from another wri
 // One row of the log, ready to write.
 struct Row {
   TickRecord record;
-  TickTiming timing;
+  TickTiming timing;  // with rudder_writer: which writer the row's command came from
 };
 
 struct AssemblerParams {
@@ -46,7 +46,9 @@ class TickAssembler {
   void on_state(const msg::VehicleState& s, std::uint64_t writer, double now_s, std::int64_t now_ns);
   void on_contact(const msg::TargetContact& c);
   void on_ref(const msg::HeadingReference& r);
-  void on_rudder(const msg::RudderCommand& u, std::int64_t now_ns);
+  // writer: which DDS writer it came from (dds::writer_id). The row shows the command the vehicle
+  // side applied (VehicleState.applied_writer of the next tick), whoever else wrote one.
+  void on_rudder(const msg::RudderCommand& u, std::int64_t now_ns, std::uint64_t writer = 1);
 
   // The rows that are final by now, in seq order. Stops after the row marked mission_complete.
   std::vector<Row> take_final_rows(double now_s);
@@ -76,16 +78,25 @@ class TickAssembler {
     std::optional<msg::VehicleState> state;
     std::optional<msg::TargetContact> contact;
     std::optional<msg::HeadingReference> ref;
-    std::optional<msg::RudderCommand> rudder;
+    // The commands of this tick by writer (a failsafe one replaced by its writer's real answer),
+    // with when each came.
+    std::map<std::uint64_t, std::pair<msg::RudderCommand, std::int64_t>> rudders;
     TickTiming timing;
     double state_arrival_s = 0;
     std::uint32_t discontinuity = 0;
-    bool complete() const { return state && contact && ref && rudder; }
+    bool complete() const { return state && contact && ref && !rudders.empty(); }
+    bool any_real_rudder() const {
+      for (const auto& [w, r] : rudders)
+        if (!r.first.failsafe()) return true;
+      return false;
+    }
     // Still waiting for something: a sample, or the real answer behind a failsafe command.
-    bool provisional() const { return !complete() || rudder->failsafe(); }
+    bool provisional() const { return !complete() || !any_real_rudder(); }
   };
   Pending* slot(std::uint64_t seq);
-  Row make_row(Pending& p) const;
+  // applied_by: the writer the next tick's state says applied this tick's command (0: unknown).
+  Row make_row(Pending& p, std::uint64_t applied_by) const;
+  std::uint64_t applied_by(std::uint64_t seq) const;
   void note_jump(const msg::VehicleState& before, Pending& p);
   void fail(const std::string& why);
 

@@ -45,7 +45,9 @@ auv::ProgramInfo program_info() {
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
                {"sweep", "KEY=VALUES", "fly once per value of seed or current and print a table"},
-               {"quiet", "", "no progress line"}};
+               {"quiet", "", "no progress line"},
+               auv::vehicle_cli_option(),
+               auv::start_cli_option()};
   return p;
 }
 

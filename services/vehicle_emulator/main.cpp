@@ -65,7 +65,8 @@ auv::ProgramInfo program_info() {
                {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
                {"attack", "KIND@TICK,...", "fault injection: sentences an attacker could send (see above)"},
                {"flood", "RATE:SECONDS@TICK", "fault injection: a flood of junk datagrams (UDP)"},
-               auv::clock_cli_option()};
+               auv::clock_cli_option(),
+               auv::start_cli_option()};
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include "auv/common/mission_config.hpp"
 #include "auv/common/lateral_model.hpp"
 #include "plant_core.hpp"
+#include "plant_logic.hpp"
 
 using namespace auv;
 using namespace auv::plant;
@@ -205,4 +206,37 @@ TEST(LateralModel, BothCanardsAreDrivenByTheOneCommand) {
   EXPECT_NEAR(m.G_surfaces(1, 0), 0.5 * m.G(1), 1e-9);
   EXPECT_NEAR(m.G_surfaces(1, 1), 0.5 * m.G(1), 1e-9);
   EXPECT_NEAR(m.G(1), -991.89 * 1.5 * 1.5, 0.05 * 2.25);
+}
+
+// One source of commands per vehicle: the first writer that answers commands it; another writer's
+// commands are refused while it lives, and the state says which command flew (tick and writer).
+TEST(PlantLogic, OneWriterCommandsAndTheStateSaysWhichCommandFlew) {
+  const MissionConfig m = mission();
+  plant::PlantLogic p(m, 1.5 * m.sample_period_s);
+  EXPECT_EQ(p.state().applied_seq(), msg::APPLIED_NONE);  // nothing flew before tick 0
+  msg::RudderCommand c;
+  c.vehicle_id(m.vehicle_id);
+  c.seq(0);
+  c.delta(0.1);
+  EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kAccepted);
+  EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kSecondWriter);
+  EXPECT_TRUE(p.advance(&c, 7).empty());
+  EXPECT_EQ(p.state().applied_seq(), 0u);
+  EXPECT_EQ(p.state().applied_writer(), 7u);
+  c.seq(1);
+  EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kSecondWriter);
+  p.release_writer();  // writer 7 gone: the next to answer takes over
+  EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kAccepted);
+  EXPECT_TRUE(p.advance(&c, 9).empty());
+  EXPECT_EQ(p.state().applied_writer(), 9u);
+  // No command for two ticks: held once (tick 1's flies again), then neutral (none flew).
+  EXPECT_TRUE(p.advance(nullptr).empty());
+  EXPECT_EQ(p.state().applied_seq(), 1u);
+  EXPECT_TRUE(p.advance(nullptr).empty());
+  EXPECT_EQ(p.state().applied_seq(), msg::APPLIED_NONE);
+  // Rejections name their cause.
+  c.seq(0);
+  EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kPastTick);
+  c.seq(99);
+  EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kFutureTick);
 }

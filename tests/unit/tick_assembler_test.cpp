@@ -166,3 +166,37 @@ TEST(TickAssembler, OtherVehiclesAndFlaggedStatesDoNotGetIn) {
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_DOUBLE_EQ(rows[0].record.state.x(), 0.0);
 }
+
+TEST(TickAssembler, TheRowShowsTheCommandTheVehicleSideApplied) {
+  TickAssembler a(params());
+  feed_tick(a, 0, 0.0, false, false);
+  msg::RudderCommand first, second;
+  first.vehicle_id(1);
+  first.seq(0);
+  first.delta(0.1);
+  second = first;
+  second.delta(-0.2);
+  a.on_rudder(first, 10, /*writer=*/7);
+  a.on_rudder(second, 20, /*writer=*/9);  // a second MPC's, later
+  msg::VehicleState next = state(1, 0.75);
+  next.applied_seq(0);
+  next.applied_writer(9);  // the vehicle side says writer 9's flew
+  a.on_state(next, 7, 0.1, 0);
+  const auto rows = a.take_final_rows(0.1);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].record.rudder.delta(), -0.2);
+  EXPECT_EQ(rows[0].timing.rudder_writer, 9u);
+  EXPECT_EQ(rows[0].timing.rudder_rx_ns, 20);
+}
+
+TEST(TickAssembler, AnAppliedCommandThatNeverReachedTheRecorderIsMissing) {
+  TickAssembler a(params());
+  feed_tick(a, 0, 0.0);  // writer 1's command
+  msg::VehicleState next = state(1, 0.75);
+  next.applied_seq(0);
+  next.applied_writer(42);  // applied: a writer whose sample the recorder never got
+  a.on_state(next, 7, 0.1, 0);
+  const auto rows = a.take_final_rows(1.5);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].record.missing, kMissingRudder);
+}

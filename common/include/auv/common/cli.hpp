@@ -61,6 +61,11 @@ std::string resolve_mission_path(const CommandLine& cli, const std::string& name
 struct MissionConfig;
 MissionConfig load_mission_or_exit(const CommandLine& cli, const std::string& program);
 
+// --vehicle N (every DDS process, auv_sim) and --start X,Y,PSI_DEG (the vehicle sides, auv_sim):
+// the launch parameters of one vehicle of a fleet, applied by load_mission_or_exit.
+CliOption vehicle_cli_option();
+CliOption start_cli_option();
+
 // The option --clock lockstep|realtime (for the vehicle-side programs), applied over the mission's.
 CliOption clock_cli_option();
 void apply_clock_option(const CommandLine& cli, MissionConfig& mission);

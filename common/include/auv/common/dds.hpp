@@ -44,6 +44,9 @@ struct DdsOptions {
   // DDS-Security credentials (scripts/make_security.sh); empty: no security. The participant's name
   // selects its identity: <dir>/<name>_cert.pem and _key.pem.
   std::string security_dir;
+  // The DDS partition of every publisher and subscriber ("vehicle_N"): one vehicle's processes
+  // match only each other, whatever else flies on the domain. Empty: the default partition.
+  std::string partition;
   // Announced to every other participant in discovery (USER_DATA): who this process is, for
   // theirs to tell (see Participant::peers and node.cpp's announcement).
   std::string user_data;
@@ -57,6 +60,8 @@ struct PeerInfo {
 
 // The participant a reader or writer handle belongs to (its GUID prefix, in hex).
 std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpoint);
+// A number for a writer (a hash of its GUID), the same in every process: VehicleState.applied_writer.
+std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& writer);
 
 // The default QoS file of the repository (config/qos/auv_qos.xml).
 std::string default_qos_file();
@@ -129,7 +134,7 @@ class MatchedEndpoints {
   void update(int current_count, int change, const eprosima::fastdds::dds::InstanceHandle_t& last) {
     std::lock_guard<std::mutex> lock(mutex_);
     count_ = current_count;
-    if (change > 0) endpoints_[key(last)] = {participant_of(last), true};
+    if (change > 0) endpoints_[key(last)] = {participant_of(last), true, writer_id(last)};
     if (change < 0) endpoints_.erase(key(last));
   }
   // A matched writer whose liveliness (QoS) was lost or regained.
@@ -137,6 +142,20 @@ class MatchedEndpoints {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = endpoints_.find(key(h));
     if (it != endpoints_.end()) it->second.alive = alive;
+  }
+  // The endpoint with this writer_id is matched and its liveliness not lost.
+  bool live(std::uint64_t id) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [k, e] : endpoints_)
+      if (e.id == id) return e.alive;
+    return false;
+  }
+  // The participant (GUID prefix) of the endpoint with this writer_id ("" when not matched).
+  std::string prefix_of(std::uint64_t id) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [k, e] : endpoints_)
+      if (e.id == id) return e.prefix;
+    return "";
   }
   // Matched endpoints whose liveliness is lost, by participant prefix.
   bool alive(const std::string& prefix) const {
@@ -161,6 +180,7 @@ class MatchedEndpoints {
   struct Endpoint {
     std::string prefix;
     bool alive = true;
+    std::uint64_t id = 0;  // writer_id of the endpoint
   };
   static std::string key(const eprosima::fastdds::dds::InstanceHandle_t& h) {
     std::uint64_t v = 0;
@@ -347,6 +367,10 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
   // The participants (GUID prefix) whose writers are matched now.
   std::vector<std::string> matched_writer_prefixes() const { return matched_.prefixes(); }
+  // Whether the writer with this writer_id is matched and alive (its liveliness not lost).
+  bool writer_live(std::uint64_t id) const { return matched_.live(id); }
+  // The name of the participant of the matched writer with this writer_id.
+  std::string writer_participant(std::uint64_t id) const { return participant_.peer_name(matched_.prefix_of(id)); }
   // The names of the participants whose writers are matched now; "(not alive)" after a name
   // whose writer's liveliness was lost (a process killed: its match lasts until its lease expires).
   std::vector<std::string> matched_participants() const {

@@ -24,6 +24,9 @@ struct NodeSetup {
   std::chrono::milliseconds startup_timeout{30000};
 };
 
+// The DDS partition of one vehicle's processes: "vehicle_<id>".
+std::string vehicle_partition(std::uint32_t vehicle_id);
+
 // The options every node takes on top of its own: --domain, --qos, --without-recorder, --startup-timeout.
 std::vector<CliOption> node_cli_options();
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "auv/common/dds.hpp"
 
@@ -30,6 +31,18 @@ std::optional<Announcement> parse_announcement(const std::string& user_data);
 // This process's start time as announce() gives it.
 std::int64_t process_started_ns();
 
+// Another live process of this vehicle that runs one of these programs and started before this
+// one (ties: the smaller GUID prefix), described for a person ("auv_mpc (pid 12, started 3.2 s
+// before this one)"); "" when there is none. One on this host whose process is gone (killed:
+// discovery keeps it until its lease expires) does not count.
+std::string earlier_peer(const dds::Participant& participant, std::uint32_t vehicle_id,
+                         const std::vector<std::string>& programs);
+
+// Every vehicle is served by one set of processes: a second guidance or MPC for a vehicle already
+// served refuses to start (exit 5) before writing anything. Prints why and returns true when this
+// process must refuse.
+bool refuse_second_instance(const dds::Participant& participant, const std::string& program, std::uint32_t vehicle_id);
+
 class VehicleSideGuard {
  public:
   VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id);
@@ -46,7 +59,6 @@ class VehicleSideGuard {
  private:
   dds::Participant& participant_;
   std::uint32_t vehicle_id_;
-  std::int64_t started_ns_;
 };
 
 }  // namespace auv
