@@ -96,12 +96,17 @@ int main(int argc, char** argv) {
       auv::dds::DdsOptions dds = setup.dds;
       dds.user_data = auv::announce("auv_preflight", mission.vehicle_id);
       auv::dds::Participant participant(dds, "auv_recorder");  // its identity, under DDS-Security
+      // Discovery on one host answers in milliseconds, but a loaded machine can take longer: look
+      // for up to 1 s, and stop as soon as the vehicle is seen served.
       auv::dds::Signal signal;
-      signal.wait_until(Clock::now() + 500ms);  // discovery on one host answers in milliseconds
       std::string served;
-      for (const char* program : {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc"}) {
-        const std::string who = auv::earlier_peer(participant, mission.vehicle_id, {program});
-        if (!who.empty()) served += (served.empty() ? "" : ", ") + who;
+      const auto until = Clock::now() + 1s;
+      while (served.empty() && Clock::now() < until && !auv::stop_requested()) {
+        signal.wait_until(Clock::now() + 100ms);
+        for (const char* program : {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc"}) {
+          const std::string who = auv::earlier_peer(participant, mission.vehicle_id, {program});
+          if (!who.empty()) served += (served.empty() ? "" : ", ") + who;
+        }
       }
       if (served.empty()) return auv::kExitOk;
       std::cerr << "auv_recorder: preflight: vehicle " << mission.vehicle_id << " is already served on DDS domain "

@@ -38,6 +38,8 @@ auv_integration_test(BridgeLinkAttacks test_bridge_attacks.py 73)
 # 50 000 junk datagrams/s for 10 s among the vehicle's sentences (realtime, 40 ticks, key and no key):
 # the link is not lost; the bridge's CPU is measured, so it runs alone.
 auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
+# Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch.
+auv_integration_test(Fleet test_fleet.py 80)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
 add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
