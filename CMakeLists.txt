@@ -15,6 +15,14 @@ option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh's second pass, in build-asan/): every
+# program and test, our code and the generated types; an undefined behaviour stops the process.
+option(AUV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(AUV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fastcdr REQUIRED)

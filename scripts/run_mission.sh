@@ -4,6 +4,9 @@
 # Installs what is missing and builds first. Shows progress, stops every process it started at the
 # end or on Ctrl-C, writes the plots, exits non-zero if any process failed.
 set -euo pipefail
+# The whole script is one block, read before it runs: a mission that flies for minutes is not
+# broken by an edit of this file meanwhile.
+{
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 usage() {
@@ -282,3 +285,4 @@ echo "run_mission: results in $out" >&2
 # The last line: how the mission ended, and why.
 echo "run_mission: $name: ${outcome_line:-outcome unknown}" >&2
 exit $status
+}
