@@ -34,17 +34,19 @@
     <transport_descriptors>
       <!-- Discovery on this host is unicast to the well-known ports of the first participant IDs;
            Fast DDS probes maxInitialPeersRange of them (default 4), and a fifth participant in the
-           domain (a monitor, a second recorder) would push one of ours out of reach. 32 is room
-           for many, at the cost of a few more initial announcements. -->
+           domain (a monitor, a second recorder) would push one of ours out of reach. 64 is room
+           for a fleet of 16 vehicles (four processes each) on one host, at the cost of 64 small
+           announcements per participant each leaseAnnouncement (1 s); beyond, use the network
+           profile (multicast discovery) or a discovery server. -->
       <transport_descriptor>
         <transport_id>auv_shm</transport_id>
         <type>SHM</type>
-        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>auv_udp_loopback</transport_id>
         <type>UDPv4</type>
-        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
