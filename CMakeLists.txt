@@ -19,6 +19,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # program and test, our code and the generated types; an undefined behaviour stops the process.
 option(AUV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(AUV_SANITIZE)
+  # -O1 -g1: what ASan's own documentation runs with, and about half the compile time of -O2 -g.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG" CACHE STRING "" FORCE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

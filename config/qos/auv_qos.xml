@@ -88,7 +88,7 @@
          does not recover from a process killed mid-flight (SIGKILL, a crash): a restarted process
          matches but receives nothing (eProsima/Fast-DDS issues 2811 and 5053; the zombie-port fix of
          PR 4728 is not in 2.9). Measured here: 3 of 3 lockstep missions stalled within 10
-         guidance restarts, against 0 of 2 over UDP (tests/integration/test_fault_restart_lockstep.py). -->
+         guidance restarts, against 0 of 7 over UDP (tests/integration/test_fault_restart_lockstep.py). -->
     <participant profile_name="auv_participant_shm">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>

@@ -36,8 +36,9 @@ auv::ProgramInfo program_info() {
       "again every 250 ms while waiting; each second it says which tick waits for what and which\n"
       "readers are matched). realtime: ticks at absolute deadlines k*T on the monotonic clock. A\n"
       "missing command is held for one tick, then the rudder goes neutral and the failsafe bit is\n"
-      "set in auv/state until commands return. After the last tick it keeps its last state published\n"
-      "until stopped (SIGINT/SIGTERM).\n"
+      "set in auv/state until commands return. The flight ends after the tick guidance marks\n"
+      "mission_complete (or the mission's last tick); it then keeps its last state published until\n"
+      "stopped (SIGINT/SIGTERM).\n"
       "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge flies\n"
       "this vehicle, or a flight of it is in progress (guidance or the MPC hold a later tick): a\n"
       "restarted plant would fly it again from tick 0. It aborts the mission (exit 4, the reason on\n"
@@ -51,6 +52,7 @@ auv::ProgramInfo program_info() {
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  every tick\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
+      "  reads  auv/heading_ref auv::msg::HeadingReference profile heading_ref_reader: mission_complete\n"
       "  writes auv/event, auv/counters                  what it saw and did (rejections, failsafe, aborts)\n"
       "  reads  auv/state, auv/heading_ref, auv/rudder   at start-up only, profile recorder_reader: is a\n"
       "                                                  flight of this vehicle already in progress?\n"
@@ -117,6 +119,15 @@ int main(int argc, char** argv) {
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
+    // Guidance says when the mission is complete (the last waypoint accepted, or the last tick):
+    // the flight ends there, whatever ticks the mission file still allows.
+    auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
+    std::optional<std::uint64_t> complete_at;
+    auto check_complete = [&] {
+      while (auto r = ref_reader.take())
+        if (r->vehicle_id() == mission.vehicle_id && r->mission_complete() && (!complete_at || r->seq() < *complete_at))
+          complete_at = r->seq();
+    };
     auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
     const std::vector<std::string> state_readers = setup.with_recorder
         ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
@@ -312,8 +323,14 @@ int main(int argc, char** argv) {
                                                           std::to_string(static_cast<int>(mission.stall_timeout_s)) +
                                                           " s (mission.stall_timeout_s, realtime, rudder neutral): " + links());
       }
+      const std::uint64_t flown = plant.seq();
       if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr, answer_writer); !fault.empty())
         return abort_mission(plant.seq(), "non_finite_state", fault);
+      check_complete();
+      if (complete_at && *complete_at <= flown) {
+        std::cerr << "auv_plant: mission complete at tick " << *complete_at << " (guidance)" << std::endl;
+        break;
+      }
     }
     health.publish_counters(plant.seq(), counters(), true);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks()

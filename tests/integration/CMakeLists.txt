@@ -38,6 +38,8 @@ auv_integration_test(BridgeLinkAttacks test_bridge_attacks.py 73)
 # 50 000 junk datagrams/s for 10 s among the vehicle's sentences (realtime, 40 ticks, key and no key):
 # the link is not lost; the bridge's CPU is measured, so it runs alone.
 auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
+# Tests that assert wall-clock or CPU bounds: left out of the sanitizer pass (label timing).
+set_tests_properties(BridgeLinkFlood PROPERTIES LABELS "integration;timing")
 # Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch.
 auv_integration_test(Fleet test_fleet.py 80)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
@@ -52,6 +54,7 @@ add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files
 set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
+set_tests_properties(RealtimeClock PROPERTIES LABELS "integration;timing")
 # scripts/bench.sh --quick yields every figure, as numbers with baselines and ratios (no speed is
 # asserted); the bench takes nine domains from the one given, here 90..98.
 auv_integration_test(BenchSmoke test_bench_smoke.py 90)
