@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 
 namespace auv {
@@ -96,6 +97,42 @@ bool refuse_second_instance(const dds::Participant& participant, const std::stri
 
 std::string VehicleSideGuard::earlier_vehicle_side() const {
   return earlier_peer(participant_, vehicle_id_, {"auv_plant", "auv_bridge"});
+}
+
+bool VehicleSideGuard::refuse(const std::string& program) const {
+  const std::string other = earlier_vehicle_side();
+  if (other.empty()) return false;
+  std::cerr << program << ": refusing to start: vehicle " << vehicle_id_ << " is already flown by " << other
+            << "; one vehicle has one source of state" << std::endl;
+  return true;
+}
+
+std::string VehicleSideLinks::text() const {
+  const std::vector<std::string> state_readers = with_recorder_
+      ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
+      : std::vector<std::string>{"auv_guidance", "auv_mpc"};
+  const std::vector<std::string> target_readers = with_recorder_
+      ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
+      : std::vector<std::string>{"auv_guidance"};
+  return "auv/state readers: " + matched_text(state_.matched_participants(), state_readers) +
+         "; auv/target readers: " + matched_text(target_.matched_participants(), target_readers) +
+         "; auv/rudder writers: " + matched_text(rudder_.matched_participants(), {"auv_mpc"});
+}
+
+std::string VehicleSideLinks::start_gate(dds::Writer<msg::VehicleState>& state, dds::Writer<msg::TargetContact>& target,
+                                         std::chrono::milliseconds timeout, std::string* warning) const {
+  const int extra = with_recorder_ ? 1 : 0;
+  const bool all = wait_for_readers(state, 2 + extra, timeout) && wait_for_readers(target, 1 + extra, timeout);
+  if (all || stop_requested()) return "";
+  const auto names = state.matched_participants();
+  const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
+                            std::count(names.begin(), names.end(), "auv_mpc") > 0;
+  const std::string seconds = std::to_string(timeout.count() / 1000);
+  if (!loop_can_run) return "start-up: the loop's readers are not all there after " + seconds + " s: " + text();
+  if (warning)
+    *warning = "start-up: not every reader is there after " + seconds + " s; flying anyway, since the loop can run: " +
+               text();
+  return "";
 }
 
 std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window) {

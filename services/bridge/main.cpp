@@ -128,13 +128,6 @@ int main(int argc, char** argv) {
     // One source of truth per vehicle. Joining a flight in progress is fine for a bridge (the vehicle
     // holds the state and its sentences say the tick); a second vehicle side is not.
     auv::VehicleSideGuard guard(participant, mission.vehicle_id);
-    auto refuse_if_flown = [&]() -> bool {
-      const std::string other = guard.earlier_vehicle_side();
-      if (other.empty()) return false;
-      std::cerr << "auv_bridge: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
-                << "; one vehicle has one source of state" << std::endl;
-      return true;
-    };
     auv::dds::Signal signal;
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
@@ -145,35 +138,17 @@ int main(int argc, char** argv) {
     params.plausibility = link.plausibility;
     auv::bridge::BridgeLogic bridge(params);
 
-    const std::vector<std::string> state_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance", "auv_mpc"};
-    const std::vector<std::string> target_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance"};
-    auto links = [&] {
-      return "auv/state readers: " + auv::matched_text(state_writer.matched_participants(), state_readers) +
-             "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
-             "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
-    };
+    const auv::VehicleSideLinks loop(state_writer, target_writer, rudder_reader, setup.with_recorder);
+    auto links = [&] { return loop.text(); };
 
-    // Start gate, as auv_plant: every reader of our topics must be matched before tick 0 goes out;
-    // only the loop's own are required (without the recorder the flight goes on, unrecorded, said).
-    const int extra = setup.with_recorder ? 1 : 0;
-    const bool all_matched = auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) &&
-                             auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout);
+    // Start gate, as auv_plant's: every reader of our topics matched before tick 0 goes out, or at
+    // least the loop's own.
+    std::string gate_warning;
+    const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (refuse_if_flown()) return kExitRefused;
-    if (!all_matched) {
-      const auto names = state_writer.matched_participants();
-      const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
-                                std::count(names.begin(), names.end(), "auv_mpc") > 0;
-      const std::string seconds = std::to_string(setup.startup_timeout.count() / 1000);
-      if (!loop_can_run)
-        return abort_mission(0, "startup", "start-up: the loop's readers are not all there after " + seconds + " s: " + links());
-      health.warn(0, "startup", "start-up: not every reader is there after " + seconds + " s; flying anyway, since the "
-                                "loop can run: " + links());
-    }
+    if (guard.refuse(info.name)) return kExitRefused;
+    if (!gate.empty()) return abort_mission(0, "startup", gate);
+    if (!gate_warning.empty()) health.warn(0, "startup", gate_warning);
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ") over "
               << transport->describe() << ", "

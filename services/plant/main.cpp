@@ -99,11 +99,7 @@ int main(int argc, char** argv) {
     auv::VehicleSideGuard guard(participant, mission.vehicle_id);
     // Guidance and the MPC of a flight in progress are discovered in milliseconds; 2 s is ample.
     const std::string in_progress = guard.flight_in_progress(std::min<std::chrono::milliseconds>(setup.startup_timeout, 2s), 150ms);
-    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
-      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
-                << "; one vehicle has one source of state" << std::endl;
-      return kExitRefused;
-    }
+    if (guard.refuse(info.name)) return kExitRefused;
     if (!in_progress.empty()) {
       // Its vehicle side is gone (else it would have been named above): the flight cannot go on,
       // and flying it again from tick 0 would splice two flights into one log.
@@ -129,17 +125,8 @@ int main(int argc, char** argv) {
           complete_at = r->seq();
     };
     auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
-    const std::vector<std::string> state_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance", "auv_mpc"};
-    const std::vector<std::string> target_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance"};
-    auto links = [&] {
-      return "auv/state readers: " + auv::matched_text(state_writer.matched_participants(), state_readers) +
-             "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
-             "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
-    };
+    const auv::VehicleSideLinks loop(state_writer, target_writer, rudder_reader, setup.with_recorder);
+    auto links = [&] { return loop.text(); };
     std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0, second_writer = 0,
                   writer_changes = 0;
     auto counters = [&] {
@@ -214,27 +201,14 @@ int main(int argc, char** argv) {
       return answer;
     };
 
-    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it. Only the
-    // loop's own readers are required; without the recorder the flight goes on (unrecorded, said).
-    const int extra = setup.with_recorder ? 1 : 0;
-    const bool all_matched = auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) &&
-                             auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout);
+    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it (only the
+    // loop's own are required: without the recorder the flight goes on, unrecorded, and says so).
+    std::string gate_warning;
+    const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
-      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
-                << "; one vehicle has one source of state" << std::endl;
-      return kExitRefused;
-    }
-    if (!all_matched) {
-      const auto names = state_writer.matched_participants();
-      const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
-                                std::count(names.begin(), names.end(), "auv_mpc") > 0;
-      const std::string seconds = std::to_string(setup.startup_timeout.count() / 1000);
-      if (!loop_can_run)
-        return abort_mission(0, "startup", "start-up: the loop's readers are not all there after " + seconds + " s: " + links());
-      health.warn(0, "startup", "start-up: not every reader is there after " + seconds + " s; flying anyway, since the "
-                                "loop can run: " + links());
-    }
+    if (guard.refuse(info.name)) return kExitRefused;
+    if (!gate.empty()) return abort_mission(0, "startup", gate);
+    if (!gate_warning.empty()) health.warn(0, "startup", gate_warning);
     // A writer that has matched a reader does not mean the reader has matched it back yet: the
     // first sample on such a path waits for a heartbeat to be repaired (50-150 ms seen, on any hop).
     // So tick 0 goes out once before the mission starts, and the mission starts when every reader

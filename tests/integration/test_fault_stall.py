@@ -51,7 +51,8 @@ class LockstepStall(unittest.TestCase):
         out = self.flight.output(procs["auv_plant"])
         waiting = [line for line in out.splitlines() if "lockstep waits" in line]
         self.assertGreaterEqual(len(waiting), 1, out[-2000:])
-        self.assertIn("missing: auv_mpc", waiting[0])
+        # its liveliness is lost within about a second of the kill: a later report says so
+        self.assertTrue(any("missing: auv_mpc" in line for line in waiting), "\n".join(waiting))
         metrics = self.assert_aborted(procs["auv_recorder"], r"auv_plant: stall", r"missing: auv_mpc")
         # what was flown is in the log, whole
         self.assertGreaterEqual(metrics["ticks"], 200)

@@ -43,6 +43,28 @@ std::string earlier_peer(const dds::Participant& participant, std::uint32_t vehi
 // process must refuse.
 bool refuse_second_instance(const dds::Participant& participant, const std::string& program, std::uint32_t vehicle_id);
 
+// The loop's endpoints as the vehicle side (plant or bridge) sees them, for its start-up and stall
+// reports ("auv/state readers: auv_guidance, auv_recorder (missing: auv_mpc); ..."), and its start
+// gate: every reader of its topics matched, or at least the loop's own (guidance and the MPC; the
+// recorder missing is said, not fatal).
+class VehicleSideLinks {
+ public:
+  VehicleSideLinks(const dds::Writer<msg::VehicleState>& state, const dds::Writer<msg::TargetContact>& target,
+                   const dds::Reader<msg::RudderCommand>& rudder, bool with_recorder)
+      : state_(state), target_(target), rudder_(rudder), with_recorder_(with_recorder) {}
+  std::string text() const;
+  // Waits (at most timeout) for the readers. Returns "" when the flight may start, with a warning
+  // in *warning when it starts without the recorder; else why it cannot (for the abort).
+  std::string start_gate(dds::Writer<msg::VehicleState>& state, dds::Writer<msg::TargetContact>& target,
+                         std::chrono::milliseconds timeout, std::string* warning) const;
+
+ private:
+  const dds::Writer<msg::VehicleState>& state_;
+  const dds::Writer<msg::TargetContact>& target_;
+  const dds::Reader<msg::RudderCommand>& rudder_;
+  bool with_recorder_;
+};
+
 class VehicleSideGuard {
  public:
   VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id);
@@ -50,6 +72,8 @@ class VehicleSideGuard {
   // prefix wins), described for a person; "" when there is none. One on this host whose process is
   // gone (killed: discovery keeps it until its lease expires) does not count.
   std::string earlier_vehicle_side() const;
+  // earlier_vehicle_side(), said on stderr by program: true when this process must refuse.
+  bool refuse(const std::string& program) const;
   // A flight of this vehicle already in progress on the bus: guidance or the MPC hold a tick past 0
   // (their transient local samples), or a vehicle side writes its state. Waits until the writers of
   // auv/heading_ref and auv/rudder are matched (at most timeout), then listens for window (a few of
