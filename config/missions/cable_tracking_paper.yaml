@@ -6,7 +6,8 @@ mission:
   sample_period_s: 0.5      # T: 2 Hz
   ticks: 300                # the paper's 300 samples
   clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
-  vehicle_id: 1
+  vehicle_id: 1             # the vehicle's key and DDS partition (vehicle_1); --vehicle N overrides it
+  stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
   initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}
@@ -20,6 +21,9 @@ plant:
     heading_deg: 0.0        # along +x
     sonar_range_m: 1000.0
   noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
+  offset_tolerance_m: 1.0   # [m] |offset error| within this...
+  hold_s: 50.0              # [s] ...over the last hold_s of the mission
 guidance:
   law: pure_pursuit         # pure_pursuit | waypoints
   navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit

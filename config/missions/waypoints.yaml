@@ -8,7 +8,8 @@ mission:
   sample_period_s: 0.5      # T: 2 Hz
   ticks: 6000               # sample count cap (3000 s); the mission ends when the last waypoint is accepted
   clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
-  vehicle_id: 1
+  vehicle_id: 1             # the vehicle's key and DDS partition (vehicle_1); --vehicle N overrides it
+  stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
   initial: {x_m: 0.0, y_m: 0.0, psi_deg: 75.96}   # on waypoint 0, heading for waypoint 1

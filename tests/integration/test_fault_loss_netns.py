@@ -36,9 +36,8 @@ class LossyLinks(unittest.TestCase):
             ("  ticks: 1000 ", f"  ticks: {TICKS} "),
             ("  clock: lockstep ", "  clock: realtime "),
             ("initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}", "initial: {x_m: -30.0, y_m: 20.0, psi_deg: 0.0}"),
-            ("  bias_after_samples: 40", "  bias_after_samples: 0")], name="loss")
-        with open(cls.mission, "a") as f:
-            f.write("goal: {offset_tolerance_m: 1.0, hold_s: 25.0}\n")
+            ("  bias_after_samples: 40", "  bias_after_samples: 0"),
+            ("  hold_s: 50.0 ", "  hold_s: 25.0 ")], name="loss")
         cls.hosts = netns.Hosts(f"auvl{os.getpid()}", [short for short, _ in NODES])
         try:
             cls.hosts.build()

@@ -24,7 +24,7 @@ class LockstepStall(unittest.TestCase):
         self.dir = m.temp_dir("auv_fault_stall_")
         self.mission = m.mission_variant(self.dir, "cable_tracking", [
             ("  ticks: 1000 ", "  ticks: 100000 "),
-            ("  vehicle_id: 1\n", f"  vehicle_id: 1\n  stall_timeout_s: {STALL_S}\n")], name="stall")
+            ("  stall_timeout_s: 10.0 ", f"  stall_timeout_s: {STALL_S}.0 ")], name="stall")
         self.flight = m.Flight(self.dir, self.mission)
 
     def tearDown(self):

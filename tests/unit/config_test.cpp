@@ -161,8 +161,10 @@ TEST(MissionConfig, ValuesForTheOtherGuidanceLawAreUnknownKeys) {
   MissionVariant m("  law: pure_pursuit ",
                    "  law: waypoints\n  acceptance_radius_vehicle_lengths: 2.0\n  waypoints:\n"
                    "    - {x_m: 0, y_m: 0}\n    - {x_m: 100, y_m: 100}\n ");
+  // The cable goal (goal:, before guidance: in the file) is the first such key; the pursuit keys
+  // of guidance would be next.
   const auto e = expect_error(m);
-  EXPECT_EQ(e.key_path(), "guidance.navigation_constant");
+  EXPECT_EQ(e.key_path(), "goal");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
 }
 
@@ -186,10 +188,10 @@ TEST(MissionConfig, PathKeysMustNameARegularFile) {
 }
 
 TEST(MissionConfig, GoalAndStallTimeoutAreRead) {
-  MissionVariant m("  vehicle_id: 1\n", "  vehicle_id: 1\n  stall_timeout_s: 5.0\n");
+  MissionVariant m("  stall_timeout_s: 10.0 ", "  stall_timeout_s: 5.0 ");
   const auto mission = auv::load_mission(m.path());
   EXPECT_DOUBLE_EQ(mission.stall_timeout_s, 5.0);
-  MissionVariant short_stall("  vehicle_id: 1\n", "  vehicle_id: 1\n  stall_timeout_s: 1.0\n");
+  MissionVariant short_stall("  stall_timeout_s: 10.0 ", "  stall_timeout_s: 1.0 ");
   EXPECT_EQ(expect_error(short_stall).key_path(), "mission.stall_timeout_s");
 }
 
