@@ -37,6 +37,7 @@ QOS_DEFAULT = os.path.join(ROOT, "config", "qos", "auv_qos.xml")
 UDP_PROFILE = "auv_participant"  # the default: UDP on 127.0.0.1 (config/qos/auv_qos.xml)
 SHM_PROFILE = "auv_participant_shm"  # opt-in: shared memory + UDP on 127.0.0.1
 PERIOD_S = 0.5
+FLOWN_TO_THE_END = (0, 3)  # exit codes: goal reached, or tick limit (the bench's missions are short)
 DOMAINS = 9  # DDS domains used, from --domain on: one per phase
 def ack_window():
     """auv::LockstepAckWindow::kWindow, read from common/include/auv/common/node.hpp (one source)."""
@@ -290,12 +291,13 @@ def mission_run(build, out, domain, mission_file, clock, ticks, recorder=True, b
             raise BenchError(f"{clock} mission: auv_plant wrote no {timing} within {timeout:.0f} s: {plant.tail()}")
         if recorder:
             rec = nodes[0]
-            if not rec.wait(30) or rec.rc != 0:
+            # flown to the end: its goal reached (0) or, for these short missions, its ticks run out (3)
+            if not rec.wait(30) or rec.rc not in FLOWN_TO_THE_END:
                 raise BenchError(f"auv_recorder did not finish cleanly ({rec.rc}): {rec.tail()}")
         extra = collect() if collect else None
         for p in nodes:
             p.stop()
-            if p.rc != 0:
+            if p.rc != 0 and not (recorder and p is nodes[0] and p.rc in FLOWN_TO_THE_END):
                 raise BenchError(f"{p.name} exited {p.rc}: {p.tail()}")
     rows = read_csv(timing)
     if len(rows) != ticks:
@@ -361,7 +363,7 @@ def sim_runs(build, out, mission, runs):
         r = subprocess.run([exe, mission, "--out", os.path.join(out, f"sim{i}")], capture_output=True,
                            text=True, timeout=300)
         m = re.search(r"(\d+) ticks in ([0-9.]+) s \(([0-9.]+) ticks/s\)", r.stderr)
-        if r.returncode != 0 or not m:
+        if r.returncode not in FLOWN_TO_THE_END or not m:
             raise BenchError(f"auv_sim failed ({r.returncode}): {r.stderr[-1000:]}")
         rates.append(int(m.group(1)) / float(m.group(2)))
     return statistics.median(rates), rates
