@@ -11,7 +11,7 @@ the paper's 300-tick cable mission in lockstep, all at once. For each N:
 - memory: the peak RSS (VmHWM) of each process, largest and median.
 
 Prints a markdown table and writes it to OUT/<date>.md (default results/bench_fleet/).
-usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10]"""
+usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|both]"""
 import argparse
 import csv
 import datetime
@@ -49,6 +49,15 @@ def hwm_mb(pid):
     return None
 
 
+def lo_tx_packets():
+    """Packets sent on the loopback interface so far (the whole machine: run it idle)."""
+    with open("/proc/net/dev") as f:
+        for line in f:
+            if line.strip().startswith("lo:"):
+                return int(line.split(":", 1)[1].split()[9])
+    return 0
+
+
 def rows(path):
     try:
         with open(path, newline="") as f:
@@ -57,13 +66,14 @@ def rows(path):
         return []
 
 
-def fly(build, work, domain, n):
+def fly(build, work, domain, n, isolation):
     mission_text = open(os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")).read()
     mission_text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", mission_text)
     mission = os.path.join(work, "mission.yaml")
     with open(mission, "w") as f:
         f.write(mission_text)
-    env = dict(os.environ, AUV_DOMAIN_ID=str(domain), AUV_PARENT_PID=str(os.getpid()))
+    env = dict(os.environ, AUV_DOMAIN_ID=str(domain), AUV_PARENT_PID=str(os.getpid()), AUV_ISOLATION=isolation)
+    lo0 = lo_tx_packets()
     procs = {}  # (vehicle, node) -> Popen
     t_launch = time.monotonic()
     t_launch_ns = time.clock_gettime_ns(time.CLOCK_MONOTONIC)
@@ -96,6 +106,7 @@ def fly(build, work, domain, n):
             if h is not None:
                 peak[key] = max(peak.get(key, 0), h)
         time.sleep(0.05)
+    lo1 = lo_tx_packets()
     for p in procs.values():
         if p.poll() is None:
             p.terminate()
@@ -104,7 +115,8 @@ def fly(build, work, domain, n):
             p.wait(timeout=15)
         except subprocess.TimeoutExpired:
             p.kill()
-    result = {"n": n, "rates": [], "first_tick_s": [], "complete": 0}
+    result = {"n": n, "rates": [], "first_tick_s": [], "complete": 0, "isolation": isolation,
+              "lo_packets_per_tick_per_vehicle": (lo1 - lo0) / (n * TICKS)}
     for v in range(1, n + 1):
         timing = rows(os.path.join(work, f"v{v}", "timing.csv"))
         if len(timing) >= TICKS:
@@ -124,16 +136,20 @@ def main(argv):
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_fleet"))
     ap.add_argument("--domain", type=int, default=100)
     ap.add_argument("--sizes", default="1,3,10")
+    ap.add_argument("--isolation", default="partition", help="partition (the default), filter (content-filtered "
+                    "topics on the vehicle_id key), or both: every size with each")
     a = ap.parse_args(argv)
     sizes = [int(x) for x in a.sizes.split(",")]
     stamp = datetime.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(a.out, stamp)
+    isolations = ("partition", "filter") if a.isolation == "both" else (a.isolation,)
     results = []
-    for i, n in enumerate(sizes):
-        work = os.path.join(base, f"n{n}")
+    runs = [(n, iso) for iso in isolations for n in sizes]
+    for i, (n, iso) in enumerate(runs):
+        work = os.path.join(base, f"{iso}_n{n}")
         os.makedirs(work, exist_ok=True)
-        print(f"fleet_bench: {n} vehicles ({4 * n} processes) on domain {a.domain + i}", file=sys.stderr)
-        results.append(fly(a.build_dir, work, a.domain + i, n))
+        print(f"fleet_bench: {n} vehicles ({4 * n} processes), isolation {iso}, on domain {a.domain + i}", file=sys.stderr)
+        results.append(fly(a.build_dir, work, a.domain + i, n, iso))
     one = results[0]
     med = lambda xs: statistics.median(xs) if xs else float("nan")
     ref_rate, ref_cpu = med(one["rates"]), one["cpu_per_tick_per_vehicle_us"]
@@ -141,16 +157,16 @@ def main(argv):
              f"`scripts/bench_fleet.sh` on {os.cpu_count()} cores: N vehicles on one DDS domain, each in its "
              f"partition, {TICKS}-tick cable_tracking_paper in lockstep, all at once; ratios against N = {one['n']}.",
              "",
-             "| vehicles (processes) | flown to the end | ticks/s per vehicle (median) | ratio | fleet ticks/s | "
-             "CPU per tick per vehicle [us] | ratio | launch to first tick [s] (median / worst) | peak RSS [MB] "
-             "(largest / median) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| vehicles (processes) | isolation | flown to the end | ticks/s per vehicle (median) | ratio | fleet ticks/s | "
+             "CPU per tick per vehicle [us] | ratio | loopback packets per tick per vehicle | launch to first tick [s] "
+             "(median / worst) | peak RSS [MB] (largest / median) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         rate = med(r["rates"])
         cpu = r["cpu_per_tick_per_vehicle_us"]
         lines.append(
-            f"| {r['n']} ({4 * r['n']}) | {r['complete']}/{r['n']} | {rate:.0f} | {rate / ref_rate:.2f} | "
-            f"{sum(r['rates']):.0f} | {cpu:.0f} | {cpu / ref_cpu:.2f} | "
+            f"| {r['n']} ({4 * r['n']}) | {r['isolation']} | {r['complete']}/{r['n']} | {rate:.0f} | {rate / ref_rate:.2f} | "
+            f"{sum(r['rates']):.0f} | {cpu:.0f} | {cpu / ref_cpu:.2f} | {r['lo_packets_per_tick_per_vehicle']:.1f} | "
             f"{med(r['first_tick_s']):.2f} / {max(r['first_tick_s'] or [float('nan')]):.2f} | "
             f"{r['rss_mb_max']:.1f} / {r['rss_mb_median']:.1f} |")
     report = "\n".join(lines) + "\n"

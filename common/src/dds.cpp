@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <fastdds/dds/topic/IContentFilter.hpp>
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastrtps/log/Log.h>
 
 #ifndef AUV_SOURCE_DIR
@@ -135,7 +137,8 @@ bool Signal::wait_until(std::chrono::steady_clock::time_point deadline) {
   return woke;
 }
 
-Participant::Participant(const DdsOptions& options, const std::string& name) {
+Participant::Participant(const DdsOptions& options, const std::string& name)
+    : filter_(options.filter_by_vehicle), filter_vehicle_(options.filter_vehicle) {
   std::string qos = options.qos_file;
   if (qos.empty()) {
     const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
@@ -161,7 +164,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name) {
   prefix_ = prefix_text(participant_->guid().guidPrefix);
   eprosima::fastdds::dds::PublisherQos pub_qos = eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT;
   eprosima::fastdds::dds::SubscriberQos sub_qos = eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT;
-  if (!options.partition.empty()) {
+  if (!options.partition.empty() && !options.filter_by_vehicle) {
     pub_qos.partition().push_back(options.partition.c_str());
     sub_qos.partition().push_back(options.partition.c_str());
   }
@@ -175,6 +178,63 @@ Participant::~Participant() {
   participant_->set_listener(nullptr);  // discovery must not call into a participant being destroyed
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+namespace {
+// The content filter "vehicle_id = N" without type objects (fastddsgen ran without -typeobject, so
+// Fast DDS's SQL filter cannot see the fields): every topic type starts with @key vehicle_id, the
+// first four bytes after the CDR encapsulation header, in the byte order that header names.
+constexpr const char* kVehicleFilter = "AUV_VEHICLE_ID";
+
+class VehicleFilter : public eprosima::fastdds::dds::IContentFilter {
+ public:
+  explicit VehicleFilter(std::uint32_t id) : id_(id) {}
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
+    if (payload.length < 8) return false;
+    const auto* d = payload.data;
+    const bool little = (d[1] & 1) != 0;  // CDR_LE = 0x0001, CDR_BE = 0x0000
+    const std::uint32_t v = little ? (d[4] | d[5] << 8 | d[6] << 16 | static_cast<std::uint32_t>(d[7]) << 24)
+                                   : (static_cast<std::uint32_t>(d[4]) << 24 | d[5] << 16 | d[6] << 8 | d[7]);
+    return v == id_;
+  }
+
+ private:
+  std::uint32_t id_;
+};
+
+class VehicleFilterFactory : public eprosima::fastdds::dds::IContentFilterFactory {
+ public:
+  ReturnCode_t create_content_filter(const char*, const char*, const eprosima::fastdds::dds::TopicDataType*, const char*,
+                                     const ParameterSeq& parameters,
+                                     eprosima::fastdds::dds::IContentFilter*& filter) override {
+    if (parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    delete static_cast<VehicleFilter*>(filter);  // IContentFilter has no virtual destructor
+    filter = new VehicleFilter(static_cast<std::uint32_t>(std::stoul(parameters[0])));
+    return ReturnCode_t::RETCODE_OK;
+  }
+  ReturnCode_t delete_content_filter(const char*, eprosima::fastdds::dds::IContentFilter* filter) override {
+    delete static_cast<VehicleFilter*>(filter);
+    return ReturnCode_t::RETCODE_OK;
+  }
+};
+
+VehicleFilterFactory& vehicle_filter_factory() {
+  static VehicleFilterFactory factory;  // lives as long as the process: Fast DDS keeps a pointer to it
+  return factory;
+}
+}  // namespace
+
+eprosima::fastdds::dds::TopicDescription* Participant::filtered(eprosima::fastdds::dds::Topic* topic) {
+  const std::string name = topic->get_name() + "/vehicle_" + std::to_string(filter_vehicle_);
+  auto it = filtered_.find(name);
+  if (it != filtered_.end()) return it->second;
+  if (!participant_->lookup_content_filter_factory(kVehicleFilter))
+    participant_->register_content_filter_factory(kVehicleFilter, &vehicle_filter_factory());
+  auto* cft = participant_->create_contentfilteredtopic(name, topic, "vehicle_id = %0", {std::to_string(filter_vehicle_)},
+                                                        kVehicleFilter);
+  if (!cft) throw DdsError("cannot create the content-filtered topic " + name);
+  filtered_[name] = cft;
+  return cft;
 }
 
 eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name,

@@ -36,6 +36,16 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   s.dds.user_data = announce(program, s.mission.vehicle_id);
   s.dds.partition = vehicle_partition(s.mission.vehicle_id);
+  // How vehicles are kept apart: the partition (default), or a content-filtered topic on the key
+  // (AUV_ISOLATION=filter, to compare the two: scripts/bench_fleet.sh --isolation).
+  if (const char* iso = std::getenv("AUV_ISOLATION"); iso && *iso) {
+    if (std::string(iso) == "filter") {
+      s.dds.filter_by_vehicle = true;
+      s.dds.filter_vehicle = s.mission.vehicle_id;
+    } else if (std::string(iso) != "partition") {
+      cli.usage_error(std::string("AUV_ISOLATION must be partition or filter, got '") + iso + "'");
+    }
+  }
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;

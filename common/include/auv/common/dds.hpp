@@ -13,6 +13,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -47,6 +48,11 @@ struct DdsOptions {
   // The DDS partition of every publisher and subscriber ("vehicle_N"): one vehicle's processes
   // match only each other, whatever else flies on the domain. Empty: the default partition.
   std::string partition;
+  // Instead of the partition (for comparison: scripts/bench_fleet.sh --isolation filter): every
+  // reader on a content-filtered topic "vehicle_id = <filter_vehicle>", every endpoint in the
+  // default partition.
+  bool filter_by_vehicle = false;
+  std::uint32_t filter_vehicle = 0;
   // Announced to every other participant in discovery (USER_DATA): who this process is, for
   // theirs to tell (see Participant::peers and node.cpp's announcement).
   std::string user_data;
@@ -215,12 +221,23 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
     using T = TopicTraits<Msg>;
     return topic_for(T::kName, eprosima::fastdds::dds::TypeSupport(new typename T::PubSubType()));
   }
+  // What a reader of that topic reads: the topic, or (filter_by_vehicle) a content-filtered topic
+  // on the vehicle_id key.
+  template <typename Msg>
+  eprosima::fastdds::dds::TopicDescription* reader_topic() {
+    eprosima::fastdds::dds::Topic* t = topic<Msg>();
+    return filter_ ? filtered(t) : static_cast<eprosima::fastdds::dds::TopicDescription*>(t);
+  }
 
  private:
   eprosima::fastdds::dds::Topic* topic_for(const std::string& name,
                                            eprosima::fastdds::dds::TypeSupport type);
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  eprosima::fastdds::dds::TopicDescription* filtered(eprosima::fastdds::dds::Topic* topic);
+  bool filter_ = false;
+  std::uint32_t filter_vehicle_ = 0;
+  std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   mutable std::mutex peers_mutex_;
   std::map<std::string, PeerInfo> peers_;
   std::string prefix_;
@@ -325,7 +342,7 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   Reader(Participant& p, Signal& signal,
          const std::string& profile = TopicTraits<Msg>::kReaderProfile)
       : participant_(p), signal_(signal) {
-    reader_ = p.subscriber()->create_datareader_with_profile(p.topic<Msg>(), profile, this);
+    reader_ = p.subscriber()->create_datareader_with_profile(p.reader_topic<Msg>(), profile, this);
     if (!reader_)
       throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName +
                      " from QoS profile '" + profile + "' (is it in the QoS file?)");
