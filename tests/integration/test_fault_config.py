@@ -98,5 +98,49 @@ class BadConfigurationIsRejected(unittest.TestCase):
         self.assert_rejected(mission, r"unstable_vehicle\.yaml", r"unstable", r"eigenvalue [-+0-9.]+")
 
 
+class DivergenceAborts(unittest.TestCase):
+    """The other half of fault 3: a sound model integrated far too coarsely (one RK4 step of 5 s)
+    diverges in flight. The state is checked at every step: the mission ends aborted, naming the
+    impossible state, with no NaN row in the log, through auv_sim and through the real processes
+    (which end at once, not at the launcher's timeout)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_fault_diverge_")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking_paper", [
+            ("  sample_period_s: 0.5 ", "  sample_period_s: 5.0 "),
+            ("  inner_steps: 10 ", "  inner_steps: 1 "),
+            ("  stall_timeout_s: 10.0 ", "  stall_timeout_s: 30.0 ")], name="diverge")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def assert_no_nan_rows(self, out):
+        with open(os.path.join(out, "log.csv")) as f:
+            self.assertNotIn("nan", f.read().lower())
+
+    def test_auv_sim_aborts(self):
+        out = os.path.join(self.dir, "sim")
+        p = subprocess.run([m.binary("auv_sim"), self.mission, "--out", out, "--quiet"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, m.EXIT_ABORTED, p.stderr)
+        metrics = m.read_metrics(out)
+        self.assertEqual(metrics["outcome"], "aborted")
+        self.assertIn("integration diverged", metrics["reason"])
+        self.assert_no_nan_rows(out)
+
+    def test_the_distributed_run_aborts_at_once(self):
+        out = os.path.join(self.dir, "run")
+        t0 = time.monotonic()
+        p = m.run_mission(self.mission, out, timeout=120)
+        self.assertEqual(p.returncode, m.EXIT_ABORTED, p.stderr[-2000:])
+        self.assertLess(time.monotonic() - t0, 30)
+        metrics = m.read_metrics(out)
+        self.assertEqual(metrics["outcome"], "aborted")
+        self.assertIn("auv_plant: the simulated state is impossible", metrics["reason"])
+        self.assert_no_nan_rows(out)
+
+
 if __name__ == "__main__":
     unittest.main(argv=m.parse_args(sys.argv))
