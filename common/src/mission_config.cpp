@@ -241,7 +241,34 @@ MissionConfig load_mission(const std::string& path) {
   m.mpc.ga.elites = static_cast<int>(ga.integer("elites", 0, 100000));
   if (m.mpc.ga.elites >= m.mpc.ga.population) ga.fail("elites", "must be smaller than population");
   m.mpc.ga.seed = static_cast<std::uint64_t>(ga.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
-  m.mpc.ga.warm_start = ga.boolean_or("warm_start", false);
+  if (ga.has("warm_start"))
+    ga.fail("warm_start", "replaced by first_generation: {previous_plan: true} (and hold, zero: the other seeds)");
+  m.mpc.ga.encoding = ga.choice("encoding", {"binary", "real"}) == "real" ? GaEncoding::kReal : GaEncoding::kBinary;
+  if (m.mpc.ga.encoding == GaEncoding::kBinary) {
+    m.mpc.ga.bits_per_gene = static_cast<int>(ga.integer("bits_per_gene", 2, 30));
+    m.mpc.ga.gray_code = ga.boolean("gray_code");
+  } else {
+    for (const char* key : {"bits_per_gene", "gray_code"})
+      if (ga.has(key)) ga.fail(key, "applies to encoding: binary only");
+  }
+  const std::string selection = ga.choice("selection", {"roulette", "sus", "tournament"});
+  m.mpc.ga.selection = selection == "sus" ? GaSelection::kSus
+                       : selection == "tournament" ? GaSelection::kTournament
+                                                   : GaSelection::kRoulette;
+  if (m.mpc.ga.selection != GaSelection::kTournament)
+    m.mpc.ga.fitness = ga.choice("fitness", {"inverse", "window"}) == "window" ? GaFitness::kWindow : GaFitness::kInverse;
+  else if (ga.has("fitness"))
+    ga.fail("fitness", "applies to selection: roulette or sus only (a tournament compares costs)");
+  // Absent: a random first generation only, as the paper's GA without a-priori knowledge.
+  m.mpc.ga.seed_hold = m.mpc.ga.seed_zero = m.mpc.ga.warm_start = false;
+  if (ga.has("first_generation")) {
+    const ConfigSection first = ga.section("first_generation");
+    m.mpc.ga.seed_hold = first.boolean_or("hold", false);
+    m.mpc.ga.seed_zero = first.boolean_or("zero", false);
+    m.mpc.ga.warm_start = first.boolean_or("previous_plan", false);
+  }
+  const int seeds = int{m.mpc.ga.seed_hold} + int{m.mpc.ga.seed_zero} + int{m.mpc.ga.warm_start};
+  if (seeds >= m.mpc.ga.population) ga.fail("first_generation", "more seeded individuals than the population holds");
   if (mpc.has("offset_free")) {
     const ConfigSection of = mpc.section("offset_free");
     m.mpc.offset_free.enabled = of.boolean("enabled");

@@ -40,3 +40,5 @@ mpc:
     crossover_probability: 0.1
     elites: 1               # the best individual survives unchanged
     seed: 1
+    encoding: real
+    selection: tournament

@@ -1,8 +1,10 @@
-// The genetic algorithm of the paper (section 3.2.1, Table 1) for the MPC move sequence.
-// Real-coded: an individual is the Hc rudder moves, each gene within [-u_max, u_max].
-// Per generation: elites copied unchanged; parents chosen by binary tournament; single-point
-// crossover with the crossover probability; each gene replaced by a uniform random value with the
-// mutation probability. Every operator keeps genes inside the bounds.
+// The genetic algorithm of the paper (section 3.2.1, Table 1) for the MPC move sequence: a simple
+// GA over a population of strings, each the Hc rudder moves. Per generation: the elites copied
+// unchanged; parents chosen by roulette wheel, stochastic universal sampling or binary tournament;
+// single-point crossover on the string with the crossover probability; mutation (binary: each bit
+// flipped, real: each gene reset uniformly, with the mutation probability). The encoding, the
+// selection and the seeds of the first generation are GaParams (the operators: ga_operators.hpp).
+// Every operator keeps the moves within [-u_max, u_max]; the answer is the best string evaluated.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +27,9 @@ class GaOptimizer {
  public:
   explicit GaOptimizer(const GaParams& params) : p_(params) {}
   // seed: the tick's stream (the caller mixes the mission seed with the tick), so a tick's answer
-  // does not depend on how many ticks came before. initial: optional individuals to start from
-  // (e.g. the previous solution shifted: warm start); the rest of the population is random.
+  // does not depend on how many ticks came before. initial: individuals of the first generation
+  // (e.g. the rudder in place held, or the previous plan shifted), encoded to the nearest string
+  // and clamped into the bounds; the rest of the first generation is random.
   GaResult solve(const MpcProblem& problem, std::uint64_t seed,
                  const std::vector<std::vector<double>>& initial = {}) const;
 

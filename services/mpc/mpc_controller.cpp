@@ -52,7 +52,10 @@ MpcOutput MpcController::step(const MpcInput& in) {
     out.sequence.assign(exact.u.data(), exact.u.data() + exact.u.size());
     out.cost = exact.cost;
   } else {
+    // The first generation's seeds beside the random strings: what is known at this tick.
     std::vector<std::vector<double>> initial;
+    if (p_.ga.seed_hold) initial.emplace_back(prob.hc, prob.u_prev);
+    if (p_.ga.seed_zero) initial.emplace_back(prob.hc, 0.0);
     if (p_.ga.warm_start && !previous_.empty()) {
       // The previous plan one tick on: its second move first, the last one held.
       std::vector<double> shifted(previous_.begin() + 1, previous_.end());

@@ -1,6 +1,7 @@
 // The MPC controller core: builds the tick's problem (paper Eq. 16) on the discretised yaw model and
-// solves it with the configured solver; the first move is applied (receding horizon). Options beyond
-// the paper: GA warm start from the shifted previous solution, and offset-free control of the course
+// solves it with the configured solver; the first move is applied (receding horizon). The GA's first
+// generation may be seeded with what the tick knows (the rudder in place held, zero) and with the
+// previous plan shifted (warm start: history). Beyond the paper: offset-free control of the course
 // over ground (a disturbance estimate: the crab angle a current imposes, added to the predicted
 // heading, so the vehicle's track, not its heading, follows the reference).
 #pragma once

@@ -1,11 +1,18 @@
-// The MPC core: ZOH discretisation, the Eq. 16 cost, and the genetic algorithm of Table 1.
+// The MPC core: ZOH discretisation, the Eq. 16 cost, the genetic algorithm of Table 1 in each of its
+// variants, and the controller (its seeds, its answers after a restart).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "auv/common/angles.hpp"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/random.hpp"
+#include "ga_operators.hpp"
 #include "ga_optimizer.hpp"
 #include "auv/common/lateral_model.hpp"
 #include "mpc_controller.hpp"
@@ -130,46 +137,99 @@ TEST(MpcCost, HeadingErrorIsWrappedAcrossPlusMinusPi) {
   EXPECT_NEAR(cost(wrapped, u), cost(plain, u), 1e-12);
 }
 
+namespace {
+// Every GA variant (encoding x selection x fitness, Gray or not), at the Table 1 numbers.
+std::vector<std::pair<std::string, GaParams>> variants() {
+  std::vector<std::pair<std::string, GaParams>> out;
+  for (const GaEncoding enc : {GaEncoding::kBinary, GaEncoding::kReal})
+    for (const bool gray : {false, true}) {
+      if (enc == GaEncoding::kReal && gray) continue;
+      for (const GaSelection sel : {GaSelection::kRoulette, GaSelection::kSus, GaSelection::kTournament})
+        for (const GaFitness fit : {GaFitness::kInverse, GaFitness::kWindow}) {
+          if (sel == GaSelection::kTournament && fit == GaFitness::kWindow) continue;
+          GaParams p;
+          p.encoding = enc;
+          p.gray_code = gray;
+          p.selection = sel;
+          p.fitness = fit;
+          const char* sel_name = sel == GaSelection::kRoulette ? "roulette" : sel == GaSelection::kSus ? "sus" : "tournament";
+          out.emplace_back(std::string(enc == GaEncoding::kReal ? "real" : gray ? "binary-gray" : "binary") + " " +
+                               sel_name + (sel == GaSelection::kTournament ? "" : fit == GaFitness::kInverse ? " inverse" : " window"),
+                           p);
+        }
+    }
+  return out;
+}
+}  // namespace
+
 TEST(GeneticAlgorithm, NeverLeavesTheBounds) {
-  GaParams gp;
-  gp.mutation_probability = 0.5;  // many mutations and crossovers: every operator gets exercised
-  gp.crossover_probability = 0.9;
-  const GaOptimizer ga(gp);
-  const double umax = deg2rad(25);
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    // Large errors push the optimum onto the bounds, where a careless operator would step past them.
-    const MpcProblem p = problem(deg2rad(seed % 2 ? 170.0 : -170.0), 0.0, 0.0, 0.0);
-    const GaResult r = ga.solve(p, seed, {{1.0, -1.0, 3.0}});  // an out-of-bounds seed individual
-    ASSERT_EQ(r.u.size(), 3u);
-    for (double u : r.u) {
-      EXPECT_LE(u, umax);
-      EXPECT_GE(u, -umax);
+  for (auto [name, gp] : variants()) {
+    gp.mutation_probability = 0.5;  // many mutations and crossovers: every operator gets exercised
+    gp.crossover_probability = 0.9;
+    const GaOptimizer ga(gp);
+    const double umax = deg2rad(25);
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      // Large errors push the optimum onto the bounds, where a careless operator would step past them.
+      const MpcProblem p = problem(deg2rad(seed % 2 ? 170.0 : -170.0), 0.0, 0.0, 0.0);
+      const GaResult r = ga.solve(p, seed, {{1.0, -1.0, 3.0}});  // an out-of-bounds seed individual
+      ASSERT_EQ(r.u.size(), 3u) << name;
+      for (double u : r.u) {
+        EXPECT_LE(u, umax) << name;
+        EXPECT_GE(u, -umax) << name;
+      }
     }
   }
 }
 
 TEST(GeneticAlgorithm, ImprovesTheCostOverTheGenerations) {
-  const GaOptimizer ga(GaParams{});  // Table 1: population 100, 10 generations, 0.05, 0.1
-  int strictly_better = 0;
-  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
-    const MpcProblem p = problem(deg2rad(20), 0.01, 0.0, deg2rad(-5));
-    const GaResult r = ga.solve(p, seed);
-    ASSERT_EQ(r.best_cost_per_generation.size(), 11u);  // initial population + 10 generations
-    for (std::size_t g = 1; g < r.best_cost_per_generation.size(); ++g)
-      EXPECT_LE(r.best_cost_per_generation[g], r.best_cost_per_generation[g - 1]);  // elitism
-    EXPECT_DOUBLE_EQ(r.cost, cost(p, r.u.data()));
-    if (r.cost < r.best_cost_per_generation.front()) ++strictly_better;
+  for (const auto& [name, gp] : variants()) {  // Table 1: population 100, 10 generations, 0.05, 0.1
+    const GaOptimizer ga(gp);
+    int strictly_better = 0;
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      const MpcProblem p = problem(deg2rad(20), 0.01, 0.0, deg2rad(-5));
+      const GaResult r = ga.solve(p, seed);
+      ASSERT_EQ(r.best_cost_per_generation.size(), 11u) << name;  // initial population + 10 generations
+      EXPECT_EQ(r.evaluations, 1100) << name;                    // what check_ga_budget counts on
+      for (std::size_t g = 1; g < r.best_cost_per_generation.size(); ++g)
+        EXPECT_LE(r.best_cost_per_generation[g], r.best_cost_per_generation[g - 1]) << name;  // elitism
+      EXPECT_DOUBLE_EQ(r.cost, cost(p, r.u.data())) << name;
+      if (r.cost < r.best_cost_per_generation.front()) ++strictly_better;
+    }
+    // Selection, crossover and mutation must find better moves than the random start in most ticks.
+    EXPECT_GE(strictly_better, 80) << name;
   }
-  // Selection, crossover and mutation must find better moves than the random start in most ticks.
-  EXPECT_GE(strictly_better, 80);
 }
 
 TEST(GeneticAlgorithm, IsReproducibleFromItsSeed) {
-  const GaOptimizer ga(GaParams{});
-  const MpcProblem p = problem(0.5, 0.0, 0.0, 0.0);
-  const GaResult a = ga.solve(p, 42), b = ga.solve(p, 42), c = ga.solve(p, 43);
-  EXPECT_EQ(a.u, b.u);
-  EXPECT_NE(a.u, c.u);
+  for (const auto& [name, gp] : variants()) {
+    const GaOptimizer ga(gp);
+    const MpcProblem p = problem(0.5, 0.0, 0.0, 0.0);
+    const GaResult a = ga.solve(p, 42), b = ga.solve(p, 42), c = ga.solve(p, 43);
+    EXPECT_EQ(a.u, b.u) << name;
+    EXPECT_NE(a.u, c.u) << name;
+  }
+}
+
+TEST(GeneticAlgorithm, ASeedIsNeverBeatenByTheAnswer) {
+  // Elitism: the answer costs no more than any individual of the first generation, seeds included
+  // (a binary seed is first rounded to its nearest string).
+  for (const auto& [name, gp] : variants()) {
+    const GaOptimizer ga(gp);
+    ga::GeneCoding coding;
+    coding.bits = gp.bits_per_gene;
+    coding.gray = gp.gray_code;
+    coding.lo = -deg2rad(25);
+    coding.hi = deg2rad(25);
+    Random rng(3);
+    for (int t = 0; t < 50; ++t) {
+      const double u_prev = rng.uniform(-0.4, 0.4);
+      const MpcProblem p = problem(rng.uniform(-0.3, 0.3), rng.uniform(-0.02, 0.02), 0.0, u_prev);
+      const double q = gp.encoding == GaEncoding::kBinary ? coding.decode(coding.encode(u_prev)) : u_prev;
+      const double hold[3] = {q, q, q};
+      const GaResult r = ga.solve(p, static_cast<std::uint64_t>(t), {{u_prev, u_prev, u_prev}});
+      EXPECT_LE(r.cost, cost(p, hold)) << name;
+    }
+  }
 }
 
 TEST(MpcController, SteersTowardsTheReferenceWithTheVehiclesSignConvention) {
@@ -183,4 +243,75 @@ TEST(MpcController, SteersTowardsTheReferenceWithTheVehiclesSignConvention) {
   const MpcOutput out = c.step(in);
   EXPECT_GT(out.delta, deg2rad(5));
   EXPECT_LE(out.delta, deg2rad(25));
+}
+
+namespace {
+// A stretch of ticks like a flight's: a heading reference stepping and the rudder following.
+std::vector<MpcInput> ticks(int count) {
+  std::vector<MpcInput> out;
+  Random rng(8);
+  double psi = 0.2, rudder = 0;
+  for (int k = 0; k < count; ++k) {
+    MpcInput in;
+    in.seq = static_cast<std::uint64_t>(k);
+    in.psi = psi;
+    in.r = rng.uniform(-0.02, 0.02);
+    in.psi_ref = k < count / 2 ? 0.0 : 0.5;
+    in.u_prev = rudder;
+    out.push_back(in);
+    psi += rng.uniform(-0.03, 0.03);
+    rudder = std::clamp(rudder + rng.uniform(-0.05, 0.05), -0.43, 0.43);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(MpcController, ARestartedControllerGivesTheSameAnswersWithTheShippedGa) {
+  // The GA is seeded per tick (Random::mix(seed, seq)) and the shipped first generation uses only
+  // what the tick brings (the rudder in place): a controller started at tick 20, as auv_mpc is
+  // after a restart, answers every tick as the one that ran from tick 0 (bit for bit).
+  const MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  ASSERT_EQ(m.mpc.solver, SolverKind::kGa);
+  const std::vector<MpcInput> in = ticks(60);
+  MpcController first(m.mpc, m.sample_period_s);
+  std::vector<MpcOutput> a;
+  for (const MpcInput& t : in) a.push_back(first.step(t));
+  MpcController restarted(m.mpc, m.sample_period_s);
+  for (std::size_t k = 20; k < in.size(); ++k) {
+    const MpcOutput b = restarted.step(in[k]);
+    EXPECT_EQ(b.delta, a[k].delta) << "tick " << k;
+    EXPECT_EQ(b.sequence, a[k].sequence) << "tick " << k;
+  }
+  // With the previous plan among the seeds the answers depend on history: the same restart changes them.
+  MpcParams warm = m.mpc;
+  warm.ga.warm_start = true;
+  MpcController warm_first(warm, m.sample_period_s), warm_restarted(warm, m.sample_period_s);
+  int differ = 0;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const MpcOutput x = warm_first.step(in[k]);
+    if (k >= 20) differ += x.sequence != warm_restarted.step(in[k]).sequence;
+  }
+  EXPECT_GT(differ, 0);
+}
+
+TEST(MpcController, TheRudderInPlaceSeedKeepsASteadyRudderSteady) {
+  // On the reference, at rest, with the rudder in place at zero, the optimum is to hold it: with
+  // the hold seed the GA answers exactly that (zero is not a 12-bit code over +-25 deg, so the
+  // nearest string, 0.006 deg off, is as close as a binary GA gets); from a random start alone it
+  // does not come near.
+  const MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  MpcParams seeded = m.mpc, random_only = m.mpc;
+  seeded.ga.seed_hold = true;
+  random_only.ga.seed_hold = random_only.ga.seed_zero = random_only.ga.warm_start = false;
+  MpcInput in;
+  in.psi = in.psi_ref = 0.3;
+  double worst_seeded = 0, worst_random = 0;
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    in.seq = k;
+    MpcController a(seeded, m.sample_period_s), b(random_only, m.sample_period_s);
+    worst_seeded = std::max(worst_seeded, std::abs(a.step(in).delta));
+    worst_random = std::max(worst_random, std::abs(b.step(in).delta));
+  }
+  EXPECT_LT(worst_seeded, deg2rad(0.01));
+  EXPECT_GT(worst_random, deg2rad(0.1));
 }

@@ -98,14 +98,35 @@ struct GuidanceParams {
 
 enum class SolverKind { kGa, kQp };
 
+// How an individual (the Hc rudder moves) is written: binary, the paper's "encoded strings" (each
+// move a bits_per_gene-bit code over [-u_max, u_max], optionally Gray-coded, the string their
+// concatenation), or real (each move a double).
+enum class GaEncoding { kBinary, kReal };
+// Parent selection: roulette wheel (RWS) or stochastic universal sampling (SUS), the paper's two,
+// on a fitness made from the cost; or binary tournament on the cost.
+enum class GaSelection { kRoulette, kSus, kTournament };
+// The wheel's fitness from the cost J of Eq. 16: 1 / J (inverse), or worst J of the generation - J
+// (window).
+enum class GaFitness { kInverse, kWindow };
+
+// The defaults are the shipped missions' GA; Table 1 gives population, generations and the two
+// probabilities.
 struct GaParams {
   int population = 100;
   int generations = 10;
-  double mutation_probability = 0.05;
-  double crossover_probability = 0.1;
+  double mutation_probability = 0.05;   // binary: per bit; real: per gene (reset uniformly)
+  double crossover_probability = 0.1;   // per pair: single-point crossover on the string
   int elites = 1;
   std::uint64_t seed = 1;
-  bool warm_start = false;  // seed the population with the previous tick's solution, shifted
+  GaEncoding encoding = GaEncoding::kBinary;
+  int bits_per_gene = 12;
+  bool gray_code = false;
+  GaSelection selection = GaSelection::kRoulette;
+  GaFitness fitness = GaFitness::kInverse;  // roulette and sus only
+  // The first generation: random (the paper), plus any of these individuals.
+  bool seed_hold = true;    // the rudder in place, held over the control horizon
+  bool seed_zero = false;   // the rudder neutral over the control horizon
+  bool warm_start = false;  // the previous tick's plan shifted one tick (history: a restarted MPC differs)
 };
 
 // Offset-free MPC: an estimate of the difference between course over ground and heading (the
