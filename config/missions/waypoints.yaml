@@ -38,12 +38,19 @@ mpc:
   q: 1.0                    # weight on the heading error [1/rad^2]
   r: 0.5                    # weight on the rudder moves [1/rad^2]
   rudder_limit_deg: 25.0
-  ga:
+  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
     population: 100
     generations: 10
-    mutation_probability: 0.05
-    crossover_probability: 0.1
+    mutation_probability: 0.05    # per bit of the string (encoding: real: per gene)
+    crossover_probability: 0.1    # per pair of parents: single-point crossover on the string
     elites: 1               # the best individual survives unchanged
-    seed: 1
-    encoding: real
-    selection: tournament
+    seed: 1                 # each tick draws from its own stream, mixed from this seed and the tick
+    encoding: binary        # binary (the paper's encoded strings) | real (a double per move)
+    bits_per_gene: 12       # a move in [-25, 25] deg in 4096 steps of 0.0122 deg
+    gray_code: true         # the string of a move is the Gray code of its step: one bit between neighbours
+    selection: sus          # sus (stochastic universal sampling) | roulette (the paper's two) | tournament
+    fitness: inverse        # the wheel's share of a string: inverse (1 / J) | window (worst J - J)
+    # The first generation: random strings (the paper), plus what the tick already knows: the rudder
+    # in place held over the control horizon, and neutral. previous_plan: true would add the last
+    # tick's plan shifted, which depends on history (a restarted MPC would answer differently).
+    first_generation: {hold: true, zero: true}

@@ -5,11 +5,6 @@
 
 namespace auv::mpc::ga {
 
-std::uint32_t gray_decode(std::uint32_t g) {
-  for (int shift = 1; shift < 32; shift <<= 1) g ^= g >> shift;
-  return g;
-}
-
 std::uint32_t GeneCoding::encode(double u) const {
   const double x = (std::clamp(u, lo, hi) - lo) / (hi - lo) * static_cast<double>(max_code());
   const auto code = static_cast<std::uint32_t>(std::min(std::lround(x), static_cast<long>(max_code())));
@@ -33,40 +28,48 @@ void single_point_crossover(double* a, double* b, int genes, int cut) {
   for (int k = cut; k < genes; ++k) std::swap(a[k], b[k]);
 }
 
-BernoulliBits::BernoulliBits(double p)
-    : threshold_(static_cast<std::uint32_t>(std::lround(std::clamp(p, 0.0, 1.0) * 65536.0))) {}
-
-std::uint64_t BernoulliBits::word(Random& rng) const {
-  if (threshold_ == 0) return 0;
-  if (threshold_ >= 65536) return ~std::uint64_t{0};
-  // From the least significant set bit of the threshold up: OR for a 1, AND for a 0. Below it the
-  // word would stay 0 (AND of 0), so those draws are skipped.
-  int j = 0;
-  while (!((threshold_ >> j) & 1u)) ++j;
-  std::uint64_t m = 0;
-  for (; j < 16; ++j) m = ((threshold_ >> j) & 1u) ? (m | rng.next()) : (m & rng.next());
-  return m;
-}
-
-std::uint32_t BernoulliBits::take(int n, Random& rng) {
-  if (available_ >= n) {
-    const std::uint32_t out = static_cast<std::uint32_t>(buffer_ & ((std::uint64_t{1} << n) - 1));
-    buffer_ >>= n;
-    available_ -= n;
-    return out;
+BitFlips::BitFlips(double p, int genes, int bits) {
+  const int length = genes * bits;
+  for (int at = 0; at < length; ++at) {
+    gene_.push_back(at / bits);
+    mask_.push_back(std::uint32_t{1} << (bits - 1 - at % bits));
   }
-  // What is left, then the rest from a fresh word.
-  std::uint32_t out = static_cast<std::uint32_t>(buffer_);
-  const int have = available_, rest = n - available_;
-  buffer_ = word(rng);
-  out |= static_cast<std::uint32_t>(buffer_ & ((std::uint64_t{1} << rest) - 1)) << have;
-  buffer_ >>= rest;
-  available_ = 64 - rest;
-  return out;
+  drawn_.resize(length);
+  cdf_.assign(std::max<std::size_t>(static_cast<std::size_t>(length) + 1, 9), 1.0);
+  p = std::clamp(p, 0.0, 1.0);
+  // Binomial probabilities by the recurrence P(k+1) = P(k) (n - k) / (k + 1) p / (1 - p); at p = 1
+  // every bit flips.
+  double pk = std::pow(1.0 - p, length), sum = 0;
+  for (int k = 0; k <= length; ++k) {
+    sum += pk;
+    cdf_[k] = sum;
+    if (p < 1.0) pk *= static_cast<double>(length - k) / (k + 1) * p / (1.0 - p);
+  }
+  if (p >= 1.0) std::fill(cdf_.begin(), cdf_.begin() + length, 0.0);
+  cdf_[length] = 1.0;  // rounding: the count never exceeds the length
 }
 
-void mutate_bits(std::uint32_t* genes, int count, int bits, BernoulliBits& flips, Random& rng) {
-  for (int k = 0; k < count; ++k) genes[k] ^= flips.take(bits, rng);
+void BitFlips::mutate(std::uint32_t* genes, Random& rng) {
+  const double u = rng.uniform();
+  // The count: the first k with u < cdf_[k]. Branch-free over the first eight (a count beyond 7 is
+  // rare at GA mutation rates), then a search (cdf_[length] == 1 > u ends it).
+  const double* const cdf = cdf_.data();
+  int count = (u >= cdf[0]) + (u >= cdf[1]) + (u >= cdf[2]) + (u >= cdf[3]) + (u >= cdf[4]) + (u >= cdf[5]) +
+              (u >= cdf[6]) + (u >= cdf[7]);
+  if (count == 8)
+    while (cdf[count] <= u) ++count;
+  const auto length = static_cast<std::uint32_t>(gene_.size());
+  int* const drawn = drawn_.data();
+  for (int c = 0; c < count; ++c) {
+    int at = static_cast<int>(rng.below(length));
+    for (int d = 0; d < c; ++d)
+      if (drawn[d] == at) {  // distinct positions: draw again on a repeat
+        at = static_cast<int>(rng.below(length));
+        d = -1;
+      }
+    drawn[c] = at;
+    genes[gene_[at]] ^= mask_[at];
+  }
 }
 
 void mutate_real(double* genes, int count, double p, double lo, double hi, Random& rng) {
@@ -83,19 +86,25 @@ void window_fitness(const double* cost, int n, double* fitness) {
   for (int i = 0; i < n; ++i) fitness[i] = worst - cost[i];
 }
 
-void Wheel::build(const double* fitness, int n) {
+void Wheel::build(const double* fitness, int n, bool for_spin) {
   n_ = n;
   cumulative_.resize(n);
   guide_.resize(n);
-  total_ = 0;
-  for (int i = 0; i < n; ++i) cumulative_[i] = (total_ += fitness[i]);
+  double* const cum = cumulative_.data();
+  double total = 0;
+  for (int i = 0; i < n; ++i) cum[i] = (total += fitness[i]);
+  total_ = total;
   // The first individual whose cumulative sum reaches the total: slots after it are empty.
-  last_ = static_cast<int>(std::lower_bound(cumulative_.begin(), cumulative_.end(), total_) - cumulative_.begin());
+  const int last = static_cast<int>(std::lower_bound(cum, cum + n, total) - cum);
+  last_ = last;
+  if (!for_spin) return;
+  const double bucket = total / n;
+  int* const guide = guide_.data();
   int i = 0;
   for (int b = 0; b < n; ++b) {
-    const double x = total_ * b / n;
-    while (i < last_ && cumulative_[i] <= x) ++i;
-    guide_[b] = i;
+    const double x = bucket * b;
+    while (i < last && cum[i] <= x) ++i;
+    guide[b] = i;
   }
 }
 
@@ -116,12 +125,19 @@ void Wheel::universal(int count, Random& rng, int* out) const {
     return;
   }
   const double spacing = total_ / count, start = rng.uniform() * spacing;
-  int i = 0;
-  for (int c = 0; c < count; ++c) {
-    const double pointer = start + spacing * c;
-    while (i < last_ && cumulative_[i] <= pointer) ++i;
-    out[c] = i;
+  // Individual i is hit by the pointers start + spacing c in [cumulative[i-1], cumulative[i]): as
+  // many as the pointers below cumulative[i] minus those below cumulative[i-1].
+  const double* const cum = cumulative_.data();
+  const double per_spacing = count / total_;
+  int filled = 0;
+  for (int i = 0; i < last_ && filled < count; ++i) {
+    const double above = (cum[i] - start) * per_spacing;  // pointers below cum[i]: ceil(above), at least 0
+    int below = static_cast<int>(above);
+    below += below < above;
+    below = std::clamp(below, filled, count);
+    for (; filled < below; ++filled) out[filled] = i;
   }
+  for (; filled < count; ++filled) out[filled] = last_;
   for (int c = count - 1; c > 0; --c)  // Fisher-Yates
     std::swap(out[c], out[rng.below(static_cast<std::uint32_t>(c + 1))]);
 }

@@ -13,7 +13,14 @@ namespace auv::mpc::ga {
 
 // Reflected binary Gray code: neighbouring codes differ in one bit.
 inline std::uint32_t gray_encode(std::uint32_t b) { return b ^ (b >> 1); }
-std::uint32_t gray_decode(std::uint32_t g);
+inline std::uint32_t gray_decode(std::uint32_t g) {  // bit i of the code: XOR of bits >= i of g
+  g ^= g >> 16;
+  g ^= g >> 8;
+  g ^= g >> 4;
+  g ^= g >> 2;
+  g ^= g >> 1;
+  return g;
+}
 
 // A move u in [lo, hi] as a bits-bit string: code 0 is lo, code 2^bits - 1 is hi, evenly spaced in
 // between (resolution (hi - lo) / (2^bits - 1)); with gray, the string is the Gray code of the code.
@@ -39,26 +46,24 @@ void single_point_crossover(std::uint32_t* a, std::uint32_t* b, int genes, int b
 // The same on real genes: genes at index >= cut (1 <= cut < genes) are swapped.
 void single_point_crossover(double* a, double* b, int genes, int cut);
 
-// Bernoulli(p) bits, 64 at a time, from the binary expansion of p rounded to a multiple of 2^-16
-// (p = 0.05 becomes 3277/65536 = 0.0500031): a word is built from the least significant bit of p's
-// expansion up, OR-ing in a fresh random word for a 1 and AND-ing for a 0, so each of its bits is 1
-// with exactly that probability, independently, at 16 draws per 64 bits instead of 64.
-class BernoulliBits {
+// The bit-flip mutation of a string of `genes` genes of `bits` bits (gene 0 first, most
+// significant bit first), each bit flipped independently with probability p: drawn as the number
+// of flips, binomial (length, p), by inverting its cumulative distribution with one uniform draw,
+// then that many distinct positions, uniform. The same distribution as one Bernoulli draw per bit,
+// at about 1 + length p draws instead of length.
+class BitFlips {
  public:
-  explicit BernoulliBits(double p);
-  // The next n (1..32) bits of the stream, as the low bits of the result.
-  std::uint32_t take(int n, Random& rng);
-  double probability() const { return static_cast<double>(threshold_) / 65536.0; }
+  BitFlips(double p, int genes, int bits);
+  void mutate(std::uint32_t* genes, Random& rng);
+  int length() const { return static_cast<int>(gene_.size()); }
 
  private:
-  std::uint64_t word(Random& rng) const;
-  std::uint32_t threshold_;  // p * 2^16, rounded
-  std::uint64_t buffer_ = 0;
-  int available_ = 0;
+  std::vector<double> cdf_;         // cdf_[k] = P(flips <= k), 1 beyond the length (at least 9 entries)
+  std::vector<int> gene_;           // position -> gene
+  std::vector<std::uint32_t> mask_;  // position -> the bit within the gene
+  std::vector<int> drawn_;          // scratch: the positions of one mutation
 };
 
-// Bit-flip mutation: every bit of every gene flipped with the stream's probability.
-void mutate_bits(std::uint32_t* genes, int count, int bits, BernoulliBits& flips, Random& rng);
 // Uniform-reset mutation of real genes: each replaced, with probability p, by a value uniform in [lo, hi].
 void mutate_real(double* genes, int count, double p, double lo, double hi, Random& rng);
 
@@ -74,8 +79,9 @@ void window_fitness(const double* cost, int n, double* fitness);
 // width fitness_i (>= 0). A wheel whose fitnesses are all 0 selects uniformly.
 class Wheel {
  public:
-  // No allocation after the first build for a given n.
-  void build(const double* fitness, int n);
+  // No allocation after the first build for a given n. for_spin: also the guide table of spin()
+  // (universal() needs only the cumulative sums).
+  void build(const double* fitness, int n, bool for_spin = true);
   // Roulette-wheel selection (RWS): one independent draw, individual i with probability
   // fitness_i / sum. O(1) expected: a guide table points into the cumulative sums.
   int spin(Random& rng) const;

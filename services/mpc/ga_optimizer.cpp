@@ -25,16 +25,21 @@ struct RealCodec {
 struct BinaryCodec {
   using Gene = std::uint32_t;
   ga::GeneCoding coding;
-  ga::BernoulliBits flips;
+  ga::BitFlips flips;
+
+  double step = coding.step();
 
   Gene random(Random& rng) const { return static_cast<Gene>(rng.next() >> (64 - coding.bits)); }
   Gene from_value(double u) const { return coding.encode(u); }
-  double value(Gene g) const { return coding.decode(g); }
+  double value(Gene g) const {  // coding.decode(g), with the step computed once
+    const std::uint32_t code = coding.gray ? ga::gray_decode(g) : g;
+    return code == coding.max_code() ? coding.hi : coding.lo + step * static_cast<double>(code);
+  }
   int string_length(int genes) const { return genes * coding.bits; }
   void crossover(Gene* a, Gene* b, int genes, int cut) const {
     ga::single_point_crossover(a, b, genes, coding.bits, cut);
   }
-  void mutate(Gene* c, int genes, Random& rng) { ga::mutate_bits(c, genes, coding.bits, flips, rng); }
+  void mutate(Gene* c, int /*genes*/, Random& rng) { flips.mutate(c, rng); }
 };
 
 template <typename Codec>
@@ -80,7 +85,7 @@ GaResult run(const GaParams& p, Codec codec, const MpcProblem& prob, std::uint64
     if (p.selection != GaSelection::kTournament) {
       if (p.fitness == GaFitness::kInverse) ga::inverse_fitness(cost.data(), n, fitness.data());
       else ga::window_fitness(cost.data(), n, fitness.data());
-      wheel.build(fitness.data(), n);
+      wheel.build(fitness.data(), n, p.selection == GaSelection::kRoulette);
       if (p.selection == GaSelection::kRoulette)
         for (int& parent : parents) parent = wheel.spin(rng);
       else
@@ -126,7 +131,7 @@ GaResult GaOptimizer::solve(const MpcProblem& prob, std::uint64_t seed,
   coding.gray = p_.gray_code;
   coding.lo = lo;
   coding.hi = hi;
-  return run(p_, BinaryCodec{coding, ga::BernoulliBits(p_.mutation_probability)}, prob, seed, initial);
+  return run(p_, BinaryCodec{coding, ga::BitFlips(p_.mutation_probability, prob.hc, coding.bits)}, prob, seed, initial);
 }
 
 }  // namespace auv::mpc

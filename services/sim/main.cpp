@@ -9,7 +9,9 @@
 #include <vector>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
+#include "auv/common/angles.hpp"
 #include "auv/common/cli.hpp"
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
@@ -26,7 +28,7 @@ auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_sim";
   p.summary = "fly a mission in one process with the same cores as the distributed system, no DDS";
-  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | --sweep current=0,0.5,1] [--quiet]";
+  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | current=0,0.5,1 | direction=0..315/45] [--quiet]";
   p.description =
       "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
       "Writes DIR/log.csv (one row per tick), DIR/timing.csv and DIR/metrics.json, as auv_recorder\n"
@@ -34,6 +36,10 @@ auv::ProgramInfo program_info() {
       "--sweep flies the mission once per value, each into DIR/<key>-<value>/, and prints a table:\n"
       "  seed=A..B or seed=A,B,C     GA seeds (mpc.ga.seed)\n"
       "  current=V1,V2,...           current speeds [m/s] (direction as in the mission)\n"
+      "  direction=A..B/S or A,B,... current directions [deg, towards, clockwise from north: 90 = +y],\n"
+      "                              the speed as in the mission; ends with the mean over the\n"
+      "                              directions and the worst one\n"
+      "A..B is every integer from A to B; A..B/S every S-th.\n"
       "The last line on stderr says how the mission ended (metrics.json outcome) and why.\n"
       "Exit codes: 0 goal reached (a sweep: every run), 3 tick limit (flown to the end, goal not\n"
       "reached), 4 aborted, 1 failure, 2 bad command line or configuration.";
@@ -44,7 +50,7 @@ auv::ProgramInfo program_info() {
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
-               {"sweep", "KEY=VALUES", "fly once per value of seed or current and print a table"},
+               {"sweep", "KEY=VALUES", "fly once per value of seed, current or direction and print a table"},
                {"quiet", "", "no progress line"}};
   return p;
 }
@@ -91,16 +97,24 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
   return f;
 }
 
-// "1..10" (integers) or "0,0.5,1".
+// "1..10" (integers), "0..315/45" (every 45th) or "0,0.5,1".
 std::vector<double> parse_values(const auv::CommandLine& cli, const std::string& text) {
   std::vector<double> v;
   const auto dots = text.find("..");
   char* end = nullptr;
   if (dots != std::string::npos) {
-    const long a = std::strtol(text.substr(0, dots).c_str(), &end, 10);
-    const long b = std::strtol(text.substr(dots + 2).c_str(), &end, 10);
-    if (b < a || b - a > 10000) cli.usage_error("bad range '" + text + "'");
-    for (long i = a; i <= b; ++i) v.push_back(static_cast<double>(i));
+    const auto slash = text.find('/', dots);
+    const std::string first = text.substr(0, dots);
+    const std::string last = text.substr(dots + 2, slash == std::string::npos ? std::string::npos : slash - dots - 2);
+    const std::string step = slash == std::string::npos ? "1" : text.substr(slash + 1);
+    long n[3];
+    const std::string* parts[3] = {&first, &last, &step};
+    for (int k = 0; k < 3; ++k) {
+      n[k] = std::strtol(parts[k]->c_str(), &end, 10);
+      if (parts[k]->empty() || *end != '\0') cli.usage_error("bad range '" + text + "'");
+    }
+    if (n[0] < 0 || n[1] < n[0] || n[2] < 1 || (n[1] - n[0]) / n[2] > 10000) cli.usage_error("bad range '" + text + "'");
+    for (long i = n[0]; i <= n[1]; i += n[2]) v.push_back(static_cast<double>(i));
     return v;
   }
   std::size_t pos = 0;
@@ -151,20 +165,29 @@ int main(int argc, char** argv) {
     }
     const auto eq = sweep->find('=');
     const std::string key = sweep->substr(0, eq);
-    if (eq == std::string::npos || (key != "seed" && key != "current"))
-      cli.usage_error("--sweep expects seed=VALUES or current=VALUES, got '" + *sweep + "'");
+    if (eq == std::string::npos || (key != "seed" && key != "current" && key != "direction"))
+      cli.usage_error("--sweep expects seed=VALUES, current=VALUES or direction=VALUES, got '" + *sweep + "'");
     const std::vector<double> values = parse_values(cli, sweep->substr(eq + 1));
+    if (key == "direction")
+      for (double v : values)
+        if (v >= 360) cli.usage_error("a direction is 0..359 deg, got " + std::to_string(v));
     std::printf("| %s | ticks | outcome | cross-track MSE [m^2] | rudder std [deg] | waypoints | offset final [m] | GA/QP p50 | GA/QP p99 |\n"
-                "|---|---|---|---|---|---|---|---|---|\n", key == "seed" ? "seed" : "current [m/s]");
+                "|---|---|---|---|---|---|---|---|---|\n",
+                key == "seed" ? "seed" : key == "current" ? "current [m/s]" : "current towards [deg]");
     auv::recorder::Outcome worst = auv::recorder::Outcome::kGoalReached;
+    double mse_sum = 0, std_sum = 0, worst_mse = -1, worst_std = -1;
+    std::string worst_mse_at, worst_std_at;
     for (double v : values) {
       auv::MissionConfig m = mission;
       char label[64];
       if (key == "seed") {
         m.mpc.ga.seed = static_cast<std::uint64_t>(v);
         std::snprintf(label, sizeof label, "%llu", static_cast<unsigned long long>(m.mpc.ga.seed));
-      } else {
+      } else if (key == "current") {
         m.plant.current.speed_mps = v;
+        std::snprintf(label, sizeof label, "%g", v);
+      } else {
+        m.plant.current.direction_rad = auv::deg2rad(v);
         std::snprintf(label, sizeof label, "%g", v);
       }
       const std::string dir = out + "/" + key + "-" + label;
@@ -177,7 +200,16 @@ int main(int argc, char** argv) {
                   r.rudder_std_deg, r.waypoints_reached, r.waypoints_total, r.offset_final_m, r.ratio_p50,
                   r.ratio_p99);
       std::fflush(stdout);
+      mse_sum += r.cross_track_mse_m2;
+      std_sum += r.rudder_std_deg;
+      if (r.cross_track_mse_m2 > worst_mse) worst_mse = r.cross_track_mse_m2, worst_mse_at = label;
+      if (r.rudder_std_deg > worst_std) worst_std = r.rudder_std_deg, worst_std_at = label;
     }
+    if (key == "direction")
+      std::printf("\nOver the %zu directions (%g m/s): cross-track MSE mean %.1f m^2, worst %.1f m^2 (towards %s deg); "
+                  "rudder std mean %.2f deg, worst %.2f deg (towards %s deg)\n",
+                  values.size(), mission.plant.current.speed_mps, mse_sum / static_cast<double>(values.size()), worst_mse,
+                  worst_mse_at.c_str(), std_sum / static_cast<double>(values.size()), worst_std, worst_std_at.c_str());
     std::fprintf(stderr, "auv_sim: %s: sweep of %zu runs, worst outcome %s\n", mission.name.c_str(), values.size(),
                  auv::recorder::to_string(worst));
     return auv::recorder::exit_code(worst);

@@ -24,10 +24,10 @@ class GaVariant {
   explicit GaVariant(const std::string& ga) {
     std::ifstream in(kRepo + "/config/missions/cable_tracking.yaml");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto at = text.find("\n  ga:\n");
+    const auto at = text.find("\n  ga:");
     EXPECT_NE(at, std::string::npos) << "test setup: no mpc.ga section in the mission";
     // The section ends at the first line that is not indented below it (or at the end).
-    std::size_t end = at + 7;
+    std::size_t end = text.find('\n', at + 1) + 1;
     while (end < text.size() && text.compare(end, 4, "    ") == 0) end = std::min(text.find('\n', end), text.size()) + 1;
     text = text.substr(0, at) + "\n  ga:\n" + ga + (end < text.size() ? text.substr(end) : "");
     text = std::regex_replace(text, std::regex("\\.\\./(vehicles|models)/"), kRepo + "/config/$1/");

@@ -1,5 +1,5 @@
 // The GA's operators one by one: Gray code, the binary coding of a move, single-point crossover,
-// the Bernoulli bit stream and the two mutations, the fitnesses, and the three selections.
+// the two mutations, the fitnesses, and the three selections.
 //
 // Statistical tests draw enough samples that a correct operator fails with negligible probability:
 // a count of D independent draws with probability p is binomial, mean D p, standard deviation
@@ -110,68 +110,64 @@ TEST(SinglePointCrossover, SwapsRealGenesFromTheCut) {
   }
 }
 
-TEST(BernoulliBits, EachBitIsOneWithTheMutationProbabilityIndependently) {
-  BernoulliBits flips(0.05);
-  EXPECT_DOUBLE_EQ(flips.probability(), 3277.0 / 65536.0);
+TEST(BitFlips, EachBitFlipsWithTheMutationProbabilityIndependently) {
+  // Per position: flipped in a binomial number of the mutations. Pairs: two given positions flip
+  // together with probability p^2 (independence), for the pairs within a gene and across genes.
+  // And the whole string is left unchanged with probability (1 - p)^36.
+  const int genes = 3, bits = 12, length = genes * bits, rounds = 400000;
+  const double p = 0.05;
+  BitFlips flips(p, genes, bits);
+  EXPECT_EQ(flips.length(), length);
   Random rng(17);
-  // 2^23 bits in takes of 12 (a gene), crossing word boundaries: ones, and pairs of adjacent ones
-  // within a take (independence: probability p^2).
-  const int takes = 699051;  // 12 * takes ~ 2^23
-  double ones = 0, pairs = 0;
-  for (int t = 0; t < takes; ++t) {
-    const std::uint32_t w = flips.take(12, rng);
-    ones += static_cast<double>(std::bitset<12>(w).count());
-    pairs += static_cast<double>(std::bitset<11>(w & (w >> 1)).count());
-  }
-  const double p = flips.probability(), bits = 12.0 * takes;
-  EXPECT_NEAR(ones, bits * p, five_sigma(bits, p));
-  // Adjacent pairs overlap, so the count is not binomial; its variance is below 3x the binomial
-  // one for p this small (each pair is correlated with two neighbours): bound 5 sqrt(3) sigma.
-  EXPECT_NEAR(pairs, 11.0 * takes * p * p, std::sqrt(3.0) * five_sigma(11.0 * takes, p * p));
-}
-
-TEST(BernoulliBits, TakesAreTheStreamInOrder) {
-  // The same stream read 12 bits at a time and 32 at a time gives the same bits.
-  Random r1(9), r2(9);
-  BernoulliBits f1(0.3), f2(0.3);
-  std::vector<int> s1, s2;
-  for (int t = 0; t < 64; ++t) {
-    const std::uint32_t w = f1.take(12, r1);
-    for (int b = 0; b < 12; ++b) s1.push_back((w >> b) & 1);
-  }
-  for (int t = 0; t < 24; ++t) {
-    const std::uint32_t w = f2.take(32, r2);
-    for (int b = 0; b < 32; ++b) s2.push_back((w >> b) & 1);
-  }
-  EXPECT_EQ(s1, s2);
-}
-
-TEST(BernoulliBits, ProbabilitiesZeroAndOneAreExact) {
-  Random rng(1);
-  BernoulliBits never(0.0), always(1.0);
-  for (int t = 0; t < 1000; ++t) {
-    EXPECT_EQ(never.take(12, rng), 0u);
-    EXPECT_EQ(always.take(12, rng), 4095u);
-  }
-}
-
-TEST(Mutation, BitFlipsStayInsideTheGeneAndHappenAtTheRate) {
-  Random rng(23);
-  BernoulliBits flips(0.05);
-  const int genes = 3, bits = 12, rounds = 100000;
-  std::uint32_t g[genes] = {0, 4095, 2048};
-  double changed = 0;
+  std::vector<double> per_bit(length, 0);
+  double both_in_gene = 0, both_across = 0, untouched = 0;
   for (int t = 0; t < rounds; ++t) {
-    std::uint32_t before[genes];
-    std::copy(g, g + genes, before);
-    mutate_bits(g, genes, bits, flips, rng);
-    for (int k = 0; k < genes; ++k) {
-      ASSERT_LE(g[k], 4095u);  // every string of 12 bits decodes inside the bounds
-      changed += static_cast<double>(std::bitset<12>(g[k] ^ before[k]).count());
-    }
+    std::uint32_t g[genes] = {0, 0, 0};
+    flips.mutate(g, rng);
+    const std::vector<int> s = string_bits(g, genes, bits);
+    for (int i = 0; i < length; ++i) per_bit[i] += s[i];
+    both_in_gene += s[3] && s[4];
+    both_across += s[5] && s[30];
+    untouched += g[0] == 0 && g[1] == 0 && g[2] == 0;
+    for (int k = 0; k < genes; ++k) ASSERT_LE(g[k], 4095u);  // no flip beyond a gene's bits
   }
-  const double p = flips.probability(), n = static_cast<double>(rounds) * genes * bits;
-  EXPECT_NEAR(changed, n * p, five_sigma(n, p));
+  for (int i = 0; i < length; ++i) EXPECT_NEAR(per_bit[i], rounds * p, five_sigma(rounds, p)) << "bit " << i;
+  EXPECT_NEAR(both_in_gene, rounds * p * p, five_sigma(rounds, p * p));
+  EXPECT_NEAR(both_across, rounds * p * p, five_sigma(rounds, p * p));
+  const double q = std::pow(1 - p, length);
+  EXPECT_NEAR(untouched, rounds * q, five_sigma(rounds, q));
+}
+
+TEST(BitFlips, ProbabilitiesZeroAndOneAreExact) {
+  Random rng(1);
+  BitFlips never(0.0, 3, 12), always(1.0, 3, 12);
+  for (int t = 0; t < 1000; ++t) {
+    std::uint32_t a[3] = {5, 6, 7}, b[3] = {0, 4095, 1};
+    never.mutate(a, rng);
+    always.mutate(b, rng);
+    EXPECT_EQ(a[0], 5u);
+    EXPECT_EQ(a[1], 6u);
+    EXPECT_EQ(a[2], 7u);
+    EXPECT_EQ(b[0], 4095u);  // every bit flipped
+    EXPECT_EQ(b[1], 0u);
+    EXPECT_EQ(b[2], 4094u);
+  }
+}
+
+TEST(BitFlips, ManyFlipsStayDistinct) {
+  // At p = 0.5 on 24 bits the count is often beyond the branch-free eight, and repeats among the
+  // drawn positions are common: the per-bit rate must still be exactly p.
+  const int rounds = 200000;
+  BitFlips flips(0.5, 2, 12);
+  Random rng(19);
+  std::vector<double> per_bit(24, 0);
+  for (int t = 0; t < rounds; ++t) {
+    std::uint32_t g[2] = {0, 0};
+    flips.mutate(g, rng);
+    const std::vector<int> s = string_bits(g, 2, 12);
+    for (int i = 0; i < 24; ++i) per_bit[i] += s[i];
+  }
+  for (int i = 0; i < 24; ++i) EXPECT_NEAR(per_bit[i], rounds * 0.5, five_sigma(rounds, 0.5)) << "bit " << i;
 }
 
 TEST(Mutation, UniformResetStaysInTheBoundsAtTheRate) {

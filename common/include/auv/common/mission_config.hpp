@@ -120,12 +120,12 @@ struct GaParams {
   std::uint64_t seed = 1;
   GaEncoding encoding = GaEncoding::kBinary;
   int bits_per_gene = 12;
-  bool gray_code = false;
-  GaSelection selection = GaSelection::kRoulette;
+  bool gray_code = true;
+  GaSelection selection = GaSelection::kSus;
   GaFitness fitness = GaFitness::kInverse;  // roulette and sus only
   // The first generation: random (the paper), plus any of these individuals.
   bool seed_hold = true;    // the rudder in place, held over the control horizon
-  bool seed_zero = false;   // the rudder neutral over the control horizon
+  bool seed_zero = true;    // the rudder neutral over the control horizon
   bool warm_start = false;  // the previous tick's plan shifted one tick (history: a restarted MPC differs)
 };
 
