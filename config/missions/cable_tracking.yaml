@@ -4,6 +4,10 @@
 # after 40 samples a 10 m bias makes it follow the cable at a 10 m offset instead of intercepting.
 # With equal speeds pure pursuit closes the last metres slowly: the paper's 300 samples leave the
 # vehicle well off the offset line (see cable_tracking_paper.yaml); this run is long enough to converge.
+# The paper's own numbers disagree here: it says the vehicle "charts out a pursuit course for the
+# first 150 m" before the bias, but the bias comes after 40 samples, 20 s, which is 30 m at 1.5 m/s
+# (150 m would be 200 samples); we follow the 40 samples. Nor does it give the initial heading:
+# psi_deg 0 below (east, parallel to the cable) is our assumption.
 mission:
   name: cable_tracking
   sample_period_s: 0.5      # T: 2 Hz

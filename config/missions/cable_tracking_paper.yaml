@@ -1,6 +1,8 @@
 # Cable tracking exactly as the paper ran it: 300 samples (paper section 4, Figs 8-10).
 # With equal speeds pure pursuit converges slowly, so after 300 samples the vehicle is still closing
 # on the 10 m offset line; cable_tracking.yaml runs the same mission long enough to converge.
+# The bias comes after 40 samples (30 m at 1.5 m/s), although the paper's text says after the
+# "first 150 m"; the initial heading (psi_deg 0, parallel to the cable) is our assumption.
 mission:
   name: cable_tracking_paper
   sample_period_s: 0.5      # T: 2 Hz

@@ -1,4 +1,7 @@
-# Identified 2-state yaw model of paper Eq. 19 for the NPS AUV at 1.5 m/s:
+# The 2-state yaw model of paper Eq. 19 for the NPS AUV at 1.5 m/s, in the form of Eq. 19 but NOT
+# identified: it is a Nomoto reduction of the vehicle's own equations, computed, not fitted to data
+# (the paper identifies its model from the simulated vehicle; an identified model of ours is
+# nps_auv_u1_5_identified.yaml, made by auv_identify):
 #   [psi r]' = [a b; c d] [psi r] + [e f]' u      (u: steering command [rad], psi [rad], r [rad/s])
 # How it was derived (vehicle-models.md section 2b; tests/unit/mpc_test.cpp recomputes it from
 # config/vehicles/nps_auv.yaml): drop roll (p, phi) from Eq. 17, keep the sway-yaw pair

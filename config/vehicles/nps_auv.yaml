@@ -49,9 +49,13 @@ prime:
   kdr: 0.0
 
 # Steering actuators. The paper steers yaw with the upper and lower bow canards only, driven by one
-# command. The NPS set has no canard derivatives, so (our assumption) the published rudder derivatives
-# above are the effect of the pair at equal deflection, each surface giving half.
+# command. The NPS set has no canard derivatives: ydr and ndr above are those of its STERN rudder.
+# Their ratio places the side force aft: ndr / ydr * L = -0.013 / 0.027 * 5.3 m = -2.55 m, behind
+# the origin (a bow canard would sit forward, and its yaw moment per side force would have the
+# opposite sign). So this vehicle steers like the paper's only in that one command drives a pair of
+# surfaces (our assumption: the published derivatives are the pair's at equal deflection, each
+# surface giving half); where it is named "canard" in this project, read "the steering pair, stern".
 steering:
-  surfaces: 2                   # upper and lower bow canard, one command
+  surfaces: 2                   # upper and lower stern rudder (the paper: bow canards), one command
   limit_deg: 25                 # travel each side (paper: +/-25 deg; MSS uses 20 deg)
   rate_limit_deg_per_s: 20      # slew rate: our assumption, not published for this vehicle

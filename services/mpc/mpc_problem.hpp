@@ -1,7 +1,9 @@
 // The MPC problem of paper Eq. 16, shared by every solver so that their costs are comparable:
 //   J(U) = sum_{i=1..Hp} Q e(k+i)^2 + sum_{j=0..Hc-1} R (u_j - u_{j-1})^2,   |u_j| <= u_max,
 // with u_{-1} the rudder in place now, u held at u_{Hc-1} after the control horizon, and
-// e = psi_predicted - psi_ref. The heading is first brought to the branch nearest the reference,
+// e = psi_predicted - psi_ref. The moves are du(k) ... du(k+Hc-1), the first one from the rudder in
+// place: an interpretation of Eq. 16, which writes sum_{j=1..Hc} du(k+j) (read literally, the first
+// move du(k) would cost nothing and du(k+Hc) would lie beyond the control horizon). The heading is first brought to the branch nearest the reference,
 // so the error is wrapped to (-pi, pi] and the prediction stays linear in U.
 #pragma once
 

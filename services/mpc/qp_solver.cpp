@@ -42,7 +42,9 @@ QuadraticForm quadratic_form(const MpcProblem& p) {
 
 QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double lo, double hi) {
   const int n = static_cast<int>(g.size());
-  // state: 0 free, -1 at lo, +1 at hi. Start from the feasible point nearest the unconstrained one.
+  // state: 0 free, -1 at lo, +1 at hi. Start with every variable free at the point of the box
+  // nearest 0 (0 itself for the rudder's symmetric box): feasible, which is all a primal active-set
+  // method needs; the first iteration then steps towards the unconstrained optimum.
   std::vector<int> state(n, 0);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n).cwiseMax(lo).cwiseMin(hi);
   QpResult res;
