@@ -1,7 +1,9 @@
 // Google Benchmark of the algorithm cores (no DDS): one MPC step with the GA at the paper's Table 1
-// settings (cold, and with warm start), one MPC step with the exact QP, one plant step, one guidance
-// step; and, beside each, the floor it is judged against: the GA's cost evaluations alone, the
-// unconstrained solve of the same quadratic, the cost of reading the clock.
+// settings (the shipped GA of the mission file, without and with the previous plan among its seeds,
+// and the real-coded tournament GA it replaced, as a baseline of the same run), one MPC step with
+// the exact QP, one plant step, one guidance step; and, beside each, the floor it is judged against:
+// the GA's cost evaluations alone, the unconstrained solve of the same quadratic, the cost of
+// reading the clock.
 //
 // The inputs are not made up: the fixture flies the default mission (cable_tracking, 1000 ticks)
 // once with the same cores, as auv_sim does, and every benchmark replays that mission's ticks in
@@ -140,6 +142,7 @@ void run_mpc_steps(benchmark::State& state, const auv::MpcParams& params) {
   state.counters["generations"] = params.ga.generations;
 }
 
+// The shipped GA (mission file), as auv_mpc runs it by default: no history among its seeds.
 void BM_MpcStepGa(benchmark::State& state) {
   auv::MpcParams p = flight().mission.mpc;
   p.solver = auv::SolverKind::kGa;
@@ -147,6 +150,17 @@ void BM_MpcStepGa(benchmark::State& state) {
   run_mpc_steps(state, p);
 }
 BENCHMARK(BM_MpcStepGa);
+
+// The GA before issue 12 (real-coded, binary tournament, random first generation), same ticks.
+void BM_MpcStepGaRealTournament(benchmark::State& state) {
+  auv::MpcParams p = flight().mission.mpc;
+  p.solver = auv::SolverKind::kGa;
+  p.ga.encoding = auv::GaEncoding::kReal;
+  p.ga.selection = auv::GaSelection::kTournament;
+  p.ga.seed_hold = p.ga.seed_zero = p.ga.warm_start = false;
+  run_mpc_steps(state, p);
+}
+BENCHMARK(BM_MpcStepGaRealTournament);
 
 void BM_MpcStepGaWarm(benchmark::State& state) {
   auv::MpcParams p = flight().mission.mpc;
@@ -163,7 +177,7 @@ void BM_MpcStepQp(benchmark::State& state) {
 }
 BENCHMARK(BM_MpcStepQp);
 
-// The GA alone (no problem building, no QP yardstick), cold start.
+// The shipped GA alone (no problem building, no QP yardstick, no seeds: a random first generation).
 void BM_GaSolve(benchmark::State& state) {
   const Flight& f = flight();
   const auv::MpcParams& p = f.mission.mpc;
@@ -283,8 +297,9 @@ void BM_ClockRead(benchmark::State& state) {
 }
 BENCHMARK(BM_ClockRead);
 
-// How good the answers are, cold and warm (not a speed): the GA's cost over the exact optimum,
-// p50 over the mission's ticks (the warm chain along the same ticks). Reported as counters.
+// How good the answers are (not a speed): the GA's cost over the exact optimum, p50 and p99 over the
+// mission's ticks, for the shipped GA ("cold": no history) and with the previous plan added to its
+// seeds ("warm", the chain along the same ticks). Reported as counters.
 void BM_GaQuality(benchmark::State& state) {
   const Flight& f = flight();
   std::vector<double> ratio[2];

@@ -90,6 +90,7 @@ void Wheel::build(const double* fitness, int n, bool for_spin) {
   n_ = n;
   cumulative_.resize(n);
   guide_.resize(n);
+  below_.resize(n);
   double* const cum = cumulative_.data();
   double total = 0;
   for (int i = 0; i < n; ++i) cum[i] = (total += fitness[i]);
@@ -127,17 +128,21 @@ void Wheel::universal(int count, Random& rng, int* out) const {
   const double spacing = total_ / count, start = rng.uniform() * spacing;
   // Individual i is hit by the pointers start + spacing c in [cumulative[i-1], cumulative[i]): as
   // many as the pointers below cumulative[i] minus those below cumulative[i-1].
+  // First every individual's count of pointers below its slot's end (independent of each other, so
+  // the loop has no chain from one individual to the next), then the list.
   const double* const cum = cumulative_.data();
   const double per_spacing = count / total_;
-  int filled = 0;
-  for (int i = 0; i < last_ && filled < count; ++i) {
-    const double above = (cum[i] - start) * per_spacing;  // pointers below cum[i]: ceil(above), at least 0
-    int below = static_cast<int>(above);
-    below += below < above;
-    below = std::clamp(below, filled, count);
-    for (; filled < below; ++filled) out[filled] = i;
+  const int last = last_;
+  int* const below = below_.data();
+  for (int i = 0; i < last; ++i) {
+    const double above = (cum[i] - start) * per_spacing;  // pointers below cum[i]: ceil(above)
+    const int k = static_cast<int>(above);
+    below[i] = std::min(k + (k < above), count);
   }
-  for (; filled < count; ++filled) out[filled] = last_;
+  int filled = 0;
+  for (int i = 0; i < last; ++i)
+    for (; filled < below[i]; ++filled) out[filled] = i;
+  for (; filled < count; ++filled) out[filled] = last;
   for (int c = count - 1; c > 0; --c)  // Fisher-Yates
     std::swap(out[c], out[rng.below(static_cast<std::uint32_t>(c + 1))]);
 }

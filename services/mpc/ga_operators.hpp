@@ -95,6 +95,7 @@ class Wheel {
   double total_ = 0;
   std::vector<double> cumulative_;
   std::vector<int> guide_;  // guide_[b]: the first individual whose slot reaches b * total / n
+  mutable std::vector<int> below_;  // scratch of universal(): pointers below each slot's end
 };
 
 // Binary tournament: two individuals drawn with replacement, the lower cost wins (a tie: the first).

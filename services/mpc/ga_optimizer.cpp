@@ -43,7 +43,7 @@ struct BinaryCodec {
 };
 
 template <typename Codec>
-GaResult run(const GaParams& p, Codec codec, const MpcProblem& prob, std::uint64_t seed,
+GaResult run(const GaParams& p, Codec& codec, const MpcProblem& prob, std::uint64_t seed,
              const std::vector<std::vector<double>>& initial) {
   using Gene = typename Codec::Gene;
   Random rng(seed);
@@ -125,13 +125,17 @@ GaResult run(const GaParams& p, Codec codec, const MpcProblem& prob, std::uint64
 GaResult GaOptimizer::solve(const MpcProblem& prob, std::uint64_t seed,
                             const std::vector<std::vector<double>>& initial) const {
   const double lo = -prob.u_max, hi = prob.u_max;
-  if (p_.encoding == GaEncoding::kReal) return run(p_, RealCodec{lo, hi, p_.mutation_probability}, prob, seed, initial);
+  if (p_.encoding == GaEncoding::kReal) {
+    RealCodec codec{lo, hi, p_.mutation_probability};
+    return run(p_, codec, prob, seed, initial);
+  }
   ga::GeneCoding coding;
   coding.bits = p_.bits_per_gene;
   coding.gray = p_.gray_code;
   coding.lo = lo;
   coding.hi = hi;
-  return run(p_, BinaryCodec{coding, ga::BitFlips(p_.mutation_probability, prob.hc, coding.bits)}, prob, seed, initial);
+  BinaryCodec codec{coding, ga::BitFlips(p_.mutation_probability, prob.hc, coding.bits)};
+  return run(p_, codec, prob, seed, initial);
 }
 
 }  // namespace auv::mpc
