@@ -57,6 +57,7 @@ GA_ROWS = [
     ("GA: binary 12 bits, roulette on worst J − J, random start", [ga_block(gray=False, selection="roulette",
                                                                             fitness="window", first=())]),
     ("GA: binary 12 bits, Gray, roulette on 1/J, seeds hold + zero", [ga_block(selection="roulette")]),
+    ("GA: binary 12 bits, no Gray code, SUS on 1/J, seeds hold + zero", [ga_block(gray=False)]),
     ("GA: binary 12 bits, Gray, SUS on 1/J, seed hold only", [ga_block(first=("hold",))]),
     ("GA: shipped + previous plan shifted (warm start)", [ga_block(first=("hold", "zero", "previous"))]),
     ("GA before issue 12: real-coded, tournament, random start", [ga_block(encoding="real", selection="tournament",

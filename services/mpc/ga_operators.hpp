@@ -1,7 +1,7 @@
 // The genetic operators of the GA (paper section 3.2.1), one function each so that each can be
 // tested on its own: the binary coding of a rudder move (plain or Gray), single-point crossover on
-// the string, bit-flip and uniform-reset mutation, the windowed fitness, and the three selections
-// (roulette wheel, stochastic universal sampling, binary tournament).
+// the string, bit-flip and uniform-reset mutation, the two fitnesses (1/J, window), and the three
+// selections (roulette wheel, stochastic universal sampling, binary tournament).
 #pragma once
 
 #include <cstdint>
