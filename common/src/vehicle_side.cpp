@@ -1,11 +1,17 @@
 #include "auv/common/vehicle_side.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+
+#include <algorithm>
 #include <ctime>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
+#include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 
 namespace auv {
@@ -19,10 +25,18 @@ std::int64_t process_started_ns() {
   return started;
 }
 
+namespace {
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+}  // namespace
+
 std::string announce(const std::string& program, std::uint32_t vehicle_id) {
   const bool vehicle_side = program == "auv_plant" || program == "auv_bridge";
   std::ostringstream o;
-  o << "auv program=" << program << " vehicle=" << vehicle_id << " pid=" << getpid()
+  o << "auv program=" << program << " vehicle=" << vehicle_id << " host=" << host_name() << " pid=" << getpid()
     << " started_ns=" << process_started_ns() << " side=" << (vehicle_side ? "vehicle" : "control");
   return o.str();
 }
@@ -39,6 +53,7 @@ std::optional<Announcement> parse_announcement(const std::string& user_data) {
     const std::string key = word.substr(0, eq), value = word.substr(eq + 1);
     try {
       if (key == "program") a.program = value;
+      else if (key == "host") a.host = value;
       else if (key == "vehicle") { a.vehicle_id = static_cast<std::uint32_t>(std::stoul(value)); have_vehicle = true; }
       else if (key == "pid") a.pid = std::stol(value);
       else if (key == "started_ns") { a.started_ns = std::stoll(value); have_start = true; }
@@ -52,19 +67,71 @@ std::optional<Announcement> parse_announcement(const std::string& user_data) {
 }
 
 VehicleSideGuard::VehicleSideGuard(dds::Participant& participant, std::uint32_t vehicle_id)
-    : participant_(participant), vehicle_id_(vehicle_id), started_ns_(process_started_ns()) {}
+    : participant_(participant), vehicle_id_(vehicle_id) {}
 
-std::string VehicleSideGuard::earlier_vehicle_side() const {
-  for (const auto& [prefix, peer] : participant_.peers()) {
+std::string earlier_peer(const dds::Participant& participant, std::uint32_t vehicle_id,
+                         const std::vector<std::string>& programs) {
+  const std::int64_t started_ns = process_started_ns();
+  for (const auto& [prefix, peer] : participant.peers()) {
     const auto a = parse_announcement(peer.user_data);
-    if (!a || !a->vehicle_side || a->vehicle_id != vehicle_id_) continue;
-    const bool earlier = a->started_ns < started_ns_ || (a->started_ns == started_ns_ && prefix < participant_.prefix());
+    if (!a || a->vehicle_id != vehicle_id) continue;
+    if (std::find(programs.begin(), programs.end(), a->program) == programs.end()) continue;
+    if (a->host == host_name() && a->pid > 0 && kill(static_cast<pid_t>(a->pid), 0) != 0 && errno == ESRCH) continue;
+    const bool earlier = a->started_ns < started_ns || (a->started_ns == started_ns && prefix < participant.prefix());
     if (!earlier) continue;
     std::ostringstream o;
-    o << a->program << " (pid " << a->pid << ", started "
-      << static_cast<double>(started_ns_ - a->started_ns) * 1e-9 << " s before this one)";
+    o << a->program << " (pid " << a->pid << " on " << a->host << ", started "
+      << static_cast<double>(started_ns - a->started_ns) * 1e-9 << " s before this one)";
     return o.str();
   }
+  return "";
+}
+
+bool refuse_second_instance(const dds::Participant& participant, const std::string& program, std::uint32_t vehicle_id) {
+  const std::string other = earlier_peer(participant, vehicle_id, {program});
+  if (other.empty()) return false;
+  std::cerr << program << ": refusing to start: vehicle " << vehicle_id << " is already served by " << other
+            << "; one vehicle has one " << program << std::endl;
+  return true;
+}
+
+std::string VehicleSideGuard::earlier_vehicle_side() const {
+  return earlier_peer(participant_, vehicle_id_, {"auv_plant", "auv_bridge"});
+}
+
+bool VehicleSideGuard::refuse(const std::string& program) const {
+  const std::string other = earlier_vehicle_side();
+  if (other.empty()) return false;
+  std::cerr << program << ": refusing to start: vehicle " << vehicle_id_ << " is already flown by " << other
+            << "; one vehicle has one source of state" << std::endl;
+  return true;
+}
+
+std::string VehicleSideLinks::text() const {
+  const std::vector<std::string> state_readers = with_recorder_
+      ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
+      : std::vector<std::string>{"auv_guidance", "auv_mpc"};
+  const std::vector<std::string> target_readers = with_recorder_
+      ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
+      : std::vector<std::string>{"auv_guidance"};
+  return "auv/state readers: " + matched_text(state_.matched_participants(), state_readers) +
+         "; auv/target readers: " + matched_text(target_.matched_participants(), target_readers) +
+         "; auv/rudder writers: " + matched_text(rudder_.matched_participants(), {"auv_mpc"});
+}
+
+std::string VehicleSideLinks::start_gate(dds::Writer<msg::VehicleState>& state, dds::Writer<msg::TargetContact>& target,
+                                         std::chrono::milliseconds timeout, std::string* warning) const {
+  const int extra = with_recorder_ ? 1 : 0;
+  const bool all = wait_for_readers(state, 2 + extra, timeout) && wait_for_readers(target, 1 + extra, timeout);
+  if (all || stop_requested()) return "";
+  const auto names = state.matched_participants();
+  const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
+                            std::count(names.begin(), names.end(), "auv_mpc") > 0;
+  const std::string seconds = std::to_string(timeout.count() / 1000);
+  if (!loop_can_run) return "start-up: the loop's readers are not all there after " + seconds + " s: " + text();
+  if (warning)
+    *warning = "start-up: not every reader is there after " + seconds + " s; flying anyway, since the loop can run: " +
+               text();
   return "";
 }
 

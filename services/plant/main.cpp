@@ -36,8 +36,9 @@ auv::ProgramInfo program_info() {
       "again every 250 ms while waiting; each second it says which tick waits for what and which\n"
       "readers are matched). realtime: ticks at absolute deadlines k*T on the monotonic clock. A\n"
       "missing command is held for one tick, then the rudder goes neutral and the failsafe bit is\n"
-      "set in auv/state until commands return. After the last tick it keeps its last state published\n"
-      "until stopped (SIGINT/SIGTERM).\n"
+      "set in auv/state until commands return. The flight ends after the tick guidance marks\n"
+      "mission_complete (or the mission's last tick); it then keeps its last state published until\n"
+      "stopped (SIGINT/SIGTERM).\n"
       "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge flies\n"
       "this vehicle, or a flight of it is in progress (guidance or the MPC hold a later tick): a\n"
       "restarted plant would fly it again from tick 0. It aborts the mission (exit 4, the reason on\n"
@@ -51,6 +52,7 @@ auv::ProgramInfo program_info() {
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  every tick\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
+      "  reads  auv/heading_ref auv::msg::HeadingReference profile heading_ref_reader: mission_complete\n"
       "  writes auv/event, auv/counters                  what it saw and did (rejections, failsafe, aborts)\n"
       "  reads  auv/state, auv/heading_ref, auv/rudder   at start-up only, profile recorder_reader: is a\n"
       "                                                  flight of this vehicle already in progress?\n"
@@ -58,8 +60,7 @@ auv::ProgramInfo program_info() {
   p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();
-  p.options.insert(p.options.begin(),
-                   auv::clock_cli_option());
+  p.options.insert(p.options.begin(), {auv::clock_cli_option(), auv::start_cli_option()});
   p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
                                          "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
   return p;
@@ -98,11 +99,7 @@ int main(int argc, char** argv) {
     auv::VehicleSideGuard guard(participant, mission.vehicle_id);
     // Guidance and the MPC of a flight in progress are discovered in milliseconds; 2 s is ample.
     const std::string in_progress = guard.flight_in_progress(std::min<std::chrono::milliseconds>(setup.startup_timeout, 2s), 150ms);
-    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
-      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
-                << "; one vehicle has one source of state" << std::endl;
-      return kExitRefused;
-    }
+    if (guard.refuse(info.name)) return kExitRefused;
     if (!in_progress.empty()) {
       // Its vehicle side is gone (else it would have been named above): the flight cannot go on,
       // and flying it again from tick 0 would splice two flights into one log.
@@ -118,19 +115,20 @@ int main(int argc, char** argv) {
     auv::dds::Writer<auv::msg::VehicleState> state_writer(participant);
     auv::dds::Writer<auv::msg::TargetContact> target_writer(participant);
     auv::dds::Reader<auv::msg::RudderCommand> rudder_reader(participant, signal);
-    auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
-    const std::vector<std::string> state_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance", "auv_mpc"};
-    const std::vector<std::string> target_readers = setup.with_recorder
-        ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
-        : std::vector<std::string>{"auv_guidance"};
-    auto links = [&] {
-      return "auv/state readers: " + auv::matched_text(state_writer.matched_participants(), state_readers) +
-             "; auv/target readers: " + auv::matched_text(target_writer.matched_participants(), target_readers) +
-             "; auv/rudder writers: " + auv::matched_text(rudder_reader.matched_participants(), {"auv_mpc"});
+    // Guidance says when the mission is complete (the last waypoint accepted, or the last tick):
+    // the flight ends there, whatever ticks the mission file still allows.
+    auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
+    std::optional<std::uint64_t> complete_at;
+    auto check_complete = [&] {
+      while (auto r = ref_reader.take())
+        if (r->vehicle_id() == mission.vehicle_id && r->mission_complete() && (!complete_at || r->seq() < *complete_at))
+          complete_at = r->seq();
     };
-    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0;
+    auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
+    const auv::VehicleSideLinks loop(state_writer, target_writer, rudder_reader, setup.with_recorder);
+    auto links = [&] { return loop.text(); };
+    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0, second_writer = 0,
+                  writer_changes = 0;
     auto counters = [&] {
       return auv::Health::Counters{{"ticks_flown", plant.seq()},
                                    {"failsafe_ticks", plant.failsafe_ticks()},
@@ -140,17 +138,39 @@ int main(int argc, char** argv) {
                                    {"future_commands", future},
                                    {"foreign_commands", foreign},
                                    {"lockstep_failsafe_waits", failsafe_waits},
+                                   {"second_writer_commands", second_writer},
+                                   {"commanding_writer_changes", writer_changes},
                                    {"rudder_deadline_misses", rudder_reader.deadline_misses()}};
     };
-    // Takes the commands that arrived; the one that answers the tick, and every other named for what it is.
+    // Takes the commands that arrived; the one that answers the tick (and its writer), and every
+    // other named for what it is. The commanding writer gone (an MPC killed: its liveliness lost
+    // within 1 s), the next to answer takes over, said once.
+    std::uint64_t answer_writer = 0;
     auto take_commands = [&]() -> std::optional<auv::msg::RudderCommand> {
+      if (const auto w = plant.commanding_writer(); w && !rudder_reader.writer_live(*w)) {
+        plant.release_writer();
+        ++writer_changes;
+        health.warn(plant.seq(), "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
+                                                               std::to_string(mission.vehicle_id) + " is gone; the next to "
+                                                               "answer takes over");
+      }
       std::optional<auv::msg::RudderCommand> answer;
-      while (auto m = rudder_reader.take()) {
-        const auto v = plant.verdict(*m);
+      while (auto sample = rudder_reader.take_sample()) {
+        const auv::msg::RudderCommand* m = &sample->msg;
+        const std::uint64_t writer = auv::dds::writer_id(sample->writer);
+        const auto v = plant.verdict(*m, writer);
         const std::string tick = std::to_string(m->seq());
         switch (v) {
           case auv::plant::CommandVerdict::kAccepted:
             answer = *m;
+            answer_writer = writer;
+            break;
+          case auv::plant::CommandVerdict::kSecondWriter:
+            ++second_writer;
+            health.warn(plant.seq(), "second_writer",
+                        "did not apply a command for tick " + tick + " from a second writer of auv/rudder (" +
+                            rudder_reader.writer_participant(writer) + "): vehicle " + std::to_string(mission.vehicle_id) +
+                            " is commanded by " + rudder_reader.writer_participant(*plant.commanding_writer()));
             break;
           case auv::plant::CommandVerdict::kPastTick:
             ++stale;  // a repeat of an answered tick is normal; a flood of them is worth a line
@@ -181,27 +201,14 @@ int main(int argc, char** argv) {
       return answer;
     };
 
-    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it. Only the
-    // loop's own readers are required; without the recorder the flight goes on (unrecorded, said).
-    const int extra = setup.with_recorder ? 1 : 0;
-    const bool all_matched = auv::wait_for_readers(state_writer, 2 + extra, setup.startup_timeout) &&
-                             auv::wait_for_readers(target_writer, 1 + extra, setup.startup_timeout);
+    // Start gate: every reader of our topics must be matched, or tick 0 may not reach it (only the
+    // loop's own are required: without the recorder the flight goes on, unrecorded, and says so).
+    std::string gate_warning;
+    const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (const std::string other = guard.earlier_vehicle_side(); !other.empty()) {
-      std::cerr << "auv_plant: refusing to start: vehicle " << mission.vehicle_id << " is already flown by " << other
-                << "; one vehicle has one source of state" << std::endl;
-      return kExitRefused;
-    }
-    if (!all_matched) {
-      const auto names = state_writer.matched_participants();
-      const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&
-                                std::count(names.begin(), names.end(), "auv_mpc") > 0;
-      const std::string seconds = std::to_string(setup.startup_timeout.count() / 1000);
-      if (!loop_can_run)
-        return abort_mission(0, "startup", "start-up: the loop's readers are not all there after " + seconds + " s: " + links());
-      health.warn(0, "startup", "start-up: not every reader is there after " + seconds + " s; flying anyway, since the "
-                                "loop can run: " + links());
-    }
+    if (guard.refuse(info.name)) return kExitRefused;
+    if (!gate.empty()) return abort_mission(0, "startup", gate);
+    if (!gate_warning.empty()) health.warn(0, "startup", gate_warning);
     // A writer that has matched a reader does not mean the reader has matched it back yet: the
     // first sample on such a path waits for a heartbeat to be repaired (50-150 ms seen, on any hop).
     // So tick 0 goes out once before the mission starts, and the mission starts when every reader
@@ -290,8 +297,14 @@ int main(int argc, char** argv) {
                                                           std::to_string(static_cast<int>(mission.stall_timeout_s)) +
                                                           " s (mission.stall_timeout_s, realtime, rudder neutral): " + links());
       }
-      if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr); !fault.empty())
+      const std::uint64_t flown = plant.seq();
+      if (const std::string fault = plant.advance(cmd ? &*cmd : nullptr, answer_writer); !fault.empty())
         return abort_mission(plant.seq(), "non_finite_state", fault);
+      check_complete();
+      if (complete_at && *complete_at <= flown) {
+        std::cerr << "auv_plant: mission complete at tick " << *complete_at << " (guidance)" << std::endl;
+        break;
+      }
     }
     health.publish_counters(plant.seq(), counters(), true);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks()

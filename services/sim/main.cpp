@@ -51,7 +51,9 @@ auv::ProgramInfo program_info() {
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
                {"sweep", "KEY=VALUES", "fly once per value of seed, current or direction and print a table"},
-               {"quiet", "", "no progress line"}};
+               {"quiet", "", "no progress line"},
+               auv::vehicle_cli_option(),
+               auv::start_cli_option()};
   return p;
 }
 

@@ -20,6 +20,12 @@ endfunction()
 auv_fault_test(FaultTickLimit test_fault_outcome.py 70)
 auv_fault_test(FaultBadConfig test_fault_config.py 71)
 auv_fault_test(FaultLockstepStall test_fault_stall.py 72)
+auv_fault_test(FaultRestartLockstep test_fault_restart_lockstep.py 75)
+auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
+auv_fault_test(FaultFullDisk test_fault_full_disk.py 77)
+set_tests_properties(FaultFullDisk PROPERTIES SKIP_RETURN_CODE 77)
+# 20 % packet loss on every link between four network namespaces, realtime (50 s).
+auv_fault_test(FaultLossNetns test_fault_loss_netns.py 78 SKIP_RETURN_CODE 77)
 auv_integration_test(MissionLauncher test_launcher.py 61)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).
@@ -32,11 +38,15 @@ auv_integration_test(BridgeLinkAttacks test_bridge_attacks.py 73)
 # 50 000 junk datagrams/s for 10 s among the vehicle's sentences (realtime, 40 ticks, key and no key):
 # the link is not lost; the bridge's CPU is measured, so it runs alone.
 auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
+# Tests that assert wall-clock or CPU bounds: left out of the sanitizer pass (label timing).
+set_tests_properties(BridgeLinkFlood PROPERTIES LABELS "integration;timing")
+# Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch.
+auv_integration_test(Fleet test_fleet.py 80)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
 add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Several hosts: each process in its own network namespace, opt-in network QoS profile (needs root).
-auv_integration_test(MultiHostNetns test_multihost_netns.py 67)
+auv_integration_test(MultiHostNetns test_multihost_netns.py 67 SKIP_RETURN_CODE 77)
 # DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
 auv_integration_test(Security test_security.py 69)
 # The docker files parse (no engine needed); skipped without docker-compose.
@@ -44,6 +54,7 @@ add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files
 set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
+set_tests_properties(RealtimeClock PROPERTIES LABELS "integration;timing")
 # scripts/bench.sh --quick yields every figure, as numbers with baselines and ratios (no speed is
 # asserted); the bench takes nine domains from the one given, here 90..98.
 auv_integration_test(BenchSmoke test_bench_smoke.py 90)
