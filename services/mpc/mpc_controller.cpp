@@ -77,18 +77,25 @@ void check_ga_budget(const MissionConfig& mission) {
   if (p.solver != SolverKind::kGa) return;
   const MpcProblem prob = make_problem(discretise_zoh(p.model, mission.sample_period_s), p.prediction_horizon,
                                        p.control_horizon, p.q, p.r, p.rudder_limit_rad, 0.3, 0.0, 0.0, 0.0);
-  // One generation at the configured population, repeated until the clock can tell (a few ms).
+  // One generation of the configured GA at its population, repeated until the clock can tell (1 ms);
+  // the fastest of five such trials, so that the process being preempted during one (a loaded
+  // machine: one trial measured 2 ms per evaluation instead of about 0.05 us) does not reject a
+  // budget that fits.
   GaParams probe = p.ga;
   probe.generations = 1;
   const GaOptimizer ga(probe);
-  long long evaluations = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = std::chrono::duration<double>::zero();
-  for (std::uint64_t i = 0; elapsed.count() < 0.005; ++i) {
-    evaluations += ga.solve(prob, i).evaluations;
-    elapsed = std::chrono::steady_clock::now() - t0;
+  double per_evaluation_s = 1e300;
+  std::uint64_t stream = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    long long evaluations = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = std::chrono::duration<double>::zero();
+    while (elapsed.count() < 0.001) {
+      evaluations += ga.solve(prob, stream++).evaluations;
+      elapsed = std::chrono::steady_clock::now() - t0;
+    }
+    per_evaluation_s = std::min(per_evaluation_s, elapsed.count() / static_cast<double>(evaluations));
   }
-  const double per_evaluation_s = elapsed.count() / static_cast<double>(evaluations);
   const double per_tick = static_cast<double>(p.ga.population) * (static_cast<double>(p.ga.generations) + 1.0);
   const double step_s = per_tick * per_evaluation_s;
   const double budget_s = 0.5 * mission.sample_period_s;

@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
 #include "ga_operators.hpp"
@@ -314,4 +315,22 @@ TEST(MpcController, TheRudderInPlaceSeedKeepsASteadyRudderSteady) {
   }
   EXPECT_LT(worst_seeded, deg2rad(0.01));
   EXPECT_GT(worst_random, deg2rad(0.1));
+}
+
+TEST(GaBudget, TheShippedGaFitsHalfASamplePeriodAndAHugeOneDoesNot) {
+  // check_ga_budget times the configured GA itself (the fastest of five trials, so one preemption
+  // cannot reject a budget that fits): the shipped missions pass, a GA a million times larger fails.
+  for (const char* name : {"cable_tracking", "waypoints"}) {
+    const MissionConfig m = load_mission(kRepo + "/config/missions/" + name + ".yaml");
+    EXPECT_NO_THROW(check_ga_budget(m)) << name;
+  }
+  MissionConfig huge = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  huge.mpc.ga.population = 100000;
+  huge.mpc.ga.generations = 10000;
+  try {
+    check_ga_budget(huge);
+    ADD_FAILURE() << "a GA of 1e9 evaluations per tick passed the budget check";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "mpc.ga");
+  }
 }
