@@ -3,8 +3,9 @@
 // with u_{-1} the rudder in place now, u held at u_{Hc-1} after the control horizon, and
 // e = psi_predicted - psi_ref. The moves are du(k) ... du(k+Hc-1), the first one from the rudder in
 // place: an interpretation of Eq. 16, which writes sum_{j=1..Hc} du(k+j) (read literally, the first
-// move du(k) would cost nothing and du(k+Hc) would lie beyond the control horizon). The heading is first brought to the branch nearest the reference,
-// so the error is wrapped to (-pi, pi] and the prediction stays linear in U.
+// move du(k) would cost nothing and du(k+Hc) would lie beyond the control horizon). The heading is
+// first brought to the branch nearest the reference, so the error is wrapped to (-pi, pi] and the
+// prediction stays linear in U.
 #pragma once
 
 #include <Eigen/Dense>

@@ -153,10 +153,11 @@ std::vector<std::pair<std::string, GaParams>> variants() {
           p.gray_code = gray;
           p.selection = sel;
           p.fitness = fit;
-          const char* sel_name = sel == GaSelection::kRoulette ? "roulette" : sel == GaSelection::kSus ? "sus" : "tournament";
-          out.emplace_back(std::string(enc == GaEncoding::kReal ? "real" : gray ? "binary-gray" : "binary") + " " +
-                               sel_name + (sel == GaSelection::kTournament ? "" : fit == GaFitness::kInverse ? " inverse" : " window"),
-                           p);
+          std::string name = enc == GaEncoding::kReal ? "real" : gray ? "binary-gray" : "binary";
+          if (sel == GaSelection::kTournament) name += " tournament";
+          else name += std::string(sel == GaSelection::kSus ? " sus" : " roulette") +
+                       (fit == GaFitness::kInverse ? " inverse" : " window");
+          out.emplace_back(name, p);
         }
     }
   return out;
