@@ -10,6 +10,7 @@ import datetime
 import json
 import os
 import re
+import signal
 import subprocess
 import sys
 import time
@@ -64,7 +65,10 @@ def main():
     with open(mission, "w") as f:
         f.write(text)
     flight = os.path.join(work, "flight")
-    launcher = subprocess.Popen([os.path.join(ROOT, "scripts", "run_mission.sh"), mission, "--no-build", "--no-plots",
+    # The launcher dies with this process (pdeathsig) and stops its own; SIGTERM here stops it too.
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    launcher = subprocess.Popen(["setpriv", "--pdeathsig", "TERM",
+                                 os.path.join(ROOT, "scripts", "run_mission.sh"), mission, "--no-build", "--no-plots",
                                  "--domain", str(a.domain), "--out", flight, "--timeout", str(a.minutes * 60 + 120)],
                                 stdout=subprocess.DEVNULL, stderr=open(os.path.join(work, "launcher.log"), "w"))
     rows = []
@@ -96,6 +100,8 @@ def main():
                   ", ".join(f"{n[4:]} {row[n]:.1f} MB" for n in NODES if row[n] is not None) +
                   f", failsafe ticks {row['failsafe_ticks']}, missed commands {row['missed_commands']}", file=sys.stderr)
             minute += 1
+    except KeyboardInterrupt:
+        print("soak: interrupted; stopping the mission", file=sys.stderr)
     finally:
         if launcher.poll() is None:
             launcher.terminate()
