@@ -214,16 +214,31 @@ int main(int argc, char** argv) {
     // So tick 0 goes out once before the mission starts, and the mission starts when every reader
     // has acknowledged it and the loop has closed on it (rudder(0) is back): every path is then open.
     // A repeated tick is answered the same, so the repeat at tick 0 changes nothing.
-    state_writer.write(plant.state());
-    target_writer.write(plant.contact());
+    // While the loop has not closed, tick 0 is re-sent every 250 ms (as lockstep does): on a lossy
+    // link the acknowledgments can take seconds, and in that silence the MPC calls the vehicle
+    // missing and sends a failsafe for tick 1, which replaces rudder(0) in our depth-1 reader; it
+    // answers tick 0 again only to a fresh state(0). (Seen at 20 % loss: the loop never closed.)
+    // Not while waiting for acknowledgments: each re-send would be one more sample to acknowledge.
+    const auto send_tick0 = [&] {
+      state_writer.write(plant.state());
+      target_writer.write(plant.contact());
+    };
+    send_tick0();
     const auto handshake_until = Clock::now() + setup.startup_timeout;
+    auto resend_at = Clock::now() + 250ms;
+    const auto resend_when_due = [&] {
+      if (Clock::now() < resend_at) return;
+      send_tick0();
+      resend_at = Clock::now() + 250ms;
+    };
     while (!auv::stop_requested() && Clock::now() < handshake_until &&
            !(state_writer.wait_for_acknowledgments(100ms) && target_writer.wait_for_acknowledgments(100ms))) {
     }
     bool loop_closed = false;
     while (!auv::stop_requested() && !loop_closed && Clock::now() < handshake_until) {
-      signal.wait_until(std::min(handshake_until, Clock::now() + 100ms));
+      signal.wait_until(std::min({handshake_until, Clock::now() + 100ms, resend_at}));
       loop_closed = take_commands().has_value();
+      if (!loop_closed) resend_when_due();
     }
     if (auv::stop_requested()) return auv::kExitOk;
     if (!loop_closed)

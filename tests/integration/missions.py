@@ -117,6 +117,15 @@ def alive(pid):
         return False
 
 
+def tail(path, lines):
+    """The last lines of a process's log, for a failure message ("" if it has none)."""
+    try:
+        with open(path, errors="replace") as f:
+            return "".join(f.readlines()[-lines:])
+    except OSError as e:
+        return f"(no log: {e})\n"
+
+
 def rows_in(path):
     try:
         with open(path) as f:

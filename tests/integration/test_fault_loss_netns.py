@@ -64,6 +64,11 @@ class LossyLinks(unittest.TestCase):
         assert sim.returncode == m.EXIT_GOAL_REACHED, "the lossless reference does not reach the goal"
         cls.reference = m.read_metrics(sim_out)
         p = cls.metrics["processes"]
+        missing = [name for _, name in NODES if name != "auv_recorder" and name not in p]
+        if missing:
+            logs = "".join(f"\n--- {name} ---\n" + m.tail(os.path.join(cls.dir, name + ".log"), 15) for _, name in NODES)
+            raise AssertionError(f"outcome {cls.metrics['outcome']} ({cls.metrics['reason']}); metrics.json has no "
+                                 f"counters of {missing}{logs}")
         print(f"\n{LOSS_PERCENT} % loss on every link: outcome {cls.metrics['outcome']}; failsafe ticks "
               f"{cls.metrics['failsafe_ticks']}; plant: missed commands {p['auv_plant']['missed_commands']}, DDS "
               f"rudder deadline misses {p['auv_plant']['rudder_deadline_misses']}; MPC failsafe commands "
