@@ -552,7 +552,7 @@ def main(argv):
     # The cores
     fig("GA MPC step p50 [us] (problem + exact QP yardstick + GA, Table 1)", "ga_step_us_p50", ga,
         f"its {int(cores['BM_GaCostEvaluations']['evaluations'])} cost evaluations alone", c("BM_GaCostEvaluations"),
-        "<= 100 us", ga <= 100)
+        "<= 50 us (issue 12)", ga <= 50)
     fig("GA MPC step p99 [us]", "ga_step_us_p99", c("BM_MpcStepGa", "p99_us"), "GA MPC step p50", ga)
     fig("GA MPC step with warm start p50 [us]", "ga_warm_step_us_p50", ga_warm, "GA MPC step, cold", ga)
     fig("exact QP MPC step p50 [us]", "qp_step_us_p50", qp, "unconstrained solve of the same quadratic",
