@@ -11,7 +11,9 @@ the paper's 300-tick cable mission in lockstep, all at once. For each N:
 - memory: the peak RSS (VmHWM) of each process, largest and median.
 
 Prints a markdown table and writes it to OUT/<date>.md (default results/bench_fleet/).
-usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|both]"""
+usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|both]
+                      [--ticks T]   (T > 300: the same mission flown longer, so that discovery of the
+                                     other vehicles is over for most of the flight)"""
 import argparse
 import csv
 import datetime
@@ -25,7 +27,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NODES = ("auv_recorder", "auv_guidance", "auv_mpc", "auv_plant")
 FOLDER = {"auv_recorder": "recorder", "auv_guidance": "guidance", "auv_mpc": "mpc", "auv_plant": "plant"}
-TICKS = 300
+TICKS = 300  # the paper mission's; --ticks changes it
 CLK = os.sysconf("SC_CLK_TCK")
 
 
@@ -68,6 +70,7 @@ def rows(path):
 
 def fly(build, work, domain, n, isolation):
     mission_text = open(os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")).read()
+    mission_text = re.sub(r"(?m)^(  ticks:) 300 ", rf"\1 {TICKS} ", mission_text)
     mission_text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", mission_text)
     mission = os.path.join(work, "mission.yaml")
     with open(mission, "w") as f:
@@ -131,6 +134,7 @@ def fly(build, work, domain, n, isolation):
 
 
 def main(argv):
+    global TICKS
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_fleet"))
@@ -138,7 +142,9 @@ def main(argv):
     ap.add_argument("--sizes", default="1,3,10")
     ap.add_argument("--isolation", default="partition", help="partition (the default), filter (content-filtered "
                     "topics on the vehicle_id key), or both: every size with each")
+    ap.add_argument("--ticks", type=int, default=TICKS, help="ticks per vehicle (default 300, the paper's)")
     a = ap.parse_args(argv)
+    TICKS = a.ticks
     sizes = [int(x) for x in a.sizes.split(",")]
     stamp = datetime.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(a.out, stamp)
