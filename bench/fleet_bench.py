@@ -13,7 +13,8 @@ the paper's 300-tick cable mission in lockstep, all at once. For each N:
 Prints a markdown table and writes it to OUT/<date>.md (default results/bench_fleet/).
 usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|both]
                       [--ticks T]   (T > 300: the same mission flown longer, so that discovery of the
-                                     other vehicles is over for most of the flight)"""
+                                     other vehicles is over for most of the flight)
+                      [--clock realtime]   (2 Hz: what a tick costs when the vehicles fly for real)"""
 import argparse
 import csv
 import datetime
@@ -28,6 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NODES = ("auv_recorder", "auv_guidance", "auv_mpc", "auv_plant")
 FOLDER = {"auv_recorder": "recorder", "auv_guidance": "guidance", "auv_mpc": "mpc", "auv_plant": "plant"}
 TICKS = 300  # the paper mission's; --ticks changes it
+CLOCK = "lockstep"  # --clock changes it
 CLK = os.sysconf("SC_CLK_TCK")
 
 
@@ -71,6 +73,7 @@ def rows(path):
 def fly(build, work, domain, n, isolation):
     mission_text = open(os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")).read()
     mission_text = re.sub(r"(?m)^(  ticks:) 300 ", rf"\1 {TICKS} ", mission_text)
+    mission_text = re.sub(r"(?m)^(  clock:) lockstep ", rf"\1 {CLOCK} ", mission_text)
     mission_text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", mission_text)
     mission = os.path.join(work, "mission.yaml")
     with open(mission, "w") as f:
@@ -134,7 +137,7 @@ def fly(build, work, domain, n, isolation):
 
 
 def main(argv):
-    global TICKS
+    global TICKS, CLOCK
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_fleet"))
@@ -143,8 +146,9 @@ def main(argv):
     ap.add_argument("--isolation", default="partition", help="partition (the default), filter (content-filtered "
                     "topics on the vehicle_id key), or both: every size with each")
     ap.add_argument("--ticks", type=int, default=TICKS, help="ticks per vehicle (default 300, the paper's)")
+    ap.add_argument("--clock", choices=("lockstep", "realtime"), default=CLOCK)
     a = ap.parse_args(argv)
-    TICKS = a.ticks
+    TICKS, CLOCK = a.ticks, a.clock
     sizes = [int(x) for x in a.sizes.split(",")]
     stamp = datetime.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(a.out, stamp)
@@ -161,7 +165,7 @@ def main(argv):
     ref_rate, ref_cpu = med(one["rates"]), one["cpu_per_tick_per_vehicle_us"]
     lines = [f"#### Fleet scaling {stamp}", "",
              f"`scripts/bench_fleet.sh` on {os.cpu_count()} cores: N vehicles on one DDS domain, each in its "
-             f"partition, {TICKS}-tick cable_tracking_paper in lockstep, all at once; ratios against N = {one['n']}.",
+             f"partition, {TICKS}-tick cable_tracking_paper in {CLOCK}, all at once; ratios against N = {one['n']}.",
              "",
              "| vehicles (processes) | isolation | flown to the end | ticks/s per vehicle (median) | ratio | fleet ticks/s | "
              "CPU per tick per vehicle [us] | ratio | loopback packets per tick per vehicle | launch to first tick [s] "

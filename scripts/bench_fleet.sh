@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # How the cost of a fleet grows: 1, 3 and 10 vehicles on one DDS domain in lockstep (bench/fleet_bench.py);
 # prints a table and writes it to results/bench_fleet/<date>.md. Installs what is missing and builds first.
-# Usage: scripts/bench_fleet.sh [--sizes 1,3,10] [--isolation partition|filter|both] [--ticks T] [--domain N] [--out DIR] [--no-build]
+# Usage: scripts/bench_fleet.sh [--sizes 1,3,10] [--isolation partition|filter|both] [--ticks T] [--clock lockstep|realtime] [--domain N] [--out DIR] [--no-build]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 args=() build=1
