@@ -72,14 +72,15 @@ int main(int argc, char** argv) {
     std::optional<auv::msg::TargetContact> contact;
     std::optional<auv::msg::HeadingReference> answered;  // the last reference published
     auto last_state_at = Clock::now();
-    bool vehicle_missing = false, went_back_said = false;
-    std::uint64_t vehicle_missing_events = 0, went_back = 0;
+    bool vehicle_missing = false;
+    std::uint64_t vehicle_missing_events = 0;
+    auv::StateWentBack went_back;
     int exit_code = auv::kExitOk;
     const auto counters = [&] {
       return auv::Health::Counters{{"ticks_answered", answered ? answered->seq() + 1 : 0},
                                    {"rejected_samples", guidance.rejected()},
                                    {"vehicle_missing_events", vehicle_missing_events},
-                                   {"states_gone_back", went_back}};
+                                   {"states_gone_back", went_back.count()}};
     };
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
     auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
@@ -90,16 +91,8 @@ int main(int argc, char** argv) {
           continue;
         }
         last_state_at = Clock::now();
-        if (answered && s->seq() + 1 < answered->seq()) {
-          // The vehicle side went back in ticks: a second flight of this vehicle, not ours to answer.
-          ++went_back;
-          if (!went_back_said)
-            health.warn(s->seq(), "state_went_back", "auv/state went back from tick " + std::to_string(answered->seq()) +
-                                                         " to tick " + std::to_string(s->seq()) +
-                                                         " (another flight of this vehicle?): not answered");
-          went_back_said = true;
-          continue;
-        }
+        if (went_back.check(health, s->seq(), answered ? std::optional<std::uint64_t>(answered->seq()) : std::nullopt))
+          continue;  // a second flight of this vehicle: not ours to answer
         if (!state && s->seq() > 0) {
           // Joining a flight in progress (a restart): the pursuit laws need no history, waypoint
           // following does (which waypoints are reached), and that record died with the process.

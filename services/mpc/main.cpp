@@ -82,14 +82,15 @@ int main(int argc, char** argv) {
     auto last_progress = Clock::now();  // last time a tick was answered or an input arrived
     auto last_state_at = Clock::now();  // last state sample of any tick (the lockstep re-sends count)
     auto last_missing_failsafe = Clock::now();
-    std::uint64_t failsafes = 0, vehicle_missing_events = 0, went_back = 0;
-    bool vehicle_missing = false, went_back_said = false;
+    std::uint64_t failsafes = 0, vehicle_missing_events = 0;
+    auv::StateWentBack went_back;
+    bool vehicle_missing = false;
     const auto counters = [&] {
       return auv::Health::Counters{{"ticks_answered", answered && !answered->failsafe() ? answered->seq() + 1 : 0},
                                    {"failsafe_commands", failsafes},
                                    {"vehicle_missing_events", vehicle_missing_events},
                                    {"rejected_samples", mpc.rejected()},
-                                   {"states_gone_back", went_back}};
+                                   {"states_gone_back", went_back.count()}};
     };
     // One step: take what arrived, answer the tick if its state and reference are in, else (after a
     // deadline) the failsafe; the main loop's period is the watchdog's (see ListenerStepper).
@@ -101,15 +102,8 @@ int main(int argc, char** argv) {
           continue;
         }
         last_state_at = Clock::now();
-        if (answered && s->seq() + 1 < answered->seq()) {
-          ++went_back;  // a second flight of this vehicle: not ours to answer
-          if (!went_back_said)
-            health.warn(s->seq(), "state_went_back", "auv/state went back from tick " + std::to_string(answered->seq()) +
-                                                         " to tick " + std::to_string(s->seq()) +
-                                                         " (another flight of this vehicle?): not answered");
-          went_back_said = true;
-          continue;
-        }
+        if (went_back.check(health, s->seq(), answered ? std::optional<std::uint64_t>(answered->seq()) : std::nullopt))
+          continue;  // a second flight of this vehicle: not ours to answer
         if (!state && s->seq() > 0 && (mission.mpc.ga.warm_start || mission.mpc.offset_free.enabled))
           health.warn(s->seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s->seq()) +
                                                          ": the warm start and the offset-free estimate start afresh");

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,19 @@ class Health {
   dds::Writer<msg::MissionEvent> events_;
   dds::Writer<msg::ProcessCounters> counters_;
   std::chrono::steady_clock::time_point last_counters_{};
+};
+
+// A state sample behind the tick already answered belongs to a second flight of this vehicle (a
+// vehicle side flying from tick 0 again): guidance and the MPC do not answer it, count it, and say
+// so once.
+class StateWentBack {
+ public:
+  // True (counted, the first one said) when state_seq lies behind the tick answered.
+  bool check(Health& health, std::uint64_t state_seq, std::optional<std::uint64_t> answered_seq);
+  std::uint64_t count() const { return count_; }
+
+ private:
+  std::uint64_t count_ = 0;
 };
 
 }  // namespace auv
