@@ -20,6 +20,6 @@ target_compile_definitions(auv_common PUBLIC AUV_SOURCE_DIR="${AUV_SOURCE_DIR}")
 target_link_libraries(auv_common PUBLIC yaml-cpp Eigen3::Eigen Threads::Threads)
 
 # auv_dds: participant / reader / writer helpers over the generated topic types.
-add_library(auv_dds STATIC src/dds.cpp src/node.cpp src/health.cpp src/vehicle_side.cpp)
+add_library(auv_dds STATIC src/dds.cpp src/node.cpp src/health.cpp src/vehicle_side.cpp src/tool.cpp)
 target_include_directories(auv_dds PUBLIC include)
 target_link_libraries(auv_dds PUBLIC auv_common auv_msgs fastrtps fastcdr)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages this project builds and runs with, only those that are missing.
 # Safe to call on every build: when everything is present it does nothing and prints nothing.
+# The last line of PACKAGES is for tests only: a second DDS vendor (the interop test) and a
+# headless browser (the monitor's page test).
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; echo "Usage: scripts/bootstrap.sh"; exit 0 ;; esac
 
@@ -11,6 +13,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-yaml
   socat iproute2 procps nftables
+  libcpp-httplib-dev
+  cyclonedds-dev cyclonedds-tools chromium
 )
 
 missing=()

@@ -8,6 +8,7 @@
 
 #include <fastdds/dds/topic/IContentFilter.hpp>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/log/Log.h>
 
 #ifndef AUV_SOURCE_DIR
@@ -110,6 +111,16 @@ void Participant::on_participant_discovery(eprosima::fastdds::dds::DomainPartici
   peers_[prefix] = PeerInfo{info.info.m_participantName.to_string(), std::string(data.begin(), data.end())};
 }
 
+void Participant::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                         eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  if (endpoint_observer_) endpoint_observer_->on_writer(info);
+}
+
+void Participant::on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                          eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) {
+  if (endpoint_observer_) endpoint_observer_->on_reader(info);
+}
+
 std::map<std::string, PeerInfo> Participant::peers() const {
   std::lock_guard<std::mutex> lock(peers_mutex_);
   return peers_;
@@ -138,7 +149,9 @@ bool Signal::wait_until(std::chrono::steady_clock::time_point deadline) {
 }
 
 Participant::Participant(const DdsOptions& options, const std::string& name)
-    : filter_(options.filter_by_vehicle), filter_vehicle_(options.filter_vehicle) {
+    : endpoint_observer_(options.endpoint_observer),
+      filter_(options.filter_by_vehicle),
+      filter_vehicle_(options.filter_vehicle) {
   std::string qos = options.qos_file;
   if (qos.empty()) {
     const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
@@ -153,6 +166,19 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
       ReturnCode_t::RETCODE_OK)
     throw DdsError("participant profile '" + options.participant_profile + "' not found in " + qos);
   pqos.name(name);
+  // A Discovery Server client (auv_participant_discovery_server): the servers' addresses from
+  // AUV_DISCOVERY_SERVER ("IP:PORT[;IP:PORT...]", the ROS_DISCOVERY_SERVER syntax) over the XML's.
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  auto& discovery = pqos.wire_protocol().builtin.discovery_config;
+  const char* servers = std::getenv("AUV_DISCOVERY_SERVER");
+  if (servers && *servers &&
+      (discovery.discoveryProtocol == DiscoveryProtocol_t::CLIENT ||
+       discovery.discoveryProtocol == DiscoveryProtocol_t::SUPER_CLIENT)) {
+    eprosima::fastdds::rtps::RemoteServerList_t list;
+    if (!eprosima::fastdds::rtps::load_environment_server_info(servers, list))
+      throw DdsError(std::string("AUV_DISCOVERY_SERVER='") + servers + "' is not IP:PORT[;IP:PORT...]");
+    discovery.m_DiscoveryServers = list;
+  }
   if (!options.user_data.empty())
     pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(options.user_data.begin(), options.user_data.end()));
   if (!options.security_dir.empty()) add_security(pqos, options.security_dir, name);

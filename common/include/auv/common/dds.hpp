@@ -37,6 +37,16 @@ class DdsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The endpoints other participants announce in discovery (auv_echo --list): topic, type, GUID and
+// QoS of each writer and reader, as they come, in Fast DDS's discovery thread. Must outlive the
+// Participant it is given to.
+class EndpointObserver {
+ public:
+  virtual ~EndpointObserver() = default;
+  virtual void on_writer(const eprosima::fastrtps::rtps::WriterDiscoveryInfo& info) = 0;
+  virtual void on_reader(const eprosima::fastrtps::rtps::ReaderDiscoveryInfo& info) = 0;
+};
+
 // Where the QoS profiles come from and which domain to join.
 struct DdsOptions {
   int domain_id = 0;
@@ -56,6 +66,8 @@ struct DdsOptions {
   // Announced to every other participant in discovery (USER_DATA): who this process is, for
   // theirs to tell (see Participant::peers and node.cpp's announcement).
   std::string user_data;
+  // Told about every remote writer and reader discovered, changed or removed (null: nobody).
+  EndpointObserver* endpoint_observer = nullptr;
 };
 
 // Another participant of the domain, as discovery announced it.
@@ -234,6 +246,11 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
                                            eprosima::fastdds::dds::TypeSupport type);
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+  EndpointObserver* endpoint_observer_ = nullptr;
   eprosima::fastdds::dds::TopicDescription* filtered(eprosima::fastdds::dds::Topic* topic);
   bool filter_ = false;
   std::uint32_t filter_vehicle_ = 0;
