@@ -61,3 +61,6 @@ auv_integration_test(BenchSmoke test_bench_smoke.py 90)
 set_tests_properties(BenchSmoke PROPERTIES LABELS "integration;bench")
 add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)
 set_tests_properties(PlotMission PROPERTIES LABELS integration TIMEOUT 300)
+# Operator tools (issue 11): auv_echo during a realtime mission (the listing with QoS and matches,
+# JSON states against the log, another vehicle unheard, --help/--example/--interface).
+auv_integration_test(Echo test_echo.py 100)
