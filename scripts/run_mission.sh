@@ -32,6 +32,14 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
 --timeout S   give up after S seconds (default: 600, or the mission time + 60 s in realtime)
+--monitor     also start auv_monitor, the live web page of the vehicle (127.0.0.1), and print its URL
+              (best with --clock realtime: a lockstep mission is over in seconds)
+--monitor-port P  the page's TCP port (default 8765)
+--discovery-server  discover through a Fast DDS Discovery Server instead of unicast to this host's
+              well-known ports: starts fast-discovery-server (fastdds-tools) on 127.0.0.1, runs every
+              process with the participant profile auv_participant_discovery_server, and stops the
+              server at the end
+--discovery-server-port P  its UDP port (default 11811)
 --no-plots    do not write the PNG plots
 --no-build    use the binaries as they are (with --build-dir)
 --build-dir D build tree (default: build/)
@@ -50,6 +58,7 @@ USAGE
 
 mission=cable_tracking clock="" out="" domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
 plant=plant link=udp link_key="" vehicle_args=() socat_pid="" vehicle="" start_at=""
+monitor=0 monitor_port=8765 discovery_server=0 ds_port=11811 ds_pid=""
 build_dir=$root/build
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -65,6 +74,10 @@ while [ $# -gt 0 ]; do
     --domain) domain=${2:?--domain needs a number}; shift ;;
     --qos) qos=${2:?--qos needs a file}; shift ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift ;;
+    --monitor) monitor=1 ;;
+    --monitor-port) monitor_port=${2:?--monitor-port needs a port}; shift ;;
+    --discovery-server) discovery_server=1 ;;
+    --discovery-server-port) ds_port=${2:?--discovery-server-port needs a port}; shift ;;
     --no-plots) plots=0 ;;
     --no-build) build=0 ;;
     --build-dir) build_dir=${2:?--build-dir needs a folder}; shift ;;
@@ -77,6 +90,12 @@ case "$clock" in ""|lockstep|realtime) ;; *) echo "run_mission: --clock expects 
 case "$plant" in plant|bridge) ;; *) echo "run_mission: --plant expects plant or bridge, got '$plant'" >&2; exit 2 ;; esac
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "run_mission: --domain expects 0..232, got '$domain'" >&2; exit 2; }
 [ -z "$vehicle" ] || [[ "$vehicle" =~ ^[0-9]+$ ]] || { echo "run_mission: --vehicle expects a vehicle id (0, 1, 2...), got '$vehicle'" >&2; exit 2; }
+for p in "$monitor_port" "$ds_port"; do
+  [[ "$p" =~ ^[0-9]+$ ]] && [ "$p" -ge 1 ] && [ "$p" -le 65535 ] || { echo "run_mission: a port expects 1..65535, got '$p'" >&2; exit 2; }
+done
+if [ $discovery_server -eq 1 ] && ! command -v fast-discovery-server >/dev/null; then
+  echo "run_mission: --discovery-server needs fast-discovery-server (Debian package fastdds-tools)" >&2; exit 2
+fi
 
 if [ -f "$mission" ]; then mission_file=$(cd "$(dirname "$mission")" && pwd)/$(basename "$mission")
 elif [ -f "$root/config/missions/$mission.yaml" ]; then mission_file=$root/config/missions/$mission.yaml
@@ -87,6 +106,7 @@ name=$(basename "$mission_file" .yaml)
 bin=$build_dir/services
 needed=(recorder/auv_recorder guidance/auv_guidance mpc/auv_mpc plant/auv_plant)
 [ "$plant" = bridge ] && needed+=(bridge/auv_bridge vehicle_emulator/auv_vehicle_emulator)
+[ $monitor -eq 1 ] && needed+=(monitor/auv_monitor)
 for b in "${needed[@]}"; do
   [ -x "$bin/$b" ] || { echo "run_mission: $bin/$b is missing (build first, or drop --no-build)" >&2; exit 1; }
 done
@@ -135,8 +155,16 @@ stop_all() {
   done
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
 }
-cleanup() { stop_all; rm -rf "$tails"; }
-on_interrupt() { trap - INT TERM; echo; echo "run_mission: interrupted, stopping the processes" >&2; stop_all; wait 2>/dev/null || true; rm -rf "$tails"; exit 130; }
+stop_discovery_server() {  # last: every process discovers through it until it stops (bounded)
+  [ -n "$ds_pid" ] || return 0
+  kill -TERM "$ds_pid" 2>/dev/null || true
+  for _ in $(seq 1 50); do kill -0 "$ds_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$ds_pid" 2>/dev/null || true
+  wait "$ds_pid" 2>/dev/null || true
+  ds_pid=""
+}
+cleanup() { stop_all; stop_discovery_server; rm -rf "$tails"; }
+on_interrupt() { trap - INT TERM; echo; echo "run_mission: interrupted, stopping the processes" >&2; stop_all; stop_discovery_server; wait 2>/dev/null || true; rm -rf "$tails"; exit 130; }
 trap on_interrupt INT TERM
 trap cleanup EXIT
 
@@ -160,11 +188,48 @@ tail_of() {  # the last lines a process printed, once its output has been read t
   tail -n "${2:-5}" "$tails/$1" 2>/dev/null | sed 's/^/    /'
 }
 echo "run_mission: $name, clock ${clock:-as in the mission file}, DDS domain $domain${vehicle:+, vehicle $vehicle}, results in $out" >&2
+if [ $discovery_server -eq 1 ]; then
+  # Discovery through a server on this host (server id 0: the prefix the profile expects); it dies
+  # with the launcher (pdeathsig) and is stopped after every other process.
+  setpriv --pdeathsig TERM fast-discovery-server -i 0 -l 127.0.0.1 -p "$ds_port" >"$out/logs/discovery_server.log" 2>&1 &
+  ds_pid=$!
+  for _ in $(seq 1 100); do
+    grep -q "Server is running" "$out/logs/discovery_server.log" 2>/dev/null && break
+    kill -0 "$ds_pid" 2>/dev/null || break
+    sleep 0.05
+  done
+  if ! grep -q "Server is running" "$out/logs/discovery_server.log" 2>/dev/null; then
+    echo "run_mission: the discovery server did not start on 127.0.0.1:$ds_port; its output ($out/logs/discovery_server.log):" >&2
+    sed 's/^/    /' "$out/logs/discovery_server.log" >&2
+    exit 1
+  fi
+  export AUV_PARTICIPANT_PROFILE=auv_participant_discovery_server AUV_DISCOVERY_SERVER=127.0.0.1:$ds_port
+  echo "run_mission: discovery through the Fast DDS Discovery Server on 127.0.0.1:$ds_port (pid $ds_pid)" >&2
+fi
 # One set of processes per vehicle: refuse before starting any when this vehicle is already served.
 set +e; "$bin/recorder/auv_recorder" "${common[@]}" --preflight; rc=$?; set -e
 if [ $rc -ne 0 ]; then
   [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
   exit $rc
+fi
+if [ $monitor -eq 1 ]; then
+  monitor_args=(--mission "$mission_file" --port "$monitor_port")
+  [ -n "$qos" ] && monitor_args+=(--qos "$qos")
+  [ -n "$vehicle" ] && monitor_args+=(--vehicle "$vehicle")
+  start auv_monitor "$bin/monitor/auv_monitor" "${monitor_args[@]}"
+  monitor_pid=${pids[-1]} url=""
+  for _ in $(seq 1 100); do  # bounded: its first line is the URL, once it listens
+    url=$(sed -n 's|^auv_monitor: \(http://[^ ]*\).*|\1|p' "$out/logs/auv_monitor.log" 2>/dev/null | head -1 || true)
+    [ -n "$url" ] && break
+    kill -0 "$monitor_pid" 2>/dev/null || break
+    sleep 0.05
+  done
+  if [ -z "$url" ]; then
+    echo "run_mission: auv_monitor did not start; its output ends with:" >&2
+    tail_of auv_monitor >&2
+    exit 1
+  fi
+  echo "run_mission: live view at $url" >&2
 fi
 # The recorder's progress line goes to the terminal as well as to its log.
 start auv_recorder --echo "$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress
@@ -269,6 +334,7 @@ if [ -n "$socat_pid" ]; then
   wait "$socat_pid" 2>/dev/null || true
   rm -f "$out/bridge.tty" "$out/vehicle.tty"
 fi
+stop_discovery_server
 wait 2>/dev/null || true
 
 # The summary, and the outcome: the recorder's, unless the launcher knows better (a process failed,

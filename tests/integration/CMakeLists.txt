@@ -64,3 +64,7 @@ set_tests_properties(PlotMission PROPERTIES LABELS integration TIMEOUT 300)
 # Operator tools (issue 11): auv_echo during a realtime mission (the listing with QoS and matches,
 # JSON states against the log, another vehicle unheard, --help/--example/--interface).
 auv_integration_test(Echo test_echo.py 100)
+# auv_monitor's page in headless Chromium during a realtime mission started with --monitor: tick and
+# position advance in the rendered DOM, screenshots in build/test-output/ (skipped, saying why, only
+# where Chromium cannot run).
+auv_integration_test(MonitorPage test_monitor_page.py 101 SKIP_RETURN_CODE 77)
