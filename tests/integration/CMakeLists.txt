@@ -68,3 +68,7 @@ auv_integration_test(Echo test_echo.py 100)
 # position advance in the rendered DOM, screenshots in build/test-output/ (skipped, saying why, only
 # where Chromium cannot run).
 auv_integration_test(MonitorPage test_monitor_page.py 101 SKIP_RETURN_CODE 77)
+# A second DDS vendor: a Cyclone DDS reader (C types from idlc on the unmodified idl/auv_msgs.idl,
+# config/interop/cyclonedds.xml) reads auv/state of a 40-tick realtime mission; every field of every
+# sample equals log.csv (skipped, saying why, without Cyclone DDS).
+auv_integration_test(InteropCyclone test_interop_cyclone.py 102 SKIP_RETURN_CODE 77)
