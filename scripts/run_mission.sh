@@ -37,8 +37,8 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
 --monitor-port P  the page's TCP port (default 8765)
 --discovery-server  discover through a Fast DDS Discovery Server instead of unicast to this host's
               well-known ports: starts fast-discovery-server (fastdds-tools) on 127.0.0.1, runs every
-              process with the participant profile auv_participant_discovery_server, and stops the
-              server at the end
+              process with the participant profile auv_participant_discovery_server_local (UDP on
+              127.0.0.1 only), and stops the server at the end
 --discovery-server-port P  its UDP port (default 11811)
 --no-plots    do not write the PNG plots
 --no-build    use the binaries as they are (with --build-dir)
@@ -203,7 +203,7 @@ if [ $discovery_server -eq 1 ]; then
     sed 's/^/    /' "$out/logs/discovery_server.log" >&2
     exit 1
   fi
-  export AUV_PARTICIPANT_PROFILE=auv_participant_discovery_server AUV_DISCOVERY_SERVER=127.0.0.1:$ds_port
+  export AUV_PARTICIPANT_PROFILE=auv_participant_discovery_server_local AUV_DISCOVERY_SERVER=127.0.0.1:$ds_port
   echo "run_mission: discovery through the Fast DDS Discovery Server on 127.0.0.1:$ds_port (pid $ds_pid)" >&2
 fi
 # One set of processes per vehicle: refuse before starting any when this vehicle is already served.

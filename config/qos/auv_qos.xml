@@ -15,7 +15,8 @@
   participant profile auv_participant_network (option - -participant-profile, or the environment
   variable AUV_PARTICIPANT_PROFILE). It uses UDPv4 on every interface of the host and multicast
   discovery, and no shared memory: processes in different containers or network namespaces may
-  share /dev/shm, which would otherwise carry the data around the network under test.
+  share /dev/shm, which would otherwise carry the data around the network under test. Where there
+  is no multicast, auv_participant_discovery_server discovers through a Fast DDS Discovery Server.
 
   Timing is chosen for the 2 Hz loop (T = 0.5 s):
   - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes;
@@ -125,6 +126,69 @@
         </userTransports>
         <builtin>
           <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Opt-in, networks without multicast: discovery through a Fast DDS Discovery Server
+         (fast-discovery-server, or `fastdds discovery -i 0 -l IP -p PORT` from fastdds-tools; the
+         launcher starts one with - -discovery-server). Every process is a CLIENT of server id 0
+         (its GUID prefix is the tools' default for id 0), reached at 127.0.0.1:11811 here; point it
+         elsewhere with the environment variable AUV_DISCOVERY_SERVER=IP:PORT (several:
+         IP:PORT;IP:PORT, the i-th being server id i: the ROS_DISCOVERY_SERVER syntax), read by every
+         program, or by editing the locator below. Data still flows directly between the processes
+         (UDPv4 on every interface, no shared memory); only discovery goes through the server, by
+         unicast. -->
+    <participant profile_name="auv_participant_discovery_server">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>auv_udp_any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4><address>127.0.0.1</address><port>11811</port></udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+            <clientAnnouncementPeriod><sec>0</sec><nanosec>250000000</nanosec></clientAnnouncementPeriod>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- The same on this host only (UDP on 127.0.0.1): what run_mission.sh - -discovery-server uses,
+         with its server on 127.0.0.1, so that nothing leaves the host. -->
+    <participant profile_name="auv_participant_discovery_server_local">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>auv_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4><address>127.0.0.1</address><port>11811</port></udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+            <clientAnnouncementPeriod><sec>0</sec><nanosec>250000000</nanosec></clientAnnouncementPeriod>
             <leaseDuration><sec>5</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>

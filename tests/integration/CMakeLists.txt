@@ -72,3 +72,7 @@ auv_integration_test(MonitorPage test_monitor_page.py 101 SKIP_RETURN_CODE 77)
 # config/interop/cyclonedds.xml) reads auv/state of a 40-tick realtime mission; every field of every
 # sample equals log.csv (skipped, saying why, without Cyclone DDS).
 auv_integration_test(InteropCyclone test_interop_cyclone.py 102 SKIP_RETURN_CODE 77)
+# Discovery without multicast: a Fast DDS Discovery Server in a network namespace of its own, the
+# four processes each in another, no multicast route anywhere; without the server nobody is found,
+# with it the mission flies bit-identical to auv_sim (needs root; skipped, saying why, without).
+auv_integration_test(DiscoveryServerNetns test_discovery_server_netns.py 103 SKIP_RETURN_CODE 77)

@@ -30,9 +30,10 @@ def unavailable():
 class Hosts:
     """Namespaces <prefix><short> for each short name, on 10.77.0.<i>/24 through a bridge."""
 
-    def __init__(self, prefix, shorts):
+    def __init__(self, prefix, shorts, multicast=True):
         self.prefix = prefix
         self.shorts = list(shorts)
+        self.multicast = multicast  # False: no multicast route in any namespace (discovery server test)
         self.namespaces = []
         self.procs = []
 
@@ -53,7 +54,8 @@ class Hosts:
             ip("-n", ns, "addr", "add", f"10.77.0.{i}/24", "dev", inner)
             ip("-n", ns, "link", "set", inner, "up")
             ip("-n", ns, "link", "set", "lo", "up")
-            ip("-n", ns, "route", "add", "224.0.0.0/4", "dev", inner)  # DDS discovery multicast
+            if self.multicast:
+                ip("-n", ns, "route", "add", "224.0.0.0/4", "dev", inner)  # DDS discovery multicast
 
     def drop_percent(self, short, percent):
         """nftables in that namespace drops this share of every UDP packet it sends (each link's
@@ -73,8 +75,18 @@ class Hosts:
                 return int(line.split("counter packets")[1].split()[0])
         return 0
 
+    def address(self, short):
+        return f"10.77.0.{self.shorts.index(short) + 1}"
+
+    def routes(self, short):
+        return subprocess.run(["ip", "-n", self.prefix + short, "route", "show", "table", "all"],
+                              capture_output=True, text=True, check=True, timeout=30).stdout
+
     def start(self, short, name, *args, env=None, log=None):
-        cmd = ["ip", "netns", "exec", self.prefix + short, m.binary(name), *args]
+        return self.start_command(short, name, [m.binary(name), *args], env=env, log=log)
+
+    def start_command(self, short, name, command, env=None, log=None):
+        cmd = ["ip", "netns", "exec", self.prefix + short, *command]
         with open(log, "w") as f:
             p = subprocess.Popen(cmd, env=env, stdout=f, stderr=subprocess.STDOUT)
         self.procs.append((name, p))
