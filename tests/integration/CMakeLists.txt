@@ -49,9 +49,11 @@ set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_COD
 auv_integration_test(MultiHostNetns test_multihost_netns.py 67 SKIP_RETURN_CODE 77)
 # DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
 auv_integration_test(Security test_security.py 69)
-# The docker files parse (no engine needed); skipped without docker-compose.
+# The docker files parse (no engine needed); where a Docker engine is reachable they also run for
+# real (images built, the compose mission flown, the tests service run: up to tens of minutes the
+# first time, the image layers cached after). Skipped without docker-compose.
 add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files.sh)
-set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
+set_tests_properties(DockerFiles PROPERTIES LABELS "integration;docker" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
 set_tests_properties(RealtimeClock PROPERTIES LABELS "integration;timing")
