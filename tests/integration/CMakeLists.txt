@@ -49,9 +49,11 @@ set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_COD
 auv_integration_test(MultiHostNetns test_multihost_netns.py 67 SKIP_RETURN_CODE 77)
 # DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
 auv_integration_test(Security test_security.py 69)
-# The docker files parse (no engine needed); skipped without docker-compose.
+# The docker files parse (no engine needed); where a Docker engine is reachable they also run for
+# real (images built, the compose mission flown, the tests service run: up to tens of minutes the
+# first time, the image layers cached after). Skipped without docker-compose.
 add_test(NAME DockerFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docker_files.sh)
-set_tests_properties(DockerFiles PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
+set_tests_properties(DockerFiles PROPERTIES LABELS "integration;docker" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # Timing is measured: run it alone so other tests do not load the two cores meanwhile.
 auv_integration_test(RealtimeClock test_realtime.py 62 RUN_SERIAL TRUE)
 set_tests_properties(RealtimeClock PROPERTIES LABELS "integration;timing")
@@ -61,3 +63,18 @@ auv_integration_test(BenchSmoke test_bench_smoke.py 90)
 set_tests_properties(BenchSmoke PROPERTIES LABELS "integration;bench")
 add_test(NAME PlotMission COMMAND ${AUV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_mission.py)
 set_tests_properties(PlotMission PROPERTIES LABELS integration TIMEOUT 300)
+# Operator tools (issue 11): auv_echo during a realtime mission (the listing with QoS and matches,
+# JSON states against the log, another vehicle unheard, --help/--example/--interface).
+auv_integration_test(Echo test_echo.py 100)
+# auv_monitor's page in headless Chromium during a realtime mission started with --monitor: tick and
+# position advance in the rendered DOM, screenshots in build/test-output/ (skipped, saying why, only
+# where Chromium cannot run).
+auv_integration_test(MonitorPage test_monitor_page.py 101 SKIP_RETURN_CODE 77)
+# A second DDS vendor: a Cyclone DDS reader (C types from idlc on the unmodified idl/auv_msgs.idl,
+# config/interop/cyclonedds.xml) reads auv/state of a 40-tick realtime mission; every field of every
+# sample equals log.csv (skipped, saying why, without Cyclone DDS).
+auv_integration_test(InteropCyclone test_interop_cyclone.py 102 SKIP_RETURN_CODE 77)
+# Discovery without multicast: a Fast DDS Discovery Server in a network namespace of its own, the
+# four processes each in another, no multicast route anywhere; without the server nobody is found,
+# with it the mission flies bit-identical to auv_sim (needs root; skipped, saying why, without).
+auv_integration_test(DiscoveryServerNetns test_discovery_server_netns.py 103 SKIP_RETURN_CODE 77)
