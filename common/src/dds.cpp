@@ -212,7 +212,7 @@ namespace {
 // first four bytes after the CDR encapsulation header, in the byte order that header names.
 constexpr const char* kVehicleFilter = "AUV_VEHICLE_ID";
 
-class VehicleFilter : public eprosima::fastdds::dds::IContentFilter {
+class VehicleFilter final : public eprosima::fastdds::dds::IContentFilter {
  public:
   explicit VehicleFilter(std::uint32_t id) : id_(id) {}
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {

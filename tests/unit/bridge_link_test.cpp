@@ -326,6 +326,8 @@ TEST(FaultInjection, AttackLinesAreWhatTheyClaim) {
     const std::string j = auv::emulator::junk_datagram(i);
     const std::size_t end = j.find('\r');
     const ParseResult r = parse_sentence(end == std::string::npos ? j : j.substr(0, end), 512);
-    if (r.ok()) EXPECT_GE(std::visit([](const auto& s) { return s.seq; }, *r.sentence), 1000000000u) << j;
+    if (r.ok()) {
+      EXPECT_GE(std::visit([](const auto& s) { return s.seq; }, *r.sentence), 1000000000u) << j;
+    }
   }
 }
