@@ -117,6 +117,21 @@ def alive(pid):
         return False
 
 
+def stop_processes(procs, timeout=15):
+    """Stops what a test started, by PID: SIGTERM (after SIGCONT: a paused process must hear it),
+    then SIGKILL for any still alive after timeout."""
+    for p in procs:
+        if p.poll() is None:
+            p.send_signal(signal.SIGCONT)
+            p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait(timeout=10)
+
+
 def tail(path, lines):
     """The last lines of a process's log, for a failure message ("" if it has none)."""
     try:
@@ -193,16 +208,7 @@ class Flight:
         return ""
 
     def stop_all(self, timeout=10):
-        for _, p, _ in self.procs:
-            if p.poll() is None:
-                p.send_signal(signal.SIGCONT)  # a paused process must hear the SIGTERM
-                p.terminate()
-        for _, p, _ in self.procs:
-            try:
-                p.wait(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=10)
+        stop_processes([p for _, p, _ in self.procs], timeout)
 
 
 EXIT_SKIPPED = 77  # ctest's SKIP_RETURN_CODE of the tests that need what a machine may not have

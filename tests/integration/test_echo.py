@@ -62,15 +62,7 @@ class EchoDuringAMission(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        for p in cls.procs:
-            if p.poll() is None:
-                p.terminate()
-        for p in cls.procs:
-            try:
-                p.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=10)
+        m.stop_processes(cls.procs)  # only what this test started, by PID
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_tools_do_not_count_as_serving_a_vehicle(self):

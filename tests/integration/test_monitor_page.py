@@ -84,15 +84,7 @@ class MonitorInABrowser(unittest.TestCase):
     def tearDownClass(cls):
         if cls.browser:
             cls.browser.close()
-        for p in cls.procs:  # only what this test started, by PID
-            if p.poll() is None:
-                p.terminate()
-        for p in cls.procs:
-            try:
-                p.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=10)
+        m.stop_processes(cls.procs)  # only what this test started, by PID
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def read_page(self):
