@@ -117,6 +117,17 @@ def alive(pid):
         return False
 
 
+def assert_log_equals_auv_sim(test, mission, out, directory, expected_rc):
+    """auv_sim flies the same mission into directory/sim: its exit code is expected_rc and the
+    distributed flight's log.csv (in out) is byte for byte its log.csv."""
+    sim_out = os.path.join(directory, "sim")
+    os.makedirs(sim_out)
+    sim = subprocess.run([binary("auv_sim"), mission, "--out", sim_out, "--quiet"], timeout=60)
+    test.assertEqual(sim.returncode, expected_rc)
+    with open(os.path.join(out, "log.csv"), "rb") as a, open(os.path.join(sim_out, "log.csv"), "rb") as b:
+        test.assertEqual(a.read(), b.read())
+
+
 def stop_processes(procs, timeout=15):
     """Stops what a test started, by PID: SIGTERM (after SIGCONT: a paused process must hear it),
     then SIGKILL for any still alive after timeout."""

@@ -7,7 +7,6 @@ auv_participant_discovery_server with AUV_DISCOVERY_SERVER pointing at the serve
 auv_sim. Namespaces made and removed by the test; needs root and fastdds-tools."""
 import os
 import shutil
-import subprocess
 import sys
 import unittest
 
@@ -102,12 +101,7 @@ class DiscoveryServerWithoutMulticast(unittest.TestCase):
         self.assertGreater(self.server_rx, 20, self.server_rx)
 
     def test_log_is_bit_identical_to_auv_sim(self):
-        sim_out = os.path.join(self.dir, "sim")
-        os.makedirs(sim_out)
-        sim = subprocess.run([m.binary("auv_sim"), MISSION, "--out", sim_out, "--quiet"], timeout=60)
-        self.assertEqual(sim.returncode, m.EXIT_TICK_LIMIT)
-        with open(os.path.join(self.out, "log.csv"), "rb") as a, open(os.path.join(sim_out, "log.csv"), "rb") as b:
-            self.assertEqual(a.read(), b.read())
+        m.assert_log_equals_auv_sim(self, MISSION, self.out, self.dir, m.EXIT_TICK_LIMIT)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,6 @@ complete over the veth links, with the same log as auv_sim. The test creates eve
 and removes them all, whatever happens; nothing touches the host's own interfaces. Needs root."""
 import os
 import shutil
-import subprocess
 import sys
 import unittest
 
@@ -63,12 +62,7 @@ class MultiHostOverNetworkNamespaces(unittest.TestCase):
             self.assertGreater(count, 50 if short == "rec" else 300, f"{short}: {count} packets")
 
     def test_log_is_bit_identical_to_auv_sim(self):
-        sim_out = os.path.join(self.dir, "sim")
-        os.makedirs(sim_out)
-        sim = subprocess.run([m.binary("auv_sim"), MISSION, "--out", sim_out, "--quiet"], timeout=60)
-        self.assertEqual(sim.returncode, m.EXIT_TICK_LIMIT)
-        with open(os.path.join(self.out, "log.csv"), "rb") as a, open(os.path.join(sim_out, "log.csv"), "rb") as b:
-            self.assertEqual(a.read(), b.read())
+        m.assert_log_equals_auv_sim(self, MISSION, self.out, self.dir, m.EXIT_TICK_LIMIT)
 
 
 if __name__ == "__main__":
