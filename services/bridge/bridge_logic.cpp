@@ -179,16 +179,16 @@ Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd, std::uint64_t writ
     a.rejected_command = true;
     return a;
   }
-  // As auv_plant: in lockstep a failsafe command (the MPC's wall-clock watchdog) is no answer, the
-  // tick waits for the real one; in realtime it counts as a missing command.
-  if (cmd.failsafe() && !p_.realtime) return a;
+  // As auv_plant: a failsafe command (the MPC's wall-clock watchdog) is no answer. The tick waits for
+  // the real one: in lockstep as long as it takes, in realtime until the demand is due (on_time),
+  // when it flies as a missing command.
+  if (cmd.failsafe()) return a;
   if (!source_.admits(writer)) {
     ++second_writer_;
     a.second_writer = true;
     return a;
   }
-  const bool received = !cmd.failsafe();
-  answer(failsafe_.decide(received, received ? cmd.delta() : 0.0), a, received, cmd.seq(), writer);
+  answer(failsafe_.decide(true, cmd.delta()), a, true, cmd.seq(), writer);
   return a;
 }
 

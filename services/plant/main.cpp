@@ -36,7 +36,8 @@ auv::ProgramInfo program_info() {
       "again every 250 ms while waiting; each second it says which tick waits for what and which\n"
       "readers are matched). realtime: ticks at absolute deadlines k*T on the monotonic clock. A\n"
       "missing command is held for one tick, then the rudder goes neutral and the failsafe bit is\n"
-      "set in auv/state until commands return. The flight ends after the tick guidance marks\n"
+      "set in auv/state until commands return. The MPC's failsafe command (its inputs were late) is\n"
+      "no answer: the tick waits on for the real one (realtime: until its deadline). The flight ends after the tick guidance marks\n"
       "mission_complete (or the mission's last tick); it then keeps its last state published until\n"
       "stopped (SIGINT/SIGTERM).\n"
       "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge flies\n"
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
     auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
     const auv::VehicleSideLinks loop(state_writer, target_writer, rudder_reader, setup.with_recorder);
     auto links = [&] { return loop.text(); };
-    std::uint64_t stale = 0, future = 0, foreign = 0, failsafe_waits = 0, missed = 0, second_writer = 0,
+    std::uint64_t stale = 0, future = 0, foreign = 0, mpc_failsafe = 0, missed = 0, second_writer = 0,
                   writer_changes = 0;
     auto counters = [&] {
       return auv::Health::Counters{{"ticks_flown", plant.seq()},
@@ -137,7 +138,7 @@ int main(int argc, char** argv) {
                                    {"stale_commands", stale},
                                    {"future_commands", future},
                                    {"foreign_commands", foreign},
-                                   {"lockstep_failsafe_waits", failsafe_waits},
+                                   {"mpc_failsafe_commands", mpc_failsafe},
                                    {"second_writer_commands", second_writer},
                                    {"commanding_writer_changes", writer_changes},
                                    {"rudder_deadline_misses", rudder_reader.deadline_misses()}};
@@ -146,6 +147,7 @@ int main(int argc, char** argv) {
     // other named for what it is. The commanding writer gone (an MPC killed: its liveliness lost
     // within 1 s), the next to answer takes over, said once.
     std::uint64_t answer_writer = 0;
+    std::optional<std::uint64_t> only_failsafe_for;  // the tick for which the MPC sent its failsafe command
     auto take_commands = [&]() -> std::optional<auv::msg::RudderCommand> {
       if (const auto w = plant.commanding_writer(); w && !rudder_reader.writer_live(*w)) {
         plant.release_writer();
@@ -190,11 +192,12 @@ int main(int argc, char** argv) {
           case auv::plant::CommandVerdict::kInvalidValue:
             health.warn(plant.seq(), "invalid_command", "rejected " + std::string(auv::plant::describe(v)) + " for tick " + tick);
             break;
-          case auv::plant::CommandVerdict::kFailsafeInLockstep:
-            ++failsafe_waits;
+          case auv::plant::CommandVerdict::kFailsafeCommand:
+            ++mpc_failsafe;
+            only_failsafe_for = m->seq();
             health.warn(plant.seq(), "failsafe_command",
-                        "tick " + tick + ": the MPC sent its failsafe command (its inputs were late); lockstep waits for "
-                        "its real answer");
+                        "tick " + tick + ": the MPC sent its failsafe command (its inputs were late); waiting for its "
+                        "real answer" + (mission.clock == auv::ClockMode::kRealtime ? " until the tick's deadline" : ""));
             break;
         }
       }
@@ -303,10 +306,11 @@ int main(int argc, char** argv) {
                                                         " within mission.stall_timeout_s = " +
                                                         std::to_string(static_cast<int>(mission.stall_timeout_s)) +
                                                         " s (lockstep): " + links());
-      if (cmd && !cmd->failsafe()) last_command_at = Clock::now();  // a failsafe command does not steer
+      if (cmd) last_command_at = Clock::now();
       if (!cmd) {
         ++missed;
-        health.warn(plant.seq(), "missed", "no rudder command for tick " + std::to_string(plant.seq()) + " in time");
+        health.warn(plant.seq(), "missed", "no rudder command for tick " + std::to_string(plant.seq()) + " in time" +
+                                               (only_failsafe_for == plant.seq() ? " (only the MPC's failsafe command)" : ""));
         if (Clock::now() - last_command_at > stall)
           return abort_mission(plant.seq(), "stall", "stall: no valid rudder command for " +
                                                           std::to_string(static_cast<int>(mission.stall_timeout_s)) +

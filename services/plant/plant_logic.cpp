@@ -59,7 +59,7 @@ const char* describe(CommandVerdict v) {
     case CommandVerdict::kFutureTick: return "a command for a tick not yet started";
     case CommandVerdict::kInvalidValue: return "a command whose rudder is NaN, inf or beyond 90 deg";
     case CommandVerdict::kSecondWriter: return "a command from a second writer of auv/rudder (another MPC for this vehicle)";
-    default: return "a failsafe command (the MPC's watchdog): lockstep waits for the real answer";
+    default: return "a failsafe command (the MPC's watchdog): the tick waits for the real answer";
   }
 }
 
@@ -71,7 +71,9 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t 
     ++rejected_;
     return CommandVerdict::kInvalidValue;
   }
-  if (cmd.failsafe() && mission_.clock == ClockMode::kLockstep) return CommandVerdict::kFailsafeInLockstep;
+  // Its real answer may still come in time (realtime: a restarted MPC whose first state came late);
+  // when none has by the deadline the tick flies as missing (held once, then neutral).
+  if (cmd.failsafe()) return CommandVerdict::kFailsafeCommand;
   if (!source_.admits(writer)) return CommandVerdict::kSecondWriter;
   return CommandVerdict::kAccepted;
 }

@@ -18,7 +18,7 @@ enum class CommandVerdict {
   kPastTick,            // for a tick already flown (stale: a restarted MPC answering the old tick, a repeat)
   kFutureTick,          // for a tick not yet started (a confused or hostile writer)
   kInvalidValue,        // NaN, inf or beyond 90 deg: counted in rejected(), never applied
-  kFailsafeInLockstep,  // the MPC's wall-clock watchdog fired: lockstep waits for the real answer
+  kFailsafeCommand,     // the MPC's wall-clock watchdog fired: no answer, the tick waits for the real one
   kSecondWriter,        // from another writer of auv/rudder than the one commanding this vehicle
 };
 const char* describe(CommandVerdict v);  // for the log: "a command for a past tick (stale)"
@@ -33,9 +33,10 @@ class PlantLogic {
   msg::VehicleState state() const;
   msg::TargetContact contact();
   // True when the command answers this tick: same vehicle and seq, finite, |delta| <= 90 deg.
-  // Bad values are counted in rejected() and never applied. In lockstep a failsafe command (the
-  // MPC's watchdog fired on the wall clock) is not an answer: the tick waits for the real one, so
-  // a slow start-up can never change the trajectory. In realtime it counts as a missing command.
+  // Bad values are counted in rejected() and never applied. A failsafe command (the MPC's watchdog
+  // fired on the wall clock) is not an answer: the tick waits for the real one, in lockstep as long
+  // as it takes (a slow start-up can never change the trajectory), in realtime until its deadline,
+  // when it flies as a missing command (held once, then neutral).
   // writer: which DDS writer the command came from (dds::writer_id); one writer commands the
   // vehicle at a time (CommandSource): another's commands are kSecondWriter while it lives.
   bool accept(const msg::RudderCommand& cmd, std::uint64_t writer = 1) {

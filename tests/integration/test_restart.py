@@ -24,6 +24,7 @@ class RestartedProcessRejoins(unittest.TestCase):
         cls.out = os.path.join(cls.dir, "out")
         cls.env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
         cls.procs = {}
+        cls.logs = []
         try:
             cls.run_scenario()
         finally:
@@ -31,7 +32,8 @@ class RestartedProcessRejoins(unittest.TestCase):
 
     @classmethod
     def start(cls, name, *extra):
-        log = open(os.path.join(cls.dir, f"{name}-{len(cls.procs)}.log"), "w")
+        log = open(os.path.join(cls.dir, f"{name}-{len(cls.logs)}.log"), "w")
+        cls.logs.append(log)
         cls.procs.setdefault(name, []).append(
             subprocess.Popen([m.binary(name), cls.mission, *extra], env=cls.env, stdout=log, stderr=subprocess.STDOUT))
         return cls.procs[name][-1]
@@ -64,6 +66,8 @@ class RestartedProcessRejoins(unittest.TestCase):
                     p.wait(timeout=10)
                 except subprocess.TimeoutExpired:
                     p.kill()
+        for log in cls.logs:
+            log.close()
 
     @classmethod
     def tearDownClass(cls):
@@ -89,12 +93,20 @@ class RestartedProcessRejoins(unittest.TestCase):
         for r in failsafe[2:]:
             self.assertEqual(float(r["rudder_rad"]), 0.0, r["seq"])
         # The failsafe bit of row k+1 is the plant's decision for period k, taken because no usable
-        # rudder(k) came: the row before each failsafe row has no rudder (missing bit 4) or the MPC's
-        # own failsafe command (the restarted MPC's watchdog may fire before its first reference).
+        # rudder(k) came in time: the row before each failsafe row has no rudder (missing bit 4), the
+        # MPC's own failsafe command, or a command that reached the recorder too late to fly: less
+        # than a tenth of a period before state(k+1) did (commands come about 0.5 s before it; a
+        # restarted MPC's first answers under load can come after it).
         by_seq = {int(r["seq"]): r for r in self.rows}
+        timing = {int(t["seq"]): t for t in m.read_timing(self.out)}
         for r in failsafe:
-            before = by_seq[int(r["seq"]) - 1]
-            self.assertTrue(int(before["missing"]) & 4 or int(before["failsafe"]), r["seq"])
+            k = int(r["seq"]) - 1
+            before = by_seq[k]
+            lead_s = (int(timing[k + 1]["state_rx_mono_ns"]) - int(timing[k]["rudder_rx_mono_ns"])) / 1e9
+            self.assertTrue(int(before["missing"]) & 4 or int(before["failsafe"]) or lead_s < 0.05,
+                            f"tick {k + 1} failsafe, but rudder({k}) = {before['delta_cmd_rad']} came {lead_s:.3f} s "
+                            f"before state({k + 1}); auv_plant's log ends with:\n" +
+                            m.tail(os.path.join(self.dir, "auv_plant-3.log"), 15))
 
     def test_commands_return_and_the_failsafe_clears(self):
         last = self.rows[-5:]

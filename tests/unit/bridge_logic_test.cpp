@@ -163,14 +163,29 @@ TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
   EXPECT_EQ(b.failsafe_ticks(), plant.failsafe_ticks());
 }
 
-TEST(BridgeLogic, RealtimeFailsafeCommandFromTheMpcCountsAsNone) {
+TEST(BridgeLogic, RealtimeFailsafeCommandIsNoAnswerTheRealOneFliesIfInTime) {
+  // The MPC's failsafe command (its watchdog fired) does not end the tick: its real answer may still
+  // come before the demand is due, and then it flies. With only the failsafe by then, the tick flies
+  // as missing: held once, then neutral, as auv_plant does.
   BridgeLogic b(params(true));
   b.on_sentence(nav(0), 0.0);
   b.on_rudder(rudder(0, 0.1));
   b.on_sentence(nav(1), 0.5);
-  EXPECT_EQ(b.on_rudder(rudder(1, 0.0, true)).demand->delta_rad, 0.1);  // held, as the plant does
+  EXPECT_FALSE(b.on_rudder(rudder(1, 0.0, true)).demand);
+  Actions a = b.on_rudder(rudder(1, 0.2));
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->delta_rad, 0.2);
+  EXPECT_FALSE(a.demand->failsafe);
   b.on_sentence(nav(2), 1.0);
-  const Actions a = b.on_rudder(rudder(2, 0.0, true));
+  EXPECT_FALSE(b.on_rudder(rudder(2, 0.0, true)).demand);
+  a = b.on_time(1.49);
+  ASSERT_TRUE(a.demand);
+  EXPECT_EQ(a.demand->delta_rad, 0.2);  // held
+  EXPECT_FALSE(a.demand->failsafe);
+  b.on_sentence(nav(3), 1.5);
+  EXPECT_FALSE(b.on_rudder(rudder(3, 0.0, true)).demand);
+  a = b.on_time(1.99);
+  ASSERT_TRUE(a.demand);
   EXPECT_TRUE(a.demand->failsafe);
   EXPECT_EQ(a.demand->delta_rad, 0.0);
 }

@@ -240,3 +240,24 @@ TEST(PlantLogic, OneWriterCommandsAndTheStateSaysWhichCommandFlew) {
   c.seq(99);
   EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kFutureTick);
 }
+
+// The MPC's failsafe command (its watchdog: its inputs were late) is no answer, in either clock:
+// the tick waits for the real answer, which may still come in time (a restarted MPC's first state
+// arrives late, its watchdog fires, then its reference comes). Only when none has come by the
+// deadline does the tick fly as missing.
+TEST(PlantLogic, FailsafeCommandIsNoAnswerInEitherClock) {
+  for (const ClockMode clock : {ClockMode::kLockstep, ClockMode::kRealtime}) {
+    MissionConfig m = mission();
+    m.clock = clock;
+    plant::PlantLogic p(m, 1.5 * m.sample_period_s);
+    msg::RudderCommand c;
+    c.vehicle_id(m.vehicle_id);
+    c.seq(0);
+    c.delta(0.0);
+    c.failsafe(true);
+    EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kFailsafeCommand);
+    c.failsafe(false);
+    c.delta(0.2);
+    EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kAccepted);
+  }
+}
