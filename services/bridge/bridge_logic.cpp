@@ -181,9 +181,10 @@ Actions BridgeLogic::on_rudder(const msg::RudderCommand& cmd, std::uint64_t writ
   }
   // As auv_plant: a failsafe command (the MPC's wall-clock watchdog) is no answer. The tick waits for
   // the real one: in lockstep as long as it takes, in realtime until the demand is due (on_time),
-  // when it flies as a missing command.
-  if (cmd.failsafe()) return a;
-  if (!source_.admits(writer)) {
+  // when it flies as a missing command. It never makes its writer the commanding one.
+  const bool other_writer = source_.locked() && *source_.locked() != writer;
+  if (cmd.failsafe() && !other_writer) return a;
+  if (other_writer || !source_.admits(writer)) {
     ++second_writer_;
     a.second_writer = true;
     return a;

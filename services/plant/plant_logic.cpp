@@ -73,7 +73,10 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t 
   }
   // Its real answer may still come in time (realtime: a restarted MPC whose first state came late);
   // when none has by the deadline the tick flies as missing (held once, then neutral).
-  if (cmd.failsafe()) return CommandVerdict::kFailsafeCommand;
+  // It never makes its writer the one commanding the vehicle; another writer's is a second writer's.
+  if (cmd.failsafe())
+    return source_.locked() && *source_.locked() != writer ? CommandVerdict::kSecondWriter
+                                                            : CommandVerdict::kFailsafeCommand;
   if (!source_.admits(writer)) return CommandVerdict::kSecondWriter;
   return CommandVerdict::kAccepted;
 }

@@ -190,6 +190,24 @@ TEST(BridgeLogic, RealtimeFailsafeCommandIsNoAnswerTheRealOneFliesIfInTime) {
   EXPECT_EQ(a.demand->delta_rad, 0.0);
 }
 
+TEST(BridgeLogic, OneWriterCommandsTheVehicleAndAFailsafeCommandDoesNotClaimIt) {
+  BridgeLogic b(params(true));
+  b.on_sentence(nav(0), 0.0);
+  // A failsafe command from writer 9 first: no answer, and writer 9 does not become the commander.
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.0, true), 9).demand);
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.0, true), 9).second_writer);
+  ASSERT_TRUE(b.on_rudder(rudder(0, 0.1), 7).demand);  // writer 7 answers: it commands
+  b.on_sentence(nav(1), 0.5);
+  Actions a = b.on_rudder(rudder(1, 0.3), 9);
+  EXPECT_FALSE(a.demand);
+  EXPECT_TRUE(a.second_writer);
+  a = b.on_rudder(rudder(1, 0.0, true), 9);  // the second writer's failsafe is named as its too
+  EXPECT_FALSE(a.demand);
+  EXPECT_TRUE(a.second_writer);
+  EXPECT_EQ(b.on_rudder(rudder(1, 0.2), 7).demand->delta_rad, 0.2);
+  EXPECT_EQ(b.second_writer_commands(), 2u);
+}
+
 TEST(BridgeLogic, LockstepWaitsForTheRealAnswerPastAFailsafeCommand) {
   // In lockstep a failsafe command (the MPC's wall-clock watchdog, e.g. during a slow start-up) is
   // no answer: auv_plant waits for the real one, so the bridge does too.

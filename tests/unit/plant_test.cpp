@@ -255,9 +255,15 @@ TEST(PlantLogic, FailsafeCommandIsNoAnswerInEitherClock) {
     c.seq(0);
     c.delta(0.0);
     c.failsafe(true);
+    // A failsafe command does not make its writer the one commanding the vehicle.
+    EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kFailsafeCommand);
     EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kFailsafeCommand);
     c.failsafe(false);
     c.delta(0.2);
     EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kAccepted);
+    // Once writer 7 commands, another writer's failsafe command is a second writer's, named so.
+    c.failsafe(true);
+    EXPECT_EQ(p.verdict(c, 9), plant::CommandVerdict::kSecondWriter);
+    EXPECT_EQ(p.verdict(c, 7), plant::CommandVerdict::kFailsafeCommand);
   }
 }
