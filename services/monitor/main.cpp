@@ -8,6 +8,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -186,6 +187,16 @@ int main(int argc, char** argv) {
       return auv::kExitFailure;
     }
     std::thread http([&server] { server.listen_after_bind(); });
+    // However the loop below ends (stopped, or an exception from DDS), the HTTP thread is stopped
+    // and joined before the server goes: a joinable std::thread destroyed would end in terminate.
+    struct StopHttp {
+      std::function<void()> stop;
+      ~StopHttp() { stop(); }
+    } stop_http{[&] {
+      hub.stop();
+      server.stop();
+      http.join();
+    }};
     std::printf("auv_monitor: http://%s:%d/ (%s)\n", bind.c_str(), bound,
                 setup.vehicle ? ("vehicle " + std::to_string(*setup.vehicle)).c_str() : "every vehicle");
     std::fflush(stdout);
@@ -212,9 +223,6 @@ int main(int argc, char** argv) {
         last_publish = Clock::now();
       }
     }
-    hub.stop();
-    server.stop();
-    http.join();
     return auv::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "auv_monitor: " << e.what() << std::endl;
