@@ -95,6 +95,48 @@ bool refuse_second_instance(const dds::Participant& participant, const std::stri
   return true;
 }
 
+bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
+  const std::string prefix = dds::participant_of(writer);
+  if (prefix == participant_.prefix()) return true;  // this process's own samples
+  if (std::find(admitted_.begin(), admitted_.end(), prefix) != admitted_.end()) return true;
+  const auto peers = participant_.peers();
+  const auto it = peers.find(prefix);
+  const auto a = it == peers.end() ? std::nullopt : parse_announcement(it->second.user_data);
+  if (a && a->vehicle_id == vehicle_id_ && std::find(programs_.begin(), programs_.end(), a->program) != programs_.end()) {
+    admitted_.push_back(prefix);
+    return true;
+  }
+  ++rejected_;
+  return false;
+}
+
+bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,
+                              const std::string& what) {
+  if (admits(writer)) return true;
+  health.warn(seq, "unannounced_writer", "dropped " + what + " of tick " + std::to_string(seq) + " from " + describe(writer));
+  return false;
+}
+
+namespace {
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+}  // namespace
+
+std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
+  const std::string prefix = dds::participant_of(writer);
+  const auto peers = participant_.peers();
+  const auto it = peers.find(prefix);
+  if (it == peers.end()) return "participant " + prefix + ", not yet discovered";
+  const std::string user_data = it->second.user_data.substr(0, 160);  // a hostile peer's text, bounded
+  const std::string name = it->second.name.empty() ? "an unnamed participant" : "participant \"" + it->second.name + "\"";
+  return name + " (" + prefix + "), " +
+         (user_data.empty() ? std::string("announcing nothing") : "announcing \"" + user_data + "\"") +
+         ": not this vehicle's " + join(programs_, " or ");
+}
+
 std::string VehicleSideGuard::earlier_vehicle_side() const {
   return earlier_peer(participant_, vehicle_id_, {"auv_plant", "auv_bridge"});
 }
@@ -147,13 +189,16 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   const auto listen_until = std::chrono::steady_clock::now() + window;
   std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0;
   std::string state_writer;
+  // Only this vehicle's guidance and MPC hold its flight: another writer's samples say nothing.
+  AnnouncedWriters guidance(participant_, {"auv_guidance"}, vehicle_id_), mpc(participant_, {"auv_mpc"}, vehicle_id_),
+      vehicle_side(participant_, AnnouncedWriters::vehicle_sides(), vehicle_id_);
   while (!stop_requested()) {
-    while (auto r = refs.take())
-      if (r->vehicle_id() == vehicle_id_ && r->seq() > ref_seq) ref_seq = r->seq();
-    while (auto u = rudders.take())
-      if (u->vehicle_id() == vehicle_id_ && u->seq() > rudder_seq) rudder_seq = u->seq();
+    while (auto r = refs.take_sample())
+      if (r->msg.vehicle_id() == vehicle_id_ && r->msg.seq() > ref_seq && guidance.admits(r->writer)) ref_seq = r->msg.seq();
+    while (auto u = rudders.take_sample())
+      if (u->msg.vehicle_id() == vehicle_id_ && u->msg.seq() > rudder_seq && mpc.admits(u->writer)) rudder_seq = u->msg.seq();
     while (auto s = states.take_sample())
-      if (s->msg.vehicle_id() == vehicle_id_) {
+      if (s->msg.vehicle_id() == vehicle_id_ && vehicle_side.admits(s->writer)) {
         state_seq = std::max<std::uint64_t>(state_seq, s->msg.seq() + 1);
         state_writer = participant_.peer_name(dds::participant_of(s->writer));
       }

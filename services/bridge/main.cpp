@@ -211,6 +211,8 @@ int main(int argc, char** argv) {
 
     // Every counter of the logic and of the pump, one class per name: on auv/counters (metrics.json
     // processes.auv_bridge) and in the exit summary.
+    // Only this vehicle's auv_mpc commands the rudder (as in auv_plant).
+    auv::AnnouncedWriters mpc(participant, {"auv_mpc"}, mission.vehicle_id);
     auto counters = [&](const auv::link::LinkPump& pump) {
       auv::Health::Counters c{{"ticks_answered", bridge.ticks_answered()},
                               {"failsafe_ticks", bridge.failsafe_ticks()},
@@ -226,6 +228,7 @@ int main(int argc, char** argv) {
                               {"repeated_navigation", bridge.repeated_navigation()},
                               {"demand_resends", bridge.demand_resends()},
                               {"second_writer_commands", bridge.second_writer_commands()},
+                              {"commands_not_from_mpc", mpc.rejected()},
                               {"link_datagrams", pump.datagrams()},
                               {"link_sentences", pump.sentences()},
                               {"link_duplicates", pump.duplicates()},
@@ -279,6 +282,7 @@ int main(int argc, char** argv) {
                                                                    " is gone; the next to answer takes over");
         }
         while (auto m = rudder_reader.take_sample()) {
+          if (!mpc.admits(m->writer, health, m->msg.seq(), "a rudder command")) continue;
           const std::uint64_t writer = auv::dds::writer_id(m->writer);
           const auv::bridge::Actions a = bridge.on_rudder(m->msg, writer);
           if (a.second_writer)

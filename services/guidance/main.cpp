@@ -75,17 +75,22 @@ int main(int argc, char** argv) {
     bool vehicle_missing = false;
     std::uint64_t vehicle_missing_events = 0;
     auv::StateWentBack went_back;
+    // Only this vehicle's plant or bridge says where it is and what its sonar sees.
+    auv::AnnouncedWriters vehicle_side(participant, auv::AnnouncedWriters::vehicle_sides(), mission.vehicle_id);
     int exit_code = auv::kExitOk;
     const auto counters = [&] {
       return auv::Health::Counters{{"ticks_answered", answered ? answered->seq() + 1 : 0},
                                    {"rejected_samples", guidance.rejected()},
                                    {"vehicle_missing_events", vehicle_missing_events},
-                                   {"states_gone_back", went_back.count()}};
+                                   {"states_gone_back", went_back.count()},
+                                   {"samples_not_from_vehicle_side", vehicle_side.rejected()}};
     };
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
     auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
       bool fresh_state = false;
-      while (auto s = state_reader.take()) {
+      while (auto sample = state_reader.take_sample()) {
+        const auv::msg::VehicleState* s = &sample->msg;
+        if (!vehicle_side.admits(sample->writer, health, s->seq(), "a state")) continue;
         if (const std::string why = guidance.why_rejected(*s); !why.empty()) {
           health.warn(s->seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s->seq()) + ": " + why);
           continue;
@@ -114,7 +119,9 @@ int main(int argc, char** argv) {
         fresh_state = true;
         vehicle_missing = false;
       }
-      while (auto c = target_reader.take()) {
+      while (auto sample = target_reader.take_sample()) {
+        const auv::msg::TargetContact* c = &sample->msg;
+        if (!vehicle_side.admits(sample->writer, health, c->seq(), "a target contact")) continue;
         if (const std::string why = guidance.why_rejected(*c); !why.empty()) {
           health.warn(c->seq(), "rejected_target", "rejected a target sample of tick " + std::to_string(c->seq()) + ": " + why);
           continue;

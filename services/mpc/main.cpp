@@ -84,19 +84,26 @@ int main(int argc, char** argv) {
     auto last_missing_failsafe = Clock::now();
     std::uint64_t failsafes = 0, vehicle_missing_events = 0;
     auv::StateWentBack went_back;
+    // Only this vehicle's processes count: a state from its plant or bridge, a reference from its guidance.
+    auv::AnnouncedWriters vehicle_side(participant, auv::AnnouncedWriters::vehicle_sides(), mission.vehicle_id);
+    auv::AnnouncedWriters guidance(participant, {"auv_guidance"}, mission.vehicle_id);
     bool vehicle_missing = false;
     const auto counters = [&] {
       return auv::Health::Counters{{"ticks_answered", answered && !answered->failsafe() ? answered->seq() + 1 : 0},
                                    {"failsafe_commands", failsafes},
                                    {"vehicle_missing_events", vehicle_missing_events},
                                    {"rejected_samples", mpc.rejected()},
-                                   {"states_gone_back", went_back.count()}};
+                                   {"states_gone_back", went_back.count()},
+                                   {"samples_not_from_vehicle_side", vehicle_side.rejected()},
+                                   {"refs_not_from_guidance", guidance.rejected()}};
     };
     // One step: take what arrived, answer the tick if its state and reference are in, else (after a
     // deadline) the failsafe; the main loop's period is the watchdog's (see ListenerStepper).
     auv::ListenerStepper stepper({&state_reader, &ref_reader}, [&] {
       bool fresh_state = false;
-      while (auto s = state_reader.take()) {
+      while (auto sample = state_reader.take_sample()) {
+        const auv::msg::VehicleState* s = &sample->msg;
+        if (!vehicle_side.admits(sample->writer, health, s->seq(), "a state")) continue;
         if (const std::string why = mpc.why_rejected(*s); !why.empty()) {
           health.warn(s->seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s->seq()) + ": " + why);
           continue;
@@ -112,7 +119,9 @@ int main(int argc, char** argv) {
         fresh_state = true;
         vehicle_missing = false;
       }
-      while (auto r = ref_reader.take()) {
+      while (auto sample = ref_reader.take_sample()) {
+        const auv::msg::HeadingReference* r = &sample->msg;
+        if (!guidance.admits(sample->writer, health, r->seq(), "a heading reference")) continue;
         if (const std::string why = mpc.why_rejected(*r); !why.empty()) {
           health.warn(r->seq(), "rejected_ref", "rejected a heading reference of tick " + std::to_string(r->seq()) + ": " + why);
           continue;

@@ -119,11 +119,20 @@ int main(int argc, char** argv) {
     // Guidance says when the mission is complete (the last waypoint accepted, or the last tick):
     // the flight ends there, whatever ticks the mission file still allows.
     auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
+    // Only this vehicle's auv_guidance says so: another writer's reference ends nothing. Likewise
+    // only its auv_mpc commands the rudder.
+    auv::AnnouncedWriters guidance(participant, {"auv_guidance"}, mission.vehicle_id);
+    auv::AnnouncedWriters mpc(participant, {"auv_mpc"}, mission.vehicle_id);
     std::optional<std::uint64_t> complete_at;
     auto check_complete = [&] {
-      while (auto r = ref_reader.take())
-        if (r->vehicle_id() == mission.vehicle_id && r->mission_complete() && (!complete_at || r->seq() < *complete_at))
-          complete_at = r->seq();
+      while (auto sample = ref_reader.take_sample()) {
+        const auv::msg::HeadingReference& r = sample->msg;
+        if (!guidance.admits(sample->writer, health, r.seq(),
+                             r.mission_complete() ? "a heading reference saying the mission is complete" : "a heading reference"))
+          continue;
+        if (r.vehicle_id() == mission.vehicle_id && r.mission_complete() && (!complete_at || r.seq() < *complete_at))
+          complete_at = r.seq();
+      }
     };
     auv::plant::PlantLogic plant(mission, rudder_reader.deadline_s());
     const auv::VehicleSideLinks loop(state_writer, target_writer, rudder_reader, setup.with_recorder);
@@ -141,7 +150,9 @@ int main(int argc, char** argv) {
                                    {"mpc_failsafe_commands", mpc_failsafe},
                                    {"second_writer_commands", second_writer},
                                    {"commanding_writer_changes", writer_changes},
-                                   {"rudder_deadline_misses", rudder_reader.deadline_misses()}};
+                                   {"rudder_deadline_misses", rudder_reader.deadline_misses()},
+                                   {"commands_not_from_mpc", mpc.rejected()},
+                                   {"refs_not_from_guidance", guidance.rejected()}};
     };
     // Takes the commands that arrived; the one that answers the tick (and its writer), and every
     // other named for what it is. The commanding writer gone (an MPC killed: its liveliness lost
@@ -159,6 +170,7 @@ int main(int argc, char** argv) {
       std::optional<auv::msg::RudderCommand> answer;
       while (auto sample = rudder_reader.take_sample()) {
         const auv::msg::RudderCommand* m = &sample->msg;
+        if (!mpc.admits(sample->writer, health, m->seq(), "a rudder command")) continue;
         const std::uint64_t writer = auv::dds::writer_id(sample->writer);
         const auto v = plant.verdict(*m, writer);
         const std::string tick = std::to_string(m->seq());

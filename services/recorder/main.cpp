@@ -161,11 +161,34 @@ int main(int argc, char** argv) {
         last = r.record;
       }
     };
+    // What this vehicle's processes wrote, each topic from the programs that write it: a sample of
+    // another participant (announcing nothing, or another program) is not the flight's.
+    const std::uint32_t vid = mission.vehicle_id;
+    auv::AnnouncedWriters vehicle_side(participant, auv::AnnouncedWriters::vehicle_sides(), vid),
+        guidance(participant, {"auv_guidance"}, vid), mpc(participant, {"auv_mpc"}, vid),
+        processes(participant, auv::AnnouncedWriters::loop_processes(), vid);
     const auto counters = [&] {
       return auv::Health::Counters{{"ticks_written", log.metrics().ticks()},
                                    {"ticks_skipped", assembler.skipped()},
                                    {"discontinuities", assembler.discontinuities()},
-                                   {"foreign_samples", assembler.foreign_samples()}};
+                                   {"foreign_samples", assembler.foreign_samples()},
+                                   {"samples_not_from_this_vehicle", vehicle_side.rejected() + guidance.rejected() +
+                                                                         mpc.rejected() + processes.rejected()}};
+    };
+
+    // The processes' counters and events, while the mission flies and after (the final ones): an
+    // abort event ends the mission, when it is still in progress.
+    auto take_counters_and_events = [&] {
+      while (auto s = counters_reader.take_sample())
+        if (s->msg.vehicle_id() == mission.vehicle_id && processes.admits(s->writer, health, s->msg.seq(), "counters"))
+          log.set_process_counters(s->msg);
+      while (auto s = event_reader.take_sample()) {
+        const auv::msg::MissionEvent* m = &s->msg;
+        if (m->vehicle_id() != mission.vehicle_id) continue;
+        if (!processes.admits(s->writer, health, m->seq(), "an event (" + m->code().to_string() + ")")) continue;
+        log.write_event(*m);
+        if (m->severity() == auv::msg::EVENT_ABORT) finish(rec::Outcome::kAborted, m->source().to_string() + ": " + m->text().to_string());
+      }
     };
 
     try {
@@ -177,17 +200,17 @@ int main(int argc, char** argv) {
         signal.wait_until(Clock::now() + kFallbackPeriod);
         const std::int64_t now_ns = auv::monotonic_ns();
         const double now_s = seconds_now();
-        while (auto m = state_reader.take_sample()) assembler.on_state(m->msg, auv::dds::writer_id(m->writer), now_s, now_ns);
-        while (auto m = target_reader.take()) assembler.on_contact(*m);
-        while (auto m = ref_reader.take()) assembler.on_ref(*m);
-        while (auto m = rudder_reader.take_sample()) assembler.on_rudder(m->msg, now_ns, auv::dds::writer_id(m->writer));
-        while (auto m = counters_reader.take())
-          if (m->vehicle_id() == mission.vehicle_id) log.set_process_counters(*m);
-        while (auto m = event_reader.take()) {
-          if (m->vehicle_id() != mission.vehicle_id) continue;
-          log.write_event(*m);
-          if (m->severity() == auv::msg::EVENT_ABORT) finish(rec::Outcome::kAborted, m->source().to_string() + ": " + m->text().to_string());
-        }
+        while (auto m = state_reader.take_sample())
+          if (vehicle_side.admits(m->writer, health, m->msg.seq(), "a state"))
+            assembler.on_state(m->msg, auv::dds::writer_id(m->writer), now_s, now_ns);
+        while (auto m = target_reader.take_sample())
+          if (vehicle_side.admits(m->writer, health, m->msg.seq(), "a target contact")) assembler.on_contact(m->msg);
+        while (auto m = ref_reader.take_sample())
+          if (guidance.admits(m->writer, health, m->msg.seq(), "a heading reference")) assembler.on_ref(m->msg);
+        while (auto m = rudder_reader.take_sample())
+          if (mpc.admits(m->writer, health, m->msg.seq(), "a rudder command"))
+            assembler.on_rudder(m->msg, now_ns, auv::dds::writer_id(m->writer));
+        take_counters_and_events();
 
         write_rows(assembler.take_final_rows(now_s));
         for (std::uint64_t seq : assembler.take_skipped_announcements())
@@ -224,10 +247,7 @@ int main(int argc, char** argv) {
       const auto counters_until = Clock::now() + 1s;
       while (!log.metrics().counters_reached(last_seq) && Clock::now() < counters_until) {
         signal.wait_until(Clock::now() + kFallbackPeriod);
-        while (auto m = counters_reader.take())
-          if (m->vehicle_id() == mission.vehicle_id) log.set_process_counters(*m);
-        while (auto m = event_reader.take())
-          if (m->vehicle_id() == mission.vehicle_id) log.write_event(*m);
+        take_counters_and_events();
       }
       log.write_metrics(outcome, assembler.skipped());
     } catch (const auv::StorageError& e) {

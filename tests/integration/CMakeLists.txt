@@ -74,6 +74,11 @@ auv_integration_test(MonitorPage test_monitor_page.py 101 SKIP_RETURN_CODE 77)
 # config/interop/cyclonedds.xml) reads auv/state of a 40-tick realtime mission; every field of every
 # sample equals log.csv (skipped, saying why, without Cyclone DDS).
 auv_integration_test(InteropCyclone test_interop_cyclone.py 102 SKIP_RETURN_CODE 77)
+# A hostile peer: a Cyclone DDS participant announcing nothing writes every topic of the loop for
+# the tick in hand (a state 500 m off, a reference that ends the mission, a hard-over rudder, an
+# abort); only the vehicle's own processes count, so the lockstep flight is bit-identical to
+# auv_sim and each process counts what it dropped (skipped, saying why, without Cyclone DDS).
+auv_integration_test(HostilePeerCyclone test_hostile_peer.py 104 SKIP_RETURN_CODE 77)
 # Discovery without multicast: a Fast DDS Discovery Server in a network namespace of its own, the
 # four processes each in another, no multicast route anywhere; without the server nobody is found,
 # with it the mission flies bit-identical to auv_sim (needs root; skipped, saying why, without).

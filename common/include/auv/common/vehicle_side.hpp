@@ -10,9 +10,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auv/common/dds.hpp"
+#include "auv/common/health.hpp"
 
 namespace auv {
 
@@ -63,6 +65,40 @@ class VehicleSideLinks {
   const dds::Writer<msg::TargetContact>& target_;
   const dds::Reader<msg::RudderCommand>& rudder_;
   bool with_recorder_;
+};
+
+// The writers whose samples of a topic count: those of a participant that announces itself as
+// one of the programs that write the topic for this vehicle (auv/state and auv/target: auv_plant or
+// auv_bridge; auv/heading_ref: auv_guidance; auv/rudder: auv_mpc; auv/event and auv/counters: any
+// of the loop's processes), and this process itself. Another writer in the vehicle's partition (a
+// tool, a second vendor's process, someone's script) is none of them however well-formed its
+// samples are: they are dropped, counted, and said. Without DDS-Security an announcement is a claim
+// anyone can copy; with it, the permissions say who may write a topic at all.
+class AnnouncedWriters {
+ public:
+  AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id)
+      : participant_(participant), programs_(std::move(programs)), vehicle_id_(vehicle_id) {}
+  static std::vector<std::string> vehicle_sides() { return {"auv_plant", "auv_bridge"}; }
+  static std::vector<std::string> loop_processes() {
+    return {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc", "auv_recorder"};
+  }
+  // Whether a sample of this writer counts. A writer whose participant discovery has not (yet)
+  // described does not count: its next sample is asked again.
+  bool admits(const eprosima::fastdds::dds::InstanceHandle_t& writer);
+  // admits(), and when not, says so on health (code unannounced_writer, rate-limited): "dropped
+  // <what> of tick <seq> from <describe(writer)>".
+  bool admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,
+              const std::string& what);
+  std::uint64_t rejected() const { return rejected_; }
+  // Who the writer is, for the warning: its participant's name and announcement.
+  std::string describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
+
+ private:
+  const dds::Participant& participant_;
+  std::vector<std::string> programs_;
+  std::uint32_t vehicle_id_;
+  std::vector<std::string> admitted_;  // participant prefixes found to be the program for the vehicle
+  std::uint64_t rejected_ = 0;
 };
 
 class VehicleSideGuard {
