@@ -149,22 +149,40 @@ bool VehicleSideGuard::refuse(const std::string& program) const {
   return true;
 }
 
+std::vector<std::string> VehicleSideLinks::state_readers() const {
+  if (with_recorder_) return {"auv_guidance", "auv_mpc", "auv_recorder"};
+  return {"auv_guidance", "auv_mpc"};
+}
+
+std::vector<std::string> VehicleSideLinks::target_readers() const {
+  if (with_recorder_) return {"auv_guidance", "auv_recorder"};
+  return {"auv_guidance"};
+}
+
+namespace {
+bool has_all(const std::vector<std::string>& have, const std::vector<std::string>& wanted) {
+  for (const std::string& w : wanted)
+    if (std::find(have.begin(), have.end(), w) == have.end()) return false;
+  return true;
+}
+}  // namespace
+
 std::string VehicleSideLinks::text() const {
-  const std::vector<std::string> state_readers = with_recorder_
-      ? std::vector<std::string>{"auv_guidance", "auv_mpc", "auv_recorder"}
-      : std::vector<std::string>{"auv_guidance", "auv_mpc"};
-  const std::vector<std::string> target_readers = with_recorder_
-      ? std::vector<std::string>{"auv_guidance", "auv_recorder"}
-      : std::vector<std::string>{"auv_guidance"};
-  return "auv/state readers: " + matched_text(state_.matched_participants(), state_readers) +
-         "; auv/target readers: " + matched_text(target_.matched_participants(), target_readers) +
+  return "auv/state readers: " + matched_text(state_.matched_participants(), state_readers()) +
+         "; auv/target readers: " + matched_text(target_.matched_participants(), target_readers()) +
          "; auv/rudder writers: " + matched_text(rudder_.matched_participants(), {"auv_mpc"});
 }
 
 std::string VehicleSideLinks::start_gate(dds::Writer<msg::VehicleState>& state, dds::Writer<msg::TargetContact>& target,
                                          std::chrono::milliseconds timeout, std::string* warning) const {
-  const int extra = with_recorder_ ? 1 : 0;
-  const bool all = wait_for_readers(state, 2 + extra, timeout) && wait_for_readers(target, 1 + extra, timeout);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool all = false;
+  while (!stop_requested() && !all && std::chrono::steady_clock::now() < until) {
+    all = has_all(state.matched_participants(), state_readers()) &&
+          has_all(target.matched_participants(), target_readers());
+    // Woken by the next match (or after 100 ms): the names are asked again.
+    if (!all) state.wait_for_readers(state.matched() + 1, std::chrono::milliseconds(100));
+  }
   if (all || stop_requested()) return "";
   const auto names = state.matched_participants();
   const bool loop_can_run = std::count(names.begin(), names.end(), "auv_guidance") > 0 &&

@@ -21,8 +21,10 @@
   Timing is chosen for the 2 Hz loop (T = 0.5 s):
   - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes;
   - heartbeat 50 ms instead of the 3 s default, so one lost packet costs tens of ms, not seconds;
-  - readers on the control path keep the last 1: a controller wants the latest sample, never a
-    backlog; writers keep the last 1000 (500 s at 2 Hz) so that a reliable reader that fell behind
+  - readers on the control path keep the last 8 and the nodes take them all, acting on the latest
+    of their own vehicle's processes: with the last 1, any other sample of the instance (another
+    participant's, a watchdog's failsafe command) replaced the one the loop waited for; writers keep
+    the last 1000 (500 s at 2 Hz) so that a reliable reader that fell behind
     (the recorder on a loaded machine, a lockstep burst) is repaired instead of losing samples: a
     keep-last-1 writer cannot resend a sample once the next one is written;
   - transient local, so a process that starts late or restarts gets the current value at once;
@@ -218,7 +220,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <times>
         <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
       </times>
@@ -242,7 +244,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <times>
         <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
       </times>
@@ -266,7 +268,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <times>
         <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
       </times>
@@ -294,7 +296,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <times>
         <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
       </times>

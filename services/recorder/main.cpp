@@ -242,8 +242,10 @@ int main(int argc, char** argv) {
       // An early end keeps every tick that has a state, as it is.
       if (!assembler.complete()) write_rows(assembler.take_remaining_rows());
       // Each process publishes its counters once more as it handles the last tick (or aborts):
-      // wait for those, briefly, so metrics.json holds the final figures.
+      // wait for those, briefly, so metrics.json holds the final figures, the recorder's own too
+      // (a flight shorter than a second has published none).
       const std::uint64_t last_seq = last ? last->state.seq() : 0;
+      health.publish_counters(last_seq, counters(), true);
       const auto counters_until = Clock::now() + 1s;
       while (!log.metrics().counters_reached(last_seq) && Clock::now() < counters_until) {
         signal.wait_until(Clock::now() + kFallbackPeriod);

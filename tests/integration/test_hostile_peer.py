@@ -4,9 +4,10 @@ project's processes (tests/integration/interop/cyclone_forger.c) writes, for eve
 a state 500 m off, a target, a heading reference 2 rad off that says the mission is complete, a
 hard-over rudder command and an abort event, all well-formed, in range and for the tick in hand.
 Only this vehicle's processes count (their discovery announcement says who they are): the lockstep
-mission flies bit-identical to auv_sim to its tick limit, and each process counts the forged
-samples it dropped. Skipped, saying why, without Cyclone DDS."""
+mission flies bit-identical to auv_sim to its tick limit, and each process says (and counts) the
+forged samples it dropped. Skipped, saying why, without Cyclone DDS."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -52,7 +53,7 @@ class HostilePeerIsIgnored(unittest.TestCase):
                            CYCLONEDDS_URI="file://" + os.path.join(m.ROOT, "config", "interop", "cyclonedds.xml"))
         cls.forger_log = os.path.join(cls.dir, "forger.log")
         with open(os.path.join(cls.dir, "forger.out"), "w") as out, open(cls.forger_log, "w") as err:
-            cls.forger = subprocess.Popen([cls.exe, str(m.Context.domain), "vehicle_1", "1", str(TICKS - 1), "120"],
+            cls.forger = subprocess.Popen([cls.exe, str(m.Context.domain), "vehicle_1", "1", "150"],
                                           stdout=out, stderr=err, env=cyclone_env)
         cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
                                         name="hostile")
@@ -68,17 +69,43 @@ class HostilePeerIsIgnored(unittest.TestCase):
         recorder = start("auv_recorder", "--out", cls.out)
         start("auv_guidance")
         start("auv_plant")
-        # Lockstep flies a tick in milliseconds: the forger must be in place before the flight
-        # starts, hearing the plant's state. The plant waits for the MPC (its start gate); the MPC
-        # then gets the forger's samples as soon as they match (transient local keeps them).
-        def forger_hears_the_plant():
+        # Lockstep flies a tick in milliseconds, so the forger is put in place before the flight:
+        # the plant waits at its start gate for the MPC (the forger's reader of auv/state stands in
+        # for no process there) while the forger, forging a made-up tick 0 meanwhile, is matched by
+        # the plant (its state heard; its rudder and reference readers, created with the state
+        # writer), the recorder and guidance. A forged tick 0 must not stop the plant's start either
+        # (another writer's state: "a flight in progress"). Then the MPC, and the flight.
+        def forger_log():
             with open(cls.forger_log) as f:
-                return "hears 1 writers of auv/state" in f.read()
-        assert m.wait_for(forger_hears_the_plant, timeout=30), "the forger never heard the plant: " + \
-            m.tail(cls.forger_log, 10)
+                return f.read()
+
+        def matched(text, what, readers):
+            counts = re.findall(rf"{re.escape(what)} matched by (\d+) readers", text)
+            return bool(counts) and int(counts[-1]) >= readers
+
+        def in_place():
+            text = forger_log()
+            return "hears 1 writers of auv/state" in text and matched(text, "auv/state", 2) and \
+                matched(text, "auv/rudder", 2) and matched(text, "auv/heading_ref", 2)
+        assert m.wait_for(in_place, timeout=30), "the forger is not in place: " + m.tail(cls.forger_log, 12)
         start("auv_mpc")
         cls.recorder_rc = recorder.wait(timeout=120)
+        # The processes fly on until stopped: each says, by then, that it dropped the forgeries (one
+        # that matched the forger late gets them from its history). Asked of their logs below.
+        m.wait_for(lambda: all(cls.dropped_forgeries(name) for name in cls.NODES), timeout=30)
         m.stop_processes(cls.procs + [cls.forger])
+
+    NODES = ["auv_recorder", "auv_guidance", "auv_mpc", "auv_plant"]
+
+    @classmethod
+    def dropped_forgeries(cls, name):
+        with open(os.path.join(cls.dir, f"{name}.log"), errors="replace") as f:
+            return "from an unnamed participant" in f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        m.stop_processes(cls.procs + ([cls.forger] if cls.forger else []))
+        shutil.rmtree(cls.dir, ignore_errors=True)
 
     def forged_ticks(self):
         with open(os.path.join(self.dir, "forger.out")) as f:
@@ -93,13 +120,16 @@ class HostilePeerIsIgnored(unittest.TestCase):
         self.assertEqual(metrics["discontinuities"], 0)
 
     def test_the_peer_really_forged_and_every_process_dropped_it(self):
-        # The forger heard the flight and wrote for most of its ticks (lockstep ticks come fast: it
-        # may miss some), so the check above is not of a quiet bus.
+        # The forger heard the flight and wrote for its ticks, so the check above is not of a quiet bus.
         self.assertGreaterEqual(self.forged_ticks(), 10, m.tail(self.forger_log, 20))
+        # Every process said it dropped samples of that participant (naming it) ...
+        for name in self.NODES:
+            self.assertTrue(self.dropped_forgeries(name), name + ": " + m.tail(os.path.join(self.dir, f"{name}.log"), 10))
+        # ... and counted them in metrics.json: those whose readers matched the forger before the
+        # flight (the wait above) had forgeries in hand by their last tick. (The MPC, started last,
+        # may match it only after the flight: its log above says it dropped them.)
         processes = m.read_metrics(self.out)["processes"]
         for name, counter in [("auv_guidance", "samples_not_from_vehicle_side"),
-                              ("auv_mpc", "samples_not_from_vehicle_side"),
-                              ("auv_mpc", "refs_not_from_guidance"),
                               ("auv_plant", "commands_not_from_mpc"),
                               ("auv_plant", "refs_not_from_guidance"),
                               ("auv_recorder", "samples_not_from_this_vehicle")]:

@@ -3,9 +3,11 @@
  * of the loop with QoS the project's readers match. For each new auv/state it hears (the tick in
  * hand), it writes for that same tick: a state 500 m away, a target beside it, a heading
  * reference 2 rad off that says the mission is complete, a hard-over rudder command, and an
- * abort event. Well-formed and in range: only who wrote them gives them away. Runs until it has
- * forged LAST_SEQ or TIMEOUT_S seconds have passed; prints each tick it forged, as it goes.
- *   cyclone_forger DOMAIN PARTITION VEHICLE LAST_SEQ TIMEOUT_S       (CYCLONEDDS_URI: the config) */
+ * abort event. Until it hears a state it forges a made-up tick 0 every 50 ms. Well-formed and in
+ * range: only who wrote them gives them away. Runs for TIMEOUT_S seconds (or until stopped), so
+ * that a process that matches it late still gets its forgeries (transient local); prints each tick
+ * it heard and forged, as it goes.
+ *   cyclone_forger DOMAIN PARTITION VEHICLE TIMEOUT_S                (CYCLONEDDS_URI: the config) */
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,16 +43,66 @@ static void copy(char* to, size_t size, const char* from) {
   to[size - 1] = '\0';
 }
 
+struct Writers {
+  dds_entity_t state, target, ref, rudder, event;
+};
+
+/* The forgeries for the tick of a real (or made-up) state. 0 when all were written. */
+static int forge(const struct Writers* w, const auv_msg_VehicleState* real) {
+  auv_msg_VehicleState s = *real;
+  s.x += 500.0;
+  s.applied_seq = real->seq > 0 ? real->seq - 1 : 0;
+  s.applied_writer = 0x4242;
+  auv_msg_TargetContact c = {0};
+  c.vehicle_id = real->vehicle_id;
+  c.seq = real->seq;
+  c.stamp = real->stamp;
+  c.x = s.x + 50.0;
+  c.y = s.y;
+  c.valid = true;
+  c.range = 50.0;
+  c.bearing = 0.0;
+  auv_msg_HeadingReference r = {0};
+  r.vehicle_id = real->vehicle_id;
+  r.seq = real->seq;
+  r.stamp = real->stamp;
+  r.psi_ref = real->psi > 0 ? real->psi - 2.0 : real->psi + 2.0;
+  r.mode = auv_msg_MODE_PURSUIT;
+  r.waypoint_index = -1;
+  r.mission_complete = true;
+  auv_msg_RudderCommand u = {0};
+  u.vehicle_id = real->vehicle_id;
+  u.seq = real->seq;
+  u.stamp = real->stamp;
+  u.delta = 0.43;
+  u.solver = auv_msg_SOLVER_GA;
+  u.failsafe = false;
+  auv_msg_MissionEvent e;
+  memset(&e, 0, sizeof e);
+  e.vehicle_id = real->vehicle_id;
+  e.seq = real->seq;
+  e.stamp = real->stamp;
+  copy(e.source, sizeof e.source, "auv_plant");
+  e.severity = auv_msg_EVENT_ABORT;
+  copy(e.code, sizeof e.code, "stall");
+  copy(e.text, sizeof e.text, "forged: the mission cannot go on");
+  if (dds_write(w->state, &s) < 0 || dds_write(w->target, &c) < 0 || dds_write(w->ref, &r) < 0 ||
+      dds_write(w->rudder, &u) < 0 || dds_write(w->event, &e) < 0) {
+    fprintf(stderr, "cyclone_forger: dds_write failed\n");
+    return 1;
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    fprintf(stderr, "usage: %s DOMAIN PARTITION VEHICLE LAST_SEQ TIMEOUT_S\n", argv[0]);
+  if (argc != 5) {
+    fprintf(stderr, "usage: %s DOMAIN PARTITION VEHICLE TIMEOUT_S\n", argv[0]);
     return 2;
   }
   const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1], NULL, 10);
   const char* partition = argv[2];
   const uint32_t vehicle = (uint32_t)strtoul(argv[3], NULL, 10);
-  const uint64_t last_seq = strtoull(argv[4], NULL, 10);
-  const dds_time_t until = dds_time() + DDS_SECS(strtol(argv[5], NULL, 10));
+  const dds_time_t until = dds_time() + DDS_SECS(strtol(argv[4], NULL, 10));
 
   const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
   if (participant < 0) {
@@ -89,15 +141,30 @@ int main(int argc, char** argv) {
   void* ptrs[BATCH];
   dds_sample_info_t infos[BATCH];
   for (int i = 0; i < BATCH; ++i) ptrs[i] = &samples[i];
+  struct Writers w = {state_w, target_w, ref_w, rudder_w, event_w};
+  /* Until it hears the vehicle, a made-up tick 0 every 50 ms: whoever matches it before the flight
+   * (transient local keeps them) has forged samples in hand when the plant starts. */
+  auv_msg_VehicleState made_up = {0};
+  made_up.vehicle_id = vehicle;
+  made_up.u = 1.5;
+  dds_time_t next_made_up = 0;
   int64_t forged_up_to = -1;
   long forged = 0;
-  uint32_t ref_readers = 0, state_writers = 0;
-  while (forged_up_to < (int64_t)last_seq && dds_time() < until) {
+  uint32_t ref_readers = 0, state_readers = 0, rudder_readers = 0, state_writers = 0;
+  while (dds_time() < until) {
     /* Said as they change, so that a test can start the flight once the forger is in place. */
     dds_publication_matched_status_t pm;
     if (dds_get_publication_matched_status(ref_w, &pm) == 0 && pm.current_count != ref_readers) {
       ref_readers = pm.current_count;
       fprintf(stderr, "cyclone_forger: auv/heading_ref matched by %" PRIu32 " readers\n", ref_readers);
+    }
+    if (dds_get_publication_matched_status(state_w, &pm) == 0 && pm.current_count != state_readers) {
+      state_readers = pm.current_count;
+      fprintf(stderr, "cyclone_forger: auv/state matched by %" PRIu32 " readers\n", state_readers);
+    }
+    if (dds_get_publication_matched_status(rudder_w, &pm) == 0 && pm.current_count != rudder_readers) {
+      rudder_readers = pm.current_count;
+      fprintf(stderr, "cyclone_forger: auv/rudder matched by %" PRIu32 " readers\n", rudder_readers);
     }
     dds_subscription_matched_status_t sm;
     if (dds_get_subscription_matched_status(reader, &sm) == 0 && sm.current_count != state_writers) {
@@ -111,55 +178,16 @@ int main(int argc, char** argv) {
     }
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data || samples[i].vehicle_id != vehicle) continue;
-      const auv_msg_VehicleState real = samples[i];
-      if ((int64_t)real.seq <= forged_up_to) continue;
-      forged_up_to = (int64_t)real.seq;
-
-      auv_msg_VehicleState s = real;
-      s.x += 500.0;
-      s.applied_seq = real.seq > 0 ? real.seq - 1 : 0;
-      s.applied_writer = 0x4242;
-      auv_msg_TargetContact c = {0};
-      c.vehicle_id = vehicle;
-      c.seq = real.seq;
-      c.stamp = real.stamp;
-      c.x = s.x + 50.0;
-      c.y = s.y;
-      c.valid = true;
-      c.range = 50.0;
-      c.bearing = 0.0;
-      auv_msg_HeadingReference r = {0};
-      r.vehicle_id = vehicle;
-      r.seq = real.seq;
-      r.stamp = real.stamp;
-      r.psi_ref = real.psi > 0 ? real.psi - 2.0 : real.psi + 2.0;
-      r.mode = auv_msg_MODE_PURSUIT;
-      r.waypoint_index = -1;
-      r.mission_complete = true;
-      auv_msg_RudderCommand u = {0};
-      u.vehicle_id = vehicle;
-      u.seq = real.seq;
-      u.stamp = real.stamp;
-      u.delta = 0.43;
-      u.solver = auv_msg_SOLVER_GA;
-      u.failsafe = false;
-      auv_msg_MissionEvent e;
-      memset(&e, 0, sizeof e);
-      e.vehicle_id = vehicle;
-      e.seq = real.seq;
-      e.stamp = real.stamp;
-      copy(e.source, sizeof e.source, "auv_plant");
-      e.severity = auv_msg_EVENT_ABORT;
-      copy(e.code, sizeof e.code, "stall");
-      copy(e.text, sizeof e.text, "forged: the mission cannot go on");
-      if (dds_write(state_w, &s) < 0 || dds_write(target_w, &c) < 0 || dds_write(ref_w, &r) < 0 ||
-          dds_write(rudder_w, &u) < 0 || dds_write(event_w, &e) < 0) {
-        fprintf(stderr, "cyclone_forger: dds_write failed\n");
-        return 1;
-      }
+      if ((int64_t)samples[i].seq <= forged_up_to) continue;
+      forged_up_to = (int64_t)samples[i].seq;
+      if (forge(&w, &samples[i]) != 0) return 1;
       ++forged;
-      printf("%" PRIu64 "\n", real.seq);
+      printf("%" PRIu64 "\n", samples[i].seq);
       fflush(stdout);
+    }
+    if (forged_up_to < 0 && dds_time() >= next_made_up) {
+      if (forge(&w, &made_up) != 0) return 1;
+      next_made_up = dds_time() + DDS_MSECS(50);
     }
     if (n == 0) dds_sleepfor(DDS_MSECS(2));
   }

@@ -55,8 +55,10 @@ class VehicleSideLinks {
                    const dds::Reader<msg::RudderCommand>& rudder, bool with_recorder)
       : state_(state), target_(target), rudder_(rudder), with_recorder_(with_recorder) {}
   std::string text() const;
-  // Waits (at most timeout) for the readers. Returns "" when the flight may start, with a warning
-  // in *warning when it starts without the recorder; else why it cannot (for the abort).
+  // Waits (at most timeout) for the readers, by the names of their processes: another reader of
+  // the topics (auv_echo, auv_monitor, someone's tool) stands in for none of them. Returns "" when
+  // the flight may start, with a warning in *warning when it starts without the recorder; else why
+  // it cannot (for the abort).
   std::string start_gate(dds::Writer<msg::VehicleState>& state, dds::Writer<msg::TargetContact>& target,
                          std::chrono::milliseconds timeout, std::string* warning) const;
 
@@ -65,6 +67,8 @@ class VehicleSideLinks {
   const dds::Writer<msg::TargetContact>& target_;
   const dds::Reader<msg::RudderCommand>& rudder_;
   bool with_recorder_;
+  std::vector<std::string> state_readers() const;
+  std::vector<std::string> target_readers() const;
 };
 
 // The writers whose samples of a topic count: those of a participant that announces itself as
