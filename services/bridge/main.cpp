@@ -58,7 +58,8 @@ auv::ProgramInfo program_info() {
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
       "  link   (config/bridge/udp.yaml or serial.yaml), NMEA 0183 framing, CR LF:\n" +
       auv::link::describe_sentences() +
-      "  files  MISSION (section mission) and the link file\n";
+      "  files  MISSION (section mission) and the link file\n" +
+      std::string(auv::announced_writers_text());
   p.example = std::string("# auv_bridge reads a link file (--link) and the mission (section mission):\n") +
               auv::link::example_link_yaml();
   p.options = auv::node_cli_options();
@@ -209,10 +210,10 @@ int main(int argc, char** argv) {
       if (a.link_restored) health.warn(bridge.tick(), "link_restored", "the vehicle speaks again at tick " + tick);
     };
 
-    // Every counter of the logic and of the pump, one class per name: on auv/counters (metrics.json
-    // processes.auv_bridge) and in the exit summary.
     // Only this vehicle's auv_mpc commands the rudder (as in auv_plant).
     auv::AnnouncedWriters mpc(participant, {"auv_mpc"}, mission.vehicle_id);
+    // Every counter of the logic and of the pump, one class per name: on auv/counters (metrics.json
+    // processes.auv_bridge) and in the exit summary.
     auto counters = [&](const auv::link::LinkPump& pump) {
       auv::Health::Counters c{{"ticks_answered", bridge.ticks_answered()},
                               {"failsafe_ticks", bridge.failsafe_ticks()},

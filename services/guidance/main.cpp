@@ -37,7 +37,8 @@ auv::ProgramInfo program_info() {
       "  reads  auv/target       auv::msg::TargetContact    profile target_reader (pure pursuit only)\n"
       "  writes auv/heading_ref  auv::msg::HeadingReference profile heading_ref_writer, one per tick\n"
       "  writes auv/event, auv/counters                    rejections, a missing vehicle side, aborts\n"
-      "  files  MISSION (sections mission, vehicle, guidance)\n";
+      "  files  MISSION (sections mission, vehicle, guidance)\n" +
+      std::string(auv::announced_writers_text());
   p.example = std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();

@@ -39,7 +39,8 @@ auv::ProgramInfo program_info() {
       "  reads  auv/heading_ref  auv::msg::HeadingReference profile heading_ref_reader\n"
       "  writes auv/rudder       auv::msg::RudderCommand    profile rudder_writer, one per tick\n"
       "  writes auv/event, auv/counters                    rejections, failsafes, a missing vehicle side\n"
-      "  files  MISSION (sections mission, vehicle, mpc) and the yaw-model file it names\n";
+      "  files  MISSION (sections mission, vehicle, mpc) and the yaw-model file it names\n" +
+      std::string(auv::announced_writers_text());
   p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();

@@ -57,7 +57,8 @@ auv::ProgramInfo program_info() {
       "  writes auv/event, auv/counters                  what it saw and did (rejections, failsafe, aborts)\n"
       "  reads  auv/state, auv/heading_ref, auv/rudder   at start-up only, profile recorder_reader: is a\n"
       "                                                  flight of this vehicle already in progress?\n"
-      "  files  MISSION (sections mission, vehicle, plant) and the vehicle file it names\n";
+      "  files  MISSION (sections mission, vehicle, plant) and the vehicle file it names\n" +
+      std::string(auv::announced_writers_text());
   p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();

@@ -64,7 +64,8 @@ auv::ProgramInfo program_info() {
       "  reads  auv/event        auv::msg::MissionEvent     profile event_reader\n"
       "  reads  auv/counters     auv::msg::ProcessCounters  profile counters_reader\n"
       "  writes auv/event, auv/counters (its own: storage faults, ticks written)\n"
-      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n";
+      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n" +
+      std::string(auv::announced_writers_text());
   p.example = std::string("# auv_recorder reads the whole mission file (for the metrics):\n") +
               auv::example_mission_yaml();
   p.options = auv::dds_cli_options();

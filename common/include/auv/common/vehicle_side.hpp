@@ -78,6 +78,12 @@ class VehicleSideLinks {
 // tool, a second vendor's process, someone's script) is none of them however well-formed its
 // samples are: they are dropped, counted, and said. Without DDS-Security an announcement is a claim
 // anyone can copy; with it, the permissions say who may write a topic at all.
+// For --interface: the rule above, in a line each program's text ends with.
+inline const char* announced_writers_text() {
+  return "  from    each topic only from this vehicle's process that writes it (by its discovery announcement);\n"
+         "          another participant's samples are dropped, counted and said (unannounced_writer)\n";
+}
+
 class AnnouncedWriters {
  public:
   AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id)
