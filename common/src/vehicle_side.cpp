@@ -201,8 +201,10 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   dds::Reader<msg::HeadingReference> refs(participant_, signal, "recorder_reader");
   dds::Reader<msg::RudderCommand> rudders(participant_, signal, "recorder_reader");
   dds::Reader<msg::VehicleState> states(participant_, signal, "recorder_reader");
+  // Guidance's and the MPC's writers, by name: another writer of the topics is not them.
   const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!stop_requested() && std::chrono::steady_clock::now() < until && (refs.matched() < 1 || rudders.matched() < 1))
+  while (!stop_requested() && std::chrono::steady_clock::now() < until &&
+         (!has_all(refs.matched_participants(), {"auv_guidance"}) || !has_all(rudders.matched_participants(), {"auv_mpc"})))
     signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   const auto listen_until = std::chrono::steady_clock::now() + window;
   std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0;
