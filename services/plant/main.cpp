@@ -319,8 +319,9 @@ int main(int argc, char** argv) {
                                                         " within mission.stall_timeout_s = " +
                                                         std::to_string(static_cast<int>(mission.stall_timeout_s)) +
                                                         " s (lockstep): " + links());
-      if (cmd) last_command_at = Clock::now();
-      if (!cmd) {
+      if (cmd) {
+        last_command_at = Clock::now();
+      } else {
         ++missed;
         health.warn(plant.seq(), "missed", "no rudder command for tick " + std::to_string(plant.seq()) + " in time" +
                                                (only_failsafe_for == plant.seq() ? " (only the MPC's failsafe command)" : ""));

@@ -13,13 +13,13 @@ import subprocess
 import sys
 import unittest
 
+import cyclone
 import missions as m
-from test_interop_cyclone import UNAVAILABLE
 
 TICKS = 400
 
 
-@unittest.skipIf(UNAVAILABLE, UNAVAILABLE)
+@unittest.skipIf(cyclone.UNAVAILABLE, cyclone.UNAVAILABLE)
 class HostilePeerIsIgnored(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -27,34 +27,18 @@ class HostilePeerIsIgnored(unittest.TestCase):
         cls.forger = None
         cls.procs = []
         try:
-            cls.build_forger()
+            cls.exe = cyclone.build(cls.dir, "cyclone_forger")
             cls.fly()
         except Exception:
             cls.tearDownClass()
             raise
 
     @classmethod
-    def build_forger(cls):
-        gen = subprocess.run(["idlc", "-l", "c", os.path.join(m.ROOT, "idl", "auv_msgs.idl")], cwd=cls.dir,
-                             capture_output=True, text=True, timeout=60)
-        if gen.returncode != 0:
-            raise AssertionError("idlc failed: " + gen.stderr)
-        cls.exe = os.path.join(cls.dir, "cyclone_forger")
-        cc = subprocess.run(["cc", "-O1", "-Wall", "-I", cls.dir, "-o", cls.exe,
-                             os.path.join(m.ROOT, "tests", "integration", "interop", "cyclone_forger.c"),
-                             os.path.join(cls.dir, "auv_msgs.c"), "-lddsc"],
-                            capture_output=True, text=True, timeout=120)
-        if cc.returncode != 0:
-            raise AssertionError("cc failed: " + cc.stderr)
-
-    @classmethod
     def fly(cls):
-        cyclone_env = dict(os.environ,
-                           CYCLONEDDS_URI="file://" + os.path.join(m.ROOT, "config", "interop", "cyclonedds.xml"))
         cls.forger_log = os.path.join(cls.dir, "forger.log")
         with open(os.path.join(cls.dir, "forger.out"), "w") as out, open(cls.forger_log, "w") as err:
             cls.forger = subprocess.Popen([cls.exe, str(m.Context.domain), "vehicle_1", "1", "150"],
-                                          stdout=out, stderr=err, env=cyclone_env)
+                                          stdout=out, stderr=err, env=cyclone.environment())
         cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
                                         name="hostile")
         cls.out = os.path.join(cls.dir, "out")

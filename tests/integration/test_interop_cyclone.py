@@ -11,55 +11,28 @@ import subprocess
 import sys
 import unittest
 
+import cyclone
 import missions as m
 
 TICKS = 40
-HEADER = "/usr/include/dds/dds.h"
 
 
-def unavailable():
-    if not shutil.which("idlc"):
-        return "Cyclone DDS's idlc is not installed (apt-get install cyclonedds-tools cyclonedds-dev)"
-    if not os.path.exists(HEADER):
-        return "Cyclone DDS's headers are not installed (apt-get install cyclonedds-dev)"
-    if not shutil.which("cc"):
-        return "no C compiler (cc)"
-    return None
-
-
-UNAVAILABLE = unavailable()
-
-
-@unittest.skipIf(UNAVAILABLE, UNAVAILABLE)
+@unittest.skipIf(cyclone.UNAVAILABLE, cyclone.UNAVAILABLE)
 class CycloneReadsTheState(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_cyclone_")
         cls.reader = None
         try:
-            cls.build_reader()
+            cls.exe = cyclone.build(cls.dir, "cyclone_state_reader")
             cls.fly()
         except Exception:
             cls.tearDownClass()
             raise
 
     @classmethod
-    def build_reader(cls):
-        gen = subprocess.run(["idlc", "-l", "c", os.path.join(m.ROOT, "idl", "auv_msgs.idl")], cwd=cls.dir,
-                             capture_output=True, text=True, timeout=60)
-        if gen.returncode != 0:
-            raise AssertionError("idlc failed: " + gen.stderr)
-        cls.exe = os.path.join(cls.dir, "cyclone_state_reader")
-        cc = subprocess.run(["cc", "-O1", "-Wall", "-I", cls.dir, "-o", cls.exe,
-                             os.path.join(m.ROOT, "tests", "integration", "interop", "cyclone_state_reader.c"),
-                             os.path.join(cls.dir, "auv_msgs.c"), "-lddsc"],
-                            capture_output=True, text=True, timeout=120)
-        if cc.returncode != 0:
-            raise AssertionError("cc failed: " + cc.stderr)
-
-    @classmethod
     def fly(cls):
-        env = dict(os.environ, CYCLONEDDS_URI="file://" + os.path.join(m.ROOT, "config", "interop", "cyclonedds.xml"))
+        env = cyclone.environment()
         cls.samples_path = os.path.join(cls.dir, "cyclone.csv")
         cls.reader_log = os.path.join(cls.dir, "cyclone.log")
         with open(cls.samples_path, "w") as out, open(cls.reader_log, "w") as err:
