@@ -44,16 +44,17 @@ void Health::abort(std::uint64_t seq, const std::string& code, const std::string
   publish_event(seq, msg::EVENT_ABORT, code, text);
 }
 
-void Health::publish_counters(std::uint64_t seq, const Counters& counters, bool force) {
+void Health::publish_counters(std::uint64_t seq, const Counters& counters, Counting when) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  if (!force && now - last_counters_ < std::chrono::seconds(1)) return;
+  if (when == Counting::kPeriodic && now - last_counters_ < std::chrono::seconds(1)) return;
   last_counters_ = now;
   msg::ProcessCounters m;
   m.vehicle_id(vehicle_id_);
   m.source(bounded(source_, 32));
   m.seq(seq);
   m.stamp(static_cast<double>(seq) * period_s_);
+  m.final_figures(when == Counting::kFinal);
   for (const auto& [name, value] : counters) {
     if (m.counters().size() >= 64) break;
     msg::Counter c;

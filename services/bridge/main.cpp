@@ -321,12 +321,12 @@ int main(int argc, char** argv) {
           }
         }
         if (bridge.done() && !summarised) {
-          health.publish_counters(bridge.tick(), counters(pump), true);  // the final ones
+          health.publish_counters(bridge.tick(), counters(pump), auv::Health::Counting::kFinal);  // the final ones
           std::cerr << "auv_bridge: mission done, " << bridge.ticks_answered() << " ticks answered" << std::endl;
           summarised = true;
         }
       }
-      health.publish_counters(bridge.tick(), counters(pump), true);
+      health.publish_counters(bridge.tick(), counters(pump), auv::Health::Counting::kFinal);
       summary(pump);
     }
     return auv::kExitOk;

@@ -116,7 +116,7 @@ std::vector<Field> fields(const msg::MissionEvent& m) {
 std::vector<Field> fields(const msg::ProcessCounters& m) {
   Builder b;
   b.integer("vehicle_id", m.vehicle_id()).text("source", m.source().to_string()).integer("seq", m.seq())
-      .real("stamp", m.stamp());
+      .real("stamp", m.stamp()).boolean("final_figures", m.final_figures());
   std::string json = "[", text = "{";
   for (std::size_t i = 0; i < m.counters().size(); ++i) {
     const msg::Counter& c = m.counters()[i];

@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
                                                          std::to_string(static_cast<int>(1000 * state_reader.deadline_s())) +
                                                          " ms after tick " + std::to_string(state->seq()) +
                                                          ": the vehicle side (auv_plant or auv_bridge) is missing");
-        health.publish_counters(state->seq(), counters(), true);  // the mission may be ending: say it now
+        // The mission may be ending: say it now.
+        health.publish_counters(state->seq(), counters(), auv::Health::Counting::kNow);
       }
       if (answered && answered->seq() == state->seq()) {
         if (fresh_state) ref_writer.write(*answered);  // the plant asks again: same answer
@@ -150,10 +151,11 @@ int main(int argc, char** argv) {
       if (need_contact && (!contact || contact->seq() != state->seq())) return;
       answered = guidance.step(*state, need_contact ? &*contact : nullptr);
       ref_writer.write(*answered);
-      if (answered->mission_complete()) health.publish_counters(answered->seq(), counters(), true);  // the final ones
+      if (answered->mission_complete())  // the final ones
+        health.publish_counters(answered->seq(), counters(), auv::Health::Counting::kFinal);
     });
     stepper.run_until_stopped(signal, 100ms);
-    health.publish_counters(answered ? answered->seq() : 0, counters(), true);
+    health.publish_counters(answered ? answered->seq() : 0, counters(), auv::Health::Counting::kFinal);
     health.flush(1s);
     std::cerr << "auv_guidance: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
               << ", " << guidance.rejected() << " rejected samples" << std::endl;

@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
         rudder_writer.write(mpc.failsafe(state->seq() + 1));
         ++failsafes;
         last_missing_failsafe = now;
-        health.publish_counters(state->seq(), counters(), true);  // the mission may be ending: say it now
+        // The mission may be ending: say it now.
+        health.publish_counters(state->seq(), counters(), auv::Health::Counting::kNow);
         return;
       }
       if (answered && answered->seq() == state->seq() && !answered->failsafe()) {
@@ -157,7 +158,8 @@ int main(int argc, char** argv) {
         answered = mpc.step(*state, *ref);
         rudder_writer.write(*answered);
         last_progress = now;
-        if (ref->mission_complete()) health.publish_counters(answered->seq(), counters(), true);  // the final ones
+        if (ref->mission_complete())  // the final ones
+          health.publish_counters(answered->seq(), counters(), auv::Health::Counting::kFinal);
         return;
       }
       // Inputs of the tick in hand are missing: after one deadline, the neutral failsafe command.
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
       }
     });
     stepper.run_until_stopped(signal, 50ms);  // the failsafe watchdog's granularity
-    health.publish_counters(state ? state->seq() : 0, counters(), true);
+    health.publish_counters(state ? state->seq() : 0, counters(), auv::Health::Counting::kFinal);
     health.flush(1s);
     std::cerr << "auv_mpc: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
               << ", " << failsafes << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;

@@ -339,7 +339,7 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    health.publish_counters(plant.seq(), counters(), true);
+    health.publish_counters(plant.seq(), counters(), auv::Health::Counting::kFinal);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks()
               << " failsafe ticks, " << plant.rejected() << " invalid commands, " << stale << " stale, " << future
               << " for future ticks, " << rudder_reader.deadline_misses() << " rudder deadline misses";

@@ -242,16 +242,22 @@ int main(int argc, char** argv) {
       }
       // An early end keeps every tick that has a state, as it is.
       if (!assembler.complete()) write_rows(assembler.take_remaining_rows());
-      // Each process publishes its counters once more as it handles the last tick (or aborts):
-      // wait for those, briefly, so metrics.json holds the final figures, the recorder's own too
-      // (a flight shorter than a second has published none).
+      // Each process publishes its final figures once it has handled the last tick (or stops): wait
+      // for those, briefly, so metrics.json holds them, the recorder's own too. The once-a-second
+      // ones may carry the last tick before it was answered (a realtime vehicle side's last demand
+      // is up to a period later), so they do not end the wait. A process whose final figures did
+      // not come is named, and marked "final": false in metrics.json.
       const std::uint64_t last_seq = last ? last->state.seq() : 0;
-      health.publish_counters(last_seq, counters(), true);
-      const auto counters_until = Clock::now() + 1s;
-      while (!log.metrics().counters_reached(last_seq) && Clock::now() < counters_until) {
+      const bool aborted = outcome.outcome == rec::Outcome::kAborted;
+      health.publish_counters(last_seq, counters(), auv::Health::Counting::kFinal);
+      const auto counters_until = Clock::now() + 2s;
+      while (!log.metrics().counters_not_final(last_seq, aborted).empty() && Clock::now() < counters_until) {
         signal.wait_until(Clock::now() + kFallbackPeriod);
         take_counters_and_events();
       }
+      for (const std::string& source : log.metrics().counters_not_final(last_seq, aborted))
+        std::cout << "auv_recorder: metrics.json: the counters of " << source
+                  << " are not its final figures (none came within 2 s of the end)" << std::endl;
       log.write_metrics(outcome, assembler.skipped());
     } catch (const auv::StorageError& e) {
       // The disk is full (or failing): what is on it is whole, and the person running the mission
@@ -263,7 +269,7 @@ int main(int argc, char** argv) {
       health.flush(1s);
       return rec::kExitAborted;
     }
-    health.publish_counters(assembler.last_seq().value_or(0), counters(), true);
+    health.publish_counters(assembler.last_seq().value_or(0), counters(), auv::Health::Counting::kFinal);
     if (progress) std::fprintf(stderr, "\n");
     std::cout << "auv_recorder: " << log.metrics().ticks() << " ticks written to " << *out << "; outcome "
               << rec::to_string(outcome.outcome) << ": " << outcome.reason << std::endl;

@@ -123,16 +123,18 @@ void Metrics::add_event(const msg::MissionEvent& e) {
 }
 
 void Metrics::set_process_counters(const msg::ProcessCounters& c) {
-  auto& entry = processes_[c.source().to_string()];
-  entry.first = c.seq();
-  entry.second.clear();
-  for (const auto& k : c.counters()) entry.second.emplace_back(k.name().to_string(), k.value());
+  ProcessFigures& entry = processes_[c.source().to_string()];
+  entry.seq = c.seq();
+  entry.final_figures = c.final_figures();
+  entry.counters.clear();
+  for (const auto& k : c.counters()) entry.counters.emplace_back(k.name().to_string(), k.value());
 }
 
-bool Metrics::counters_reached(std::uint64_t seq) const {
+std::vector<std::string> Metrics::counters_not_final(std::uint64_t last_seq, bool aborted) const {
+  std::vector<std::string> pending;
   for (const auto& [source, entry] : processes_)
-    if (entry.first < seq) return false;
-  return true;
+    if (!entry.final_figures && !(aborted && entry.seq >= last_seq)) pending.push_back(source);
+  return pending;
 }
 
 MissionOutcome Metrics::judge_end() const {
@@ -305,8 +307,9 @@ std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_t
     << "  \"processes\": {";
   first = true;
   for (const auto& [source, entry] : processes_) {
-    o << (first ? "" : ", ") << "\n    " << quoted(source) << ": {\"seq\": " << entry.first;
-    for (const auto& [name, value] : entry.second) o << ", " << quoted(name) << ": " << value;
+    o << (first ? "" : ", ") << "\n    " << quoted(source) << ": {\"seq\": " << entry.seq
+      << ", \"final\": " << (entry.final_figures ? "true" : "false");
+    for (const auto& [name, value] : entry.counters) o << ", " << quoted(name) << ": " << value;
     o << "}";
     first = false;
   }

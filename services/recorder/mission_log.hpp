@@ -81,8 +81,10 @@ class Metrics {
   // What the processes reported (auv/event, auv/counters), for metrics.json.
   void add_event(const msg::MissionEvent& e);
   void set_process_counters(const msg::ProcessCounters& c);
-  // Every process that reported counters has reported them for tick seq or later.
-  bool counters_reached(std::uint64_t seq) const;
+  // The processes whose latest counters are not yet their flight's final figures (auv/counters
+  // final_figures). After an abort, figures for tick last_seq or later will do: a process still
+  // flying publishes no final ones.
+  std::vector<std::string> counters_not_final(std::uint64_t last_seq, bool aborted) const;
   // The outcome of a mission that has flown its last tick (the goal, or the tick limit).
   MissionOutcome judge_end() const;
   // The JSON document (SI units unless the key says otherwise).
@@ -107,7 +109,12 @@ class Metrics {
   std::uint64_t last_waypoint_seq_ = 0;
   std::map<std::string, std::uint64_t> events_by_code_;  // "auv_plant.missed"
   std::vector<std::string> aborts_;                      // "auv_plant: text"
-  std::map<std::string, std::pair<std::uint64_t, std::vector<std::pair<std::string, std::uint64_t>>>> processes_;
+  struct ProcessFigures {
+    std::uint64_t seq = 0;
+    bool final_figures = false;
+    std::vector<std::pair<std::string, std::uint64_t>> counters;
+  };
+  std::map<std::string, ProcessFigures> processes_;
 };
 
 // Percentile by linear interpolation between order statistics (p in [0, 100]); NaN when empty.

@@ -77,7 +77,9 @@ TEST(EchoFormat, CountersAsListAndText) {
   b.value(4);
   c.counters().push_back(a);
   c.counters().push_back(b);
+  c.final_figures(true);
   const auto f = echo::fields(c);
+  EXPECT_EQ(json_field(f, "final_figures"), "true");
   EXPECT_EQ(json_field(f, "counters"), "[{\"name\":\"failsafe\",\"value\":0},{\"name\":\"stale_command\",\"value\":4}]");
   EXPECT_NE(echo::to_text("auv/counters", f).find("counters={failsafe=0, stale_command=4}"), std::string::npos);
 }

@@ -135,6 +135,44 @@ TEST(Metrics, EventsAndProcessCountersReachTheJson) {
   metrics.set_process_counters(c);
   const std::string j = metrics.json({Outcome::kAborted, "auv_plant: no \"rudder\""}, 0);
   EXPECT_NE(j.find("\"auv_plant.stall\": 1"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"auv_mpc\": {\"seq\": 12, \"failsafe_commands\": 3}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"auv_mpc\": {\"seq\": 12, \"final\": false, \"failsafe_commands\": 3}"), std::string::npos) << j;
   EXPECT_NE(j.find("\"reason\": \"auv_plant: no \\\"rudder\\\"\""), std::string::npos) << j;
+}
+
+namespace {
+msg::ProcessCounters counters_of(const char* source, std::uint64_t seq, bool final_figures) {
+  msg::ProcessCounters c;
+  c.source(source);
+  c.seq(seq);
+  c.final_figures(final_figures);
+  return c;
+}
+}  // namespace
+
+// The figures a process publishes once a second carry the tick in hand, which it may not have
+// answered yet (auv_bridge at the last tick of a realtime flight: ticks_answered one short). Only
+// its final figures settle it; the recorder waits for those before it writes metrics.json.
+TEST(Metrics, PeriodicCountersAtTheLastTickAreNotTheFinalFigures) {
+  const MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  Metrics metrics(m);
+  metrics.set_process_counters(counters_of("auv_bridge", 23, false));
+  metrics.set_process_counters(counters_of("auv_guidance", 23, true));
+  EXPECT_EQ(metrics.counters_not_final(23, false), std::vector<std::string>{"auv_bridge"});
+  metrics.set_process_counters(counters_of("auv_bridge", 23, true));
+  EXPECT_TRUE(metrics.counters_not_final(23, false).empty());
+  const std::string j = metrics.json({Outcome::kTickLimit, "ticks ran out"}, 0);
+  EXPECT_NE(j.find("\"auv_bridge\": {\"seq\": 23, \"final\": true}"), std::string::npos) << j;
+}
+
+// After an abort the processes still flying publish no final figures: theirs at the last tick are
+// the best there are. Behind it, they are not.
+TEST(Metrics, AfterAnAbortCountersAtTheLastTickWillDo) {
+  const MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  Metrics metrics(m);
+  metrics.set_process_counters(counters_of("auv_mpc", 40, false));
+  metrics.set_process_counters(counters_of("auv_plant", 39, false));
+  EXPECT_EQ(metrics.counters_not_final(40, true), std::vector<std::string>{"auv_plant"});
+  EXPECT_EQ(metrics.counters_not_final(40, false), (std::vector<std::string>{"auv_mpc", "auv_plant"}));
+  const std::string j = metrics.json({Outcome::kAborted, "stall"}, 0);
+  EXPECT_NE(j.find("\"auv_plant\": {\"seq\": 39, \"final\": false}"), std::string::npos) << j;
 }

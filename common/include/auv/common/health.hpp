@@ -31,8 +31,11 @@ class Health {
   // The mission cannot go on: printed and published (never rate-limited) as the reason the
   // mission ends with outcome aborted.
   void abort(std::uint64_t seq, const std::string& code, const std::string& text);
-  // Publishes the counters when a second has passed since the last time, or at once with force.
-  void publish_counters(std::uint64_t seq, const Counters& counters, bool force = false);
+  // When counters go out: kPeriodic when a second has passed since the last time; kNow at once (the
+  // mission may be ending); kFinal at once, marked as the flight's last figures (the mission's last
+  // tick is handled, or the process stops), which the recorder waits for before metrics.json.
+  enum class Counting { kPeriodic, kNow, kFinal };
+  void publish_counters(std::uint64_t seq, const Counters& counters, Counting when = Counting::kPeriodic);
   // Waits, at most timeout, until every matched reader has acknowledged what was published, so
   // that an abort reason or the last counters are not lost when the process exits right after.
   void flush(std::chrono::milliseconds timeout);
