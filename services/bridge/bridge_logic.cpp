@@ -104,7 +104,13 @@ void BridgeLogic::answer(const plant::RudderFailsafe::Decision& d, Actions& a, b
   bridge_failsafe_ = d.failsafe;
   if (d.failsafe) ++failsafe_ticks_;
   ++answered_count_;
-  if (*tick_ + 1 >= p_.ticks) done_ = true;
+  if (*tick_ + 1 >= p_.ticks || (complete_at_ && *tick_ >= *complete_at_)) done_ = true;
+}
+
+void BridgeLogic::complete_at(std::uint64_t seq) {
+  if (!complete_at_ || seq < *complete_at_) complete_at_ = seq;
+  // Past the marked tick, or on it with its demand sent: nothing more is flown for this mission.
+  if (tick_ && (*tick_ > *complete_at_ || (*tick_ == *complete_at_ && demand_))) done_ = true;
 }
 
 Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {

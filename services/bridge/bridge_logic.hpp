@@ -74,7 +74,12 @@ class BridgeLogic {
   double next_event_s() const;
 
   bool heard_vehicle() const { return tick_.has_value(); }
-  bool done() const { return done_; }  // the mission's last tick is answered
+  // Guidance marks the mission complete at tick seq (auv/heading_ref mission_complete): the flight
+  // ends once that tick is answered (at once when the bridge is past it); the earliest mark wins.
+  void complete_at(std::uint64_t seq);
+  // The mission's last tick (of the file, or the one guidance marked complete) is answered.
+  bool done() const { return done_; }
+  std::optional<std::uint64_t> completed_at() const { return complete_at_; }
   // Since when (monotonic s) the tick in hand has waited for its rudder command; nullopt when it
   // has its demand, or there is none in hand.
   std::optional<double> waiting_since_s() const {
@@ -125,6 +130,7 @@ class BridgeLogic {
   bool bridge_failsafe_ = false;  // the last decision was the failsafe: flag in the next state
   bool link_lost_ = false;
   bool done_ = false;
+  std::optional<std::uint64_t> complete_at_;  // guidance's mark
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,

@@ -46,7 +46,8 @@ auv::ProgramInfo program_info() {
       "tick in hand + 1 .. + link.seq_window_ahead; past, future and repeated seqs are counted and\n"
       "dropped. A state the vehicle cannot reach from the previous one (link.plausibility) is published\n"
       "once with STATUS_IMPLAUSIBLE, counted and not taken. With a key (link.auth.key_file or --key)\n"
-      "every sentence carries an HMAC-SHA256 tag. The counts are printed at exit.\n"
+      "every sentence carries an HMAC-SHA256 tag. The flight ends once tick ticks - 1 is answered, or\n"
+      "the tick guidance marks the mission complete (the last waypoint). The counts are printed at exit.\n"
       "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
       "Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command line or config.";
   p.interface =
@@ -56,6 +57,8 @@ auv::ProgramInfo program_info() {
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  each PAUVS\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
+      "  reads  auv/heading_ref auv::msg::HeadingReference profile heading_ref_reader: mission_complete\n"
+      "                                                  at tick k ends the flight once k is answered\n"
       "  link   (config/bridge/udp.yaml or serial.yaml), NMEA 0183 framing, CR LF:\n" +
       auv::link::describe_sentences() +
       "  files  MISSION (section mission) and the link file\n" +
@@ -212,6 +215,18 @@ int main(int argc, char** argv) {
 
     // Only this vehicle's auv_mpc commands the rudder (as in auv_plant).
     auv::AnnouncedWriters mpc(participant, {"auv_mpc"}, mission.vehicle_id);
+    // As auv_plant: the flight ends at the tick this vehicle's auv_guidance marks the mission
+    // complete (the last waypoint accepted), not at the mission file's tick cap.
+    auv::dds::Reader<auv::msg::HeadingReference> ref_reader(participant, signal);
+    auv::AnnouncedWriters guidance(participant, {"auv_guidance"}, mission.vehicle_id);
+    auto take_completion = [&] {
+      while (auto sample = ref_reader.take_sample()) {
+        const auv::msg::HeadingReference& r = sample->msg;
+        if (r.vehicle_id() != mission.vehicle_id || !r.mission_complete()) continue;
+        if (guidance.admits(sample->writer, health, r.seq(), "a heading reference saying the mission is complete"))
+          bridge.complete_at(r.seq());
+      }
+    };
     // Every counter of the logic and of the pump, one class per name: on auv/counters (metrics.json
     // processes.auv_bridge) and in the exit summary.
     auto counters = [&](const auv::link::LinkPump& pump) {
@@ -294,6 +309,7 @@ int main(int argc, char** argv) {
                             rudder_reader.writer_participant(*bridge.commanding_writer()));
           act(a);
         }
+        take_completion();
         const double t = now_s();
         act(bridge.on_time(t));
         health.publish_counters(bridge.tick(), counters(pump));
@@ -322,7 +338,11 @@ int main(int argc, char** argv) {
         }
         if (bridge.done() && !summarised) {
           health.publish_counters(bridge.tick(), counters(pump), auv::Health::Counting::kFinal);  // the final ones
-          std::cerr << "auv_bridge: mission done, " << bridge.ticks_answered() << " ticks answered" << std::endl;
+          if (const auto at = bridge.completed_at(); at && *at + 1 < mission.ticks)
+            std::cerr << "auv_bridge: mission complete at tick " << *at << " (guidance), ";
+          else
+            std::cerr << "auv_bridge: mission done, ";
+          std::cerr << bridge.ticks_answered() << " ticks answered" << std::endl;
           summarised = true;
         }
       }

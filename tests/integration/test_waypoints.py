@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """The waypoint missions flown by the real processes in lockstep, without and with a 1 m/s current:
 they complete, every waypoint is reached inside its circle of acceptance, the rudder stays within
-+-25 deg, and the log is bit-identical to auv_sim's with the same seed."""
++-25 deg, and the log is bit-identical to auv_sim's with the same seed. Through auv_bridge (hardware
+in the loop) the flight also ends at the tick guidance marks the mission complete: the vehicle is
+not flown on, unlogged, to the mission's tick cap."""
 import math
 import os
 import shutil
@@ -9,6 +11,7 @@ import subprocess
 import sys
 import unittest
 
+import bridge_link as bl
 import missions as m
 
 RUDDER_LIMIT_RAD = math.radians(25.0)
@@ -19,9 +22,13 @@ class WaypointMission:
     mission = None
 
     @classmethod
+    def extra(cls, directory):
+        return ()
+
+    @classmethod
     def setUpClass(cls):
         cls.out = m.temp_dir(f"auv_{cls.mission}_")
-        cls.flown = m.run_mission(cls.mission, cls.out)
+        cls.flown = m.run_mission(cls.mission, cls.out, *cls.extra(cls.out))
         cls.rows = m.read_log(cls.out) if os.path.exists(os.path.join(cls.out, "log.csv")) else []
         cls.metrics = m.read_metrics(cls.out) if os.path.exists(os.path.join(cls.out, "metrics.json")) else {}
 
@@ -74,6 +81,27 @@ class WaypointsInCurrent(WaypointMission, unittest.TestCase):
         # 1 m/s across the legs: pure pursuit of the waypoints bends the track (paper: MSE ~800 m^2),
         # far more than without current (< 1 m^2 here); the current is really applied.
         self.assertGreater(self.metrics["cross_track_mse_m2"], 50.0)
+
+
+class WaypointsThroughTheBridge(WaypointMission, unittest.TestCase):
+    mission = "waypoints"
+
+    @classmethod
+    def extra(cls, directory):
+        return bl.bridge_options(bl.write_udp_link(directory))
+
+    def test_log_is_bit_identical_to_auv_sim(self):
+        self.skipTest("through the bridge every state carries STATUS_HARDWARE: compared by BridgeSwap instead")
+
+    def test_the_bridge_ends_the_flight_where_guidance_completes_it(self):
+        # Every tick the bridge answered is in the log, and no more: the vehicle was not flown on
+        # past the last waypoint. Its counters are its final figures.
+        bridge = self.metrics["processes"]["auv_bridge"]
+        self.assertTrue(bridge["final"], bridge)
+        self.assertEqual(bridge["ticks_answered"], self.metrics["ticks"], bridge)
+        self.assertEqual(bridge["seq"], self.metrics["ticks"] - 1, bridge)
+        self.assertIn("mission complete at tick %d (guidance)" % (self.metrics["ticks"] - 1),
+                      bl.log_of(self.out, "auv_bridge"))
 
 
 if __name__ == "__main__":

@@ -516,6 +516,33 @@ TEST(BridgeLogic, MissionEndsAfterItsLastTickNeverAtAVehicleSeq) {
   EXPECT_FALSE(b.on_time(100.0).link_lost);  // a vehicle that stops talking after the mission is no fault
 }
 
+// Guidance marks the mission complete at tick k (the last waypoint accepted): the flight ends
+// once tick k is answered, as auv_plant's does, not at the mission file's tick cap. A mark that
+// comes after the bridge moved past k ends it at once; the earliest mark wins.
+TEST(BridgeLogic, MissionEndsAtTheTickGuidanceMarksComplete) {
+  BridgeLogic b(params(false, 100));
+  b.on_sentence(nav(0), 0.0);
+  b.on_rudder(rudder(0, 0.1));
+  b.on_sentence(nav(1), 0.1);
+  b.complete_at(1);
+  EXPECT_FALSE(b.done()) << "tick 1 is not answered yet";
+  b.complete_at(5);  // a later mark does not move the end
+  EXPECT_TRUE(b.on_rudder(rudder(1, 0.1)).demand);
+  EXPECT_TRUE(b.done());
+  EXPECT_EQ(b.ticks_answered(), 2u);
+  EXPECT_FALSE(b.on_sentence(nav(2), 0.2).state) << "nothing after the end reaches DDS";
+  EXPECT_FALSE(b.on_time(100.0).link_lost);
+
+  BridgeLogic late(params(false, 100));
+  late.on_sentence(nav(0), 0.0);
+  late.on_rudder(rudder(0, 0.1));
+  late.on_sentence(nav(1), 0.1);  // the vehicle is on tick 1 when the mark of tick 0 arrives
+  late.complete_at(0);
+  EXPECT_TRUE(late.done());
+  EXPECT_FALSE(late.on_rudder(rudder(1, 0.1)).demand);
+  EXPECT_EQ(late.ticks_answered(), 1u);
+}
+
 TEST(BridgeLogic, SentencesAndMessagesConvertFieldForField) {
   NavSentence n = nav(7, 6);
   n.psi_rad = -3.0;
