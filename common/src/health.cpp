@@ -54,7 +54,10 @@ void Health::publish_counters(std::uint64_t seq, const Counters& counters, Count
   m.source(bounded(source_, 32));
   m.seq(seq);
   m.stamp(static_cast<double>(seq) * period_s_);
-  m.final_figures(when == Counting::kFinal);
+  // Once final, always: the last tick stays handled, and a later once-a-second publication must not
+  // replace the final figures with ones the recorder would wait on.
+  final_sent_ = final_sent_ || when == Counting::kFinal;
+  m.final_figures(final_sent_);
   for (const auto& [name, value] : counters) {
     if (m.counters().size() >= 64) break;
     msg::Counter c;

@@ -33,7 +33,8 @@ class Health {
   void abort(std::uint64_t seq, const std::string& code, const std::string& text);
   // When counters go out: kPeriodic when a second has passed since the last time; kNow at once (the
   // mission may be ending); kFinal at once, marked as the flight's last figures (the mission's last
-  // tick is handled, or the process stops), which the recorder waits for before metrics.json.
+  // tick is handled, or the process stops), which the recorder waits for before metrics.json; all
+  // that follow are marked final too.
   enum class Counting { kPeriodic, kNow, kFinal };
   void publish_counters(std::uint64_t seq, const Counters& counters, Counting when = Counting::kPeriodic);
   // Waits, at most timeout, until every matched reader has acknowledged what was published, so
@@ -53,6 +54,7 @@ class Health {
   dds::Writer<msg::MissionEvent> events_;
   dds::Writer<msg::ProcessCounters> counters_;
   std::chrono::steady_clock::time_point last_counters_{};
+  bool final_sent_ = false;  // every counters sample after the first final one is marked final
 };
 
 // A state sample behind the tick already answered belongs to a second flight of this vehicle (a
