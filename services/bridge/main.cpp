@@ -289,6 +289,7 @@ int main(int argc, char** argv) {
           wake = std::min(wake, Clock::now() + std::chrono::duration_cast<Clock::duration>(in));
         }
         signal.wait_until(wake);
+        take_completion();  // first: the vehicle's next tick must not start past the complete one
         for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
         if (const std::string e = pump.take_error(); !e.empty()) health.warn(bridge.tick(), "link", e);
         if (const auto w = bridge.commanding_writer(); w && !rudder_reader.writer_live(*w)) {
@@ -309,7 +310,7 @@ int main(int argc, char** argv) {
                             rudder_reader.writer_participant(*bridge.commanding_writer()));
           act(a);
         }
-        take_completion();
+        take_completion();  // and after the rudder: the complete tick's answer ends the flight at once
         const double t = now_s();
         act(bridge.on_time(t));
         health.publish_counters(bridge.tick(), counters(pump));

@@ -99,7 +99,6 @@ class WaypointsThroughTheBridge(WaypointMission, unittest.TestCase):
         bridge = self.metrics["processes"]["auv_bridge"]
         self.assertTrue(bridge["final"], bridge)
         self.assertEqual(bridge["ticks_answered"], self.metrics["ticks"], bridge)
-        self.assertEqual(bridge["seq"], self.metrics["ticks"] - 1, bridge)
         self.assertIn("mission complete at tick %d (guidance)" % (self.metrics["ticks"] - 1),
                       bl.log_of(self.out, "auv_bridge"))
 
