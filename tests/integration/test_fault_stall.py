@@ -16,7 +16,11 @@ import unittest
 
 import missions as m
 
-STALL_S = 3
+# The plant reports a waiting tick each second, at most one line every 2 s (health.warn): with a 6 s
+# stall, lines at 1, 3 and 5 s. The dead MPC's liveliness (1 s lease) is lost about a second after
+# its last command, which races the first line; the later ones say so. (With 3 s only the first
+# line came before the stall, and under ASan it once still named auv_mpc as matched.)
+STALL_S = 6
 
 
 class LockstepStall(unittest.TestCase):
@@ -52,7 +56,8 @@ class LockstepStall(unittest.TestCase):
         waiting = [line for line in out.splitlines() if "lockstep waits" in line]
         self.assertGreaterEqual(len(waiting), 1, out[-2000:])
         # its liveliness is lost within about a second of the kill: a later report says so
-        self.assertTrue(any("missing: auv_mpc" in line for line in waiting), "\n".join(waiting))
+        self.assertGreaterEqual(len(waiting), 2, "\n".join(waiting))
+        self.assertIn("missing: auv_mpc", waiting[-1], "\n".join(waiting))
         metrics = self.assert_aborted(procs["auv_recorder"], r"auv_plant: stall", r"missing: auv_mpc")
         # what was flown is in the log, whole
         self.assertGreaterEqual(metrics["ticks"], 200)
