@@ -348,6 +348,10 @@ int main(int argc, char** argv) {
         }
       }
       health.publish_counters(bridge.tick(), counters(pump), auv::Health::Counting::kFinal);
+      if (!auv::dds::flush_writers(2s, state_writer, target_writer))  // as auv_plant's end
+        std::cerr << "auv_bridge: a reader of auv/state or auv/target had not acknowledged the flight's end within 2 s"
+                  << std::endl;
+      health.flush(1s);
       summary(pump);
     }
     return auv::kExitOk;

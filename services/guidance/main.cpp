@@ -156,6 +156,9 @@ int main(int argc, char** argv) {
     });
     stepper.run_until_stopped(signal, 100ms);
     health.publish_counters(answered ? answered->seq() : 0, counters(), auv::Health::Counting::kFinal);
+    if (!auv::dds::flush_writers(2s, ref_writer))  // a reader behind gets the last references
+      std::cerr << "auv_guidance: a reader of auv/heading_ref had not acknowledged the last references within 2 s"
+                << std::endl;
     health.flush(1s);
     std::cerr << "auv_guidance: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
               << ", " << guidance.rejected() << " rejected samples" << std::endl;

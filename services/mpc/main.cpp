@@ -174,6 +174,8 @@ int main(int argc, char** argv) {
     });
     stepper.run_until_stopped(signal, 50ms);  // the failsafe watchdog's granularity
     health.publish_counters(state ? state->seq() : 0, counters(), auv::Health::Counting::kFinal);
+    if (!auv::dds::flush_writers(2s, rudder_writer))  // a reader behind gets the last commands
+      std::cerr << "auv_mpc: a reader of auv/rudder had not acknowledged the last commands within 2 s" << std::endl;
     health.flush(1s);
     std::cerr << "auv_mpc: stopped after tick " << (answered ? std::to_string(answered->seq()) : std::string("none"))
               << ", " << failsafes << " failsafe commands, " << mpc.rejected() << " rejected samples" << std::endl;

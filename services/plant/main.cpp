@@ -340,6 +340,12 @@ int main(int argc, char** argv) {
       }
     }
     health.publish_counters(plant.seq(), counters(), auv::Health::Counting::kFinal);
+    // Every reader gets the end of the flight before the writers go (bounded: a reader of a process
+    // that is gone stays matched until its participant lease expires).
+    if (!auv::dds::flush_writers(2s, state_writer, target_writer))
+      std::cerr << "auv_plant: a reader of auv/state or auv/target had not acknowledged the flight's end within 2 s"
+                << std::endl;
+    health.flush(1s);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks()
               << " failsafe ticks, " << plant.rejected() << " invalid commands, " << stale << " stale, " << future
               << " for future ticks, " << rudder_reader.deadline_misses() << " rudder deadline misses";

@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -321,6 +322,22 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   std::mutex match_mutex_;
   std::condition_variable match_cv_;
 };
+
+// Before a process lets its writers go (its normal end): waits until every matched reliable reader
+// has acknowledged what they wrote, at most timeout for all of them together. A reader behind (a
+// second recorder, a monitor, the recorder on a loaded machine) then gets the end of the flight
+// instead of losing it with the process. False when some were not acknowledged in time.
+template <typename... W>
+bool flush_writers(std::chrono::milliseconds timeout, W&... writers) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool all = true;
+  auto one = [&](auto& writer) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+    all = writer.wait_for_acknowledgments(std::max(left, std::chrono::milliseconds(0))) && all;
+  };
+  (one(writers), ...);
+  return all;
+}
 
 // The part of every reader that a node's callbacks attach to. A handler runs in the DDS listener
 // thread under a mutex, so detach() returns only once no call is in progress and none can start:
