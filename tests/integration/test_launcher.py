@@ -88,7 +88,7 @@ class Launcher(unittest.TestCase):
         # reach, and they record the flight to its end too. In realtime (20 ticks, 10 s): a lockstep
         # flight is over in under a second, before a participant whose first reply the starting
         # plant missed (a Fast DDS 2.9 start-up race, seen in captures) announces itself again one
-        # leaseAnnouncement (1 s) later; one of four then recorded nothing in 6 of 10 runs here.
+        # leaseAnnouncement (1 s) later; an extra recorder then recorded nothing in 2 of 6 runs here.
         mission = m.mission_variant(self.dir, "cable_tracking_paper", [
             ("  ticks: 300 ", "  ticks: 20 "), ("  clock: lockstep ", "  clock: realtime ")], name="crowded")
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
