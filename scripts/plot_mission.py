@@ -15,7 +15,12 @@ Tracking":
 It must work on what a killed run leaves behind, so a malformed last row is skipped with a
 warning and a missing metrics.json only costs the annotations that need it.
 
-Runs with Debian's /usr/bin/python3 (python3-matplotlib); needs only matplotlib and the stdlib.
+A seabed cable (plant.target.kind: cable) is drawn as its polyline, with the offset line bias_m to
+its starboard, from the mission file: DIR/mission.yaml (written by auv_recorder and auv_sim), or
+the file given with --mission. Without one only the echoes are drawn, as for the fleeing point.
+
+Runs with Debian's /usr/bin/python3 (python3-matplotlib); needs only matplotlib and the stdlib,
+and python3-yaml for a cable's polyline (without it the echoes are drawn instead).
 """
 
 import argparse
@@ -140,6 +145,43 @@ def number(metrics, *keys):
     return float(v)
 
 
+def read_cable(path):
+    """The seabed cable's polyline [(x, y)] of a mission file, or [] when the mission has none (a
+    fleeing point, waypoints) or the file cannot be read (with a warning)."""
+    if not path or not os.path.isfile(path):
+        return []
+    try:
+        import yaml  # python3-yaml; only a cable's polyline needs it
+    except ImportError:
+        warn(f"{path}: python3-yaml is not installed; drawing the sonar echoes instead of the cable")
+        return []
+    try:
+        with open(path, encoding="utf-8") as f:
+            mission = yaml.safe_load(f)
+        target = mission["plant"]["target"]
+        if not target.get("enabled") or target.get("kind") != "cable":
+            return []
+        return [(float(p["x_m"]), float(p["y_m"])) for p in target["cable"]]
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as e:
+        warn(f"{path}: no cable polyline read ({e!r}); drawing the sonar echoes instead")
+        return []
+
+
+def offset_polyline(points, offset):
+    """The polyline `offset` metres to starboard (right of the direction of travel, x north, y
+    east), mitred at the bends so that it stays `offset` from both legs."""
+    normals = []
+    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+        a = math.atan2(y1 - y0, x1 - x0)
+        normals.append((-math.sin(a), math.cos(a)))
+    out = [(points[0][0] + offset * normals[0][0], points[0][1] + offset * normals[0][1])]
+    for (x, y), n0, n1 in zip(points[1:-1], normals, normals[1:]):
+        k = offset / max(1.0 + n0[0] * n1[0] + n0[1] * n1[1], 1e-6)
+        out.append((x + k * (n0[0] + n1[0]), y + k * (n0[1] + n1[1])))
+    out.append((points[-1][0] + offset * normals[-1][0], points[-1][1] + offset * normals[-1][1]))
+    return out
+
+
 def waypoints_from(metrics):
     """The mission's waypoints as [(x, y)], skipping entries that are not two numbers."""
     out = []
@@ -205,9 +247,10 @@ class Mission:
     """What the figures need from one results folder: the log plus the metrics, with fallbacks
     computed from the log where metrics.json is missing."""
 
-    def __init__(self, folder, log, metrics, title):
+    def __init__(self, folder, log, metrics, title, mission_file=None):
         self.log = log
         self.metrics = metrics
+        self.cable = read_cable(mission_file or os.path.join(folder, "mission.yaml"))
         self.name = title or metrics.get("mission") or os.path.basename(os.path.normpath(folder))
         self.t = log["stamp_s"]
         self.rudder_limit_deg = number(metrics, "rudder_limit_deg") or DEFAULT_RUDDER_LIMIT_DEG
@@ -234,7 +277,8 @@ class Mission:
         return any(self.waypoint_rows) or bool(self.waypoints)
 
     def _bias_from_log(self):
-        # In mode 1 cross_track_error = y - (y_target + bias), so the bias is recoverable.
+        # In mode 1 cross_track_error = y - (y_target + bias), so the bias is recoverable (for a
+        # fleeing point, or a cable along x).
         log = self.log
         cands = sorted(y - ty - e for y, ty, e, b in zip(log["y_m"], log["target_y_m"],
                                                            log["cross_track_error_m"], self.biased) if b)
@@ -297,6 +341,17 @@ def map_figsize(east, north):
 
 def draw_cable(ax, m):
     log = m.log
+    if m.cable:
+        # The cable lies still: its polyline, the echoes along it, the offset line beside it.
+        ax.plot([y for _, y in m.cable], [x for x, _ in m.cable], color=C_TARGET, lw=2.5, alpha=0.6,
+                label="cable (seabed)")
+        ax.plot(masked(log["target_y_m"], m.target_valid), masked(log["target_x_m"], m.target_valid), ".",
+                color="black", ms=1.5, alpha=0.5, label="sonar echoes")
+        if m.bias_m is not None and any(m.biased):
+            line = offset_polyline(m.cable, m.bias_m)
+            ax.plot([y for _, y in line], [x for x, _ in line], color=C_OFFSET, ls="--", lw=1.2,
+                    label=f"offset line ({m.bias_m:g} m to starboard of the cable)")
+        return
     ax.plot(masked(log["target_y_m"], m.target_valid), masked(log["target_x_m"], m.target_valid),
             color=C_TARGET, lw=2.5, alpha=0.6, label="cable (sonar target)")
     if m.bias_m is not None and any(m.biased):
@@ -343,6 +398,13 @@ def plot_trajectory(m, path):
     if m.is_cable:
         extent_e += masked(log["target_y_m"], m.target_valid)
         extent_n += masked(log["target_x_m"], m.target_valid)
+        # The cable as far as the vehicle flew along it, not to its far end (20 km on the default).
+        fn = [v for v in north if math.isfinite(v)] or [0.0]
+        fe = [v for v in east if math.isfinite(v)] or [0.0]
+        near = [(x, y) for x, y in m.cable
+                if min(fn) - 200 <= x <= max(fn) + 200 and min(fe) - 200 <= y <= max(fe) + 200]
+        extent_e += [y for _, y in near]
+        extent_n += [x for x, _ in near]
     extent_e += [y for _, y in m.waypoints]
     extent_n += [x for x, _ in m.waypoints]
     fig, ax = plt.subplots(figsize=map_figsize(extent_e, extent_n))
@@ -353,6 +415,13 @@ def plot_trajectory(m, path):
     ax.plot(east[0], north[0], "o", color="tab:green", ms=8, label="start")
     end_label = "end" if m.completed else "last logged position (run incomplete)"
     ax.plot(east[-1], north[-1], "s", color="black", ms=7, label=end_label)
+    if m.cable:
+        # A cable may run on for kilometres past the flight: frame the flight, not the whole cable.
+        fe = [v for v in extent_e if math.isfinite(v)]
+        fn = [v for v in extent_n if math.isfinite(v)]
+        pad_e, pad_n = 0.05 * max(max(fe) - min(fe), 20.0), 0.05 * max(max(fn) - min(fn), 20.0)
+        ax.set_xlim(min(fe) - pad_e, max(fe) + pad_e)
+        ax.set_ylim(min(fn) - pad_n, max(fn) + pad_n)
     # datalim keeps the axes box filling the figure and widens the limits to make 1 m = 1 m.
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("East y [m]")
@@ -423,7 +492,9 @@ def plot_offset(m, path):
     zoom = len(biased_t) > OFFSET_RMS_WINDOW
     fig, axes = plt.subplots(2 if zoom else 1, 1, figsize=(9, 6 if zoom else 4), squeeze=False)
     ax = axes[0][0]
-    ax.plot(m.t, err, color=C_VEHICLE, lw=1.2, label="offset error y − (y_cable + bias)")
+    what = ("distance to starboard of the estimated cable line − bias" if m.cable
+            else "y − (y_cable + bias)")
+    ax.plot(m.t, err, color=C_VEHICLE, lw=1.2, label=f"offset error: {what}")
     ax.axhline(0.0, color="black", lw=0.6)
     ax.axvline(biased_t[0], color=C_OFFSET, ls=":", lw=1.0, label=f"bias on (t = {biased_t[0]:g} s)")
     ax.set_ylabel("offset error [m]")
@@ -474,12 +545,12 @@ def plot_cross_track(m, path):
 # Driver
 
 
-def plot_folder(folder, out_dir, title):
+def plot_folder(folder, out_dir, title, mission_file=None):
     """Write every figure the folder's data supports into out_dir."""
     if not os.path.isdir(folder):
         raise InputError(f"{folder}: no such results folder")
     log = read_log(os.path.join(folder, "log.csv"))
-    m = Mission(folder, log, read_metrics(os.path.join(folder, "metrics.json")), title)
+    m = Mission(folder, log, read_metrics(os.path.join(folder, "metrics.json")), title, mission_file)
     os.makedirs(out_dir, exist_ok=True)
     plot_trajectory(m, os.path.join(out_dir, "trajectory.png"))
     plot_heading(m, os.path.join(out_dir, "heading.png"))
@@ -522,6 +593,8 @@ def parse_args(argv):
                         "(with several DIRs: into D/<name of DIR>/)")
     p.add_argument("--title", metavar="T", help="name used in the figure titles instead of the "
                                                 "mission name from metrics.json")
+    p.add_argument("--mission", metavar="FILE",
+                   help="the mission file flown, for a seabed cable's polyline (default: DIR/mission.yaml)")
     return p.parse_args(argv)
 
 
@@ -530,7 +603,7 @@ def main(argv=None):
     rc = 0
     for folder, out in zip(args.dirs, output_dirs(args.dirs, args.out_dir)):
         try:
-            plot_folder(folder, out, args.title)
+            plot_folder(folder, out, args.title, args.mission)
         except InputError as e:
             print(f"{PROG}: error: {e}", file=sys.stderr)
             rc = max(rc, 2)

@@ -76,6 +76,77 @@ void check_yaw_model(const ConfigSection& s, const YawModelParams& m) {
     s.fail("", "the yaw model is not controllable from the rudder ([B AB] has rank < 2 with B = [e f])");
 }
 
+std::string short_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// plant.target when enabled: the keys of its kind, and none of the other kind's (a key that would
+// be ignored is an error, not a surprise).
+void read_target(const ConfigSection& tgt, TargetParams& t) {
+  t.kind = tgt.choice("kind", {"fleeing_point", "cable"}) == "cable" ? TargetKind::kCable : TargetKind::kFleeingPoint;
+  const std::vector<const char*> fleeing_keys = {"x0_m", "y0_m", "speed_mps", "heading_deg"};
+  const std::vector<const char*> cable_keys = {"cable", "lookahead_m", "echo_noise_m", "miss_probability", "seed"};
+  if (t.kind == TargetKind::kFleeingPoint) {
+    for (const char* key : cable_keys)
+      if (tgt.has(key)) tgt.fail(key, "applies to kind: cable only");
+    t.x0_m = tgt.number("x0_m", -kBig, kBig);
+    t.y0_m = tgt.number("y0_m", -kBig, kBig);
+    t.speed_mps = tgt.number("speed_mps", 0, 20);
+    t.heading_rad = tgt.angle_deg("heading_deg", -360, 360);
+    t.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
+    return;
+  }
+  for (const char* key : fleeing_keys)
+    if (tgt.has(key))
+      tgt.fail(key, "applies to kind: fleeing_point only (a cable lies still on the seabed: its polyline is in cable)");
+  const std::vector<ConfigSection> points = tgt.sections("cable");
+  if (points.size() < 2)
+    tgt.fail("cable", "needs at least 2 points ({x_m, y_m}), has " + std::to_string(points.size()));
+  double length_m = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    t.cable.push_back({points[i].number("x_m", -kBig, kBig), points[i].number("y_m", -kBig, kBig)});
+    if (i == 0) continue;
+    const double segment_m = std::hypot(t.cable[i].x_m - t.cable[i - 1].x_m, t.cable[i].y_m - t.cable[i - 1].y_m);
+    // A segment without length has no direction: the cable's direction there is undefined.
+    if (segment_m < 1e-3)
+      points[i].fail("", "the same point as cable[" + std::to_string(i - 1) + "] (a zero-length segment)");
+    length_m += segment_m;
+  }
+  t.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
+  t.lookahead_m = tgt.number("lookahead_m", 0.1, 10000);
+  if (t.lookahead_m >= t.sonar_range_m)
+    tgt.fail("lookahead_m", "must be shorter than sonar_range_m (" + short_text(t.sonar_range_m) +
+                                " m): the echo would never be within the sonar's range");
+  if (t.lookahead_m >= length_m)
+    tgt.fail("lookahead_m", "must be shorter than the cable (" + short_text(length_m) + " m): there would be no echo");
+  t.echo_noise_m = tgt.number("echo_noise_m", 0, 100);
+  t.miss_probability = tgt.number("miss_probability", 0, 1);
+  if (t.miss_probability >= 1)
+    tgt.fail("miss_probability", "must be in [0, 1): at 1 the sonar never returns an echo");
+  t.seed = static_cast<std::uint64_t>(tgt.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+}
+
+// The pursuit laws' keys for the target's kind, and the sonar watch of both kinds.
+void read_cable_guidance(const ConfigSection& g, MissionConfig& m) {
+  GuidanceParams& p = m.guidance;
+  p.target_kind = m.plant.target.kind;
+  if (p.target_kind == TargetKind::kCable) {
+    p.cable_direction_baseline_m = g.number_or("cable_direction_baseline_m", p.cable_direction_baseline_m, 1, 1000);
+    p.cable_direction_filter_gain =
+        g.number_or("cable_direction_filter_gain", p.cable_direction_filter_gain, 0.001, 1);
+  } else {
+    for (const char* key : {"cable_direction_baseline_m", "cable_direction_filter_gain"})
+      if (g.has(key)) g.fail(key, "applies to plant.target.kind: cable only");
+  }
+  p.echo_lost_warn_s = g.number_or("echo_lost_warn_s", p.echo_lost_warn_s, m.sample_period_s, 1e6);
+  p.echo_lost_abort_s = g.number_or("echo_lost_abort_s", p.echo_lost_abort_s, m.sample_period_s, 1e6);
+  if (p.echo_lost_abort_s <= p.echo_lost_warn_s)
+    g.fail("echo_lost_abort_s", "must be longer than echo_lost_warn_s (" + short_text(p.echo_lost_warn_s) +
+                                    " s): the warning comes first");
+}
+
 VehicleParams read_vehicle(const ConfigFile& f) {
   const ConfigSection s = f.root();
   VehicleParams v;
@@ -105,6 +176,23 @@ VehicleParams read_vehicle(const ConfigFile& f) {
   v.rudder_limit_rad = st.angle_deg("limit_deg", 1, 60);
   v.rudder_rate_limit_radps = st.angle_deg("rate_limit_deg_per_s", 0.1, 1000);
   check_vehicle_model(s, v);
+  if (s.has("nonlinear")) {
+    const ConfigSection nl = s.section("nonlinear");
+    auto prime = [&](const char* key) { return nl.number(key, -10, 10); };
+    VehicleParams::Nonlinear n{};
+    n.xudot = prime("xudot"); n.xvv = prime("xvv"); n.xrr = prime("xrr"); n.xvr = prime("xvr");
+    n.xvp = prime("xvp"); n.xpp = prime("xpp"); n.xpr = prime("xpr");
+    n.xrdr = prime("xrdr"); n.xvdr = prime("xvdr"); n.xdrdr = prime("xdrdr");
+    n.kpn = prime("kpn");
+    n.ixy_kgm2 = nl.number("ixy_kgm2", -kBig, kBig);
+    n.iyz_kgm2 = nl.number("iyz_kgm2", -kBig, kBig);
+    n.cdy = nl.number("cdy", 0, 10);
+    n.hx_m = nl.number("hx_m", 0, v.length_m);
+    n.cd0 = nl.number("cd0", 1e-6, 1);
+    n.advance_m_per_rad = nl.number("advance_m_per_rad", 1e-6, 1);
+    n.thrust_ct = nl.number("thrust_ct", 1e-6, 1);
+    v.nonlinear = n;
+  }
   return v;
 }
 
@@ -121,6 +209,27 @@ YawModelParams read_yaw_model(const ConfigFile& f) {
   m.f = s.number("f", -100, 100);
   check_yaw_model(s, m);
   return m;
+}
+
+// The goal's hold window and what counts as a calm vehicle in it (offset_tolerance_m: cable only,
+// read with the guidance law). Absent keys keep GoalParams' defaults.
+void read_goal(const ConfigSection& goal, MissionConfig& m) {
+  GoalParams& g = m.goal;
+  // Longer than the mission is allowed (a short test flight): the goal then cannot be reached, and
+  // the outcome says the offset was not held over hold_s.
+  g.hold_s = goal.number_or("hold_s", g.hold_s, 0, 1e9);
+  if (goal.has("calm")) {
+    const ConfigSection calm = goal.section("calm");
+    if (calm.has("rudder_swing_max_deg")) g.rudder_swing_max_rad = calm.angle_deg("rudder_swing_max_deg", 0.01, 180);
+    if (calm.has("heading_swing_max_deg")) g.heading_swing_max_rad = calm.angle_deg("heading_swing_max_deg", 0.01, 360);
+  }
+  if (goal.has("limit_cycle")) {
+    const ConfigSection lc = goal.section("limit_cycle");
+    if (lc.has("rudder_swing_deg")) g.limit_cycle_rudder_swing_rad = lc.angle_deg("rudder_swing_deg", 0.1, 180);
+    if (lc.has("heading_swing_deg")) g.limit_cycle_heading_swing_rad = lc.angle_deg("heading_swing_deg", 0.1, 360);
+    g.limit_cycle_periods = static_cast<int>(lc.integer_or("periods", g.limit_cycle_periods, 1, 100));
+    g.limit_cycle_max_period_s = lc.number_or("max_period_s", g.limit_cycle_max_period_s, 2 * m.sample_period_s, 1e6);
+  }
 }
 
 template <typename T, typename Reader>
@@ -167,18 +276,18 @@ MissionConfig load_mission(const std::string& path) {
   m.plant.y0_m = init.number("y_m", -kBig, kBig);
   m.plant.psi0_rad = wrap_pi(init.angle_deg("psi_deg", -360, 360));
   m.plant.inner_steps = static_cast<int>(plant.integer("inner_steps", 1, 10000));
+  m.plant.model = plant.choice("model", {"linear", "nonlinear"}) == "nonlinear" ? PlantModel::kNonlinear
+                                                                               : PlantModel::kLinear;
+  if (m.plant.model == PlantModel::kNonlinear && !m.vehicle.nonlinear)
+    throw ConfigError(vehicle_file, "nonlinear",
+                      "missing: mission " + path + " asks for plant.model: nonlinear, which needs the vehicle's "
+                      "nonlinear coefficients (see config/vehicles/nps_auv.yaml)");
   const ConfigSection cur = plant.section("current");
   m.plant.current.speed_mps = cur.number("speed_mps", 0, 5);
   m.plant.current.direction_rad = cur.angle_deg("direction_deg", -360, 360);
   const ConfigSection tgt = plant.section("target");
   m.plant.target.enabled = tgt.boolean("enabled");
-  if (m.plant.target.enabled) {
-    m.plant.target.x0_m = tgt.number("x0_m", -kBig, kBig);
-    m.plant.target.y0_m = tgt.number("y0_m", -kBig, kBig);
-    m.plant.target.speed_mps = tgt.number("speed_mps", 0, 20);
-    m.plant.target.heading_rad = tgt.angle_deg("heading_deg", -360, 360);
-    m.plant.target.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
-  }
+  if (m.plant.target.enabled) read_target(tgt, m.plant.target);
   const ConfigSection noise = plant.section("noise");
   m.plant.noise.enabled = noise.boolean("enabled");
   m.plant.noise.seed = static_cast<std::uint64_t>(noise.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
@@ -195,11 +304,9 @@ MissionConfig load_mission(const std::string& path) {
     m.guidance.navigation_constant = g.number("navigation_constant", 0.01, 100);
     m.guidance.bias_m = g.number("bias_m", -kBig, kBig);
     m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples", 0, 100000000));
-    if (root.has("goal")) {
-      const ConfigSection goal = root.section("goal");
-      m.goal.offset_tolerance_m = goal.number("offset_tolerance_m", 0.001, 1e6);
-      m.goal.hold_s = goal.number("hold_s", 0, 1e9);
-    }
+    read_cable_guidance(g, m);
+    if (root.has("goal"))
+      m.goal.offset_tolerance_m = root.section("goal").number("offset_tolerance_m", 0.001, 1e6);
   } else {
     m.guidance.law = GuidanceLaw::kWaypoints;
     for (const ConfigSection& w : g.sections("waypoints"))
@@ -214,6 +321,8 @@ MissionConfig load_mission(const std::string& path) {
       m.guidance.lookahead_m = g.number("lookahead_m", 0.1, 10000);
     if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa", 0, 100);
   }
+
+  if (root.has("goal")) read_goal(root.section("goal"), m);
 
   const ConfigSection mpc = root.section("mpc");
   const std::string model_file = mpc.path("model");
@@ -295,5 +404,7 @@ const char* to_string(Steering s) {
   }
 }
 const char* to_string(SolverKind s) { return s == SolverKind::kQp ? "qp" : "ga"; }
+const char* to_string(TargetKind k) { return k == TargetKind::kCable ? "cable" : "fleeing_point"; }
+const char* to_string(PlantModel p) { return p == PlantModel::kNonlinear ? "nonlinear" : "linear"; }
 
 }  // namespace auv

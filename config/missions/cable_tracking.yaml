@@ -1,9 +1,12 @@
-# Cable tracking (paper section 4, Figs 8-10), run long enough to show the converged offset.
-# The target is the latest sonar echo of the cable, a point moving along +x at the vehicle's speed
-# (paper Eq. 21); the vehicle starts 190 m to the side, tail-chases it by pure pursuit (k = 1), and
-# after 40 samples a 10 m bias makes it follow the cable at a 10 m offset instead of intercepting.
-# With equal speeds pure pursuit closes the last metres slowly: the paper's 300 samples leave the
-# vehicle well off the offset line (see cable_tracking_paper.yaml); this run is long enough to converge.
+# Cable tracking (paper section 4, Figs 8-10) on a cable lying on the seabed, run long enough to
+# show the converged offset. The paper's geometry: the cable along +x through the target frame
+# (0, 10), the vehicle starting at (0, 200), 190 m to its side, pure pursuit (k = 1) of the latest
+# sonar echo, and after 40 samples a 10 m bias so that it follows the cable at a 10 m offset instead
+# of intercepting it. The echo is not the paper's fleeing point (Eq. 21, kept exactly in
+# cable_tracking_paper.yaml) but the cable's point lookahead_m along it ahead of the vehicle: tied to
+# where the vehicle is along the cable, so a current cannot run it away. The sonar misses one ping
+# in ten and places its echo with 0.2 m of noise. The bias is applied perpendicular to the cable's
+# direction as guidance estimates it from its echoes (for this cable along +x: on y, as the paper).
 # The paper's own numbers disagree here: it says the vehicle "charts out a pursuit course for the
 # first 150 m" before the bias, but the bias comes after 40 samples, 20 s, which is 30 m at 1.5 m/s
 # (150 m would be 200 samples); we follow the 40 samples. Nor does it give the initial heading:
@@ -17,25 +20,44 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
+  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
   initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 0.0, direction_deg: 90.0}
   target:
     enabled: true
-    x0_m: 0.0               # the target frame (0, 10) of the paper
-    y0_m: 10.0
-    speed_mps: 1.5          # Vp / Ve = 1 (paper Eq. 20)
-    heading_deg: 0.0        # along +x
-    sonar_range_m: 1000.0
+    kind: cable             # fleeing_point (paper Eq. 21, a point moving at constant velocity) | cable (a polyline on the seabed)
+    cable:                  # [m] the polyline on the seabed, at least 2 points: along +x through the paper's (0, 10),
+      - {x_m: -200.0, y_m: 10.0}    # from behind the start to 20 km ahead (hours of flight: soak runs)
+      - {x_m: 20000.0, y_m: 10.0}
+    sonar_range_m: 300.0    # [m] no echo farther than this from the vehicle (the start is 190 m off)
+    lookahead_m: 20.0       # [m] the echo: this far along the cable ahead of its point closest to the vehicle; none past its end
+    echo_noise_m: 0.2       # [m] standard deviation of the echo position, on x and on y
+    miss_probability: 0.1   # a ping returns no echo this often, in [0, 1) (the contact is then invalid)
+    seed: 11                # the sonar's own random streams (noise and missed pings)
   noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
 goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
   offset_tolerance_m: 1.0   # [m] |offset error| within this...
   hold_s: 50.0              # [s] ...over the last hold_s of the mission
+  calm:                     # over the same last hold_s: calm, not only on the line (max - min)
+    # On the offset line the rudder only trims against noise and the cable's small turns: a few
+    # degrees. A limit cycle of +/-5 deg or more swings 10 deg and beyond.
+    rudder_swing_max_deg: 10.0
+    heading_swing_max_deg: 6.0  # of psi - psi_ref: a steady crab angle in a current is no swing
+  limit_cycle:              # a sustained oscillation anywhere: an event; in the window: no goal
+    rudder_swing_deg: 10.0  # each half cycle swings at least this, peak to peak (noise and trim never do)
+    heading_swing_deg: 4.0  # the same for the heading error
+    periods: 3              # for this many periods (a decaying transient shrinks below 0.6 of its first)
+    max_period_s: 60.0      # slower swings are manoeuvres (the cable's bends), not a limit cycle
 guidance:
   law: pure_pursuit         # pure_pursuit | waypoints
   navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit
-  bias_m: 10.0              # the vehicle settles at y_target + bias_m
+  bias_m: 10.0              # the vehicle settles bias_m to starboard of the cable (for this cable: at y_cable + bias_m)
   bias_after_samples: 40
+  cable_direction_baseline_m: 15.0   # [m] the cable's direction: from an echo at least this far back to the newest...
+  cable_direction_filter_gain: 0.1   # ...filtered, this gain per valid echo
+  echo_lost_warn_s: 5.0     # [s] no valid echo for longer: a warning (event echo_lost)
+  echo_lost_abort_s: 30.0   # [s] no valid echo for longer: the mission is aborted
 mpc:
   model: ../models/nps_auv_u1_5.yaml
   solver: ga                # ga (paper) | qp (exact optimum)

@@ -12,11 +12,13 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
+  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
   initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 0.0, direction_deg: 90.0}
   target:
     enabled: true
+    kind: fleeing_point     # fleeing_point (paper Eq. 21, the echo a point moving at constant velocity) | cable (a polyline on the seabed)
     x0_m: 0.0               # the target frame (0, 10) of the paper
     y0_m: 10.0
     speed_mps: 1.5          # Vp / Ve = 1 (paper Eq. 20)
@@ -26,6 +28,16 @@ plant:
 goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
   offset_tolerance_m: 1.0   # [m] |offset error| within this...
   hold_s: 50.0              # [s] ...over the last hold_s of the mission
+  calm:                     # over the same last hold_s: calm, not only on the line (max - min)
+    # On the offset line the rudder only trims against noise and the cable's small turns: a few
+    # degrees. A limit cycle of +/-5 deg or more swings 10 deg and beyond.
+    rudder_swing_max_deg: 10.0
+    heading_swing_max_deg: 6.0  # of psi - psi_ref: a steady crab angle in a current is no swing
+  limit_cycle:              # a sustained oscillation anywhere: an event; in the window: no goal
+    rudder_swing_deg: 10.0  # each half cycle swings at least this, peak to peak (noise and trim never do)
+    heading_swing_deg: 4.0  # the same for the heading error
+    periods: 3              # for this many periods (a decaying transient shrinks below 0.6 of its first)
+    max_period_s: 60.0      # slower swings are manoeuvres (the cable's bends), not a limit cycle
 guidance:
   law: pure_pursuit         # pure_pursuit | waypoints
   navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit

@@ -12,11 +12,26 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
+  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
   initial: {x_m: 0.0, y_m: 0.0, psi_deg: 75.96}   # on waypoint 0, heading for waypoint 1
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 0.0, direction_deg: 90.0}  # towards +y (east)
   target: {enabled: false} # no cable here
   noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
+  # Every waypoint accepted, and a calm vehicle over the last hold_s before the last one.
+  hold_s: 50.0              # [s] the window judged: the final approach (the last leg is 450 m, 300 s)
+  calm:                     # max - min over the window; a swing, not a magnitude
+    # The final approach of pursuit steering: the line of sight turns faster as the range closes,
+    # and faster still crabbing in a current (waypoints_current: 13.5 deg of rudder, 7.9 deg of
+    # heading error with Table 1). A limit cycle of +/-10 deg or more swings 20 deg and beyond.
+    rudder_swing_max_deg: 20.0
+    heading_swing_max_deg: 10.0
+  limit_cycle:              # a sustained oscillation anywhere: an event; in the window: no goal
+    rudder_swing_deg: 10.0  # each half cycle swings at least this, peak to peak (noise and trim never do)
+    heading_swing_deg: 4.0  # the same for the heading error
+    periods: 3              # for this many periods (a decaying transient shrinks below 0.6 of its first)
+    max_period_s: 60.0      # slower swings are manoeuvres: the legs are 2 minutes and more apart
 guidance:
   law: waypoints
   acceptance_radius_vehicle_lengths: 2.0    # 2 L = 10.6 m for the 5.3 m NPS vehicle

@@ -19,7 +19,8 @@ zg_m: 0.061              # centre of gravity below the centre of buoyancy: BG = 
 ix_kgm2: 2038
 iz_kgm2: 13587
 ixz_kgm2: -13.58
-speed_mps: 1.5           # operating speed through the water (held constant by the speed loop)
+speed_mps: 1.5           # operating speed through the water (linear plant: held constant by the speed
+                         # loop; nonlinear plant: the straight-flight equilibrium of the shaft speed)
 
 # Prime hydrodynamic derivatives (Healey & Lienard 1993)
 prime:
@@ -59,3 +60,42 @@ steering:
   surfaces: 2                   # upper and lower stern rudder (the paper: bow canards), one command
   limit_deg: 25                 # travel each side (paper: +/-25 deg; MSS uses 20 deg)
   rate_limit_deg_per_s: 20      # slew rate: our assumption, not published for this vehicle
+
+# The nonlinear plant (mission key plant.model: nonlinear; services/plant/nps_auv_dynamics.hpp), the
+# model of cybergalactic/MSS CRAFT/AUV/models/npsauv.m @736a3d1 (Healey & Lienard 1993) in the
+# horizontal plane: surge u, sway v, roll p, yaw r and x, y, phi, psi. The depth plane is HELD
+# (w = q = theta = 0, z constant: constant-depth missions, neutrally buoyant, a depth autopilot
+# rejects the heave / pitch coupling; the paper's Eq. 17 drops it too). The prime coefficients
+# above (yv, nr, ndr, ...) are shared by both plants; below are the nonlinear model's extra ones,
+# every value as npsauv.m @736a3d1 gives it. The shaft speed is constant, set so that straight
+# flight at speed_mps is the equilibrium (eta = 1: n = speed_mps / advance_m_per_rad); the speed
+# drops in a turn. The mass matrix is the [u v p r] part of MRB + MA (for v, p, r the linear model's
+# E; M(u,u) = m - xudot r3). u, v are through the water: a constant current adds in the kinematics
+# only (x' = u cos psi - v sin psi cos phi + Vc_x, y' = u sin psi + v cos psi cos phi + Vc_y,
+# psi' = r cos phi). The steering command drives the whole set as in the linear plant (positive:
+# to port). Every npsauv.m term surviving w = q = 0 and stern / bow planes at 0 is kept.
+nonlinear:
+  # surge, prime (npsauv.m Xudot, Xvv, Xrr, Xvr, Xvp, Xpp, Xpr)
+  xudot: -7.6e-3         # added mass in surge: M(u,u) = m - xudot r3
+  xvv: 5.3e-2
+  xrr: 4.0e-3
+  xvr: 2.0e-2            # with the rigid body's m v r
+  xvp: -3.0e-3
+  xpp: 7.0e-3
+  xpr: 7.5e-4            # with the rigid body's -m zG p r
+  # surge with the steering command, prime (npsauv.m Xrdr, Xvdr, Xdrdr: its delta_r)
+  xrdr: -1.0e-3          # x r3 u r delta
+  xvdr: 1.7e-3           # x r2 u v delta
+  xdrdr: -1.0e-2         # x r2 u^2 delta^2: rudder drag
+  kpn: -5.7e-4           # npsauv.m Kpn: roll damping of the propeller, x r4 u p epsilon (0 at eta = 1)
+  ixy_kgm2: -13.58       # npsauv.m Ixy, Iyz (ixz_kgm2 above is its Ixz)
+  iyz_kgm2: -13.58
+  # cross-flow drag by strip theory (npsauv.m Cdy, Hx; its Cdz, Bx act in heave only), integrated by
+  # the midpoint rule on 10 strips over -L/2..L/2 (npsauv.m sums 11 points of L/10: 1.1 L of body)
+  cdy: 0.5
+  hx_m: 0.53             # average height of the body section
+  # propulsion (npsauv.m): Xprop' = cd0 (|eta| eta - 1), eta = advance n / u, n [rad/s], u through
+  # the water (npsauv.m takes eta from the absolute u, the force from u_r)
+  cd0: 0.00385
+  advance_m_per_rad: 0.012
+  thrust_ct: 0.008       # the propeller's epsilon: Ct = thrust_ct L^2 |eta| eta / 2

@@ -17,7 +17,10 @@ double cross_track_error(double x0, double y0, double x1, double y1, double x, d
 }
 
 Guidance::Guidance(const GuidanceParams& params, std::uint64_t mission_ticks, double period_s)
-    : p_(params), ticks_(mission_ticks), period_s_(period_s) {}
+    : p_(params),
+      ticks_(mission_ticks),
+      period_s_(period_s),
+      line_(params.cable_direction_baseline_m, params.cable_direction_filter_gain) {}
 
 GuidanceOutput Guidance::step(const GuidanceInput& in) {
   if (!have_ref_) {
@@ -35,6 +38,7 @@ GuidanceOutput Guidance::step(const GuidanceInput& in) {
 }
 
 GuidanceOutput Guidance::pursuit(const GuidanceInput& in) {
+  if (p_.target_kind == TargetKind::kCable) return cable_pursuit(in);
   GuidanceOutput out;
   if (!in.target_valid) {
     out.mode = Mode::kHold;
@@ -48,6 +52,13 @@ GuidanceOutput Guidance::pursuit(const GuidanceInput& in) {
   const double bias = biased ? p_.bias_m : 0.0;
   const double h = in.target_y + bias - in.y;
   const double r = in.target_x - in.x;
+  steer_to(r, h, out);
+  out.mode = biased ? Mode::kPursuitBiased : Mode::kPursuit;
+  out.cross_track = in.y - (in.target_y + bias);
+  return out;
+}
+
+void Guidance::steer_to(double r, double h, GuidanceOutput& out) {
   out.los_angle = los_angle(r, h, have_los_ ? last_los_ : last_ref_);
   if (p_.law == GuidanceLaw::kPng && have_los_) {
     // True proportional navigation: the reference turns N times as fast as the line of sight.
@@ -59,8 +70,59 @@ GuidanceOutput Guidance::pursuit(const GuidanceInput& in) {
   }
   last_los_ = out.los_angle;
   have_los_ = true;
+}
+
+// A seabed cable: the paper's law on the echo, pursuit and then the bias, but the bias
+// perpendicular to the cable's direction as guidance estimates it from the echoes (it knows no
+// polyline). For a cable along +x that is the paper's bias on h; for any other the paper's bias on
+// y would pull the vehicle partly along the cable instead of beside it, and for a cable along y
+// not aside at all.
+GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
+  GuidanceOutput out;
+  if (in.target_valid) {
+    line_.add_echo(in.target_x, in.target_y);
+    have_echo_ = true;
+    last_echo_seq_ = in.seq;
+  }
+  const bool bias_due = in.seq >= static_cast<std::uint64_t>(p_.bias_after_samples);
+  const bool biased = bias_due && line_.has_line();
+  if (!in.target_valid) {
+    // No echo: hold the reference (DESIGN section 7). A missed ping does not lose the cable: while
+    // the last echo is recent (not yet an echo_lost warning) the vehicle still follows the line
+    // estimate at its bias, and the offset error is still measured from it.
+    out.psi_ref = last_ref_;
+    out.los_angle = last_ref_;
+    const bool recent = have_echo_ && static_cast<double>(in.seq - last_echo_seq_) * period_s_ <= p_.echo_lost_warn_s;
+    out.mode = biased && recent ? Mode::kPursuitBiased : Mode::kHold;
+    if (out.mode == Mode::kPursuitBiased) out.cross_track = line_.offset_of(in.x, in.y) - p_.bias_m;
+    return out;
+  }
+  if (bias_due && !biased) {
+    // The bias is due but has no direction to be perpendicular to yet (the echoes have not moved a
+    // baseline along the cable): hold the heading, rather than pursue the echo itself onto the
+    // cable the bias is there to keep the vehicle off. Once the vehicle moves along the cable the
+    // echo moves with it, and the line comes within baseline / speed.
+    out.psi_ref = last_ref_;
+    out.los_angle = last_ref_;
+    out.mode = Mode::kHold;
+    out.cross_track = std::hypot(in.target_x - in.x, in.target_y - in.y);
+    return out;
+  }
+  double aim_x = in.target_x, aim_y = in.target_y;
+  if (biased) {
+    // The echo where the line estimate puts it: its place along the cable kept, its lateral noise
+    // averaged away (a calmer reference); then the bias to starboard of the cable's direction.
+    line_.project(in.target_x, in.target_y, aim_x, aim_y);
+    const double cable_dir = line_.direction();
+    aim_x -= p_.bias_m * std::sin(cable_dir);
+    aim_y += p_.bias_m * std::cos(cable_dir);
+  }
+  steer_to(aim_x - in.x, aim_y - in.y, out);
   out.mode = biased ? Mode::kPursuitBiased : Mode::kPursuit;
-  out.cross_track = in.y - (in.target_y + bias);
+  // Without a line yet, the distance to the echo: all a vehicle knows then of how far the cable is.
+  out.cross_track = biased ? line_.offset_of(in.x, in.y) - p_.bias_m
+                    : line_.has_line() ? line_.offset_of(in.x, in.y)
+                                       : std::hypot(in.target_x - in.x, in.target_y - in.y);
   return out;
 }
 

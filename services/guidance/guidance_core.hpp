@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "auv/common/mission_config.hpp"
+#include "cable_line_estimate.hpp"
 
 namespace auv::guidance {
 
@@ -36,7 +37,8 @@ struct GuidanceOutput {
   double los_angle = 0;      // [rad]
   int waypoint_index = -1;   // active waypoint, -1 when not following waypoints
   int waypoints_reached = 0;
-  double cross_track = 0;    // [m] to the active leg, or (cable) y - (y_target + bias)
+  double cross_track = 0;    // [m] to the active leg, or (fleeing point) y - (y_target + bias), or
+                             // (seabed cable) the offset from the estimated cable line - bias
   bool mission_complete = false;
   // Set on the tick a waypoint is accepted: its index and the distance to it then [m].
   int accepted_waypoint = -1;
@@ -49,10 +51,16 @@ class Guidance {
   // One tick. Ticks are expected in order; the result depends only on the inputs seen so far.
   GuidanceOutput step(const GuidanceInput& in);
   int active_waypoint() const { return active_; }
+  // What guidance has made of a seabed cable's echoes (kind cable).
+  const CableLineEstimate& cable_line() const { return line_; }
 
  private:
   GuidanceOutput pursuit(const GuidanceInput& in);
+  GuidanceOutput cable_pursuit(const GuidanceInput& in);
   GuidanceOutput waypoints(const GuidanceInput& in);
+  // The pursuit laws' turn towards an aim point at (r, h) from the vehicle (Eq. 5, 4): the LOS
+  // angle and psi_ref into out.
+  void steer_to(double r, double h, GuidanceOutput& out);
 
   GuidanceParams p_;
   std::uint64_t ticks_;
@@ -64,6 +72,9 @@ class Guidance {
   double last_los_ = 0;   // PNG: the LOS angle of the previous tick
   double ilos_int_ = 0;   // ILOS: integral state of the active leg [m]
   double leg_x0_ = 0, leg_y0_ = 0;  // start of the active leg
+  CableLineEstimate line_;           // kind cable: the cable line seen so far
+  bool have_echo_ = false;           // kind cable: a valid echo seen, the last at tick last_echo_seq_
+  std::uint64_t last_echo_seq_ = 0;
   bool done_ = false;
 };
 

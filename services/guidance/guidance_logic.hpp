@@ -11,6 +11,31 @@
 
 namespace auv::guidance {
 
+// What the last tick made of the sonar: nothing to say, a warning, or the end of the mission.
+struct EchoVerdict {
+  enum class Kind { kNone, kWarning, kAbort };
+  Kind kind = Kind::kNone;
+  std::string text;  // for a person: how long, since when, where the last echo and the vehicle are
+};
+
+// What the sonar cannot see is said: no valid contact for longer than echo_lost_warn_s is a
+// warning (once per loss), for longer than echo_lost_abort_s the end of the mission (aborted).
+// A loss counts from the last valid echo, or, when there has been none, from the first tick seen.
+// Pure: the tick, its contact and where the vehicle is come in, the verdict goes out.
+class EchoLostWatch {
+ public:
+  EchoLostWatch(double warn_s, double abort_s, double period_s);
+  EchoVerdict update(std::uint64_t seq, const msg::TargetContact& c, double vehicle_x, double vehicle_y);
+
+ private:
+  std::string describe(std::uint64_t seq, std::uint64_t lost_ticks, double vehicle_x, double vehicle_y) const;
+  double period_s_;
+  std::uint64_t warn_after_ticks_, abort_after_ticks_;  // a loss of more ticks than these
+  bool seen_any_tick_ = false, seen_echo_ = false, warned_ = false, aborted_ = false;
+  std::uint64_t first_seq_ = 0, last_echo_seq_ = 0;
+  double last_echo_x_ = 0, last_echo_y_ = 0;
+};
+
 class GuidanceLogic {
  public:
   explicit GuidanceLogic(const MissionConfig& mission);
@@ -24,11 +49,16 @@ class GuidanceLogic {
   bool valid(const msg::TargetContact& c) { return why_rejected(c).empty(); }
   // contact may be null when the law does not need it.
   msg::HeadingReference step(const msg::VehicleState& s, const msg::TargetContact* c);
+  // What the last step's contact said of the sonar (EchoLostWatch): the node publishes a warning
+  // as an event, and on an abort publishes it and ends the mission without answering that tick.
+  const EchoVerdict& echo_verdict() const { return echo_; }
   std::uint64_t rejected() const { return rejected_; }
 
  private:
   MissionConfig mission_;
   Guidance core_;
+  EchoLostWatch echo_watch_;
+  EchoVerdict echo_;
   std::uint64_t rejected_ = 0;
 };
 

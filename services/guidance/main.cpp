@@ -24,9 +24,12 @@ auv::ProgramInfo program_info() {
       "MISSION is a name in config/missions/ or a path to a mission file. For every tick k whose\n"
       "auv/state (and, for pure pursuit, auv/target) has arrived, publishes auv/heading_ref of seq k.\n"
       "A repeated state(k) gets the same answer again (the plant re-sends while it waits). Without a\n"
-      "valid target contact the heading is held. mission_complete is set on the last tick (sample\n"
+      "valid target contact the heading is held; none for longer than guidance.echo_lost_warn_s is a\n"
+      "warning (auv/event echo_lost), for longer than echo_lost_abort_s an abort of the mission (exit 4,\n"
+      "the tick unanswered). mission_complete is set on the last tick (sample\n"
       "count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
-      "Restarted mid-flight it resumes pure pursuit (no history needed) and says so; in a waypoint\n"
+      "Restarted mid-flight it resumes pure pursuit (no history needed; for a seabed cable the line\n"
+      "estimate starts afresh from the echoes) and says so; in a waypoint\n"
       "mission it cannot know which waypoints were reached, so it aborts the mission (exit 4). A\n"
       "state that goes back in ticks (another flight of the vehicle) is not answered; no state for a\n"
       "deadline mid-mission is reported as the vehicle side missing (auv/event, auv/counters).\n"
@@ -87,7 +90,9 @@ int main(int argc, char** argv) {
                                    {"samples_not_from_vehicle_side", vehicle_side.rejected()}};
     };
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
+    bool echo_lost_abort = false;  // the mission ended on the sonar: no tick is answered any more
     auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
+      if (echo_lost_abort) return;  // the stop takes a moment to land; meanwhile nothing more flies
       bool fresh_state = false;
       while (auto sample = state_reader.take_sample()) {
         const auv::msg::VehicleState* s = &sample->msg;
@@ -111,8 +116,12 @@ int main(int argc, char** argv) {
             auv::request_stop();
             return;
           }
+          // A seabed cable's line estimate is history too, but one the echoes rebuild within a
+          // baseline of travel (the heading held meanwhile once the bias is due).
+          const bool cable = mission.plant.target.kind == auv::TargetKind::kCable;
           health.warn(s->seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s->seq()) +
-                                                         (mission.guidance.law == auv::GuidanceLaw::kPng
+                                                         (cable ? ": the cable's line estimate starts afresh from the echoes"
+                                                          : mission.guidance.law == auv::GuidanceLaw::kPng
                                                               ? ": the PNG reference starts again on the line of sight"
                                                               : ": pure pursuit needs no history"));
         }
@@ -149,7 +158,19 @@ int main(int argc, char** argv) {
       }
       const bool need_contact = guidance.needs_contact();
       if (need_contact && (!contact || contact->seq() != state->seq())) return;
-      answered = guidance.step(*state, need_contact ? &*contact : nullptr);
+      const auv::msg::HeadingReference ref = guidance.step(*state, need_contact ? &*contact : nullptr);
+      const auv::guidance::EchoVerdict& echo = guidance.echo_verdict();
+      if (echo.kind == auv::guidance::EchoVerdict::Kind::kAbort) {
+        // The sonar has lost the cable for good: this tick is not answered and the mission ends,
+        // as auv_sim ends it.
+        health.abort(state->seq(), "echo_lost", echo.text);
+        echo_lost_abort = true;
+        exit_code = 4;
+        auv::request_stop();
+        return;
+      }
+      if (echo.kind == auv::guidance::EchoVerdict::Kind::kWarning) health.warn(state->seq(), "echo_lost", echo.text);
+      answered = ref;
       ref_writer.write(*answered);
       if (answered->mission_complete())  // the final ones
         health.publish_counters(answered->seq(), counters(), auv::Health::Counting::kFinal);

@@ -271,7 +271,9 @@ int main(int argc, char** argv) {
       << fmt("%g", U) << " m/s:\n"
       << "#   [psi r]' = [a b; c d] [psi r] + [e f]' u      (u: steering command [rad], psi [rad], r [rad/s])\n"
       << "# Produced by auv_identify (services/identify; the command is produced_by below): the plant\n"
-      << "# core (paper Eq. 17, 5 states, rudder limit and rate limit) of mission " << mission.name << ",\n"
+      << "# core (" << (mission.plant.model == auv::PlantModel::kNonlinear ? "the nonlinear NPS AUV, 8 states"
+                                                                          : "paper Eq. 17, 5 states")
+      << ", rudder limit and rate limit) of mission " << mission.name << ",\n"
       << "# driven open loop from its initial state by a PRBS of +-" << fmt("%g", amplitude_deg)
       << " deg, hold >= " << hold << " samples, seed " << seed << ";\n"
       << "# " << samples << " samples of psi and r at T = " << fmt("%g", T)

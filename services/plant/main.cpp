@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 auv::ProgramInfo program_info() {
   auv::ProgramInfo p;
   p.name = "auv_plant";
-  p.summary = "the simulated AUV (paper Eq. 17 + kinematics + current + actuator), as a DDS process";
+  p.summary = "the simulated AUV (paper Eq. 17 or the nonlinear NPS AUV, kinematics, current, actuator), as a DDS process";
   p.usage = "auv_plant MISSION [--clock lockstep|realtime] [options]";
   p.description =
       "MISSION is a name in config/missions/ or a path to a mission file. Each tick k the plant\n"

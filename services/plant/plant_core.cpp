@@ -11,10 +11,11 @@ double VehicleTruth::psi() const { return wrap_pi(lateral(kPsi)); }
 
 VehicleSimulator::VehicleSimulator(const VehicleParams& vehicle, const PlantParams& plant)
     : vehicle_(vehicle), plant_(plant), model_(build_lateral_model(vehicle, vehicle.speed_mps)) {
+  if (plant.model == PlantModel::kNonlinear) nonlinear_ = build_nps_auv_model(vehicle);
   truth_.x = plant.x0_m;
   truth_.y = plant.y0_m;
   truth_.lateral(kPsi) = plant.psi0_rad;
-  truth_.u = vehicle.speed_mps;
+  truth_.u = vehicle.speed_mps;  // the nonlinear model's equilibrium too: its shaft speed is set for it
   current_x_ = plant.current.speed_mps * std::cos(plant.current.direction_rad);
   current_y_ = plant.current.speed_mps * std::sin(plant.current.direction_rad);
 }
@@ -27,6 +28,21 @@ StepReport VehicleSimulator::step(double command, double period_s) {
   const int n = plant_.inner_steps;
   const double h = period_s / n;
   const double max_move = vehicle_.rudder_rate_limit_radps * h;
+
+  double delta = truth_.rudder;
+  for (int i = 0; i < n; ++i) {
+    // The actuator slews towards the command, held constant within an inner step.
+    delta += std::clamp(target - delta, -max_move, max_move);
+    if (nonlinear_) nonlinear_step(delta, h);
+    else linear_step(delta, h);
+  }
+  truth_.rudder = delta;
+  truth_.t += period_s;
+  report.rate_limited = delta != target;
+  return report;
+}
+
+void VehicleSimulator::linear_step(double delta, double h) {
   const double U = truth_.u;
 
   // State for the integrator: lateral (5), then x, y. In an irrotational constant current the
@@ -44,23 +60,41 @@ StepReport VehicleSimulator::step(double command, double period_s) {
 
   Vec7 s;
   s << truth_.lateral, truth_.x, truth_.y;
-  double delta = truth_.rudder;
-  for (int i = 0; i < n; ++i) {
-    // The actuator slews towards the command, held constant within an inner step.
-    delta += std::clamp(target - delta, -max_move, max_move);
-    const Vec7 k1 = deriv(s, delta);
-    const Vec7 k2 = deriv(s + 0.5 * h * k1, delta);
-    const Vec7 k3 = deriv(s + 0.5 * h * k2, delta);
-    const Vec7 k4 = deriv(s + h * k3, delta);
-    s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
+  const Vec7 k1 = deriv(s, delta);
+  const Vec7 k2 = deriv(s + 0.5 * h * k1, delta);
+  const Vec7 k3 = deriv(s + 0.5 * h * k2, delta);
+  const Vec7 k4 = deriv(s + h * k3, delta);
+  s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   truth_.lateral = s.head<5>();
   truth_.x = s(5);
   truth_.y = s(6);
-  truth_.rudder = delta;
-  truth_.t += period_s;
-  report.rate_limited = delta != target;
-  return report;
+}
+
+void VehicleSimulator::nonlinear_step(double delta, double h) {
+  // Velocities through the water, as in the linear plant; the current adds in the kinematics.
+  NpsState s;
+  s(nps::kU) = truth_.u;
+  s(nps::kV) = truth_.lateral(kV);
+  s(nps::kP) = truth_.lateral(kP);
+  s(nps::kR) = truth_.lateral(kR);
+  s(nps::kX) = truth_.x;
+  s(nps::kY) = truth_.y;
+  s(nps::kPhi) = truth_.lateral(kPhi);
+  s(nps::kPsi) = truth_.lateral(kPsi);
+  auto deriv = [&](const NpsState& x) { return nps_auv_derivative(*nonlinear_, x, delta, current_x_, current_y_); };
+  const NpsState k1 = deriv(s);
+  const NpsState k2 = deriv(s + 0.5 * h * k1);
+  const NpsState k3 = deriv(s + 0.5 * h * k2);
+  const NpsState k4 = deriv(s + h * k3);
+  s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  truth_.u = s(nps::kU);
+  truth_.lateral(kV) = s(nps::kV);
+  truth_.lateral(kP) = s(nps::kP);
+  truth_.lateral(kR) = s(nps::kR);
+  truth_.x = s(nps::kX);
+  truth_.y = s(nps::kY);
+  truth_.lateral(kPhi) = s(nps::kPhi);
+  truth_.lateral(kPsi) = s(nps::kPsi);
 }
 
 double TargetModel::x(double t) const { return p_.x0_m + p_.speed_mps * std::cos(p_.heading_rad) * t; }

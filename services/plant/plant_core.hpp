@@ -1,5 +1,6 @@
-// The vehicle simulation core: Eq. 17 dynamics, kinematics with sea current, the steering actuator
-// (saturation and rate limit), the Eq. 21 target and its sonar contact, and the rudder failsafe.
+// The vehicle simulation core: Eq. 17 dynamics or the nonlinear NPS AUV (plant.model), kinematics
+// with sea current, the steering actuator (saturation and rate limit), the Eq. 21 target and its
+// sonar contact, and the rudder failsafe.
 // Pure computation: no DDS, no clock, no I/O.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
 #include "auv/common/lateral_model.hpp"
+#include "nps_auv_dynamics.hpp"
 
 namespace auv::plant {
 
@@ -17,7 +19,7 @@ struct VehicleTruth {
   double x = 0, y = 0;  // [m] earth frame (north, east)
   Vector5 lateral = Vector5::Zero();  // [v r psi p phi], v relative to the water, psi unwrapped
   double rudder = 0;  // [rad] actual steering deflection
-  double u = 0;       // [m/s] surge through the water
+  double u = 0;       // [m/s] surge through the water: the vehicle's speed (linear), dynamic (nonlinear)
   double psi() const;  // wrapped to (-pi, pi]
 };
 
@@ -36,9 +38,14 @@ class VehicleSimulator {
   StepReport step(double rudder_command_rad, double period_s);
 
  private:
+  // One RK4 step of h [s] of the plant's model, the rudder at delta [rad].
+  void linear_step(double delta, double h);
+  void nonlinear_step(double delta, double h);
+
   VehicleParams vehicle_;
   PlantParams plant_;
   LateralModel model_;
+  std::optional<NpsAuvModel> nonlinear_;  // plant.model nonlinear
   VehicleTruth truth_;
   double current_x_, current_y_;  // [m/s] earth-frame current
 };

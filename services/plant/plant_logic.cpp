@@ -13,6 +13,8 @@ PlantLogic::PlantLogic(const MissionConfig& mission, double rudder_deadline_s)
       target_(mission.plant.target),
       noise_(mission.plant.noise),
       failsafe_(rudder_deadline_s, mission.sample_period_s) {
+  if (mission.plant.target.enabled && mission.plant.target.kind == TargetKind::kCable)
+    cable_sonar_.emplace(mission.plant.target);
   measured_ = noise_.measure(sim_.truth());
 }
 
@@ -38,7 +40,9 @@ msg::VehicleState PlantLogic::state() const {
 }
 
 msg::TargetContact PlantLogic::contact() {
-  const Contact c = target_.contact(sim_.truth().t, measured_.x, measured_.y);
+  const VehicleTruth& truth = sim_.truth();
+  const Contact c = cable_sonar_ ? cable_sonar_->ping(seq_, truth.x, truth.y, measured_.x, measured_.y)
+                                 : target_.contact(truth.t, measured_.x, measured_.y);
   msg::TargetContact m;
   m.vehicle_id(mission_.vehicle_id);
   m.seq(seq_);
@@ -85,22 +89,25 @@ namespace {
 std::string state_fault(const VehicleTruth& t, double speed_mps) {
   const double v = t.lateral(kV), r = t.lateral(kR), psi = t.lateral(kPsi), p = t.lateral(kP), phi = t.lateral(kPhi);
   char text[320];
-  if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(v) && std::isfinite(r) && std::isfinite(psi) &&
-        std::isfinite(p) && std::isfinite(phi) && std::isfinite(t.rudder))) {
+  if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.u) && std::isfinite(v) && std::isfinite(r) &&
+        std::isfinite(psi) && std::isfinite(p) && std::isfinite(phi) && std::isfinite(t.rudder))) {
     std::snprintf(text, sizeof text,
-                  "the simulated state is not finite at t = %.1f s (x %g, y %g, v %g, r %g, psi %g, p %g, phi %g): the "
-                  "integration diverged (inner_steps too few for the sample period?)",
-                  t.t, t.x, t.y, v, r, psi, p, phi);
+                  "the simulated state is not finite at t = %.1f s (x %g, y %g, u %g, v %g, r %g, psi %g, p %g, phi %g): "
+                  "the integration diverged (inner_steps too few for the sample period?)",
+                  t.t, t.x, t.y, t.u, v, r, psi, p, phi);
     return text;
   }
   // Far beyond anything the vehicle can do: sway faster than five times its speed, yaw or roll rate
-  // above 10 rad/s, rolled past 90 deg. The integration diverged before it reached infinity.
-  const double max_sway = 5.0 * speed_mps + 1.0;
-  if (std::abs(v) > max_sway || std::abs(r) > 10.0 || std::abs(p) > 10.0 || std::abs(phi) > deg2rad(90.0)) {
+  // above 10 rad/s, rolled past 90 deg; surge (dynamic in the nonlinear plant, whose propeller turns
+  // at the speed's equilibrium) stopped, reversed or above five times the speed. The integration
+  // diverged before it reached infinity.
+  const double max_speed = 5.0 * speed_mps + 1.0;
+  if (std::abs(v) > max_speed || std::abs(r) > 10.0 || std::abs(p) > 10.0 || std::abs(phi) > deg2rad(90.0) ||
+      t.u <= 0.0 || t.u > max_speed) {
     std::snprintf(text, sizeof text,
-                  "the simulated state is impossible at t = %.1f s (v %.3g m/s, r %.3g rad/s, p %.3g rad/s, phi %.3g deg): "
-                  "the integration diverged (inner_steps too few for the sample period?)",
-                  t.t, v, r, p, rad2deg(phi));
+                  "the simulated state is impossible at t = %.1f s (u %.3g m/s, v %.3g m/s, r %.3g rad/s, p %.3g rad/s, "
+                  "phi %.3g deg): the integration diverged (inner_steps too few for the sample period?)",
+                  t.t, t.u, v, r, p, rad2deg(phi));
     return text;
   }
   return "";

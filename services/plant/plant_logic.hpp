@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "plant_core.hpp"
+#include "seabed_cable.hpp"
 
 namespace auv::plant {
 
@@ -59,6 +61,7 @@ class PlantLogic {
   MissionConfig mission_;
   VehicleSimulator sim_;
   TargetModel target_;
+  std::optional<CableSonar> cable_sonar_;  // kind cable only (target_ is then unused)
   MeasurementNoise noise_;
   RudderFailsafe failsafe_;
   std::uint64_t seq_ = 0;

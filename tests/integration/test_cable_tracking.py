@@ -12,8 +12,9 @@ import unittest
 import missions as m
 
 # Tolerance on the final offset error and on its RMS over the last 100 ticks. Measured with auv_sim
-# over GA seeds 1..30 (`auv_sim cable_tracking --sweep seed=1..30`, the GA of issue 12): |final|
-# <= 0.05 m, RMS <= 0.08 m (the GA before it: 0.56 and 0.61 m). 1 m leaves margin for a coarser
+# over GA seeds 1..30 (`auv_sim cable_tracking --sweep seed=1..30`, the GA of issue 12) on the seabed
+# cable: |final| <= 0.06 m, RMS <= 0.05 m (on the fleeing point it replaced: 0.05 and 0.08 m; the GA
+# before issue 12: 0.56 and 0.61 m). 1 m leaves margin for a coarser
 # solver or a lossy link (the loss test's 20 % changes the RMS by less than 0.5 m) while staying a tenth of the 10 m
 # bias and a fifth of the 5.3 m hull: a vehicle that had not converged (the paper's 300 samples
 # leave it 26 m off) or that converged elsewhere fails it.

@@ -3,8 +3,12 @@
 answered again, and the plant then logged the MPC's failsafe commands for the old tick as "NaN,
 inf or beyond 90 deg". Now guidance and the MPC are each killed (SIGKILL) and restarted ten times
 during one lockstep mission: every restart rejoins, the mission reaches its goal with every tick,
-its log is bit-identical to auv_sim's (the default cores need no history: the GA is seeded per
-tick), and no rejection is mislabelled as an invalid value."""
+its log is bit-identical to auv_sim's (the cores of the paper's mission need no history: the GA
+is seeded per tick, pure pursuit of the fleeing point looks at the tick in hand), and no rejection
+is mislabelled as an invalid value. It flies cable_tracking_paper's fleeing point: on the seabed
+cable of cable_tracking, guidance keeps history (the cable line it estimates from its echoes),
+which a restarted guidance rebuilds from new echoes, so that flight differs from auv_sim's by
+design."""
 import os
 import shutil
 import subprocess
@@ -21,7 +25,7 @@ class RestartsInLockstep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_fault_restart_")
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("  ticks: 300 ", f"  ticks: {TICKS} ")],
                                         name="restart_lockstep")
         cls.flight = m.Flight(cls.dir, cls.mission)
         try:

@@ -298,6 +298,33 @@ class InternalsTest(unittest.TestCase):
         self.assertAlmostEqual(math.degrees(self.pm.wrap_pi(math.radians(179 - (-179)))), -2.0,
                                places=9)
 
+    def test_a_seabed_cable_is_read_from_the_mission_file_next_to_the_results(self):
+        with tempfile.TemporaryDirectory(prefix="plot_mission_test_") as d:
+            write_folder(d, cable_rows(120), cable_metrics(120))
+            with open(os.path.join(d, "mission.yaml"), "w", encoding="utf-8") as f:
+                f.write("plant:\n  target:\n    enabled: true\n    kind: cable\n    cable:\n"
+                        "      - {x_m: 0.0, y_m: 10.0}\n      - {x_m: 300.0, y_m: 10.0}\n"
+                        "      - {x_m: 500.0, y_m: 210.0}\n")
+            log = self.pm.read_log(os.path.join(d, "log.csv"))
+            mission = self.pm.Mission(d, log, cable_metrics(120), None)
+            self.assertEqual(mission.cable, [(0.0, 10.0), (300.0, 10.0), (500.0, 210.0)])
+            result = run_script(d)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(result.stderr, "")
+            # A fleeing point (the paper's missions) has no polyline: the echoes are drawn as before.
+            with open(os.path.join(d, "mission.yaml"), "w", encoding="utf-8") as f:
+                f.write("plant:\n  target: {enabled: true, kind: fleeing_point, x0_m: 0.0}\n")
+            self.assertEqual(self.pm.Mission(d, log, {}, None).cable, [])
+
+    def test_the_offset_line_stays_bias_metres_from_both_legs_of_a_bend(self):
+        # A cable north then east (a 90 deg bend to starboard): 10 m to starboard is the inside
+        # of the bend, where the mitred corner lies 10 m from each leg.
+        line = self.pm.offset_polyline([(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)], 10.0)
+        self.assertEqual(len(line), 3)
+        for (x, y), (ex, ey) in zip(line, [(0.0, 10.0), (90.0, 10.0), (90.0, 100.0)]):
+            self.assertAlmostEqual(x, ex, places=9)
+            self.assertAlmostEqual(y, ey, places=9)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -161,10 +161,11 @@ TEST(MissionConfig, ValuesForTheOtherGuidanceLawAreUnknownKeys) {
   MissionVariant m("  law: pure_pursuit ",
                    "  law: waypoints\n  acceptance_radius_vehicle_lengths: 2.0\n  waypoints:\n"
                    "    - {x_m: 0, y_m: 0}\n    - {x_m: 100, y_m: 100}\n ");
-  // The cable goal (goal:, before guidance: in the file) is the first such key; the pursuit keys
-  // of guidance would be next.
+  // The cable goal's offset tolerance (goal:, before guidance: in the file) is the first such key
+  // (a waypoint mission has a goal too: its hold window and calm vehicle); the pursuit keys of
+  // guidance would be next.
   const auto e = expect_error(m);
-  EXPECT_EQ(e.key_path(), "goal");
+  EXPECT_EQ(e.key_path(), "goal.offset_tolerance_m");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
 }
 

@@ -17,9 +17,12 @@ namespace {
 const std::string kRepo = AUV_SOURCE_DIR;
 
 MissionConfig mission() { return load_mission(kRepo + "/config/missions/cable_tracking.yaml"); }
+// The tests of the linear Eq. 17 plant fly the paper's world, which stays linear (plant.model: linear)
+// whatever model the default missions select.
+MissionConfig paper_mission() { return load_mission(kRepo + "/config/missions/cable_tracking_paper.yaml"); }
 
 PlantParams straight_start() {
-  PlantParams p = mission().plant;
+  PlantParams p = paper_mission().plant;
   p.x0_m = 0;
   p.y0_m = 0;
   p.psi0_rad = 0;
@@ -30,7 +33,7 @@ PlantParams straight_start() {
 
 TEST(LateralModel, MatchesTheDimensionalNumbersOfTheReference) {
   // vehicle-models.md section 2a (DERIVED there from the same prime coefficients, rho 1025, L 5.3).
-  const VehicleParams v = mission().vehicle;
+  const VehicleParams v = paper_mission().vehicle;
   const LateralModel m = build_lateral_model(v, 1.0);
   EXPECT_NEAR(m.E(0, 0), 9639.90, 0.05);
   EXPECT_NEAR(m.E(0, 1), -485.26, 0.05);
@@ -49,7 +52,7 @@ TEST(LateralModel, MatchesTheDimensionalNumbersOfTheReference) {
 
 TEST(LateralModel, NomotoReductionMatchesTheReference) {
   // vehicle-models.md section 2b at 1.5 m/s: K = -0.32801 1/s, T = 4.545 s.
-  const NomotoModel n = nomoto_from_sway_yaw(mission().vehicle, 1.5);
+  const NomotoModel n = nomoto_from_sway_yaw(paper_mission().vehicle, 1.5);
   EXPECT_NEAR(n.K, -0.32801, 5e-4);
   EXPECT_NEAR(n.T, 4.545, 5e-3);
   EXPECT_NEAR(n.T1, 6.520, 5e-3);
@@ -58,7 +61,7 @@ TEST(LateralModel, NomotoReductionMatchesTheReference) {
 }
 
 TEST(LateralModel, IsStableAtTheOperatingSpeed) {
-  const LateralModel m = build_lateral_model(mission().vehicle, 1.5);
+  const LateralModel m = build_lateral_model(paper_mission().vehicle, 1.5);
   const Eigen::VectorXcd poles = m.A.eigenvalues();
   int integrators = 0;
   for (int i = 0; i < 5; ++i) {
@@ -69,7 +72,7 @@ TEST(LateralModel, IsStableAtTheOperatingSpeed) {
 }
 
 TEST(VehicleSimulator, StaysInEquilibriumWithNeutralRudder) {
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   VehicleSimulator sim(m.vehicle, straight_start());
   for (int k = 0; k < 100; ++k) sim.step(0.0, 0.5);
   const VehicleTruth& t = sim.truth();
@@ -80,7 +83,7 @@ TEST(VehicleSimulator, StaysInEquilibriumWithNeutralRudder) {
 
 TEST(VehicleSimulator, PositiveRudderTurnsToPort) {
   // The NPS sign convention: positive delta_r gives -N, yaw rate negative, heading decreasing.
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   VehicleSimulator sim(m.vehicle, straight_start());
   for (int k = 0; k < 20; ++k) sim.step(deg2rad(10), 0.5);
   EXPECT_LT(sim.truth().lateral(kR), -0.01);
@@ -93,7 +96,7 @@ TEST(VehicleSimulator, PositiveRudderTurnsToPort) {
 
 TEST(VehicleSimulator, SteadyTurnRateMatchesTheNomotoGain) {
   // After many time constants the yaw rate per rad of rudder approaches K (roll couples a little).
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   VehicleSimulator sim(m.vehicle, straight_start());
   const double delta = deg2rad(5);
   for (int k = 0; k < 200; ++k) sim.step(delta, 0.5);
@@ -102,7 +105,7 @@ TEST(VehicleSimulator, SteadyTurnRateMatchesTheNomotoGain) {
 }
 
 TEST(VehicleSimulator, SaturatesAtTheTravelLimit) {
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   VehicleSimulator sim(m.vehicle, straight_start());
   StepReport rep;
   for (int k = 0; k < 10; ++k) rep = sim.step(deg2rad(40), 0.5);
@@ -112,7 +115,7 @@ TEST(VehicleSimulator, SaturatesAtTheTravelLimit) {
 
 TEST(VehicleSimulator, SlewsAtTheRateLimit) {
   // 20 deg/s over one 0.5 s period: at most 10 deg of travel.
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   VehicleSimulator sim(m.vehicle, straight_start());
   const StepReport rep = sim.step(deg2rad(25), 0.5);
   EXPECT_TRUE(rep.rate_limited);
@@ -126,7 +129,7 @@ TEST(VehicleSimulator, SlewsAtTheRateLimit) {
 
 TEST(VehicleSimulator, CurrentDriftsTheVehicle) {
   // 1 m/s towards +y (east) for 10 s: 10 m east of the no-current track, heading unchanged.
-  const MissionConfig m = mission();
+  const MissionConfig m = paper_mission();
   PlantParams p = straight_start();
   p.current.speed_mps = 1.0;
   p.current.direction_rad = deg2rad(90);
@@ -140,7 +143,7 @@ TEST(VehicleSimulator, CurrentDriftsTheVehicle) {
 TEST(VehicleSimulator, InnerStepsConverge) {
   // RK4 at 10 inner steps per period agrees with 100 to far below anything that matters. The
   // actuator is made fast here: its slew is resolved per inner step, which is a different question.
-  MissionConfig m = mission();
+  MissionConfig m = paper_mission();
   m.vehicle.rudder_rate_limit_radps = 1e6;
   PlantParams coarse = straight_start(), fine = straight_start();
   coarse.inner_steps = 10;
@@ -199,7 +202,7 @@ TEST(RudderFailsafe, HoldsOneTickThenNeutralThenResumes) {
 
 TEST(LateralModel, BothCanardsAreDrivenByTheOneCommand) {
   // Two surfaces, each half of the published derivative; one command deflects both.
-  const VehicleParams v = mission().vehicle;
+  const VehicleParams v = paper_mission().vehicle;
   ASSERT_EQ(v.steering_surfaces, 2);
   const LateralModel m = build_lateral_model(v, 1.5);
   ASSERT_EQ(m.G_surfaces.cols(), 2);

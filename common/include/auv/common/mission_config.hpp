@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct VehicleParams {
   double ix_kgm2 = 0;
   double iz_kgm2 = 0;
   double ixz_kgm2 = 0;  // product of inertia
-  double speed_mps = 0; // surge speed through the water, held by the speed controller
+  double speed_mps = 0; // surge speed through the water: held (linear plant), equilibrium (nonlinear)
   struct Prime {
     double yvdot, yrdot, ypdot, nvdot, nrdot, npdot, kvdot, krdot, kpdot;
     double yv, yr, yp, nv, nr, np, kv, kr, kp;
@@ -31,6 +32,19 @@ struct VehicleParams {
   int steering_surfaces = 1;          // surfaces driven by the one command (the bow canards)
   double rudder_limit_rad = 0;        // mechanical travel, each side
   double rudder_rate_limit_radps = 0; // slew rate of the actuator
+  // What the nonlinear plant (services/plant/nps_auv_dynamics.hpp) needs beyond prime: vehicle file
+  // section nonlinear, optional (absent: the vehicle can fly the linear plant only).
+  struct Nonlinear {
+    double xudot, xvv, xrr, xvr, xvp, xpp, xpr;  // prime surge derivatives
+    double xrdr, xvdr, xdrdr;                     // prime surge, with the steering command
+    double kpn;                // prime roll damping of the propeller (times its epsilon)
+    double ixy_kgm2, iyz_kgm2; // the other products of inertia (ixz_kgm2 above)
+    double cdy, hx_m;          // cross-flow drag: coefficient, average section height
+    double cd0;                // propulsion: Xprop' = cd0 (|eta| eta - 1)
+    double advance_m_per_rad;  // eta = advance n / u, n the shaft speed [rad/s]
+    double thrust_ct;          // thrust constant of the propeller's epsilon
+  };
+  std::optional<Nonlinear> nonlinear;
 };
 
 // The identified 2-state yaw model of paper Eq. 19: [psi r]' = [a b; c d][psi r] + [e f]' u.
@@ -45,13 +59,32 @@ struct Waypoint {
   double y_m = 0;
 };
 
-// The "fleeing" target: the latest sonar echo of the cable, moving as paper Eq. 21.
+// What the sonar target is. fleeing_point: the paper's Eq. 21 point moving at a constant velocity
+// (the paper's world, kept exactly as it was). cable: a polyline lying on the seabed
+// (services/plant/seabed_cable.hpp).
+enum class TargetKind { kFleeingPoint, kCable };
+
+struct CablePoint {
+  double x_m = 0;
+  double y_m = 0;
+};
+
+// The target: the latest sonar echo of the cable.
 struct TargetParams {
   bool enabled = false;
+  // fleeing_point: the echo moves as paper Eq. 21.
   double x0_m = 0, y0_m = 0;
   double speed_mps = 0;
   double heading_rad = 0;
-  double sonar_range_m = 0;  // no echo beyond this range
+  double sonar_range_m = 0;  // no echo beyond this range (both kinds)
+  TargetKind kind = TargetKind::kFleeingPoint;
+  // cable: the echo is the cable's point lookahead_m along the cable ahead of its point closest to
+  // the vehicle, so it stays tied to where the vehicle is along the cable.
+  std::vector<CablePoint> cable;  // at least 2 points, no zero-length segment
+  double lookahead_m = 0;
+  double echo_noise_m = 0;        // standard deviation of the echo position, on x and on y
+  double miss_probability = 0;    // of a ping that returns no echo, in [0, 1)
+  std::uint64_t seed = 0;         // the sonar's own random streams (one per tick)
 };
 
 // Sea current, constant and irrotational, in the earth frame.
@@ -68,7 +101,12 @@ struct NoiseParams {
   double yaw_rate_radps = 0;
 };
 
+// What the plant integrates: the linear paper Eq. 17 model at the constant surge speed, or the
+// nonlinear NPS AUV (surge dynamics, cross-flow drag; services/plant/nps_auv_dynamics.hpp).
+enum class PlantModel { kLinear, kNonlinear };
+
 struct PlantParams {
+  PlantModel model = PlantModel::kLinear;
   double x0_m = 0, y0_m = 0, psi0_rad = 0;
   int inner_steps = 10;  // RK4 steps per sample period
   CurrentParams current;
@@ -94,6 +132,15 @@ struct GuidanceParams {
   Steering steering = Steering::kPursuit;
   double lookahead_m = 20;         // LOS / ILOS lookahead distance Delta
   double ilos_kappa = 1;           // ILOS integral gain
+  // Pursuit laws. What the echo is of (plant.target.kind): for a cable the bias is applied
+  // perpendicular to the cable's direction, which guidance estimates from its echoes
+  // (services/guidance/cable_line_estimate.hpp).
+  TargetKind target_kind = TargetKind::kFleeingPoint;
+  double cable_direction_baseline_m = 15;   // a direction comes from echoes at least this far apart
+  double cable_direction_filter_gain = 0.1; // first-order filter of that direction, per valid echo
+  // No valid contact for longer than this: a warning (echo_lost), then an abort of the mission.
+  double echo_lost_warn_s = 5;
+  double echo_lost_abort_s = 30;
 };
 
 enum class SolverKind { kGa, kQp };
@@ -150,10 +197,21 @@ struct MpcParams {
 
 // When a mission counts as a success (metrics.json outcome goal_reached). Waypoint missions: every
 // waypoint accepted. Cable missions: the offset error held within the tolerance over the last
-// hold_s of the mission.
+// hold_s of the mission. Both: a calm vehicle over that last hold_s (no goal on a limit cycle).
 struct GoalParams {
   double offset_tolerance_m = 1.0;
   double hold_s = 50.0;
+  // Over the last hold_s: how far the rudder command and the heading error (psi - psi_ref) may
+  // swing, max - min. A swing, not a magnitude: a steady crab angle in a current is no unrest.
+  double rudder_swing_max_rad = 0.1745329251994330;   // 10 deg
+  double heading_swing_max_rad = 0.1047197551196598;  // 6 deg
+  // A sustained oscillation (recorder/oscillation.hpp) of the rudder or of the heading error:
+  // half cycles of at least these peak-to-peak swings, for min_periods periods of at most
+  // max_period_s. Seen anywhere: an event; within the last hold_s: the goal is not reached.
+  double limit_cycle_rudder_swing_rad = 0.1745329251994330;  // 10 deg
+  double limit_cycle_heading_swing_rad = 0.0698131700798;     // 4 deg
+  int limit_cycle_periods = 3;
+  double limit_cycle_max_period_s = 60.0;
 };
 
 struct MissionConfig {
@@ -182,5 +240,7 @@ const char* to_string(ClockMode c);
 const char* to_string(GuidanceLaw g);
 const char* to_string(Steering s);
 const char* to_string(SolverKind s);
+const char* to_string(TargetKind k);  // fleeing_point, cable
+const char* to_string(PlantModel p);
 
 }  // namespace auv

@@ -1,0 +1,84 @@
+# A seabed cable with two bends, in a cross current: 600 m north (+x), a 30 deg bend to starboard,
+# 500 m, a 60 deg bend to port, 700 m. The current, 0.4 m/s towards the east (+y), runs straight
+# across the first leg; it then sets across the second and third legs at 60 deg (0.35 m/s across),
+# with the vehicle on the second, against it on the third. The vehicle starts 100 m to starboard of
+# the cable, pursues the sonar's echo (the cable's point lookahead_m ahead of the vehicle along it)
+# and after 40 samples follows the cable at a 10 m bias, perpendicular to the cable's direction as
+# guidance estimates it from its echoes: it knows only what its sonar sees. One ping in ten
+# returns no echo, and each echo is placed with 0.2 m of noise. The flight ends on the last leg,
+# before the echo would run off the cable's end (beyond it there is no echo).
+# Against the current the heading must differ from the course by up to 15 deg (the crab angle):
+# pure pursuit of an aim point steers the heading onto the line of sight, and a heading on it
+# would leave the vehicle lookahead * tan(crab) off its line, 5 m here. The offset-free MPC
+# (mpc.offset_free) estimates that crab and steers the course instead.
+mission:
+  name: cable_bends
+  sample_period_s: 0.5      # T: 2 Hz
+  ticks: 2400               # sample count: the mission ends on tick 2399, on the last leg
+  clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
+  vehicle_id: 1             # the vehicle's key and DDS partition (vehicle_1); --vehicle N overrides it
+  stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
+vehicle: ../vehicles/nps_auv.yaml   # relative to this file
+plant:
+  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
+  initial: {x_m: 0.0, y_m: 100.0, psi_deg: 0.0}
+  inner_steps: 10           # RK4 steps per sample period
+  current: {speed_mps: 0.4, direction_deg: 90.0}   # towards +y (east): across the first leg
+  target:
+    enabled: true
+    kind: cable             # fleeing_point (paper Eq. 21, a point moving at constant velocity) | cable (a polyline on the seabed)
+    cable:                  # [m] the polyline on the seabed, at least 2 points
+      - {x_m: 0.0, y_m: 0.0}
+      - {x_m: 600.0, y_m: 0.0}        # 30 deg to starboard
+      - {x_m: 1033.0127, y_m: 250.0}  # 60 deg to port
+      - {x_m: 1639.2305, y_m: -100.0}
+    sonar_range_m: 300.0    # [m] no echo farther than this from the vehicle
+    lookahead_m: 20.0       # [m] the echo: this far along the cable ahead of its point closest to the vehicle; none past its end
+    echo_noise_m: 0.2       # [m] standard deviation of the echo position, on x and on y
+    miss_probability: 0.1   # a ping returns no echo this often, in [0, 1) (the contact is then invalid)
+    seed: 23                # the sonar's own random streams (noise and missed pings)
+  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
+  offset_tolerance_m: 1.0   # [m] |offset error| within this...
+  hold_s: 50.0              # [s] ...over the last hold_s of the mission
+  calm:                     # over the same last hold_s: calm, not only on the line (max - min)
+    # On the offset line the rudder only trims against noise and the cable's small turns: a few
+    # degrees. A limit cycle of +/-5 deg or more swings 10 deg and beyond.
+    rudder_swing_max_deg: 10.0
+    heading_swing_max_deg: 6.0  # of psi - psi_ref: a steady crab angle in a current is no swing
+  limit_cycle:              # a sustained oscillation anywhere: an event; in the window: no goal
+    rudder_swing_deg: 10.0  # each half cycle swings at least this, peak to peak (noise and trim never do)
+    heading_swing_deg: 4.0  # the same for the heading error
+    periods: 3              # for this many periods (a decaying transient shrinks below 0.6 of its first)
+    max_period_s: 60.0      # slower swings are manoeuvres (the cable's bends), not a limit cycle
+guidance:
+  law: pure_pursuit         # pure_pursuit | png | waypoints
+  navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit
+  bias_m: 10.0              # the vehicle settles bias_m to starboard of the cable
+  bias_after_samples: 40
+  cable_direction_baseline_m: 15.0   # [m] the cable's direction: from an echo at least this far back to the newest...
+  cable_direction_filter_gain: 0.1   # ...filtered, this gain per valid echo
+  echo_lost_warn_s: 5.0     # [s] no valid echo for longer: a warning (event echo_lost)
+  echo_lost_abort_s: 30.0   # [s] no valid echo for longer: the mission is aborted
+mpc:
+  model: ../models/nps_auv_u1_5.yaml
+  solver: ga                # ga (paper) | qp (exact optimum)
+  prediction_horizon: 5     # Hp (paper Table 1)
+  control_horizon: 3        # Hc
+  q: 1.0                    # weight on the heading error [1/rad^2]
+  r: 0.5                    # weight on the rudder moves [1/rad^2]
+  rudder_limit_deg: 25.0
+  offset_free: {enabled: true, filter_gain: 0.1}   # steer the course, not the heading: the crab angle estimated (0.3 limit-cycles here)
+  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
+    population: 100
+    generations: 10
+    mutation_probability: 0.05    # per bit of the string (encoding: real: per gene)
+    crossover_probability: 0.1    # per pair of parents: single-point crossover on the string
+    elites: 1               # the best individual survives unchanged
+    seed: 1                 # each tick draws from its own stream, mixed from this seed and the tick
+    encoding: binary        # binary (the paper's encoded strings) | real (a double per move)
+    bits_per_gene: 12       # a move in [-25, 25] deg in 4096 steps of 0.0122 deg
+    gray_code: true         # the string of a move is the Gray code of its step: one bit between neighbours
+    selection: sus          # sus (stochastic universal sampling) | roulette (the paper's two) | tournament
+    fitness: inverse        # the wheel's share of a string: inverse (1 / J) | window (worst J - J)
+    first_generation: {hold: true, zero: true}
