@@ -1,4 +1,4 @@
-add_library(auv_recorder_core STATIC mission_log.cpp tick_assembler.cpp)
+add_library(auv_recorder_core STATIC mission_log.cpp oscillation.cpp tick_assembler.cpp)
 target_include_directories(auv_recorder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_recorder_core PUBLIC auv_common auv_msg_types)
 

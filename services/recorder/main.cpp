@@ -48,8 +48,10 @@ auv::ProgramInfo program_info() {
       "whose state never came is skipped and counted (ticks_skipped). The column discontinuity flags a jump no vehicle can make (1) and a\n"
       "new source of auv/state (2); a state that goes back in ticks ends the log there.\n"
       "How it ends (metrics.json outcome and reason, and the exit code):\n"
-      "  goal_reached (0)  the tick marked mission_complete is written and the mission's goal is met\n"
+      "  goal_reached (0)  the tick marked mission_complete is written and the mission's goal is met,\n"
+      "                    the vehicle calm over the goal's hold_s (no limit cycle, goal.calm swings)\n"
       "  tick_limit (3)    the last tick is written, the goal is not met\n"
+      "  goal_missed (3)   every waypoint was accepted, but the vehicle was not calm (its reason says how)\n"
       "  aborted (4)       a process published an abort on auv/event (its reason is kept), no new\n"
       "                    auv/state for mission.stall_timeout_s + 2 s, the flight went back or has two\n"
       "                    sources, the disk is full, or SIGINT/SIGTERM before the end\n"
@@ -63,7 +65,7 @@ auv::ProgramInfo program_info() {
       "  reads  auv/rudder       auv::msg::RudderCommand    profile recorder_reader\n"
       "  reads  auv/event        auv::msg::MissionEvent     profile event_reader\n"
       "  reads  auv/counters     auv::msg::ProcessCounters  profile counters_reader\n"
-      "  writes auv/event, auv/counters (its own: storage faults, ticks written)\n"
+      "  writes auv/event, auv/counters (its own: storage faults, limit cycles seen, ticks written)\n"
       "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n" +
       std::string(auv::announced_writers_text());
   p.example = std::string("# auv_recorder reads the whole mission file (for the metrics):\n") +
@@ -218,6 +220,7 @@ int main(int argc, char** argv) {
           std::cout << "auv_recorder: tick " << seq << " never completed; skipped" << std::endl;
         for (const std::string& note : assembler.take_discontinuity_notes())
           health.warn(assembler.last_seq().value_or(0), "discontinuity", note);
+        for (const auto& note : log.take_limit_cycle_notes()) health.warn(assembler.last_seq().value_or(0), note.code, note.text);
         assembler.check_stall(now_s);
         if (!assembler.failure().empty()) finish(rec::Outcome::kAborted, "auv_recorder: " + assembler.failure());
         if (assembler.complete()) {

@@ -71,6 +71,7 @@ const char* to_string(Outcome o) {
     case Outcome::kGoalReached: return "goal_reached";
     case Outcome::kTickLimit: return "tick_limit";
     case Outcome::kAborted: return "aborted";
+    case Outcome::kGoalMissed: return "goal_missed";
     default: return "in_progress";
   }
 }
@@ -78,17 +79,33 @@ const char* to_string(Outcome o) {
 int exit_code(Outcome o) {
   switch (o) {
     case Outcome::kGoalReached: return 0;
-    case Outcome::kTickLimit: return kExitTickLimit;
+    case Outcome::kTickLimit:
+    case Outcome::kGoalMissed: return kExitTickLimit;
     default: return kExitAborted;
   }
 }
 
-Metrics::Metrics(const MissionConfig& mission) : mission_(mission) {}
+namespace {
+OscillationParams oscillation(double swing_rad, const GoalParams& g) {
+  OscillationParams p;
+  p.min_swing = rad2deg(swing_rad);
+  p.min_periods = g.limit_cycle_periods;
+  p.max_period_s = g.limit_cycle_max_period_s;
+  return p;
+}
+}  // namespace
+
+Metrics::Metrics(const MissionConfig& mission)
+    : mission_(mission),
+      window_ticks_(static_cast<std::size_t>(std::ceil(mission.goal.hold_s / mission.sample_period_s - 1e-9))),
+      rudder_osc_(oscillation(mission.goal.limit_cycle_rudder_swing_rad, mission.goal)),
+      heading_osc_(oscillation(mission.goal.limit_cycle_heading_swing_rad, mission.goal)) {}
 
 void Metrics::add(const TickRecord& t, const TickTiming& timing) {
   ++ticks_;
   last_stamp_ = t.state.stamp();
   last_seq_ = t.state.seq();
+  watch_calm(t);
   const bool held = t.ref.mode() == msg::MODE_PURSUIT_BIASED && !(t.missing & kMissingRef) &&
                     std::abs(t.ref.cross_track_error()) <= mission_.goal.offset_tolerance_m;
   held_ticks_ = held ? held_ticks_ + 1 : 0;
@@ -98,7 +115,9 @@ void Metrics::add(const TickRecord& t, const TickTiming& timing) {
     if (discontinuity_ticks_.size() < 100) discontinuity_ticks_.push_back(t.state.seq());
   }
   if (t.rudder.failsafe() || (t.state.status() & msg::STATUS_FAILSAFE_RUDDER)) ++failsafe_ticks_;
+  if (std::isfinite(t.state.u())) distance_m_ += std::abs(t.state.u()) * mission_.sample_period_s;
   if (t.missing & kMissingRudder) return;  // nothing commanded, nothing to average
+  if (!rudder_deg_.empty()) rudder_moves_deg_ += std::abs(rad2deg(t.rudder.delta()) - rudder_deg_.back());
   rudder_deg_.push_back(rad2deg(t.rudder.delta()));
   if (timing.solve_time_us > 0) solve_us_.push_back(timing.solve_time_us);
   if (std::isfinite(t.rudder.optimal_cost()) && t.rudder.optimal_cost() > 1e-12 &&
@@ -115,6 +134,91 @@ void Metrics::add(const TickRecord& t, const TickTiming& timing) {
     ++waypoints_reached_;
     last_waypoint_seq_ = t.state.seq();
   }
+}
+
+void Metrics::watch_calm(const TickRecord& t) {
+  const double nan = std::nan("");
+  const double rudder = (t.missing & kMissingRudder) ? nan : rad2deg(t.rudder.delta());
+  const double heading = (t.missing & kMissingRef) ? nan : rad2deg(angle_diff(t.state.psi(), t.ref.psi_ref()));
+  window_.push_back({t.state.seq(), rudder, heading});
+  while (window_.size() > std::max<std::size_t>(window_ticks_, 1)) window_.pop_front();
+  const double time = t.state.stamp();
+  if (std::isfinite(rudder)) rudder_osc_.add(time, rudder);
+  if (std::isfinite(heading)) heading_osc_.add(time, heading);
+  const bool now = rudder_osc_.sustained() || heading_osc_.sustained();
+  char text[200];
+  if (now) {
+    // The rudder's, when both swing: it is what wears the actuator and what a person sees first.
+    const OscillationDetector& d = rudder_osc_.sustained() ? rudder_osc_ : heading_osc_;
+    std::snprintf(text, sizeof text, "%s +/-%.1f deg, period %.1f s", rudder_osc_.sustained() ? "rudder" : "heading error",
+                  d.amplitude(), d.period_s());
+    limit_cycle_text_ = text;
+    limit_cycle_amplitude_deg_ = d.amplitude();
+    limit_cycle_period_s_ = d.period_s();
+    ++limit_cycle_ticks_;
+    limit_cycle_last_seq_ = t.state.seq();
+    if (!in_limit_cycle_) {
+      limit_cycle_first_seq_ = t.state.seq();
+      limit_cycle_seen_ = true;
+      limit_cycle_notes_.push_back({"limit_cycle", "a sustained oscillation (limit cycle) from tick " +
+                                                       std::to_string(t.state.seq()) + ": " + limit_cycle_text_});
+    }
+  } else if (in_limit_cycle_) {
+    std::snprintf(text, sizeof text, "the oscillation (%s) ended at tick %llu, after %llu ticks", limit_cycle_text_.c_str(),
+                  static_cast<unsigned long long>(t.state.seq()),
+                  static_cast<unsigned long long>(t.state.seq() - limit_cycle_first_seq_));
+    limit_cycle_notes_.push_back({"limit_cycle_ended", text});
+  }
+  in_limit_cycle_ = now;
+}
+
+std::vector<Metrics::Note> Metrics::take_limit_cycle_notes() {
+  std::vector<Note> notes;
+  notes.swap(limit_cycle_notes_);
+  return notes;
+}
+
+namespace {
+// max - min of the finite values of one field of the window; NaN when it holds none.
+template <typename Field>
+double swing(const std::deque<Metrics::Sample>& w, Field field) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& s : w) {
+    const double v = field(s);
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return hi >= lo ? hi - lo : std::nan("");
+}
+}  // namespace
+
+double Metrics::rudder_swing_deg() const { return swing(window_, [](const Sample& s) { return s.rudder_deg; }); }
+double Metrics::heading_swing_deg() const { return swing(window_, [](const Sample& s) { return s.heading_error_deg; }); }
+
+std::string Metrics::calm_problem() const {
+  const GoalParams& g = mission_.goal;
+  char text[400];
+  const std::uint64_t window_start = window_.empty() ? 0 : window_.front().seq;
+  if (limit_cycle_seen_ && limit_cycle_last_seq_ >= window_start) {
+    std::snprintf(text, sizeof text, "a sustained limit cycle (%s) from tick %llu to %llu, within the last %g s",
+                  limit_cycle_text_.c_str(), static_cast<unsigned long long>(limit_cycle_first_seq_),
+                  static_cast<unsigned long long>(limit_cycle_last_seq_), g.hold_s);
+    return text;
+  }
+  const double rudder = rudder_swing_deg(), heading = heading_swing_deg();
+  if (std::isfinite(rudder) && rudder > rad2deg(g.rudder_swing_max_rad)) {
+    std::snprintf(text, sizeof text, "the rudder swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg",
+                  rudder, g.hold_s, rad2deg(g.rudder_swing_max_rad));
+    return text;
+  }
+  if (std::isfinite(heading) && heading > rad2deg(g.heading_swing_max_rad)) {
+    std::snprintf(text, sizeof text,
+                  "the heading error swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg", heading,
+                  g.hold_s, rad2deg(g.heading_swing_max_rad));
+    return text;
+  }
+  return "";
 }
 
 void Metrics::add_event(const msg::MissionEvent& e) {
@@ -151,16 +255,30 @@ MissionOutcome Metrics::judge_end() const {
                     waypoints_reached_, wps.size(), static_cast<unsigned long long>(mission_.ticks));
     o.outcome = all ? Outcome::kGoalReached : Outcome::kTickLimit;
     o.reason = text;
+    if (const std::string unrest = calm_problem(); !unrest.empty()) {
+      if (all) o.outcome = Outcome::kGoalMissed;
+      o.reason += (all ? ", but the vehicle was not calm: " : "; and ") + unrest;
+    }
     return o;
   }
   // Cable: the offset reached and held over the last hold_s of the mission.
   const auto need = static_cast<std::uint64_t>(std::ceil(mission_.goal.hold_s / mission_.sample_period_s - 1e-9));
   const double final_error = offset_.empty() ? std::nan("") : offset_.back();
   const double held_s = static_cast<double>(held_ticks_) * mission_.sample_period_s;
-  if (held_ticks_ >= need && need <= ticks_) {
+  const std::string unrest = calm_problem();
+  if (held_ticks_ >= need && need <= ticks_ && unrest.empty()) {
     std::snprintf(text, sizeof text, "the offset error stayed within %g m over the last %g s (final %.2f m)",
                   mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error);
     o.outcome = Outcome::kGoalReached;
+  } else if (held_ticks_ >= need && need <= ticks_) {
+    std::snprintf(text, sizeof text,
+                  "the offset error stayed within %g m over the last %g s (final %.2f m), but the vehicle was not "
+                  "calm when the mission's %llu ticks ran out: ",
+                  mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error,
+                  static_cast<unsigned long long>(mission_.ticks));
+    o.outcome = Outcome::kTickLimit;
+    o.reason = text + unrest;
+    return o;
   } else {
     std::snprintf(text, sizeof text,
                   "the offset error was not held within %g m over the last %g s when the mission's %llu ticks "
@@ -170,6 +288,7 @@ MissionOutcome Metrics::judge_end() const {
     o.outcome = Outcome::kTickLimit;
   }
   o.reason = text;
+  if (o.outcome != Outcome::kGoalReached && !unrest.empty()) o.reason += "; and " + unrest;
   return o;
 }
 
@@ -203,6 +322,10 @@ Summary Metrics::summary() const {
   s.ticks = ticks_;
   s.cross_track_mse_m2 = mean(xte2_);
   s.rudder_std_deg = stddev(rudder_deg_);
+  s.rudder_std_last_100_deg =
+      stddev(std::vector<double>(rudder_deg_.end() - std::min<std::size_t>(100, rudder_deg_.size()), rudder_deg_.end()));
+  s.distance_m = distance_m_;
+  s.rudder_effort_deg_per_km = distance_m_ > 0 ? rudder_moves_deg_ / (distance_m_ / 1000.0) : nan;
   s.rudder_max_abs_deg = max_abs(rudder_deg_);
   s.waypoints_reached = waypoints_reached_;
   s.waypoints_total = static_cast<std::uint32_t>(mission_.guidance.waypoints.size());
@@ -217,6 +340,11 @@ Summary Metrics::summary() const {
   s.failsafe_ticks = failsafe_ticks_;
   s.rows_with_missing = rows_with_missing_;
   s.discontinuities = discontinuities_;
+  s.calm_rudder_swing_deg = rudder_swing_deg();
+  s.calm_heading_swing_deg = heading_swing_deg();
+  s.limit_cycle_ticks = limit_cycle_ticks_;
+  s.limit_cycle_amplitude_deg = limit_cycle_seen_ ? limit_cycle_amplitude_deg_ : nan;
+  s.limit_cycle_period_s = limit_cycle_seen_ ? limit_cycle_period_s_ : nan;
   return s;
 }
 
@@ -261,7 +389,9 @@ std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_t
     << "  \"ga_warm_start\": " << (mission_.mpc.ga.warm_start ? "true" : "false") << ",\n"
     << "  \"offset_free\": " << (mission_.mpc.offset_free.enabled ? "true" : "false") << ",\n"
     << "  \"rudder_deg\": {\"mean\": " << num(mean(rudder_deg_)) << ", \"std\": " << num(sum.rudder_std_deg)
-    << ", \"max_abs\": " << num(sum.rudder_max_abs_deg) << "},\n"
+    << ", \"max_abs\": " << num(sum.rudder_max_abs_deg) << ", \"std_last_100\": " << num(sum.rudder_std_last_100_deg)
+    << ", \"effort_per_km\": " << num(sum.rudder_effort_deg_per_km) << "},\n"
+    << "  \"distance_through_water_m\": " << num(sum.distance_m) << ",\n"
     << "  \"cross_track_mse_m2\": " << num(sum.cross_track_mse_m2) << ",\n"
     << "  \"waypoints_reached\": " << sum.waypoints_reached << ",\n"
     << "  \"waypoints_total\": " << sum.waypoints_total << ",\n"
@@ -290,6 +420,16 @@ std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_t
     o << "  \"ga_qp_cost_ratio\": {\"p50\": " << num(sum.ratio_p50) << ", \"p99\": "
       << num(sum.ratio_p99) << ", \"max\": "
       << num(*std::max_element(ratio_.begin(), ratio_.end())) << "},\n";
+  const GoalParams& goal = mission_.goal;
+  o << "  \"calm\": {\"window_s\": " << num(goal.hold_s) << ", \"rudder_swing_deg\": " << num(sum.calm_rudder_swing_deg)
+    << ", \"rudder_swing_max_deg\": " << num(rad2deg(goal.rudder_swing_max_rad))
+    << ", \"heading_swing_deg\": " << num(sum.calm_heading_swing_deg)
+    << ", \"heading_swing_max_deg\": " << num(rad2deg(goal.heading_swing_max_rad)) << "},\n"
+    << "  \"limit_cycle\": {\"seen\": " << (limit_cycle_seen_ ? "true" : "false") << ", \"ticks\": " << limit_cycle_ticks_
+    << ", \"first_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_first_seq_) : "null")
+    << ", \"last_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_last_seq_) : "null")
+    << ", \"what\": " << quoted(limit_cycle_text_) << ", \"amplitude_deg\": " << num(sum.limit_cycle_amplitude_deg)
+    << ", \"period_s\": " << num(sum.limit_cycle_period_s) << "},\n";
   o << "  \"discontinuities\": " << discontinuities_ << ",\n"
     << "  \"discontinuity_ticks\": [";
   for (std::size_t i = 0; i < discontinuity_ticks_.size(); ++i) o << (i ? ", " : "") << discontinuity_ticks_[i];

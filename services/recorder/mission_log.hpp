@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/runtime.hpp"
+#include "oscillation.hpp"
 
 namespace auv::recorder {
 
@@ -44,11 +46,13 @@ struct TickTiming {
   std::uint64_t rudder_writer = 0;  // which writer the row's command came from (dds::writer_id; 0: none)
 };
 
-// How a mission ended. in_progress only in the metrics.json written while it flies.
-enum class Outcome { kInProgress, kGoalReached, kTickLimit, kAborted };
-const char* to_string(Outcome o);  // in_progress, goal_reached, tick_limit, aborted
+// How a mission ended. in_progress only in the metrics.json written while it flies. goal_missed: the
+// mission ended (every waypoint accepted) without its goal, the vehicle not calm; tick_limit: its
+// ticks ran out before the goal.
+enum class Outcome { kInProgress, kGoalReached, kTickLimit, kAborted, kGoalMissed };
+const char* to_string(Outcome o);  // in_progress, goal_reached, tick_limit, aborted, goal_missed
 // The exit code of auv_recorder, auv_sim and run_mission.sh for that outcome: 0 goal reached,
-// 3 tick limit (flown to the end, goal not reached), 4 aborted.
+// 3 tick limit or goal missed (flown to the end, goal not reached), 4 aborted.
 int exit_code(Outcome o);
 constexpr int kExitTickLimit = 3;
 constexpr int kExitAborted = 4;
@@ -70,11 +74,25 @@ struct Summary {
   std::uint64_t failsafe_ticks = 0;
   std::uint64_t rows_with_missing = 0;
   std::uint64_t discontinuities = 0;
+  // Over the goal's last hold_s: max - min of the rudder command and of the heading error [deg].
+  double calm_rudder_swing_deg = 0, calm_heading_swing_deg = 0;
+  // Ticks flown in a sustained oscillation (rudder or heading), and the last one seen [deg, s].
+  std::uint64_t limit_cycle_ticks = 0;
+  double limit_cycle_amplitude_deg = 0, limit_cycle_period_s = 0;
+  double rudder_std_last_100_deg = 0;
+  // Rudder effort that does not grow with the mission's length: sum |delta u| of the commands per
+  // km through the water (surge speed x T: noise on the position fixes would add distance).
+  double rudder_effort_deg_per_km = 0;
+  double distance_m = 0;
 };
 
 // The figures of metrics.json, accumulated tick by tick. Pure computation.
 class Metrics {
  public:
+  struct Sample {  // one tick of the goal's hold window
+    std::uint64_t seq;
+    double rudder_deg, heading_error_deg;  // NaN when the tick's command or reference is missing
+  };
   explicit Metrics(const MissionConfig& mission);
   void add(const TickRecord& t, const TickTiming& timing);
   Summary summary() const;
@@ -87,6 +105,12 @@ class Metrics {
   std::vector<std::string> counters_not_final(std::uint64_t last_seq, bool aborted) const;
   // The outcome of a mission that has flown its last tick (the goal, or the tick limit).
   MissionOutcome judge_end() const;
+  // What a person should hear of since the last call: a sustained oscillation that began (code
+  // limit_cycle, with its amplitude and period), one that ended (limit_cycle_ended). For auv/event.
+  struct Note {
+    std::string code, text;
+  };
+  std::vector<Note> take_limit_cycle_notes();
   // The JSON document (SI units unless the key says otherwise).
   std::string json(const MissionOutcome& outcome, std::uint64_t skipped_ticks) const;
   std::uint64_t ticks() const { return ticks_; }
@@ -101,12 +125,28 @@ class Metrics {
   std::uint64_t discontinuities_ = 0;
   std::vector<std::uint64_t> discontinuity_ticks_;
   std::vector<double> rudder_deg_, solve_us_, ratio_, xte2_, offset_;
+  double rudder_moves_deg_ = 0, distance_m_ = 0;  // sum |delta u|, distance through the water
   std::uint32_t waypoints_reached_ = 0;
   std::vector<double> accept_distance_m_;
   double last_stamp_ = 0;
   std::uint64_t last_seq_ = 0;
   std::uint64_t held_ticks_ = 0;  // cable: trailing ticks biased with |offset error| within the goal's tolerance
   std::uint64_t last_waypoint_seq_ = 0;
+  // The calm vehicle of the goal and the limit-cycle watch (GoalParams).
+  void watch_calm(const TickRecord& t);
+  std::string calm_problem() const;  // "" when the last hold_s was calm
+  double rudder_swing_deg() const;   // max - min over the last hold_s
+  double heading_swing_deg() const;
+  std::size_t window_ticks_;
+  std::deque<Sample> window_;  // the last hold_s
+  OscillationDetector rudder_osc_, heading_osc_;
+  bool in_limit_cycle_ = false;
+  std::uint64_t limit_cycle_ticks_ = 0;
+  std::uint64_t limit_cycle_first_seq_ = 0, limit_cycle_last_seq_ = 0;
+  bool limit_cycle_seen_ = false;
+  std::string limit_cycle_text_;  // what the last one was: "rudder +/-24.9 deg, period 14.5 s"
+  double limit_cycle_amplitude_deg_ = 0, limit_cycle_period_s_ = 0;
+  std::vector<Note> limit_cycle_notes_;
   std::map<std::string, std::uint64_t> events_by_code_;  // "auv_plant.missed"
   std::vector<std::string> aborts_;                      // "auv_plant: text"
   struct ProcessFigures {
@@ -135,6 +175,7 @@ class MissionLog {
   // Appends the event to events.csv and counts it.
   void write_event(const msg::MissionEvent& e);
   void set_process_counters(const msg::ProcessCounters& c) { metrics_.set_process_counters(c); }
+  std::vector<Metrics::Note> take_limit_cycle_notes() { return metrics_.take_limit_cycle_notes(); }
   // Writes metrics.json atomically (called periodically and at the end).
   void write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks);
   const Metrics& metrics() const { return metrics_; }

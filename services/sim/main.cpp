@@ -8,7 +8,10 @@
 #include <cstdlib>
 #include <vector>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "auv/common/angles.hpp"
@@ -31,8 +34,8 @@ auv::ProgramInfo program_info() {
   p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | current=0,0.5,1 | direction=0..315/45] [--quiet]";
   p.description =
       "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
-      "Writes DIR/log.csv (one row per tick), DIR/timing.csv and DIR/metrics.json, as auv_recorder\n"
-      "does for a distributed run. Ends at mission completion.\n"
+      "Writes DIR/log.csv (one row per tick), DIR/timing.csv, DIR/metrics.json and DIR/mission.yaml,\n"
+      "as auv_recorder does for a distributed run. Ends at mission completion.\n"
       "--sweep flies the mission once per value, each into DIR/<key>-<value>/, and prints a table:\n"
       "  seed=A..B or seed=A,B,C     GA seeds (mpc.ga.seed)\n"
       "  current=V1,V2,...           current speeds [m/s] (direction as in the mission)\n"
@@ -41,12 +44,14 @@ auv::ProgramInfo program_info() {
       "                              directions and the worst one\n"
       "A..B is every integer from A to B; A..B/S every S-th.\n"
       "The last line on stderr says how the mission ended (metrics.json outcome) and why.\n"
-      "Exit codes: 0 goal reached (a sweep: every run), 3 tick limit (flown to the end, goal not\n"
-      "reached), 4 aborted, 1 failure, 2 bad command line or configuration.";
+      "Exit codes: 0 goal reached (a sweep: every run), 3 tick limit or goal missed (flown to the\n"
+      "end, goal not reached: not there, or not calm), 4 aborted, 1 failure, 2 bad command line or\n"
+      "configuration.";
   p.interface =
       "auv_sim uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
-      "writes: DIR/log.csv, DIR/timing.csv, DIR/metrics.json\n";
+      "writes: DIR/log.csv, DIR/timing.csv, DIR/events.csv (limit cycles seen, guidance's echo_lost),\n"
+      "        DIR/metrics.json, DIR/mission.yaml (the mission file, not in a sweep)\n";
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
@@ -63,6 +68,20 @@ struct Flight {
   auv::recorder::Summary summary;
 };
 
+// An event of guidance's sonar watch, as auv_guidance publishes it on auv/event.
+auv::msg::MissionEvent echo_event(const auv::MissionConfig& mission, const auv::msg::VehicleState& s,
+                                  const auv::guidance::EchoVerdict& echo) {
+  auv::msg::MissionEvent e;
+  e.vehicle_id(mission.vehicle_id);
+  e.seq(s.seq());
+  e.stamp(s.stamp());
+  e.source("auv_guidance");
+  e.severity(echo.kind == auv::guidance::EchoVerdict::Kind::kAbort ? auv::msg::EVENT_ABORT : auv::msg::EVENT_WARNING);
+  e.code("echo_lost");
+  e.text(echo.text.substr(0, 400));
+  return e;
+}
+
 // Flies one mission with the three cores, exactly as the distributed processes do in lockstep.
 Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet) {
   // The rudder deadline of the default QoS profile: 1.5 T. No command is ever late here.
@@ -78,10 +97,37 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     t.state = plant.state();
     t.contact = plant.contact();
     t.ref = guidance.step(t.state, guidance.needs_contact() ? &t.contact : nullptr);
+    // Guidance's sonar watch, as auv_guidance says it; on an abort it does not answer the tick,
+    // which is logged with its state and contact only, as the recorder logs it.
+    if (const auto& echo = guidance.echo_verdict(); echo.kind != auv::guidance::EchoVerdict::Kind::kNone) {
+      log.write_event(echo_event(mission, t.state, echo));
+      if (!quiet) std::fprintf(stderr, "\nauv_sim: auv_guidance: %s\n", echo.text.c_str());
+      if (echo.kind == auv::guidance::EchoVerdict::Kind::kAbort) {
+        t.ref = auv::recorder::missing_ref(t.state);
+        t.rudder = auv::recorder::missing_rudder(t.state);
+        t.missing = auv::recorder::kMissingRef | auv::recorder::kMissingRudder;
+        log.write(t, auv::recorder::TickTiming{});
+        f.outcome = {auv::recorder::Outcome::kAborted, "auv_guidance: " + echo.text};
+        break;
+      }
+    }
     t.rudder = mpc.step(t.state, t.ref);
     auv::recorder::TickTiming timing;
     timing.solve_time_us = t.rudder.solve_time_us();
     log.write(t, timing);
+    // What the recorder publishes on auv/event, written to events.csv as the recorder would.
+    for (const auto& note : log.take_limit_cycle_notes()) {
+      auv::msg::MissionEvent e;
+      e.vehicle_id(mission.vehicle_id);
+      e.seq(t.state.seq());
+      e.stamp(t.state.stamp());
+      e.source("auv_sim");
+      e.severity(auv::msg::EVENT_WARNING);
+      e.code(note.code);
+      e.text(note.text.substr(0, 400));
+      log.write_event(e);
+      if (!quiet) std::fprintf(stderr, "\nauv_sim: warning: %s\n", note.text.c_str());
+    }
     end = t.ref.mission_complete();
     if (const std::string fault = plant.advance(&t.rudder); !fault.empty() && !end) {
       f.outcome = {auv::recorder::Outcome::kAborted, "auv_sim: " + fault};
@@ -146,15 +192,23 @@ int main(int argc, char** argv) {
   }
   mission.mpc.ga.seed = static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
-  mkdir("results", 0755);
-  if (mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {
-    std::cerr << "auv_sim: cannot create " << out << "\n";
+  std::error_code made;
+  std::filesystem::create_directories(out, made);  // with its parents, as a user would expect
+  if (made || !std::filesystem::is_directory(out)) {
+    std::cerr << "auv_sim: cannot create the results folder " << out << ": "
+              << (made ? made.message() : std::string("not a directory")) << "\n";
     return auv::kExitFailure;
   }
   const bool quiet = cli.flag("quiet");
   try {
     const auto sweep = cli.value("sweep");
     if (!sweep) {
+      {  // the mission flown beside its results, as auv_recorder writes it (a cable's polyline for the plots)
+        std::ifstream src(mission.file);
+        std::ostringstream text;
+        text << src.rdbuf();
+        auv::write_file_atomically(out + "/mission.yaml", text.str());
+      }
       const Flight f = fly(mission, out, quiet);
       if (!quiet)
         std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n",
