@@ -1,0 +1,92 @@
+// auv_loop_analysis: the linear analysis of a mission's heading loop. The unconstrained MPC is a
+// linear feedback; closed around the vehicle's linearisation its poles say whether, and how much,
+// the loop rings before any limit is reached (services/loop_analysis/loop_analysis.hpp). No DDS.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "auv/common/cli.hpp"
+#include "auv/common/mission_config.hpp"
+#include "loop_analysis.hpp"
+
+namespace {
+
+auv::ProgramInfo program_info() {
+  auv::ProgramInfo p;
+  p.name = "auv_loop_analysis";
+  p.summary = "poles and damping of a mission's heading loop: the unconstrained MPC on the vehicle's linearisation";
+  p.usage = "auv_loop_analysis MISSION [--json]";
+  p.description =
+      "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
+      "Without its rudder limits the MPC of the mission (horizons, weights, yaw model: mpc.*) is a\n"
+      "linear feedback u = k_psi (psi - psi_ref) + k_r r + k_u u_prev, found from the exact QP. It is\n"
+      "closed around the vehicle (paper Eq. 17 at vehicle.speed_mps, the rudder held over each\n"
+      "sample period T: the linearisation of both plants at straight flight) and around the MPC's own\n"
+      "yaw model. Printed: the gains, every closed-loop pole z with |z|, damping zeta (from s = ln z / T)\n"
+      "and period, the dominant pole (largest |z|), the least damped oscillating one, and the loop on\n"
+      "the model. The actuator's slew limit and the rudder limit are not in it: a lightly damped loop\n"
+      "here is one the limits turn into a limit cycle.\n"
+      "--json prints one JSON object instead (scripts/robustness.sh reads it).\n"
+      "Exit codes: 0 printed (a loop unstable on the vehicle is printed, not an error), 1 failure,\n"
+      "2 bad command line or configuration.";
+  p.interface =
+      "auv_loop_analysis uses no DDS topics.\n"
+      "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
+      "writes: the analysis, on standard output\n";
+  p.example = std::string("# auv_loop_analysis reads vehicle (coefficients, speed), mission.sample_period_s and mpc:\n") +
+              auv::example_mission_yaml();
+  p.options = {{"json", "", "one JSON object on standard output"}};
+  return p;
+}
+
+std::string complex_text(std::complex<double> z) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%+.4f%+.4fi", z.real(), z.imag());
+  return buf;
+}
+
+std::string pole_json(const auv::analysis::Pole& p) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "{\"re\": %.10g, \"im\": %.10g, \"magnitude\": %.10g, \"damping\": %.10g, \"period_s\": %.10g}",
+                p.z.real(), p.z.imag(), p.magnitude, p.damping, p.period_s);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auv::ProgramInfo info = program_info();
+  const auv::CommandLine cli(info, argc, argv, 1, 1);
+  const auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
+  try {
+    const auto a = auv::analysis::analyse_loop(mission);
+    if (cli.flag("json")) {
+      std::printf("{\"mission\": \"%s\", \"speed_mps\": %.10g, \"k_psi\": %.10g, \"k_r\": %.10g, \"k_u\": %.10g, "
+                  "\"stable\": %s, \"dominant\": %s, \"least_damped\": %s, \"model_dominant\": %s}\n",
+                  mission.name.c_str(), mission.vehicle.speed_mps, a.gains.k_psi, a.gains.k_r, a.gains.k_u,
+                  a.stable ? "true" : "false", pole_json(a.dominant).c_str(), pole_json(a.least_damped).c_str(),
+                  pole_json(a.model_dominant).c_str());
+      return 0;
+    }
+    std::printf("%s: heading loop at %.3g m/s, T = %g s, Hp %d, Hc %d, q %g, r %g\n", mission.name.c_str(),
+                mission.vehicle.speed_mps, mission.sample_period_s, mission.mpc.prediction_horizon,
+                mission.mpc.control_horizon, mission.mpc.q, mission.mpc.r);
+    std::printf("unconstrained MPC: u = %.4f (psi - psi_ref) %+.4f r %+.4f u_prev\n\n", a.gains.k_psi, a.gains.k_r,
+                a.gains.k_u);
+    std::printf("| pole z | abs(z) | damping | period [s] |\n|---|---|---|---|\n");
+    for (const auto& p : a.poles)
+      std::printf("| %s | %.4f | %.3f | %s |\n", complex_text(p.z).c_str(), p.magnitude, p.damping,
+                  p.period_s > 0 ? std::to_string(p.period_s).substr(0, 6).c_str() : "-");
+    std::printf("\ndominant pole: |z| = %.4f, damping %.3f (%s on the vehicle)\n", a.dominant.magnitude,
+                a.dominant.damping, a.stable ? "stable" : "UNSTABLE");
+    std::printf("least damped oscillation: damping %.3f, period %.1f s, |z| = %.4f\n", a.least_damped.damping,
+                a.least_damped.period_s, a.least_damped.magnitude);
+    std::printf("on the MPC's own yaw model: dominant |z| = %.4f, damping %.3f\n", a.model_dominant.magnitude,
+                a.model_dominant.damping);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << info.name << ": " << e.what() << "\n";
+    return 1;
+  }
+}
