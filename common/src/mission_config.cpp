@@ -294,6 +294,8 @@ MissionConfig load_mission(const std::string& path) {
   m.plant.noise.position_m = noise.number("position_m", 0, 100);
   m.plant.noise.heading_rad = noise.angle_deg("heading_deg", 0, 90);
   m.plant.noise.yaw_rate_radps = noise.angle_deg("yaw_rate_deg_per_s", 0, 90);
+  m.plant.noise.position_correlation_s = noise.number_or("position_correlation_s", 0, 0, 1e6);
+  m.plant.noise.sample_period_s = m.sample_period_s;
 
   const ConfigSection g = root.section("guidance");
   const std::string law = g.choice("law", {"pure_pursuit", "png", "waypoints"});

@@ -20,7 +20,7 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
-  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
+  model: nonlinear          # nonlinear (NPS AUV: surge with the propeller, cross-flow drag; the default) | linear (paper Eq. 17, constant speed: the *_paper missions)
   initial: {x_m: 0.0, y_m: 100.0, psi_deg: 0.0}
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 0.4, direction_deg: 90.0}   # towards +y (east): across the first leg
@@ -37,7 +37,11 @@ plant:
     echo_noise_m: 0.2       # [m] standard deviation of the echo position, on x and on y
     miss_probability: 0.1   # a ping returns no echo this often, in [0, 1) (the contact is then invalid)
     seed: 23                # the sonar's own random streams (noise and missed pings)
-  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+  # Navigation as a vehicle has it, seeded, on what the plant publishes (not on the truth it flies):
+  # a DVL-aided INS whose position wanders 0.5 m with a 300 s correlation time (smooth from one
+  # sample to the next, as an INS output is; white 0.5 m fixes would be a 1 m/s jitter no navigator
+  # puts out), a gyrocompass heading (0.2 deg) and yaw rate (0.05 deg/s), white.
+  noise: {enabled: true, seed: 7, position_m: 0.5, position_correlation_s: 300.0, heading_deg: 0.2, yaw_rate_deg_per_s: 0.05}
 goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
   offset_tolerance_m: 1.0   # [m] |offset error| within this...
   hold_s: 50.0              # [s] ...over the last hold_s of the mission
@@ -63,7 +67,10 @@ guidance:
 mpc:
   model: ../models/nps_auv_u1_5.yaml
   solver: ga                # ga (paper) | qp (exact optimum)
-  prediction_horizon: 5     # Hp (paper Table 1)
+  # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
+  # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it
+  # 0.77 at nominal and at least 0.60 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s. The rest is Table 1.
+  prediction_horizon: 15    # Hp (paper Table 1: 5; cable_tracking_paper keeps it)
   control_horizon: 3        # Hc
   q: 1.0                    # weight on the heading error [1/rad^2]
   r: 0.5                    # weight on the rudder moves [1/rad^2]

@@ -12,7 +12,7 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
-  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
+  model: linear             # the paper's world: Eq. 17 at constant speed (nonlinear: the NPS AUV, the default elsewhere)
   initial: {x_m: 0.0, y_m: 200.0, psi_deg: 0.0}
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 0.0, direction_deg: 90.0}
@@ -24,7 +24,7 @@ plant:
     speed_mps: 1.5          # Vp / Ve = 1 (paper Eq. 20)
     heading_deg: 0.0        # along +x
     sonar_range_m: 1000.0
-  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}   # the paper's world: none
 goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
   offset_tolerance_m: 1.0   # [m] |offset error| within this...
   hold_s: 50.0              # [s] ...over the last hold_s of the mission

@@ -12,20 +12,26 @@ mission:
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
 vehicle: ../vehicles/nps_auv.yaml   # relative to this file
 plant:
-  model: linear             # linear (paper Eq. 17, constant speed) | nonlinear (NPS AUV: surge dynamics, cross-flow drag)
+  model: nonlinear          # nonlinear (NPS AUV: surge with the propeller, cross-flow drag; the default) | linear (paper Eq. 17, constant speed: the *_paper missions)
   initial: {x_m: 0.0, y_m: 0.0, psi_deg: 75.96}   # on waypoint 0, heading for waypoint 1
   inner_steps: 10           # RK4 steps per sample period
   current: {speed_mps: 1.0, direction_deg: 90.0}  # towards +y (east) : the paper's 1 m/s in +y
   target: {enabled: false} # no cable here
-  noise: {enabled: false, seed: 7, position_m: 0.0, heading_deg: 0.0, yaw_rate_deg_per_s: 0.0}
+  # Navigation as a vehicle has it, seeded, on what the plant publishes (not on the truth it flies):
+  # a DVL-aided INS whose position wanders 0.5 m with a 300 s correlation time (smooth from one
+  # sample to the next, as an INS output is; white 0.5 m fixes would be a 1 m/s jitter no navigator
+  # puts out), a gyrocompass heading (0.2 deg) and yaw rate (0.05 deg/s), white.
+  noise: {enabled: true, seed: 7, position_m: 0.5, position_correlation_s: 300.0, heading_deg: 0.2, yaw_rate_deg_per_s: 0.05}
 goal:                       # when the mission counts as a success (metrics.json outcome goal_reached)
-  # Every waypoint accepted, and a calm vehicle over the last hold_s before the last one.
-  hold_s: 50.0              # [s] the window judged: the final approach (the last leg is 450 m, 300 s)
+  # Every waypoint accepted, and a calm vehicle over the last hold_s on the legs before the last one.
+  hold_s: 50.0              # [s] the window judged: the last leg is 450 m, 300 s
   calm:                     # max - min over the window; a swing, not a magnitude
-    # The final approach of pursuit steering: the line of sight turns faster as the range closes,
-    # and faster still crabbing in a current (waypoints_current: 13.5 deg of rudder, 7.9 deg of
-    # heading error with Table 1). A limit cycle of +/-10 deg or more swings 20 deg and beyond.
-    rudder_swing_max_deg: 20.0
+    # The window leaves out each waypoint's approach (3 acceptance radii), where pursuit's line of
+    # sight turns ever faster as the range closes. On the leg the rudder trims against noise and,
+    # in a current, the crab; a limit cycle of +/-5 deg or more swings 10 deg and beyond. Pursuit
+    # in a cross current flies a curve whose heading error grows towards the waypoint (7.4 deg
+    # on waypoints_current's last leg, shipped controller): a lag, not unrest, hence 10 deg.
+    rudder_swing_max_deg: 10.0
     heading_swing_max_deg: 10.0
   limit_cycle:              # a sustained oscillation anywhere: an event; in the window: no goal
     rudder_swing_deg: 10.0  # each half cycle swings at least this, peak to peak (noise and trim never do)
@@ -49,7 +55,10 @@ guidance:
 mpc:
   model: ../models/nps_auv_u1_5.yaml
   solver: ga                # ga (paper) | qp (exact optimum)
-  prediction_horizon: 5     # Hp (paper Table 1)
+  # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
+  # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it
+  # 0.77 at nominal and at least 0.60 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s. The rest is Table 1.
+  prediction_horizon: 15    # Hp (paper Table 1: 5; cable_tracking_paper keeps it)
   control_horizon: 3        # Hc
   q: 1.0                    # weight on the heading error [1/rad^2]
   r: 0.5                    # weight on the rudder moves [1/rad^2]

@@ -119,8 +119,20 @@ Contact TargetModel::contact(double t, double vx, double vy) {
 Measurement MeasurementNoise::measure(const VehicleTruth& t) {
   Measurement m{t.x, t.y, t.psi(), t.lateral(kR)};
   if (!p_.enabled) return m;
-  m.x += p_.position_m * rng_.normal();
-  m.y += p_.position_m * rng_.normal();
+  if (p_.position_correlation_s > 0) {
+    // First-order Gauss-Markov: e[k+1] = a e[k] + sqrt(1 - a^2) sigma w, stationary from the start.
+    const double a = std::exp(-p_.sample_period_s / p_.position_correlation_s);
+    const double kick = drift_started_ ? std::sqrt(1 - a * a) : 1.0;
+    const double keep = drift_started_ ? a : 0.0;
+    drift_x_ = keep * drift_x_ + kick * p_.position_m * rng_.normal();
+    drift_y_ = keep * drift_y_ + kick * p_.position_m * rng_.normal();
+    drift_started_ = true;
+    m.x += drift_x_;
+    m.y += drift_y_;
+  } else {
+    m.x += p_.position_m * rng_.normal();
+    m.y += p_.position_m * rng_.normal();
+  }
   m.psi = wrap_pi(m.psi + p_.heading_rad * rng_.normal());
   m.r += p_.yaw_rate_radps * rng_.normal();
   return m;

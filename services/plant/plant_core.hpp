@@ -78,11 +78,14 @@ struct Measurement {
 class MeasurementNoise {
  public:
   explicit MeasurementNoise(const NoiseParams& p) : p_(p), rng_(p.seed) {}
+  // One measurement per sample period, in time order (the position drift advances one period).
   Measurement measure(const VehicleTruth& t);
 
  private:
   NoiseParams p_;
   Random rng_;
+  bool drift_started_ = false;
+  double drift_x_ = 0, drift_y_ = 0;  // position_correlation_s > 0: the position error [m]
 };
 
 // What the plant applies when a tick's rudder command is missing: hold the last command while it is

@@ -140,7 +140,17 @@ void Metrics::watch_calm(const TickRecord& t) {
   const double nan = std::nan("");
   const double rudder = (t.missing & kMissingRudder) ? nan : rad2deg(t.rudder.delta());
   const double heading = (t.missing & kMissingRef) ? nan : rad2deg(angle_diff(t.state.psi(), t.ref.psi_ref()));
-  window_.push_back({t.state.seq(), rudder, heading});
+  // Waypoints: the window is the last hold_s on the legs, short of each waypoint's approach (within
+  // kApproachRadii acceptance radii), where pursuit's line of sight turns ever faster as the range
+  // closes: a manoeuvre, not unrest. The limit-cycle watch below sees every tick.
+  constexpr double kApproachRadii = 3.0;
+  const auto& wps = mission_.guidance.waypoints;
+  const int active = t.ref.waypoint_index();
+  const bool approach = mission_.guidance.law == GuidanceLaw::kWaypoints && !(t.missing & kMissingRef) && active >= 0 &&
+                        active < static_cast<int>(wps.size()) &&
+                        std::hypot(wps[active].x_m - t.state.x(), wps[active].y_m - t.state.y()) <=
+                            kApproachRadii * mission_.guidance.acceptance_radius_m;
+  if (!approach) window_.push_back({t.state.seq(), rudder, heading});
   while (window_.size() > std::max<std::size_t>(window_ticks_, 1)) window_.pop_front();
   const double time = t.state.stamp();
   if (std::isfinite(rudder)) rudder_osc_.add(time, rudder);

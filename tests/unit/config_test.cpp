@@ -66,9 +66,13 @@ auv::ConfigError expect_error(const MissionVariant& m) {
 TEST(MissionConfig, ShippedMissionsLoad) {
   for (const char* name : {"cable_tracking", "cable_tracking_paper"}) {
     const auv::MissionConfig m = auv::load_mission(kRepo + "/config/missions/" + name + ".yaml");
+    const bool paper = std::string(name) == "cable_tracking_paper";
     EXPECT_EQ(m.name, name);
     EXPECT_DOUBLE_EQ(m.sample_period_s, 0.5);
-    EXPECT_EQ(m.mpc.prediction_horizon, 5);
+    // The paper's world: Table 1 on the linear plant; the default: Hp 15 on the nonlinear vehicle.
+    EXPECT_EQ(m.mpc.prediction_horizon, paper ? 5 : 15);
+    EXPECT_EQ(m.plant.model, paper ? auv::PlantModel::kLinear : auv::PlantModel::kNonlinear);
+    EXPECT_EQ(m.plant.noise.enabled, !paper);
     EXPECT_EQ(m.mpc.control_horizon, 3);
     EXPECT_EQ(m.mpc.ga.population, 100);
     EXPECT_EQ(m.mpc.ga.generations, 10);
@@ -128,7 +132,7 @@ TEST(MissionConfig, NumberWithUnitTextIsRejected) {
 }
 
 TEST(MissionConfig, CrossChecksAreNamed) {
-  MissionVariant horizon("control_horizon: 3", "control_horizon: 6");
+  MissionVariant horizon("control_horizon: 3", "control_horizon: 16");  // Hp is 15
   EXPECT_EQ(expect_error(horizon).key_path(), "mpc.control_horizon");
   MissionVariant limit("rudder_limit_deg: 25.0", "rudder_limit_deg: 30.0");
   const auto e = expect_error(limit);

@@ -26,7 +26,9 @@ namespace {
 const std::string kRepo = AUV_SOURCE_DIR;
 constexpr double kT = 0.5;
 
-MissionConfig cable_tracking() { return load_mission(kRepo + "/config/missions/cable_tracking.yaml"); }
+// The plant the shipped identified model was fitted on: the linear Eq. 17 plant without noise, the
+// world of cable_tracking_paper (what cable_tracking flew when the model was made).
+MissionConfig cable_tracking() { return load_mission(kRepo + "/config/missions/cable_tracking_paper.yaml"); }
 
 YawModelParams model(double a, double b, double c, double d, double e, double f) {
   YawModelParams m;

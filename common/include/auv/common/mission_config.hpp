@@ -99,6 +99,11 @@ struct NoiseParams {
   double position_m = 0;   // standard deviations of the measurement noise
   double heading_rad = 0;
   double yaw_rate_radps = 0;
+  // The position error's correlation time [s]: 0 white (a fresh error every sample); above, a
+  // first-order Gauss-Markov drift of standard deviation position_m, as an aided INS wanders
+  // (its output is smooth from one sample to the next; its error changes over minutes).
+  double position_correlation_s = 0;
+  double sample_period_s = 0.5;  // the mission's T, at which the drift is sampled
 };
 
 // What the plant integrates: the linear paper Eq. 17 model at the constant surge speed, or the
