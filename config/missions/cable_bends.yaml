@@ -11,6 +11,9 @@
 # pure pursuit of an aim point steers the heading onto the line of sight, and a heading on it
 # would leave the vehicle lookahead * tan(crab) off its line, 5 m here. The offset-free MPC
 # (mpc.offset_free) estimates that crab and steers the course instead.
+# The world is the shipped default's, one that disagrees with the controller: the nonlinear NPS AUV,
+# navigation noise, the MPC at Hp 15 on its identified linear yaw model. The paper's world (linear
+# plant, no noise, Table 1): the *_paper missions.
 mission:
   name: cable_bends
   sample_period_s: 0.5      # T: 2 Hz

@@ -11,6 +11,9 @@
 # first 150 m" before the bias, but the bias comes after 40 samples, 20 s, which is 30 m at 1.5 m/s
 # (150 m would be 200 samples); we follow the 40 samples. Nor does it give the initial heading:
 # psi_deg 0 below (east, parallel to the cable) is our assumption.
+# The world is the shipped default's, one that disagrees with the controller: the nonlinear NPS AUV,
+# navigation noise, the MPC at Hp 15 on its identified linear yaw model. The paper's world (linear
+# plant, no noise, Table 1): the *_paper missions.
 mission:
   name: cable_tracking
   sample_period_s: 0.5      # T: 2 Hz

@@ -3,6 +3,9 @@
 # transcribed in the project's reference notes, vehicle-models.md 4b; x north, y east, metres, depths
 # dropped). It is a LABELLED SUBSTITUTE: the paper flies the waypoints of Healey & Lienard (1993),
 # whose coordinates are not public. Circle of acceptance: twice the vehicle length (paper section 4).
+# The world is the shipped default's, one that disagrees with the controller: the nonlinear NPS AUV,
+# navigation noise, the MPC at Hp 15 on its identified linear yaw model. The paper's world (linear
+# plant, no noise, Table 1): the *_paper missions.
 mission:
   name: waypoints_current
   sample_period_s: 0.5      # T: 2 Hz

@@ -3,6 +3,8 @@
 # transcribed in the project's reference notes, vehicle-models.md 4b; x north, y east, metres, depths
 # dropped). It is a LABELLED SUBSTITUTE: the paper flies the waypoints of Healey & Lienard (1993),
 # whose coordinates are not public. Circle of acceptance: twice the vehicle length (paper section 4).
+# The paper's world: the linear Eq. 17 plant at constant speed, no sensor noise, Table 1; it stays
+# so, for reproducing the paper (the shipped default flies waypoints*.yaml in the nonlinear world).
 mission:
   name: waypoints_current_paper
   sample_period_s: 0.5      # T: 2 Hz

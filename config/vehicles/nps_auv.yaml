@@ -6,7 +6,7 @@
 #   (Transcribed in the project's reference notes, vehicle-models.md sections 2 and 2a.)
 # It is the public model closest to the paper's 7 m AUTOSUB, whose coefficients were never published.
 # Coefficients are in the prime system: forces scale with (rho/2) L^2 U^2, moments with (rho/2) L^3 U^2
-# (see services/plant/lateral_model.cpp for the scaling of every term into the paper's Eq. 17 E, F, G).
+# (see common/src/lateral_model.cpp for the scaling of every term into the paper's Eq. 17 E, F, G).
 # Sign convention (from the signs of Ydr and Ndr): a positive steering command gives +Y and -N,
 # i.e. the vehicle turns to PORT (yaw rate negative).
 name: nps_auv

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The cable-tracking mission flown by the real processes (recorder, guidance, MPC, plant) over
 Fast DDS in lockstep: it completes, the rudder stays within +-25 deg, the vehicle ends on the 10 m
-offset, there is one log row per tick, and the log is bit-identical to auv_sim's."""
+offset, there is one log row per tick, the plant is the nonlinear vehicle on a seabed cable, and the
+log is bit-identical to auv_sim's."""
 import math
 import os
 import shutil
@@ -65,6 +66,17 @@ class CableTrackingLockstep(unittest.TestCase):
         last = self.rows[-100:]
         mean_offset = sum(float(r["y_m"]) - float(r["target_y_m"]) for r in last) / len(last)
         self.assertAlmostEqual(mean_offset, 10.0, delta=OFFSET_TOLERANCE_M)
+
+    def test_it_flies_the_nonlinear_vehicle_on_a_seabed_cable(self):
+        # The shipped world disagrees with the MPC's model: the nonlinear plant loses speed in the
+        # chase's hard turn (1.23 m/s in auv_sim) and is back at 1.5 m/s on the line; the sonar misses
+        # one ping in ten (97 of 1000 in auv_sim).
+        u = [float(r["u_mps"]) for r in self.rows]
+        self.assertLess(min(u), 1.4)
+        self.assertGreater(min(u), 0.8)
+        self.assertAlmostEqual(u[-1], 1.5, delta=0.05)
+        missed = sum(1 for r in self.rows if r["target_valid"] == "0")
+        self.assertTrue(50 < missed < 150, missed)
 
     def test_log_is_bit_identical_to_auv_sim(self):
         sim_out = m.temp_dir("auv_cable_sim_")

@@ -70,7 +70,11 @@ class LimitCycleIsNotTheGoal(unittest.TestCase):
         self.assertEqual(p.returncode, m.EXIT_GOAL_REACHED, p.stderr[-2000:])
         metrics = m.read_metrics(out)
         self.assertEqual(metrics["outcome"], "goal_reached", metrics["reason"])
-        self.assertIs(metrics["limit_cycle"]["seen"], False)
+        # Table 1 rings on the approach even on the nominal vehicle (damping 0.06): an oscillation
+        # may be seen there, never in the goal's window.
+        lc = metrics["limit_cycle"]
+        window_start = metrics["ticks"] - int(metrics["calm"]["window_s"] / metrics["sample_period_s"])
+        self.assertTrue(not lc["seen"] or lc["last_tick"] < window_start, lc)
         self.assertLess(metrics["calm"]["rudder_swing_deg"], metrics["calm"]["rudder_swing_max_deg"])
 
     def test_the_recorder_says_it_too(self):

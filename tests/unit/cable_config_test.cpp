@@ -10,38 +10,17 @@
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
+#include "support/temp_mission.hpp"
 
 namespace {
 
 const std::string kRepo = AUV_SOURCE_DIR;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // A copy of a shipped mission with one text substitution, its relative references made absolute.
-class Variant {
+class Variant : public auv::test::TempFile {
  public:
-  Variant(const std::string& base, const std::string& from, const std::string& to) {
-    std::string text = read(kRepo + "/config/missions/" + base + ".yaml");
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in " << base;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    text = std::regex_replace(text, std::regex("\\.\\./(vehicles|models)/"), kRepo + "/config/$1/");
-    char name[] = "/tmp/auv_cable_config_XXXXXX.yaml";
-    const int fd = mkstemps(name, 5);
-    EXPECT_GE(fd, 0);
-    path_ = name;
-    std::FILE* f = fdopen(fd, "w");
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
-  }
-  ~Variant() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+  Variant(const std::string& base, const std::string& from, const std::string& to)
+      : TempFile(auv::test::absolute_references(auv::test::replaced(auv::test::mission_text(base), from, to))) {}
 };
 
 auv::ConfigError error_of(const Variant& v) {

@@ -12,42 +12,22 @@
 #include "auv/common/angles.hpp"
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
+#include "support/temp_mission.hpp"
 
 namespace {
 
 const std::string kRepo = AUV_SOURCE_DIR;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using auv::test::read_text;
 
-// A copy of the shipped mission with one text substitution, in a temporary file whose relative
-// references (vehicle, model) are made absolute so it loads from anywhere.
-class MissionVariant {
+// A copy of the shipped mission with one text substitution (none when from is empty), in a
+// temporary file whose relative references (vehicle, model) are made absolute so it loads from anywhere.
+class MissionVariant : public auv::test::TempFile {
  public:
-  MissionVariant(const std::string& from, const std::string& to) {
-    std::string text = read(kRepo + "/config/missions/cable_tracking.yaml");
-    if (!from.empty()) {
-      const auto at = text.find(from);
-      EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the mission";
-      if (at != std::string::npos) text.replace(at, from.size(), to);
-    }
-    text = std::regex_replace(text, std::regex("\\.\\./vehicles/"), kRepo + "/config/vehicles/");
-    text = std::regex_replace(text, std::regex("\\.\\./models/"), kRepo + "/config/models/");
-    char name[] = "/tmp/auv_config_test_XXXXXX.yaml";
-    const int fd = mkstemps(name, 5);
-    EXPECT_GE(fd, 0);
-    path_ = name;
-    std::FILE* f = fdopen(fd, "w");
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
-  }
-  ~MissionVariant() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+  MissionVariant(const std::string& from, const std::string& to)
+      : TempFile(auv::test::absolute_references(
+            from.empty() ? auv::test::mission_text("cable_tracking")
+                         : auv::test::replaced(auv::test::mission_text("cable_tracking"), from, to))) {}
 };
 
 // Loads the variant and returns the error (fails the test when it loads).
@@ -204,7 +184,7 @@ TEST(MissionConfig, GoalAndStallTimeoutAreRead) {
 class ModelFile {
  public:
   ModelFile(const std::string& base, const std::string& from, const std::string& to) : path_(temp_name()) {
-    std::string text = read(kRepo + base);
+    std::string text = read_text(kRepo + base);
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);

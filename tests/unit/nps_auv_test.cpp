@@ -20,6 +20,7 @@
 #include "nps_auv_dynamics.hpp"
 #include "plant_core.hpp"
 #include "plant_logic.hpp"
+#include "support/temp_mission.hpp"
 
 using namespace auv;
 using namespace auv::plant;
@@ -345,43 +346,14 @@ TEST(NpsAuvPlant, PublishesTheDynamicSpeedAndReportsADivergedIntegration) {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// A temporary copy of a text with substitutions, removed with the object.
-class TempFile {
- public:
-  explicit TempFile(const std::string& text) {
-    char name[] = "/tmp/auv_nps_test_XXXXXX.yaml";
-    const int fd = mkstemps(name, 5);
-    EXPECT_GE(fd, 0);
-    path_ = name;
-    std::FILE* f = fdopen(fd, "w");
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
-  }
-  ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using auv::test::read_text;
+using auv::test::replaced;
+using auv::test::TempFile;
 
 // The paper mission with plant.model set as given, its vehicle and model paths made absolute.
 std::string paper_mission_text(const std::string& model_line) {
-  std::string text = replaced(read_text(kRepo + "/config/missions/cable_tracking_paper.yaml"), "  model: linear ",
-                              model_line);
-  text = std::regex_replace(text, std::regex("\\.\\./vehicles/"), kRepo + "/config/vehicles/");
-  return std::regex_replace(text, std::regex("\\.\\./models/"), kRepo + "/config/models/");
+  return auv::test::absolute_references(
+      replaced(auv::test::mission_text("cable_tracking_paper"), "  model: linear ", model_line));
 }
 
 }  // namespace
