@@ -344,6 +344,12 @@ MissionConfig load_mission(const std::string& path) {
   if (m.mpc.rudder_limit_rad > m.vehicle.rudder_limit_rad + 1e-12)
     mpc.fail("rudder_limit_deg", "exceeds the vehicle's steering limit of " +
                                      std::to_string(rad2deg(m.vehicle.rudder_limit_rad)) + " deg");
+  if (mpc.has("rudder_rate_limit_deg_per_s")) {
+    m.mpc.rudder_rate_limit_radps = mpc.angle_deg("rudder_rate_limit_deg_per_s", 0.1, 1000);
+    if (m.mpc.rudder_rate_limit_radps > m.vehicle.rudder_rate_limit_radps + 1e-12)
+      mpc.fail("rudder_rate_limit_deg_per_s", "exceeds the vehicle's steering slew rate of " +
+                                                  std::to_string(rad2deg(m.vehicle.rudder_rate_limit_radps)) + " deg/s");
+  }
   const ConfigSection ga = mpc.section("ga");
   m.mpc.ga.population = static_cast<int>(ga.integer("population", 2, 100000));
   m.mpc.ga.generations = static_cast<int>(ga.integer("generations", 1, 100000));

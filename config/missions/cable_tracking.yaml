@@ -76,6 +76,10 @@ mpc:
   q: 1.0                    # weight on the heading error [1/rad^2]
   r: 0.5                    # weight on the rudder moves [1/rad^2]
   rudder_limit_deg: 25.0
+  # The actuator's slew (the vehicle's 20 deg/s: 10 deg a tick) as a constraint of the optimisation,
+  # in the GA (each plan repaired into it) and in the exact QP: the plan is one the rudder can fly.
+  # Table 1 has none: its plans ask for moves the actuator cannot make within the tick.
+  rudder_rate_limit_deg_per_s: 20.0
   ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
     population: 100
     generations: 10

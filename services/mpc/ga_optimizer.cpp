@@ -64,6 +64,10 @@ GaResult run(const GaParams& p, Codec& codec, const MpcProblem& prob, std::uint6
   const int elites = std::min(p.elites, n - 1);
   auto evaluate = [&]() {
     for (std::size_t j = 0; j < pop.size(); ++j) values[j] = codec.value(pop[j]);
+    // Each decoded plan is repaired into the slew limit (when the problem has one) and scored as
+    // repaired: every individual stands for a plan the actuator can fly.
+    if (prob.du_max > 0)
+      for (int i = 0; i < n; ++i) mpc::repair_slew(prob, &values[i * g]);
     for (int i = 0; i < n; ++i) cost[i] = mpc::cost(prob, &values[i * g]);
     res.evaluations += n;
     std::iota(order.begin(), order.end(), 0);

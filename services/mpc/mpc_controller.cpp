@@ -14,7 +14,7 @@
 namespace auv::mpc {
 
 MpcController::MpcController(const MpcParams& params, double period_s)
-    : p_(params), model_(discretise_zoh(params.model, period_s)), ga_(params.ga) {}
+    : p_(params), period_s_(period_s), model_(discretise_zoh(params.model, period_s)), ga_(params.ga) {}
 
 void MpcController::update_course_offset(const MpcInput& in) {
   if (have_last_) {
@@ -41,8 +41,9 @@ MpcOutput MpcController::step(const MpcInput& in) {
     update_course_offset(in);
     psi_ref = wrap_pi(in.psi_ref - course_offset_);
   }
-  const MpcProblem prob = make_problem(model_, p_.prediction_horizon, p_.control_horizon, p_.q,
-                                       p_.r, p_.rudder_limit_rad, in.psi, in.r, psi_ref, in.u_prev);
+  MpcProblem prob = make_problem(model_, p_.prediction_horizon, p_.control_horizon, p_.q, p_.r, p_.rudder_limit_rad,
+                                 in.psi, in.r, psi_ref, in.u_prev);
+  prob.du_max = p_.rudder_rate_limit_radps * period_s_;
   MpcOutput out;
   // The exact optimum is cheap (microseconds): computed every tick, it is the QP solver's answer
   // and, in GA mode, the yardstick of the GA's.
@@ -75,8 +76,9 @@ MpcOutput MpcController::step(const MpcInput& in) {
 void check_ga_budget(const MissionConfig& mission) {
   const MpcParams& p = mission.mpc;
   if (p.solver != SolverKind::kGa) return;
-  const MpcProblem prob = make_problem(discretise_zoh(p.model, mission.sample_period_s), p.prediction_horizon,
-                                       p.control_horizon, p.q, p.r, p.rudder_limit_rad, 0.3, 0.0, 0.0, 0.0);
+  MpcProblem prob = make_problem(discretise_zoh(p.model, mission.sample_period_s), p.prediction_horizon,
+                                 p.control_horizon, p.q, p.r, p.rudder_limit_rad, 0.3, 0.0, 0.0, 0.0);
+  prob.du_max = p.rudder_rate_limit_radps * mission.sample_period_s;
   // One generation of the configured GA at its population, repeated until the clock can tell (1 ms);
   // the fastest of five such trials, so that the process being preempted during one (a loaded
   // machine: one trial measured 2 ms per evaluation instead of about 0.05 us) does not reject a

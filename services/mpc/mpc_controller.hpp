@@ -49,6 +49,7 @@ class MpcController {
   void update_course_offset(const MpcInput& in);
 
   MpcParams p_;
+  double period_s_;
   DiscreteYawModel model_;
   GaOptimizer ga_;
   std::vector<double> previous_;  // last tick's move sequence (warm start)

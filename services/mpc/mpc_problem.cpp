@@ -1,5 +1,7 @@
 #include "mpc_problem.hpp"
 
+#include <algorithm>
+
 #include "auv/common/angles.hpp"
 
 namespace auv::mpc {
@@ -18,6 +20,15 @@ MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q,
   p.r0 = yaw_rate;
   p.u_prev = u_prev;
   return p;
+}
+
+void repair_slew(const MpcProblem& p, double* u) {
+  if (p.du_max <= 0) return;
+  double prev = p.u_prev;
+  for (int j = 0; j < p.hc; ++j) {
+    u[j] = std::clamp(u[j], std::max(-p.u_max, prev - p.du_max), std::min(p.u_max, prev + p.du_max));
+    prev = u[j];
+  }
 }
 
 double cost(const MpcProblem& p, const double* u) {

@@ -22,6 +22,9 @@ struct MpcProblem {
   double q = 1;
   double r = 0.5;
   double u_max = 0;  // [rad]
+  // [rad per sample] |u_j - u_{j-1}| <= du_max, the actuator's slew over a period (0: no limit,
+  // Table 1). The GA repairs each decoded plan into it; the exact QP holds it as a constraint.
+  double du_max = 0;
   // The tick's data
   double psi0 = 0;     // [rad] measured heading, already on the branch nearest psi_ref
   double r0 = 0;       // [rad/s] measured yaw rate
@@ -32,6 +35,10 @@ struct MpcProblem {
 // Builds the tick's problem (wrapping the heading error).
 MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r,
                         double u_max, double psi, double yaw_rate, double psi_ref, double u_prev);
+
+// Brings the moves u[0..hc) within the slew limit, each from the one before (the first from the
+// rudder in place) and within the box: the nearest plan the actuator can fly. No-op without a limit.
+void repair_slew(const MpcProblem& p, double* u);
 
 // The cost of the move sequence U (size hc). Cheap: the GA calls it thousands of times a tick.
 double cost(const MpcProblem& p, const double* u);

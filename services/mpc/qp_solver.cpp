@@ -105,9 +105,90 @@ QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double
   return res;
 }
 
+QpResult solve_inequality_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& A,
+                             const Eigen::VectorXd& b, Eigen::VectorXd x) {
+  const int n = static_cast<int>(g.size()), m = static_cast<int>(b.size());
+  std::vector<int> working;
+  std::vector<bool> in_working(m, false);
+  QpResult res;
+  const double tol = 1e-12;
+  for (int iter = 0; iter < 10 * (n + m) + 50; ++iter) {
+    res.iterations = iter + 1;
+    const int w = static_cast<int>(working.size());
+    // The step p and the multipliers of the working set: [H A_W'; A_W 0] [p; lambda] = [-grad; 0].
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + w, n + w);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + w);
+    kkt.topLeftCorner(n, n) = H;
+    rhs.head(n) = -(H * x + g);
+    for (int k = 0; k < w; ++k) {
+      kkt.block(n + k, 0, 1, n) = A.row(working[k]);
+      kkt.block(0, n + k, n, 1) = A.row(working[k]).transpose();
+    }
+    // Least squares: a working set with a dependent row (two bounds on one move that coincide) still solves.
+    const Eigen::VectorXd sol = kkt.completeOrthogonalDecomposition().solve(rhs);
+    const Eigen::VectorXd step = sol.head(n);
+    if (step.cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + x.cwiseAbs().maxCoeff())) {
+      int worst = -1;
+      double most_negative = -tol * (1.0 + rhs.cwiseAbs().maxCoeff());
+      for (int k = 0; k < w; ++k)
+        if (sol(n + k) < most_negative) most_negative = sol(n + k), worst = k;
+      if (worst < 0) break;  // KKT conditions hold: optimal
+      in_working[working[worst]] = false;
+      working.erase(working.begin() + worst);
+      continue;
+    }
+    double alpha = 1.0;
+    int blocking = -1;
+    for (int i = 0; i < m; ++i) {
+      if (in_working[i]) continue;
+      const double ap = A.row(i).dot(step);
+      if (ap <= tol) continue;
+      const double a = std::max(0.0, (b(i) - A.row(i).dot(x)) / ap);
+      if (a < alpha) alpha = a, blocking = i;
+    }
+    x += alpha * step;
+    if (blocking >= 0) {
+      working.push_back(blocking);
+      in_working[blocking] = true;
+    }
+  }
+  res.u = x;
+  res.cost = 0.5 * x.dot(H * x) + g.dot(x);
+  return res;
+}
+
+namespace {
+// The box and slew constraints of the moves as A u <= b: u_j <= u_max, -u_j <= u_max, and
+// u_j - u_{j-1} <= du_max, u_{j-1} - u_j <= du_max with u_{-1} the rudder in place.
+void slew_constraints(const MpcProblem& p, Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+  const int n = p.hc;
+  A = Eigen::MatrixXd::Zero(4 * n, n);
+  b = Eigen::VectorXd::Zero(4 * n);
+  for (int j = 0; j < n; ++j) {
+    A(4 * j, j) = 1, b(4 * j) = p.u_max;
+    A(4 * j + 1, j) = -1, b(4 * j + 1) = p.u_max;
+    A(4 * j + 2, j) = 1, A(4 * j + 3, j) = -1;
+    if (j > 0) A(4 * j + 2, j - 1) = -1, A(4 * j + 3, j - 1) = 1;
+    b(4 * j + 2) = p.du_max + (j == 0 ? p.u_prev : 0.0);
+    b(4 * j + 3) = p.du_max - (j == 0 ? p.u_prev : 0.0);
+  }
+}
+}  // namespace
+
 QpResult solve_exact(const MpcProblem& p) {
   const QuadraticForm f = quadratic_form(p);
-  QpResult r = solve_box_qp(f.H, f.g, -p.u_max, p.u_max);
+  QpResult r;
+  // The rudder in place reachable within the box: hold it (feasible for both limits). A rudder
+  // beyond the MPC's own limit by more than a slew step leaves no feasible plan: the box alone then.
+  const double held = std::clamp(p.u_prev, -p.u_max, p.u_max);
+  if (p.du_max > 0 && std::abs(held - p.u_prev) <= p.du_max) {
+    Eigen::MatrixXd A;
+    Eigen::VectorXd b;
+    slew_constraints(p, A, b);
+    r = solve_inequality_qp(f.H, f.g, A, b, Eigen::VectorXd::Constant(p.hc, held));
+  } else {
+    r = solve_box_qp(f.H, f.g, -p.u_max, p.u_max);
+  }
   r.cost = cost(p, r.u.data());  // the same cost function the GA is scored with
   return r;
 }

@@ -28,7 +28,15 @@ struct QpResult {
 // multiplier or moves towards the free minimiser until a bound blocks. Finite for strictly convex H.
 QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double lo, double hi);
 
-// The MPC problem's exact optimum.
+// min 0.5 x'Hx + g'x  s.t.  A x <= b, from a feasible x, H symmetric positive definite. Primal
+// active set (Nocedal & Wright, Numerical Optimization, Algorithm 16.3): each iteration solves the
+// problem with the working set's constraints as equalities; a step blocked by a constraint adds it,
+// a zero step with a negative multiplier drops the most negative one. For the rudder's slew limit,
+// whose constraints couple neighbouring moves, where the box solver above does not reach.
+QpResult solve_inequality_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& A,
+                             const Eigen::VectorXd& b, Eigen::VectorXd x);
+
+// The MPC problem's exact optimum: within the box, and within the slew limit when it has one.
 QpResult solve_exact(const MpcProblem& p);
 
 }  // namespace auv::mpc

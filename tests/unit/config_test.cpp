@@ -114,6 +114,12 @@ TEST(MissionConfig, NumberWithUnitTextIsRejected) {
 TEST(MissionConfig, CrossChecksAreNamed) {
   MissionVariant horizon("control_horizon: 3", "control_horizon: 16");  // Hp is 15
   EXPECT_EQ(expect_error(horizon).key_path(), "mpc.control_horizon");
+  // Planning faster moves than the actuator slews (20 deg/s) would plan what it cannot fly.
+  MissionVariant slew("rudder_rate_limit_deg_per_s: 20.0", "rudder_rate_limit_deg_per_s: 30.0");
+  const auto s = expect_error(slew);
+  EXPECT_EQ(s.key_path(), "mpc.rudder_rate_limit_deg_per_s");
+  EXPECT_NE(s.reason().find("slew rate of 20"), std::string::npos) << s.reason();
+  EXPECT_NEAR(auv::load_mission(MissionVariant("", "").path()).mpc.rudder_rate_limit_radps, auv::deg2rad(20), 1e-12);
   MissionVariant limit("rudder_limit_deg: 25.0", "rudder_limit_deg: 30.0");
   const auto e = expect_error(limit);
   EXPECT_EQ(e.key_path(), "mpc.rudder_limit_deg");

@@ -32,7 +32,19 @@ MpcProblem random_problem(Random& rng, int hp = 5, int hc = 3) {
                       rng.uniform(-deg2rad(25), deg2rad(25)));
 }
 
-// Brute force: a grid of the box, then a finer grid around the best point, twice.
+// Whether the moves keep the slew limit of the problem (any, when it has none).
+bool within_slew(const MpcProblem& p, const std::vector<double>& u, double tol = 1e-12) {
+  if (p.du_max <= 0) return true;
+  double prev = p.u_prev;
+  for (double v : u) {
+    if (std::abs(v - prev) > p.du_max + tol) return false;
+    prev = v;
+  }
+  return true;
+}
+
+// Brute force: a grid of the box (the feasible part of it), then a finer grid around the best
+// point, three times.
 double brute_force(const MpcProblem& p, std::vector<double>& best_u) {
   const int n = p.hc;
   std::vector<double> center(n, 0.0), u(n);
@@ -45,7 +57,7 @@ double brute_force(const MpcProblem& p, std::vector<double>& best_u) {
         const double v = center[k] - half + 2 * half * idx[k] / (steps - 1);
         u[k] = std::clamp(v, -p.u_max, p.u_max);
       }
-      const double c = cost(p, u.data());
+      const double c = within_slew(p, u) ? cost(p, u.data()) : 1e300;  // infeasible points do not count
       if (c < best) { best = c; best_u = u; }
       int k = 0;
       while (k < n && ++idx[k] == steps) idx[k++] = 0;
@@ -120,4 +132,82 @@ TEST(GeneticAlgorithm, IsNeverBelowTheExactOptimum) {
     worst_ratio = std::max(worst_ratio, r.cost / std::max(exact, 1e-300));
   }
   EXPECT_GT(worst_ratio, 1.0);  // and it is indeed a heuristic: somewhere it falls short
+}
+
+// The rudder's slew limit (10 deg per tick: 20 deg/s at T = 0.5 s) as a constraint of both solvers.
+namespace {
+MpcProblem slewed(MpcProblem p, double du_max_deg) {
+  p.du_max = deg2rad(du_max_deg);
+  p.u_prev = std::clamp(p.u_prev, -p.u_max, p.u_max);
+  return p;
+}
+}  // namespace
+
+TEST(ExactQpWithSlewLimit, MatchesABruteForceSearchOfTheFeasiblePlans) {
+  Random rng(17);
+  int slew_active = 0;
+  for (int t = 0; t < 60; ++t) {
+    const MpcProblem p = slewed(random_problem(rng, t % 2 ? 10 : 5, t % 3 ? 3 : 2), 10.0);
+    const QpResult r = solve_exact(p);
+    const std::vector<double> u(r.u.data(), r.u.data() + r.u.size());
+    ASSERT_TRUE(within_slew(p, u, 1e-9)) << "instance " << t;
+    for (double v : u) EXPECT_LE(std::abs(v), p.u_max + 1e-12);
+    std::vector<double> best;
+    const double grid = brute_force(p, best);
+    EXPECT_LE(r.cost, grid + 1e-9 * (1 + grid)) << "instance " << t;
+    const QpResult box = solve_box_qp(quadratic_form(p).H, quadratic_form(p).g, -p.u_max, p.u_max);
+    if (!within_slew(p, std::vector<double>(box.u.data(), box.u.data() + box.u.size()))) ++slew_active;
+  }
+  EXPECT_GT(slew_active, 10);  // the limit decided many of them: the test tests it
+}
+
+TEST(ExactQpWithSlewLimit, AnInactiveLimitGivesTheBoxOptimum) {
+  Random rng(5);
+  for (int t = 0; t < 50; ++t) {
+    const MpcProblem p = slewed(random_problem(rng), 60.0);  // wider than the whole box
+    const QuadraticForm f = quadratic_form(p);
+    const QpResult box = solve_box_qp(f.H, f.g, -p.u_max, p.u_max);
+    const QpResult slew = solve_exact(p);
+    EXPECT_LE((box.u - slew.u).cwiseAbs().maxCoeff(), 1e-9) << "instance " << t;
+  }
+}
+
+TEST(ExactQpWithSlewLimit, GeneralSolverAgreesWithTheBoxSolverOnABox) {
+  Random rng(8);
+  for (int t = 0; t < 50; ++t) {
+    const MpcProblem p = random_problem(rng);
+    const QuadraticForm f = quadratic_form(p);
+    const int n = p.hc;
+    Eigen::MatrixXd A(2 * n, n);
+    Eigen::VectorXd b = Eigen::VectorXd::Constant(2 * n, p.u_max);
+    A << Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+    const QpResult general = solve_inequality_qp(f.H, f.g, A, b, Eigen::VectorXd::Zero(n));
+    const QpResult box = solve_box_qp(f.H, f.g, -p.u_max, p.u_max);
+    EXPECT_LE((general.u - box.u).cwiseAbs().maxCoeff(), 1e-9) << "instance " << t;
+  }
+}
+
+TEST(GeneticAlgorithmWithSlewLimit, FliesOnlyPlansTheActuatorCanFollowAndIsNeverBelowTheOptimum) {
+  Random rng(23);
+  const GaOptimizer ga(GaParams{});
+  for (int t = 0; t < 100; ++t) {
+    const MpcProblem p = slewed(random_problem(rng, 15, 3), 10.0);
+    const GaResult r = ga.solve(p, static_cast<std::uint64_t>(t) + 1);
+    EXPECT_TRUE(within_slew(p, r.u, 1e-12)) << "instance " << t;
+    const double exact = solve_exact(p).cost;
+    EXPECT_GE(r.cost, exact - 1e-9 * (1 + exact)) << "instance " << t;
+  }
+}
+
+TEST(GeneticAlgorithmWithSlewLimit, RepairBringsAPlanWithinTheLimit) {
+  MpcProblem p;
+  p.hc = 3;
+  p.u_max = deg2rad(25);
+  p.du_max = deg2rad(10);
+  p.u_prev = deg2rad(-20);
+  double u[3] = {deg2rad(25), deg2rad(-25), deg2rad(0)};
+  repair_slew(p, u);
+  EXPECT_NEAR(rad2deg(u[0]), -10, 1e-9);  // from -20, at most 10 a tick
+  EXPECT_NEAR(rad2deg(u[1]), -20, 1e-9);
+  EXPECT_NEAR(rad2deg(u[2]), -10, 1e-9);
 }

@@ -195,6 +195,9 @@ struct MpcParams {
   double q = 1;
   double r = 0.5;
   double rudder_limit_rad = 0;
+  // The rudder's slew rate as a constraint of the optimisation (|u_j - u_{j-1}| <= rate x T, the
+  // first move from the rudder in place), in the GA and in the exact QP; 0: none (Table 1).
+  double rudder_rate_limit_radps = 0;
   GaParams ga;
   OffsetFreeParams offset_free;
   YawModelParams model;
