@@ -11,6 +11,7 @@
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
+#include "support/temp_mission.hpp"
 
 using namespace auv;
 
@@ -19,40 +20,29 @@ namespace {
 const std::string kRepo = AUV_SOURCE_DIR;
 
 // The shipped cable mission with its mpc.ga section replaced by `ga` (the lines under "  ga:").
-class GaVariant {
+std::string with_ga_section(const std::string& ga) {
+  std::string text = auv::test::mission_text("cable_tracking");
+  const auto at = text.find("\n  ga:");
+  EXPECT_NE(at, std::string::npos) << "test setup: no mpc.ga section in the mission";
+  // The section ends at the first line that is not indented below it (or at the end).
+  std::size_t end = text.find('\n', at + 1) + 1;
+  while (end < text.size() && text.compare(end, 4, "    ") == 0) end = std::min(text.find('\n', end), text.size()) + 1;
+  return auv::test::absolute_references(text.substr(0, at) + "\n  ga:\n" + ga + (end < text.size() ? text.substr(end) : ""));
+}
+
+class GaVariant : public auv::test::TempFile {
  public:
-  explicit GaVariant(const std::string& ga) {
-    std::ifstream in(kRepo + "/config/missions/cable_tracking.yaml");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto at = text.find("\n  ga:");
-    EXPECT_NE(at, std::string::npos) << "test setup: no mpc.ga section in the mission";
-    // The section ends at the first line that is not indented below it (or at the end).
-    std::size_t end = text.find('\n', at + 1) + 1;
-    while (end < text.size() && text.compare(end, 4, "    ") == 0) end = std::min(text.find('\n', end), text.size()) + 1;
-    text = text.substr(0, at) + "\n  ga:\n" + ga + (end < text.size() ? text.substr(end) : "");
-    text = std::regex_replace(text, std::regex("\\.\\./(vehicles|models)/"), kRepo + "/config/$1/");
-    char name[] = "/tmp/auv_ga_config_test_XXXXXX.yaml";
-    const int fd = mkstemps(name, 5);
-    EXPECT_GE(fd, 0);
-    path_ = name;
-    std::FILE* f = fdopen(fd, "w");
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
-  }
-  ~GaVariant() { std::remove(path_.c_str()); }
-  GaParams load() const { return load_mission(path_).mpc.ga; }
+  explicit GaVariant(const std::string& ga) : TempFile(with_ga_section(ga)) {}
+  GaParams load() const { return load_mission(path()).mpc.ga; }
   ConfigError error() const {
     try {
-      load_mission(path_);
+      load_mission(path());
     } catch (const ConfigError& e) {
       return e;
     }
     ADD_FAILURE() << "the mission loaded although its mpc.ga is invalid";
     return ConfigError("", "", "");
   }
-
- private:
-  std::string path_;
 };
 
 const std::string kTable1 =
