@@ -97,17 +97,11 @@ GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
     if (out.mode == Mode::kPursuitBiased) out.cross_track = line_.offset_of(in.x, in.y) - p_.bias_m;
     return out;
   }
-  if (bias_due && !biased) {
-    // The bias is due but has no direction to be perpendicular to yet (the echoes have not moved a
-    // baseline along the cable): hold the heading, rather than pursue the echo itself onto the
-    // cable the bias is there to keep the vehicle off. Once the vehicle moves along the cable the
-    // echo moves with it, and the line comes within baseline / speed.
-    out.psi_ref = last_ref_;
-    out.los_angle = last_ref_;
-    out.mode = Mode::kHold;
-    out.cross_track = std::hypot(in.target_x - in.x, in.target_y - in.y);
-    return out;
-  }
+  // The bias due but no direction yet to put it across (the echoes have not moved a baseline along
+  // the cable): pursue the echo itself, unbiased. It leads along the cable, so the vehicle moves
+  // along it and the baseline comes; holding the heading instead never ends when a current sets
+  // the vehicle back (1 m/s towards 135 deg held it for a whole mission, across the cable and on).
+  // The cable lies on the seabed below the vehicle's depth: crossing its line is no collision.
   double aim_x = in.target_x, aim_y = in.target_y;
   if (biased) {
     // The echo where the line estimate puts it: its place along the cable kept, its lateral noise

@@ -169,7 +169,11 @@ TEST(CableGuidance, ThePapersBiasOnYWouldSettleElsewhere) {
   EXPECT_NEAR(f.final_offset_m, 10.0 * std::cos(kCableDir), 0.3);
 }
 
-TEST(CableGuidance, BiasDueWithoutADirectionHoldsTheHeading) {
+TEST(CableGuidance, BiasDueWithoutADirectionPursuesTheEcho) {
+  // One echo: no direction to put the bias across yet. Holding the heading then never ends when
+  // the vehicle does not move along the cable (a current setting it back: cable_tracking with
+  // 1 m/s towards 135 deg and the offset-free MPC held its heading for all 1000 ticks and crossed
+  // the cable); pursuing the echo, which leads along the cable, does build the baseline.
   GuidanceParams p = cable_params();
   p.bias_after_samples = 0;
   Guidance g(p, 100, 0.5);
@@ -179,9 +183,9 @@ TEST(CableGuidance, BiasDueWithoutADirectionHoldsTheHeading) {
   in.target_x = 20;
   in.target_y = 0;
   in.y = 10;
-  const GuidanceOutput out = g.step(in);  // one echo: no direction to put the bias across
-  EXPECT_EQ(out.mode, Mode::kHold);
-  EXPECT_DOUBLE_EQ(out.psi_ref, 0.4);
+  const GuidanceOutput out = g.step(in);
+  EXPECT_EQ(out.mode, Mode::kPursuit);
+  EXPECT_DOUBLE_EQ(out.psi_ref, std::atan2(-10.0, 20.0));
 }
 
 TEST(CableGuidance, AMissedPingKeepsFollowingTheLineEstimate) {
