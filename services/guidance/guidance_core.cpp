@@ -72,6 +72,10 @@ void Guidance::steer_to(double r, double h, GuidanceOutput& out) {
   have_los_ = true;
 }
 
+// How long a bias due without a cable direction holds the heading before pursuing the echo [s]:
+// twice what a 15 m baseline takes at 1.5 m/s.
+constexpr double kHoldWithoutLineS = 20.0;
+
 // A seabed cable: the paper's law on the echo, pursuit and then the bias, but the bias
 // perpendicular to the cable's direction as guidance estimates it from the echoes (it knows no
 // polyline). For a cable along +x that is the paper's bias on h; for any other the paper's bias on
@@ -97,11 +101,24 @@ GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
     if (out.mode == Mode::kPursuitBiased) out.cross_track = line_.offset_of(in.x, in.y) - p_.bias_m;
     return out;
   }
-  // The bias due but no direction yet to put it across (the echoes have not moved a baseline along
-  // the cable): pursue the echo itself, unbiased. It leads along the cable, so the vehicle moves
-  // along it and the baseline comes; holding the heading instead never ends when a current sets
-  // the vehicle back (1 m/s towards 135 deg held it for a whole mission, across the cable and on).
-  // The cable lies on the seabed below the vehicle's depth: crossing its line is no collision.
+  if (bias_due && !biased) {
+    // The bias is due but has no direction to be perpendicular to yet (the echoes have not moved a
+    // baseline along the cable): hold the heading, rather than pursue the echo itself onto the
+    // cable the bias is there to keep the vehicle off; once the vehicle moves along the cable the
+    // echo moves with it, and the line comes within baseline / speed. But for kHoldWithoutLineS at
+    // most: when a current sets the vehicle back the echoes never span the baseline, and a held
+    // heading never ends (1 m/s towards 135 deg held it for a whole mission, across the cable and
+    // on). Then pursue the echo, unbiased: it leads along the cable, and the baseline comes.
+    if (!holding_without_line_) holding_without_line_ = true, hold_since_ = in.seq;
+    if (static_cast<double>(in.seq - hold_since_) * period_s_ < kHoldWithoutLineS) {
+      out.psi_ref = last_ref_;
+      out.los_angle = last_ref_;
+      out.mode = Mode::kHold;
+      out.cross_track = std::hypot(in.target_x - in.x, in.target_y - in.y);
+      return out;
+    }
+  }
+  if (biased) holding_without_line_ = false;
   double aim_x = in.target_x, aim_y = in.target_y;
   if (biased) {
     // The echo where the line estimate puts it: its place along the cable kept, its lateral noise

@@ -75,6 +75,8 @@ class Guidance {
   CableLineEstimate line_;           // kind cable: the cable line seen so far
   bool have_echo_ = false;           // kind cable: a valid echo seen, the last at tick last_echo_seq_
   std::uint64_t last_echo_seq_ = 0;
+  bool holding_without_line_ = false;  // kind cable: the bias due, no line yet, since tick hold_since_
+  std::uint64_t hold_since_ = 0;
   bool done_ = false;
 };
 

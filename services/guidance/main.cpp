@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
             return;
           }
           // A seabed cable's line estimate is history too, but one the echoes rebuild within a
-          // baseline of travel (the echo pursued unbiased meanwhile once the bias is due).
+          // baseline of travel (the heading held meanwhile, 20 s at most, once the bias is due).
           const bool cable = mission.plant.target.kind == auv::TargetKind::kCable;
           health.warn(s->seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s->seq()) +
                                                          (cable ? ": the cable's line estimate starts afresh from the echoes"

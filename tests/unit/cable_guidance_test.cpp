@@ -169,11 +169,12 @@ TEST(CableGuidance, ThePapersBiasOnYWouldSettleElsewhere) {
   EXPECT_NEAR(f.final_offset_m, 10.0 * std::cos(kCableDir), 0.3);
 }
 
-TEST(CableGuidance, BiasDueWithoutADirectionPursuesTheEcho) {
-  // One echo: no direction to put the bias across yet. Holding the heading then never ends when
-  // the vehicle does not move along the cable (a current setting it back: cable_tracking with
-  // 1 m/s towards 135 deg and the offset-free MPC held its heading for all 1000 ticks and crossed
-  // the cable); pursuing the echo, which leads along the cable, does build the baseline.
+TEST(CableGuidance, BiasDueWithoutADirectionHoldsTheHeadingThenPursuesTheEcho) {
+  // One echo, the same every tick: no direction to put the bias across. Guidance holds the heading
+  // (the vehicle moving along the cable brings the line within a baseline), but for 20 s at most:
+  // held for ever, it never ended when a current set the vehicle back (cable_tracking with 1 m/s
+  // towards 135 deg and the offset-free MPC: all 1000 ticks, across the cable and on). Then it
+  // pursues the echo, which leads along the cable.
   GuidanceParams p = cable_params();
   p.bias_after_samples = 0;
   Guidance g(p, 100, 0.5);
@@ -183,6 +184,13 @@ TEST(CableGuidance, BiasDueWithoutADirectionPursuesTheEcho) {
   in.target_x = 20;
   in.target_y = 0;
   in.y = 10;
+  for (std::uint64_t k = 0; k < 40; ++k) {  // 0 .. 19.5 s
+    in.seq = k;
+    const GuidanceOutput out = g.step(in);
+    ASSERT_EQ(out.mode, Mode::kHold) << "tick " << k;
+    ASSERT_DOUBLE_EQ(out.psi_ref, 0.4);
+  }
+  in.seq = 40;
   const GuidanceOutput out = g.step(in);
   EXPECT_EQ(out.mode, Mode::kPursuit);
   EXPECT_DOUBLE_EQ(out.psi_ref, std::atan2(-10.0, 20.0));
