@@ -11,7 +11,7 @@ crossed with the plant (linear, nonlinear), the controller (paper: Table 1, the 
 cable_tracking_paper.yaml; default: the shipped missions' own mpc section) and the mission
 (cable: cable_tracking, waypoints: waypoints).
 
-Per cell: outcome, the limit cycle (amplitude when one was sustained at the end), rudder std over
+Per cell: outcome, the limit cycle (amplitude when one was sustained in the goal's window), rudder std over
 the last 100 ticks, rudder effort (sum |delta u| per km), cross-track RMS. Beside it, the linear
 analysis of the loop (auv_loop_analysis: dominant pole and damping of the unconstrained MPC on the
 vehicle's linearisation) at every coefficient and speed point."""
@@ -122,8 +122,7 @@ def analyse(build, mission_path):
 
 def summarise(metrics):
     lc = metrics.get("limit_cycle", {})
-    sustained_at_end = bool(lc.get("seen")) and lc.get("last_tick") is not None and \
-        lc["last_tick"] >= metrics["ticks"] - 1 - int(metrics["calm"]["window_s"] / metrics["sample_period_s"])
+    sustained_at_end = bool(lc.get("in_goal_window"))  # the recorder's own rule (metrics.json)
     mse = metrics.get("cross_track_mse_m2")
     return {
         "outcome": metrics["outcome"],
@@ -149,7 +148,7 @@ MARK = {"goal_reached": "ok", "tick_limit": "TICKS", "goal_missed": "UNCALM", "a
 def write_markdown(path, cells, analysis, grid, command, seconds):
     lines = [f"# Robustness map", "", f"`{command}`: {len(cells)} flights in {seconds:.0f} s.", "",
              "Cell: outcome (ok = goal_reached; TICKS = tick limit; UNCALM = every waypoint but not calm; ABORT), "
-             "then rudder std over the last 100 ticks [deg], limit cycle amplitude at the end [deg], and "
+             "then rudder std over the last 100 ticks [deg], limit cycle amplitude in the goal's window [deg], and "
              "the offset error RMS over the last 100 ticks (cable) or the cross-track RMS (waypoints) [m]. "
              "Rudder effort (sum |du| per km) and whole-run rudder std in robustness.json.", ""]
     for mission in MISSIONS:
@@ -216,7 +215,7 @@ def plot(out, cells, grid):
             ax.set_yticks(range(len(labels)), labels, fontsize=7)
             for i, j, mark in bad:
                 ax.text(j, i, mark, ha="center", va="center", color="red", fontsize=8, fontweight="bold")
-            ax.set_title(f"{mission}: {title}\nred: goal not reached (LC: limit cycle at the end)", fontsize=9)
+            ax.set_title(f"{mission}: {title}\nred: goal not reached (LC: limit cycle in the goal's window)", fontsize=9)
             fig.colorbar(im, ax=ax, shrink=0.6)
             fig.tight_layout()
             path = os.path.join(out, f"map_{mission}_{'rudder' if key.startswith('rudder') else 'track'}.png")

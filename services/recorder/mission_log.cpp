@@ -156,13 +156,10 @@ void Metrics::watch_calm(const TickRecord& t) {
   if (std::isfinite(rudder)) rudder_osc_.add(time, rudder);
   if (std::isfinite(heading)) heading_osc_.add(time, heading);
   const bool now = rudder_osc_.sustained() || heading_osc_.sustained();
-  char text[200];
   if (now) {
     // The rudder's, when both swing: it is what wears the actuator and what a person sees first.
-    const OscillationDetector& d = rudder_osc_.sustained() ? rudder_osc_ : heading_osc_;
-    std::snprintf(text, sizeof text, "%s +/-%.1f deg, period %.1f s", rudder_osc_.sustained() ? "rudder" : "heading error",
-                  d.amplitude(), d.period_s());
-    limit_cycle_text_ = text;
+    limit_cycle_of_rudder_ = rudder_osc_.sustained();
+    const OscillationDetector& d = limit_cycle_of_rudder_ ? rudder_osc_ : heading_osc_;
     limit_cycle_amplitude_deg_ = d.amplitude();
     limit_cycle_period_s_ = d.period_s();
     ++limit_cycle_ticks_;
@@ -171,15 +168,29 @@ void Metrics::watch_calm(const TickRecord& t) {
       limit_cycle_first_seq_ = t.state.seq();
       limit_cycle_seen_ = true;
       limit_cycle_notes_.push_back({"limit_cycle", "a sustained oscillation (limit cycle) from tick " +
-                                                       std::to_string(t.state.seq()) + ": " + limit_cycle_text_});
+                                                       std::to_string(t.state.seq()) + ": " + limit_cycle_text()});
     }
   } else if (in_limit_cycle_) {
-    std::snprintf(text, sizeof text, "the oscillation (%s) ended at tick %llu, after %llu ticks", limit_cycle_text_.c_str(),
+    char text[200];
+    std::snprintf(text, sizeof text, "the oscillation (%s) ended at tick %llu, after %llu ticks", limit_cycle_text().c_str(),
                   static_cast<unsigned long long>(t.state.seq()),
                   static_cast<unsigned long long>(t.state.seq() - limit_cycle_first_seq_));
     limit_cycle_notes_.push_back({"limit_cycle_ended", text});
   }
   in_limit_cycle_ = now;
+}
+
+std::string Metrics::limit_cycle_text() const {
+  if (!limit_cycle_seen_) return "";
+  char text[120];
+  std::snprintf(text, sizeof text, "%s +/-%.1f deg, period %.1f s", limit_cycle_of_rudder_ ? "rudder" : "heading error",
+                limit_cycle_amplitude_deg_, limit_cycle_period_s_);
+  return text;
+}
+
+bool Metrics::limit_cycle_in_window() const {
+  const std::uint64_t window_start = window_.empty() ? 0 : window_.front().seq;
+  return limit_cycle_seen_ && limit_cycle_last_seq_ >= window_start;
 }
 
 std::vector<Metrics::Note> Metrics::take_limit_cycle_notes() {
@@ -209,10 +220,9 @@ double Metrics::heading_swing_deg() const { return swing(window_, [](const Sampl
 std::string Metrics::calm_problem() const {
   const GoalParams& g = mission_.goal;
   char text[400];
-  const std::uint64_t window_start = window_.empty() ? 0 : window_.front().seq;
-  if (limit_cycle_seen_ && limit_cycle_last_seq_ >= window_start) {
+  if (limit_cycle_in_window()) {
     std::snprintf(text, sizeof text, "a sustained limit cycle (%s) from tick %llu to %llu, within the last %g s",
-                  limit_cycle_text_.c_str(), static_cast<unsigned long long>(limit_cycle_first_seq_),
+                  limit_cycle_text().c_str(), static_cast<unsigned long long>(limit_cycle_first_seq_),
                   static_cast<unsigned long long>(limit_cycle_last_seq_), g.hold_s);
     return text;
   }
@@ -438,7 +448,8 @@ std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_t
     << "  \"limit_cycle\": {\"seen\": " << (limit_cycle_seen_ ? "true" : "false") << ", \"ticks\": " << limit_cycle_ticks_
     << ", \"first_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_first_seq_) : "null")
     << ", \"last_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_last_seq_) : "null")
-    << ", \"what\": " << quoted(limit_cycle_text_) << ", \"amplitude_deg\": " << num(sum.limit_cycle_amplitude_deg)
+    << ", \"in_goal_window\": " << (limit_cycle_in_window() ? "true" : "false")
+    << ", \"what\": " << quoted(limit_cycle_text()) << ", \"amplitude_deg\": " << num(sum.limit_cycle_amplitude_deg)
     << ", \"period_s\": " << num(sum.limit_cycle_period_s) << "},\n";
   o << "  \"discontinuities\": " << discontinuities_ << ",\n"
     << "  \"discontinuity_ticks\": [";

@@ -135,6 +135,8 @@ class Metrics {
   // The calm vehicle of the goal and the limit-cycle watch (GoalParams).
   void watch_calm(const TickRecord& t);
   std::string calm_problem() const;  // "" when the last hold_s was calm
+  bool limit_cycle_in_window() const;  // one was sustained within the goal's window
+  std::string limit_cycle_text() const;  // "rudder +/-24.9 deg, period 14.5 s"
   double rudder_swing_deg() const;   // max - min over the last hold_s
   double heading_swing_deg() const;
   std::size_t window_ticks_;
@@ -144,7 +146,8 @@ class Metrics {
   std::uint64_t limit_cycle_ticks_ = 0;
   std::uint64_t limit_cycle_first_seq_ = 0, limit_cycle_last_seq_ = 0;
   bool limit_cycle_seen_ = false;
-  std::string limit_cycle_text_;  // what the last one was: "rudder +/-24.9 deg, period 14.5 s"
+  // The last one seen: of the rudder (else of the heading error), its amplitude and period.
+  bool limit_cycle_of_rudder_ = false;
   double limit_cycle_amplitude_deg_ = 0, limit_cycle_period_s_ = 0;
   std::vector<Note> limit_cycle_notes_;
   std::map<std::string, std::uint64_t> events_by_code_;  // "auv_plant.missed"

@@ -68,17 +68,17 @@ struct Flight {
   auv::recorder::Summary summary;
 };
 
-// An event of guidance's sonar watch, as auv_guidance publishes it on auv/event.
-auv::msg::MissionEvent echo_event(const auv::MissionConfig& mission, const auv::msg::VehicleState& s,
-                                  const auv::guidance::EchoVerdict& echo) {
+// An event as the process named source publishes it on auv/event, for events.csv.
+auv::msg::MissionEvent event(const auv::MissionConfig& mission, const auv::msg::VehicleState& s, const char* source,
+                             bool abort, const std::string& code, const std::string& text) {
   auv::msg::MissionEvent e;
   e.vehicle_id(mission.vehicle_id);
   e.seq(s.seq());
   e.stamp(s.stamp());
-  e.source("auv_guidance");
-  e.severity(echo.kind == auv::guidance::EchoVerdict::Kind::kAbort ? auv::msg::EVENT_ABORT : auv::msg::EVENT_WARNING);
-  e.code("echo_lost");
-  e.text(echo.text.substr(0, 400));
+  e.source(source);
+  e.severity(abort ? auv::msg::EVENT_ABORT : auv::msg::EVENT_WARNING);
+  e.code(code);
+  e.text(text.substr(0, 400));
   return e;
 }
 
@@ -100,9 +100,10 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     // Guidance's sonar watch, as auv_guidance says it; on an abort it does not answer the tick,
     // which is logged with its state and contact only, as the recorder logs it.
     if (const auto& echo = guidance.echo_verdict(); echo.kind != auv::guidance::EchoVerdict::Kind::kNone) {
-      log.write_event(echo_event(mission, t.state, echo));
+      const bool abort = echo.kind == auv::guidance::EchoVerdict::Kind::kAbort;
+      log.write_event(event(mission, t.state, "auv_guidance", abort, "echo_lost", echo.text));
       if (!quiet) std::fprintf(stderr, "\nauv_sim: auv_guidance: %s\n", echo.text.c_str());
-      if (echo.kind == auv::guidance::EchoVerdict::Kind::kAbort) {
+      if (abort) {
         t.ref = auv::recorder::missing_ref(t.state);
         t.rudder = auv::recorder::missing_rudder(t.state);
         t.missing = auv::recorder::kMissingRef | auv::recorder::kMissingRudder;
@@ -117,15 +118,7 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     log.write(t, timing);
     // What the recorder publishes on auv/event, written to events.csv as the recorder would.
     for (const auto& note : log.take_limit_cycle_notes()) {
-      auv::msg::MissionEvent e;
-      e.vehicle_id(mission.vehicle_id);
-      e.seq(t.state.seq());
-      e.stamp(t.state.stamp());
-      e.source("auv_sim");
-      e.severity(auv::msg::EVENT_WARNING);
-      e.code(note.code);
-      e.text(note.text.substr(0, 400));
-      log.write_event(e);
+      log.write_event(event(mission, t.state, "auv_sim", false, note.code, note.text));
       if (!quiet) std::fprintf(stderr, "\nauv_sim: warning: %s\n", note.text.c_str());
     }
     end = t.ref.mission_complete();

@@ -52,6 +52,7 @@ class LimitCycleIsNotTheGoal(unittest.TestCase):
         self.assertIn("limit cycle", metrics["reason"])
         self.assertRegex(metrics["reason"], r"rudder \+/-2[0-5]\.\d deg, period \d+\.\d s")
         self.assertIs(metrics["limit_cycle"]["seen"], True)
+        self.assertIs(metrics["limit_cycle"]["in_goal_window"], True)
         self.assertGreater(metrics["limit_cycle"]["amplitude_deg"], 20)
         said = [e for e in events(out) if e["code"] == "limit_cycle"]
         self.assertTrue(said, "no limit_cycle event in events.csv")
@@ -72,9 +73,7 @@ class LimitCycleIsNotTheGoal(unittest.TestCase):
         self.assertEqual(metrics["outcome"], "goal_reached", metrics["reason"])
         # Table 1 rings on the approach even on the nominal vehicle (damping 0.06): an oscillation
         # may be seen there, never in the goal's window.
-        lc = metrics["limit_cycle"]
-        window_start = metrics["ticks"] - int(metrics["calm"]["window_s"] / metrics["sample_period_s"])
-        self.assertTrue(not lc["seen"] or lc["last_tick"] < window_start, lc)
+        self.assertIs(metrics["limit_cycle"]["in_goal_window"], False, metrics["limit_cycle"])
         self.assertLess(metrics["calm"]["rudder_swing_deg"], metrics["calm"]["rudder_swing_max_deg"])
 
     def test_the_recorder_says_it_too(self):
