@@ -6,7 +6,8 @@ Axes, one at a time from the nominal world (the shipped mission as it is):
   coefficients  nr (yaw damping), ndr (rudder authority in yaw) and all yaw terms, x 0.7 .. 1.3
                 (the vehicle copy differs, the MPC's yaw model stays: the mismatch is the point)
   speed         1.0 .. 2.0 m/s, the MPC's Nomoto model matched to the speed (d ~ U, f ~ U^2)
-  current       0.5 and 1.0 m/s towards 0, 45, ..., 315 deg (clockwise from north, +x)
+  current       0.5 and 1.0 m/s towards 0, 45, ..., 315 deg (clockwise from north, +x); the cable
+                mission then flies 2000 ticks (its approach is slower against a current)
 crossed with the plant (linear, nonlinear), the controller (paper: Table 1, the mpc section of
 cable_tracking_paper.yaml; default: the shipped missions' own mpc section) and the mission
 (cable: cable_tracking, waypoints: waypoints).
@@ -33,6 +34,7 @@ MISSIONS = {"cable": "cable_tracking", "waypoints": "waypoints"}
 CONTROLLERS = {"paper": "cable_tracking_paper", "default": None}  # None: the mission's own mpc
 PLANTS = ["linear", "nonlinear"]
 DIRECTIONS = list(range(0, 360, 45))
+CABLE_TICKS_IN_CURRENT = 2000
 
 
 def scenarios(quick):
@@ -98,6 +100,10 @@ def cell_files(work, mission, controller, plant, scenario):
             m["plant"]["target"]["speed_mps"] = speed
     if current is not None:
         m["plant"]["current"] = {"speed_mps": current[0], "direction_deg": float(current[1])}
+        # The cable's approach from 190 m off closes at 1.5 m/s in calm water, at 0.5 m/s with
+        # 1 m/s setting the vehicle away (about 450 s): the goal's window needs the time after it.
+        if mission == "cable":
+            m["mission"]["ticks"] = max(int(m["mission"]["ticks"]), CABLE_TICKS_IN_CURRENT)
     with open(path, "w") as f:
         yaml.safe_dump(m, f, sort_keys=False)
     return path, d

@@ -136,8 +136,13 @@ void read_cable_guidance(const ConfigSection& g, MissionConfig& m) {
     p.cable_direction_baseline_m = g.number_or("cable_direction_baseline_m", p.cable_direction_baseline_m, 1, 1000);
     p.cable_direction_filter_gain =
         g.number_or("cable_direction_filter_gain", p.cable_direction_filter_gain, 0.001, 1);
+    // pursuit: the paper's, of the biased echo; ilos: integral action across the offset line.
+    p.steering = g.choice_or("steering", "pursuit", {"pursuit", "ilos"}) == "ilos" ? Steering::kIlos : Steering::kPursuit;
+    if (p.steering == Steering::kIlos && p.law == GuidanceLaw::kPng)
+      g.fail("steering", "ilos steers along the offset line; png turns with the line of sight: choose one");
+    if (p.steering == Steering::kIlos) p.ilos_kappa = g.number("ilos_kappa", 0, 100);
   } else {
-    for (const char* key : {"cable_direction_baseline_m", "cable_direction_filter_gain"})
+    for (const char* key : {"cable_direction_baseline_m", "cable_direction_filter_gain", "steering", "ilos_kappa"})
       if (g.has(key)) g.fail(key, "applies to plant.target.kind: cable only");
   }
   p.echo_lost_warn_s = g.number_or("echo_lost_warn_s", p.echo_lost_warn_s, m.sample_period_s, 1e6);
@@ -322,7 +327,17 @@ MissionConfig load_mission(const std::string& path) {
     if (m.guidance.steering != Steering::kPursuit)
       m.guidance.lookahead_m = g.number("lookahead_m", 0.1, 10000);
     if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa", 0, 100);
+    if (g.has("current")) {
+      const ConfigSection c = g.section("current");
+      auto& w = m.guidance.current;
+      w.enabled = true;
+      w.filter_s = c.number("filter_s", m.sample_period_s, 3600);
+      w.compensate = c.boolean("compensate");
+      w.min_speed_made_good_mps = c.number("min_speed_made_good_mps", 0, 10);
+      w.unreachable_abort_s = c.number("unreachable_abort_s", m.sample_period_s, 1e6);
+    }
   }
+  m.guidance.speed_through_water_mps = m.vehicle.speed_mps;
 
   if (root.has("goal")) read_goal(root.section("goal"), m);
 

@@ -9,8 +9,10 @@
 # before the echo would run off the cable's end (beyond it there is no echo).
 # Against the current the heading must differ from the course by up to 15 deg (the crab angle):
 # pure pursuit of an aim point steers the heading onto the line of sight, and a heading on it
-# would leave the vehicle lookahead * tan(crab) off its line, 5 m here. The offset-free MPC
-# (mpc.offset_free) estimates that crab and steers the course instead.
+# would leave the vehicle lookahead * tan(crab) off its line, 5 m here. Integral LOS along the
+# offset line (guidance.steering: ilos) learns that crab. One integral action at a time: the
+# offset-free MPC (mpc.offset_free, which flew this mission before) does the same in the MPC,
+# with the rudder std over the last 100 ticks 1.05 deg against ILOS's 0.42 deg (auv_sim, seed 1).
 # The world is the shipped default's, one that disagrees with the controller: the nonlinear NPS AUV,
 # navigation noise, the MPC at Hp 15 on its identified linear yaw model. The paper's world (linear
 # plant, no noise, Table 1): the *_paper missions.
@@ -65,6 +67,12 @@ guidance:
   bias_after_samples: 40
   cable_direction_baseline_m: 15.0   # [m] the cable's direction: from an echo at least this far back to the newest...
   cable_direction_filter_gain: 0.1   # ...filtered, this gain per valid echo
+  # Integral LOS along the offset line (not the paper's pure pursuit of the biased echo, which is
+  # LOS with the echo's 20 m as lookahead and no integral action: a current across the cable
+  # leaves it lookahead * tan(crab) off, 7 m at 0.5 m/s, 18 m at 1 m/s). kappa 1 reaches the goal
+  # in 1 m/s from every direction on the robustness map; 0.5 misses across the cable, 4 rings.
+  steering: ilos            # pursuit (the paper) | ilos (integral action across the offset line)
+  ilos_kappa: 1.0
   echo_lost_warn_s: 5.0     # [s] no valid echo for longer: a warning (event echo_lost)
   echo_lost_abort_s: 30.0   # [s] no valid echo for longer: the mission is aborted
 mpc:
@@ -82,7 +90,7 @@ mpc:
   # in the GA (each plan repaired into it) and in the exact QP: the plan is one the rudder can fly.
   # Table 1 has none: its plans ask for moves the actuator cannot make within the tick.
   rudder_rate_limit_deg_per_s: 20.0
-  offset_free: {enabled: true, filter_gain: 0.1}   # steer the course, not the heading: the crab angle estimated (0.3 limit-cycles here)
+  offset_free: {enabled: false, filter_gain: 0.1}  # the course steered in the MPC instead: guidance's ILOS does it here (above)
   ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
     population: 100
     generations: 10

@@ -9,7 +9,7 @@
 mission:
   name: waypoints_current
   sample_period_s: 0.5      # T: 2 Hz
-  ticks: 6000               # sample count cap (3000 s); the mission ends when the last waypoint is accepted
+  ticks: 12000              # sample count cap (6000 s: a 1 m/s current against the legs takes 4500 s); the mission ends when the last waypoint is accepted
   clock: lockstep           # lockstep (as fast as the machine allows, deterministic) | realtime (2 Hz wall clock)
   vehicle_id: 1             # the vehicle's key and DDS partition (vehicle_1); --vehicle N overrides it
   stall_timeout_s: 10.0     # [s] no command closing a tick for this long ends the mission (aborted)
@@ -44,9 +44,23 @@ goal:                       # when the mission counts as a success (metrics.json
 guidance:
   law: waypoints
   acceptance_radius_vehicle_lengths: 2.0    # 2 L = 10.6 m for the 5.3 m NPS vehicle
-  steering: pursuit         # pursuit (the paper: head for the active waypoint) | los | ilos (Fossen)
-  # lookahead_m: 20.0       # los / ilos: lookahead distance Delta (MSS uses 20 m for this vehicle)
+  # LOS along the leg, not the paper's pursuit of the waypoint (waypoints_paper keeps that): the
+  # course steered is the leg's, whatever the current, and the current's crab comes from guidance's
+  # estimate of it (below) on every leg at once. Measured on the robustness map's 1 m/s currents
+  # (README): pursuit with the estimate 2-13 m^2 cross-track MSE, ILOS (kappa 1) alone 0.4-30 m^2
+  # (each leg's drift learnt afresh), ILOS with the estimate 0.3-3.1 m^2 (two integral actions for
+  # nothing), LOS with it 0.2-2.5 m^2.
+  steering: los             # pursuit (the paper: head for the active waypoint) | los | ilos (Fossen)
+  lookahead_m: 20.0         # los / ilos: lookahead distance Delta (MSS uses 20 m for this vehicle)
   # ilos_kappa: 1.0         # ilos: integral gain
+  current:                  # the current as guidance estimates it: track over the ground - speed through the water
+    filter_s: 30.0          # [s] the estimate's time constant (settled after one)
+    compensate: true        # fly the heading that makes good the steering's course (the crab angle)
+    # A leg the estimate says cannot be made good (the current across it at or above the vehicle's
+    # speed, or less than this left along it) is said (event waypoint_unreachable) and the heading
+    # held into the current; still so after unreachable_abort_s, the mission is aborted.
+    min_speed_made_good_mps: 0.1
+    unreachable_abort_s: 60.0
   waypoints:
     - {x_m: 0.0, y_m: 0.0}
     - {x_m: 50.0, y_m: 200.0}

@@ -20,7 +20,8 @@ Guidance::Guidance(const GuidanceParams& params, std::uint64_t mission_ticks, do
     : p_(params),
       ticks_(mission_ticks),
       period_s_(period_s),
-      line_(params.cable_direction_baseline_m, params.cable_direction_filter_gain) {}
+      line_(params.cable_direction_baseline_m, params.cable_direction_filter_gain),
+      current_(params.current.filter_s, period_s) {}
 
 GuidanceOutput Guidance::step(const GuidanceInput& in) {
   if (!have_ref_) {
@@ -127,6 +128,7 @@ GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
     const double cable_dir = line_.direction();
     aim_x -= p_.bias_m * std::sin(cable_dir);
     aim_y += p_.bias_m * std::cos(cable_dir);
+    if (p_.steering == Steering::kIlos && ilos_on_cable(in, cable_dir, aim_x, aim_y, out)) return out;
   }
   steer_to(aim_x - in.x, aim_y - in.y, out);
   out.mode = biased ? Mode::kPursuitBiased : Mode::kPursuit;
@@ -135,6 +137,35 @@ GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
                     : line_.has_line() ? line_.offset_of(in.x, in.y)
                                        : std::hypot(in.target_x - in.x, in.target_y - in.y);
   return out;
+}
+
+// Pursuit of the biased echo is LOS steering along the offset line with the echo's distance along
+// the cable as the lookahead: psi_ref = dir - atan(e / Delta). A current across the cable then
+// leaves a standing offset, Delta * tan(crab) (7 m at 0.5 m/s across, 18 m at 1 m/s). Integral
+// LOS (Borhaug, Pavlov, Pettersen 2008) on that same geometry learns the crab: kappa = 0 is the
+// pursuit above exactly.
+bool Guidance::ilos_on_cable(const GuidanceInput& in, double cable_dir, double aim_x, double aim_y,
+                             GuidanceOutput& out) {
+  const double ux = std::cos(cable_dir), uy = std::sin(cable_dir);
+  // The lookahead: how far ahead along the cable the aim point lies. Under kMinLookaheadM (the
+  // vehicle level with its echo or past it: set back by a current along the cable) there is no
+  // line ahead to steer along: pursuit turns back towards the aim, and the integral waits.
+  constexpr double kMinLookaheadM = 5.0;
+  const double delta = (aim_x - in.x) * ux + (aim_y - in.y) * uy;
+  if (delta < kMinLookaheadM) return false;
+  const double ye = line_.offset_of(in.x, in.y) - p_.bias_m;
+  const double shifted = ye + p_.ilos_kappa * ilos_int_;
+  out.psi_ref = wrap_pi(cable_dir - std::atan(shifted / delta));
+  out.los_angle = out.psi_ref;
+  out.mode = Mode::kPursuitBiased;
+  out.cross_track = ye;
+  // Integrated only within a lookahead of the line: on the approach from far off the error is the
+  // distance still to go, not a drift, and integrating it would overshoot the line (conditional
+  // integration, the usual anti-windup).
+  if (std::abs(ye) < delta) ilos_int_ += period_s_ * delta * ye / (delta * delta + shifted * shifted);
+  last_los_ = out.los_angle;
+  have_los_ = true;
+  return true;
 }
 
 GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
@@ -151,6 +182,7 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
     leg_x0_ = wps[active_].x_m;
     leg_y0_ = wps[active_].y_m;
     ilos_int_ = 0;  // a new leg: its drift is learnt afresh
+    unreachable_ = false;
     ++active_;
   }
   if (active_ >= static_cast<int>(wps.size())) {
@@ -162,6 +194,7 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
   }
   const Waypoint& w = wps[active_];
   out.waypoint_index = active_;
+  if (p_.current.enabled) current_.update(in.seq, in.x, in.y, in.psi, in.u, in.v);
   out.los_angle = los_angle(w.x_m - in.x, w.y_m - in.y, last_ref_);
   out.cross_track = cross_track_error(leg_x0_, leg_y0_, w.x_m, w.y_m, in.x, in.y);
   const double path = std::atan2(w.y_m - leg_y0_, w.x_m - leg_x0_);
@@ -180,7 +213,53 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
       break;
     }
   }
+  // Along a leg past its waypoint (outside the circle, the turn overshot) LOS would follow the
+  // leg's extension for ever: head back for the waypoint instead.
+  const double along = (in.x - leg_x0_) * std::cos(path) + (in.y - leg_y0_) * std::sin(path);
+  if (p_.steering != Steering::kPursuit && along > std::hypot(w.x_m - leg_x0_, w.y_m - leg_y0_))
+    out.psi_ref = wrap_pi(out.los_angle);
+  if (p_.current.enabled) make_good_in_current(path, out);
   return out;
+}
+
+// The steering's psi_ref is the course to make good; in a current the heading differs from it by
+// the crab angle, which the estimate gives at once, on every leg, instead of each leg's drift
+// learnt afresh (ILOS) or a course error left standing (pursuit, LOS). And a leg the current
+// makes unreachable is said, and the heading held into the current, rather than flailed at.
+void Guidance::make_good_in_current(double path, GuidanceOutput& out) {
+  out.current_settled = current_.settled();
+  out.current_north = current_.north();
+  out.current_east = current_.east();
+  if (!current_.usable()) return;
+  const double U = p_.speed_through_water_mps;
+  const CourseSolution leg = solve_course(path, U, current_.north(), current_.east());
+  out.speed_made_good = leg.speed_made_good;
+  out.current_cross = leg.cross;
+  // In at min_speed_made_good, out at twice it: an estimate near the line does not flicker.
+  const double min = p_.current.min_speed_made_good_mps;
+  const bool can = leg.feasible && leg.speed_made_good > (unreachable_ ? 2 * min : min);
+  unreachable_ = !can && current_.settled();  // said only on a settled estimate
+  out.leg_unreachable = unreachable_;
+  if (unreachable_) {
+    out.psi_ref = wrap_pi(current_.direction() + kPi);  // stem the current: the least drift
+    return;
+  }
+  if (!p_.current.compensate) return;
+  // The steering's course may be one the current does not allow (LOS back to the leg square
+  // across a strong current) while the leg's own course is: then the course nearest the
+  // steering's that can be made good, between the two (bisection; the leg's end is feasible).
+  const double turn = angle_diff(out.psi_ref, path);
+  CourseSolution course = solve_course(out.psi_ref, U, current_.north(), current_.east());
+  if (!course.feasible || course.speed_made_good < min) {
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const CourseSolution c = solve_course(path + mid * turn, U, current_.north(), current_.east());
+      (c.feasible && c.speed_made_good >= min ? lo : hi) = mid;
+    }
+    course = solve_course(path + lo * turn, U, current_.north(), current_.east());
+  }
+  out.psi_ref = wrap_pi(course.heading);
 }
 
 }  // namespace auv::guidance

@@ -10,6 +10,7 @@
 
 #include "auv/common/mission_config.hpp"
 #include "cable_line_estimate.hpp"
+#include "current_estimate.hpp"
 
 namespace auv::guidance {
 
@@ -25,6 +26,7 @@ struct GuidanceInput {
   std::uint64_t seq = 0;
   double x = 0, y = 0;  // [m] vehicle position
   double psi = 0;       // [rad] vehicle heading
+  double u = 0, v = 0;  // [m/s] surge and sway through the water
   bool target_valid = false;
   double target_x = 0, target_y = 0;  // [m] the latest echo
 };
@@ -43,6 +45,14 @@ struct GuidanceOutput {
   // Set on the tick a waypoint is accepted: its index and the distance to it then [m].
   int accepted_waypoint = -1;
   double accepted_distance = 0;
+  // Waypoints with guidance.current: the active leg cannot be made good in the current as
+  // estimated (its part across the leg at or above the vehicle's speed, or too little left
+  // along it): the heading is then held into the current. What the estimate and the leg say:
+  bool leg_unreachable = false;
+  bool current_settled = false;
+  double current_north = 0, current_east = 0;  // [m/s] the estimate
+  double speed_made_good = 0;  // [m/s] along the active leg, at best
+  double current_cross = 0;    // [m/s] the current's part across the active leg
 };
 
 class Guidance {
@@ -53,14 +63,19 @@ class Guidance {
   int active_waypoint() const { return active_; }
   // What guidance has made of a seabed cable's echoes (kind cable).
   const CableLineEstimate& cable_line() const { return line_; }
+  const CurrentEstimate& current() const { return current_; }
 
  private:
   GuidanceOutput pursuit(const GuidanceInput& in);
   GuidanceOutput cable_pursuit(const GuidanceInput& in);
   GuidanceOutput waypoints(const GuidanceInput& in);
+  void make_good_in_current(double path, GuidanceOutput& out);
   // The pursuit laws' turn towards an aim point at (r, h) from the vehicle (Eq. 5, 4): the LOS
   // angle and psi_ref into out.
   void steer_to(double r, double h, GuidanceOutput& out);
+  // kind cable, steering ilos: integral LOS along the offset line towards the aim point; false
+  // (out untouched) when the aim point is not ahead along the line.
+  bool ilos_on_cable(const GuidanceInput& in, double cable_dir, double aim_x, double aim_y, GuidanceOutput& out);
 
   GuidanceParams p_;
   std::uint64_t ticks_;
@@ -70,9 +85,11 @@ class Guidance {
   double last_ref_ = 0;
   bool have_los_ = false;
   double last_los_ = 0;   // PNG: the LOS angle of the previous tick
-  double ilos_int_ = 0;   // ILOS: integral state of the active leg [m]
+  double ilos_int_ = 0;   // ILOS: integral state of the active leg, or of the cable's offset line [m]
   double leg_x0_ = 0, leg_y0_ = 0;  // start of the active leg
   CableLineEstimate line_;           // kind cable: the cable line seen so far
+  CurrentEstimate current_;          // waypoints with guidance.current
+  bool unreachable_ = false;         // the active leg found unreachable (left with hysteresis)
   bool have_echo_ = false;           // kind cable: a valid echo seen, the last at tick last_echo_seq_
   std::uint64_t last_echo_seq_ = 0;
   bool holding_without_line_ = false;  // kind cable: the bias due, no line yet, since tick hold_since_

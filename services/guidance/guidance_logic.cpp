@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "auv/common/angles.hpp"
+
 namespace auv::guidance {
 
 EchoLostWatch::EchoLostWatch(double warn_s, double abort_s, double period_s)
@@ -10,8 +12,9 @@ EchoLostWatch::EchoLostWatch(double warn_s, double abort_s, double period_s)
       warn_after_ticks_(static_cast<std::uint64_t>(std::floor(warn_s / period_s + 1e-9))),
       abort_after_ticks_(static_cast<std::uint64_t>(std::floor(abort_s / period_s + 1e-9))) {}
 
-EchoVerdict EchoLostWatch::update(std::uint64_t seq, const msg::TargetContact& c, double vehicle_x, double vehicle_y) {
-  EchoVerdict v;
+Verdict EchoLostWatch::update(std::uint64_t seq, const msg::TargetContact& c, double vehicle_x, double vehicle_y) {
+  Verdict v;
+  v.code = "echo_lost";
   if (!seen_any_tick_) {
     seen_any_tick_ = true;
     first_seq_ = seq;
@@ -29,12 +32,12 @@ EchoVerdict EchoLostWatch::update(std::uint64_t seq, const msg::TargetContact& c
   const std::uint64_t lost = seen_echo_ ? seq - last_echo_seq_ : seq - first_seq_ + 1;
   if (lost > abort_after_ticks_) {
     aborted_ = true;
-    v.kind = EchoVerdict::Kind::kAbort;
+    v.kind = Verdict::Kind::kAbort;
     v.text = describe(seq, lost, vehicle_x, vehicle_y) + ": the cable is out of the sonar's sight (out of range, or "
                                                          "past its end); the mission cannot go on";
   } else if (lost > warn_after_ticks_ && !warned_) {
     warned_ = true;
-    v.kind = EchoVerdict::Kind::kWarning;
+    v.kind = Verdict::Kind::kWarning;
     v.text = describe(seq, lost, vehicle_x, vehicle_y) + ": holding the heading";
   }
   return v;
@@ -58,10 +61,64 @@ std::string EchoLostWatch::describe(std::uint64_t seq, std::uint64_t lost, doubl
   return text;
 }
 
+UnreachableLegWatch::UnreachableLegWatch(double abort_s, double period_s, double speed_through_water_mps)
+    : period_s_(period_s),
+      speed_(speed_through_water_mps),
+      abort_after_ticks_(static_cast<std::uint64_t>(std::floor(abort_s / period_s + 1e-9))) {}
+
+Verdict UnreachableLegWatch::update(std::uint64_t seq, const GuidanceOutput& out, const Waypoint& target,
+                                    double vehicle_x, double vehicle_y) {
+  Verdict v;
+  v.code = "waypoint_unreachable";
+  if (aborted_) return v;
+  if (!out.leg_unreachable) {
+    in_episode_ = false;
+    return v;
+  }
+  if (!in_episode_) {
+    in_episode_ = true;
+    since_ = seq;
+    v.kind = Verdict::Kind::kWarning;
+    v.text = describe(out, target, vehicle_x, vehicle_y, seq) + ": holding the heading into the current";
+  } else if (seq - since_ > abort_after_ticks_) {
+    aborted_ = true;
+    v.kind = Verdict::Kind::kAbort;
+    char held[80];
+    std::snprintf(held, sizeof held, " for %.1f s (since tick %llu)", static_cast<double>(seq - since_) * period_s_,
+                  static_cast<unsigned long long>(since_));
+    v.text = describe(out, target, vehicle_x, vehicle_y, seq) + held + ": the mission cannot go on";
+  }
+  return v;
+}
+
+std::string UnreachableLegWatch::describe(const GuidanceOutput& out, const Waypoint& target, double vehicle_x,
+                                          double vehicle_y, std::uint64_t seq) const {
+  const double speed = std::hypot(out.current_north, out.current_east);
+  // Clockwise from north in [0, 360) as printed: 359.7 is "0".
+  const double towards = std::fmod(std::round(rad2deg(std::atan2(out.current_east, out.current_north))) + 360.0, 360.0);
+  char why[200];
+  if (std::abs(out.current_cross) >= speed_)
+    std::snprintf(why, sizeof why, "%.2f m/s across the leg, at or above the vehicle's %.2f m/s through the water",
+                  std::abs(out.current_cross), speed_);
+  else
+    std::snprintf(why, sizeof why,
+                  "%.2f m/s across the leg: at the vehicle's %.2f m/s through the water it makes good %.2f m/s along it",
+                  std::abs(out.current_cross), speed_, out.speed_made_good);
+  char text[500];
+  std::snprintf(text, sizeof text,
+                "waypoint %d at (%.1f, %.1f) m unreachable: the current, estimated %.2f m/s towards %.0f deg, has %s; "
+                "the vehicle at (%.1f, %.1f) m at tick %llu",
+                out.waypoint_index, target.x_m, target.y_m, speed, towards, why, vehicle_x, vehicle_y,
+                static_cast<unsigned long long>(seq));
+  return text;
+}
+
 GuidanceLogic::GuidanceLogic(const MissionConfig& mission)
     : mission_(mission),
       core_(mission.guidance, mission.ticks, mission.sample_period_s),
-      echo_watch_(mission.guidance.echo_lost_warn_s, mission.guidance.echo_lost_abort_s, mission.sample_period_s) {}
+      echo_watch_(mission.guidance.echo_lost_warn_s, mission.guidance.echo_lost_abort_s, mission.sample_period_s),
+      leg_watch_(mission.guidance.current.unreachable_abort_s, mission.sample_period_s,
+                 mission.guidance.speed_through_water_mps) {}
 
 std::string GuidanceLogic::why_rejected(const msg::VehicleState& s) {
   std::string why;
@@ -86,13 +143,17 @@ msg::HeadingReference GuidanceLogic::step(const msg::VehicleState& s, const msg:
   in.x = s.x();
   in.y = s.y();
   in.psi = s.psi();
+  in.u = s.u();
+  in.v = s.v();
   if (c) {
     in.target_valid = c->valid();
     in.target_x = c->x();
     in.target_y = c->y();
   }
-  echo_ = c ? echo_watch_.update(s.seq(), *c, s.x(), s.y()) : EchoVerdict{};
+  verdict_ = c ? echo_watch_.update(s.seq(), *c, s.x(), s.y()) : Verdict{};
   const GuidanceOutput out = core_.step(in);
+  if (verdict_.kind == Verdict::Kind::kNone && out.waypoint_index >= 0 && !out.mission_complete)
+    verdict_ = leg_watch_.update(s.seq(), out, mission_.guidance.waypoints[out.waypoint_index], s.x(), s.y());
   msg::HeadingReference ref;
   ref.vehicle_id(mission_.vehicle_id);
   ref.seq(s.seq());

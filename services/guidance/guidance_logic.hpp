@@ -11,11 +11,13 @@
 
 namespace auv::guidance {
 
-// What the last tick made of the sonar: nothing to say, a warning, or the end of the mission.
-struct EchoVerdict {
+// What guidance has to say of a tick, beyond its reference: nothing, a warning, or the end of the
+// mission; code names the cause (an auv/event code: echo_lost, waypoint_unreachable).
+struct Verdict {
   enum class Kind { kNone, kWarning, kAbort };
   Kind kind = Kind::kNone;
-  std::string text;  // for a person: how long, since when, where the last echo and the vehicle are
+  std::string code;
+  std::string text;  // for a person: how long, since when, where the vehicle is and what it does
 };
 
 // What the sonar cannot see is said: no valid contact for longer than echo_lost_warn_s is a
@@ -25,7 +27,7 @@ struct EchoVerdict {
 class EchoLostWatch {
  public:
   EchoLostWatch(double warn_s, double abort_s, double period_s);
-  EchoVerdict update(std::uint64_t seq, const msg::TargetContact& c, double vehicle_x, double vehicle_y);
+  Verdict update(std::uint64_t seq, const msg::TargetContact& c, double vehicle_x, double vehicle_y);
 
  private:
   std::string describe(std::uint64_t seq, std::uint64_t lost_ticks, double vehicle_x, double vehicle_y) const;
@@ -34,6 +36,24 @@ class EchoLostWatch {
   bool seen_any_tick_ = false, seen_echo_ = false, warned_ = false, aborted_ = false;
   std::uint64_t first_seq_ = 0, last_echo_seq_ = 0;
   double last_echo_x_ = 0, last_echo_y_ = 0;
+};
+
+// A waypoint the current makes unreachable is said: a warning when guidance first finds the leg
+// unreachable (it then holds the heading into the current), the end of the mission (aborted) when
+// it stays so for longer than abort_s. A leg made good again ends the episode; the next is said anew.
+class UnreachableLegWatch {
+ public:
+  UnreachableLegWatch(double abort_s, double period_s, double speed_through_water_mps);
+  Verdict update(std::uint64_t seq, const GuidanceOutput& out, const Waypoint& target, double vehicle_x,
+                 double vehicle_y);
+
+ private:
+  std::string describe(const GuidanceOutput& out, const Waypoint& target, double vehicle_x, double vehicle_y,
+                       std::uint64_t seq) const;
+  double period_s_, speed_;
+  std::uint64_t abort_after_ticks_;
+  bool in_episode_ = false, aborted_ = false;
+  std::uint64_t since_ = 0;
 };
 
 class GuidanceLogic {
@@ -49,16 +69,17 @@ class GuidanceLogic {
   bool valid(const msg::TargetContact& c) { return why_rejected(c).empty(); }
   // contact may be null when the law does not need it.
   msg::HeadingReference step(const msg::VehicleState& s, const msg::TargetContact* c);
-  // What the last step's contact said of the sonar (EchoLostWatch): the node publishes a warning
-  // as an event, and on an abort publishes it and ends the mission without answering that tick.
-  const EchoVerdict& echo_verdict() const { return echo_; }
+  // What the last step said (EchoLostWatch, UnreachableLegWatch): the node publishes a warning as
+  // an event, and on an abort publishes it and ends the mission without answering that tick.
+  const Verdict& verdict() const { return verdict_; }
   std::uint64_t rejected() const { return rejected_; }
 
  private:
   MissionConfig mission_;
   Guidance core_;
   EchoLostWatch echo_watch_;
-  EchoVerdict echo_;
+  UnreachableLegWatch leg_watch_;
+  Verdict verdict_;
   std::uint64_t rejected_ = 0;
 };
 

@@ -26,7 +26,9 @@ auv::ProgramInfo program_info() {
       "A repeated state(k) gets the same answer again (the plant re-sends while it waits). Without a\n"
       "valid target contact the heading is held; none for longer than guidance.echo_lost_warn_s is a\n"
       "warning (auv/event echo_lost), for longer than echo_lost_abort_s an abort of the mission (exit 4,\n"
-      "the tick unanswered). mission_complete is set on the last tick (sample\n"
+      "the tick unanswered). With guidance.current (waypoints) a leg the estimated current makes\n"
+      "unreachable is a warning (waypoint_unreachable, the heading held into the current), and past\n"
+      "guidance.current.unreachable_abort_s an abort (exit 4). mission_complete is set on the last tick (sample\n"
       "count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
       "Restarted mid-flight it resumes pure pursuit (no history needed; for a seabed cable the line\n"
       "estimate starts afresh from the echoes) and says so; in a waypoint\n"
@@ -90,9 +92,9 @@ int main(int argc, char** argv) {
                                    {"samples_not_from_vehicle_side", vehicle_side.rejected()}};
     };
     // One step: take what arrived, answer the tick if its inputs are in (see ListenerStepper).
-    bool echo_lost_abort = false;  // the mission ended on the sonar: no tick is answered any more
+    bool verdict_abort = false;  // the mission ended (sonar, unreachable leg): no tick is answered any more
     auv::ListenerStepper stepper({&state_reader, &target_reader}, [&] {
-      if (echo_lost_abort) return;  // the stop takes a moment to land; meanwhile nothing more flies
+      if (verdict_abort) return;  // the stop takes a moment to land; meanwhile nothing more flies
       bool fresh_state = false;
       while (auto sample = state_reader.take_sample()) {
         const auv::msg::VehicleState* s = &sample->msg;
@@ -159,17 +161,17 @@ int main(int argc, char** argv) {
       const bool need_contact = guidance.needs_contact();
       if (need_contact && (!contact || contact->seq() != state->seq())) return;
       const auv::msg::HeadingReference ref = guidance.step(*state, need_contact ? &*contact : nullptr);
-      const auv::guidance::EchoVerdict& echo = guidance.echo_verdict();
-      if (echo.kind == auv::guidance::EchoVerdict::Kind::kAbort) {
-        // The sonar has lost the cable for good: this tick is not answered and the mission ends,
-        // as auv_sim ends it.
-        health.abort(state->seq(), "echo_lost", echo.text);
-        echo_lost_abort = true;
+      const auv::guidance::Verdict& verdict = guidance.verdict();
+      if (verdict.kind == auv::guidance::Verdict::Kind::kAbort) {
+        // The sonar has lost the cable for good, or the current the waypoint: this tick is not
+        // answered and the mission ends, as auv_sim ends it.
+        health.abort(state->seq(), verdict.code, verdict.text);
+        verdict_abort = true;
         exit_code = 4;
         auv::request_stop();
         return;
       }
-      if (echo.kind == auv::guidance::EchoVerdict::Kind::kWarning) health.warn(state->seq(), "echo_lost", echo.text);
+      if (verdict.kind == auv::guidance::Verdict::Kind::kWarning) health.warn(state->seq(), verdict.code, verdict.text);
       answered = ref;
       ref_writer.write(*answered);
       if (answered->mission_complete())  // the final ones

@@ -50,7 +50,7 @@ auv::ProgramInfo program_info() {
   p.interface =
       "auv_sim uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
-      "writes: DIR/log.csv, DIR/timing.csv, DIR/events.csv (limit cycles seen, guidance's echo_lost),\n"
+      "writes: DIR/log.csv, DIR/timing.csv, DIR/events.csv (limit cycles seen, guidance's echo_lost, waypoint_unreachable),\n"
       "        DIR/metrics.json, DIR/mission.yaml (the mission file, not in a sweep)\n";
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
@@ -99,9 +99,9 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     t.ref = guidance.step(t.state, guidance.needs_contact() ? &t.contact : nullptr);
     // Guidance's sonar watch, as auv_guidance says it; on an abort it does not answer the tick,
     // which is logged with its state and contact only, as the recorder logs it.
-    if (const auto& echo = guidance.echo_verdict(); echo.kind != auv::guidance::EchoVerdict::Kind::kNone) {
-      const bool abort = echo.kind == auv::guidance::EchoVerdict::Kind::kAbort;
-      log.write_event(event(mission, t.state, "auv_guidance", abort, "echo_lost", echo.text));
+    if (const auto& echo = guidance.verdict(); echo.kind != auv::guidance::Verdict::Kind::kNone) {
+      const bool abort = echo.kind == auv::guidance::Verdict::Kind::kAbort;
+      log.write_event(event(mission, t.state, "auv_guidance", abort, echo.code, echo.text));
       if (!quiet) std::fprintf(stderr, "\nauv_sim: auv_guidance: %s\n", echo.text.c_str());
       if (abort) {
         t.ref = auv::recorder::missing_ref(t.state);

@@ -26,6 +26,8 @@ auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
 auv_fault_test(FaultLimitCycle test_limit_cycle.py 79)
 # Issue 16: the robustness map's quick grid (auv_sim only, no DDS: the domain is unused).
 auv_integration_test(RobustnessMapQuick test_robustness.py 81)
+# Issue 17: a waypoint the current makes unreachable is said and the mission aborted (auv_sim and DDS).
+auv_fault_test(FaultUnreachableWaypoint test_unreachable_waypoint.py 82)
 auv_fault_test(FaultFullDisk test_fault_full_disk.py 77)
 set_tests_properties(FaultFullDisk PROPERTIES SKIP_RETURN_CODE 77)
 # 20 % packet loss on every link between four network namespaces, realtime (50 s).

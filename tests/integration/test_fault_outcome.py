@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Fault 1 of issue 8: a mission that runs out of ticks before its goal is not "completed".
-waypoints_current with the current turned to flow south reaches 6 of its 7 waypoints by the
-6000-tick cap. metrics.json must say outcome tick_limit with a reason, completed false, and
+waypoints_current_paper (the paper's pursuit, which makes no allowance for the current) with the
+current turned to flow south reaches 6 of its 7 waypoints by the 6000-tick cap. (The shipped
+waypoints_current, which estimates the current, reaches all 7 within its 12000-tick cap.) metrics.json must say outcome tick_limit with a reason, completed false, and
 auv_sim and the launcher must exit 3 (documented) with a last line saying so. A mission that does
 reach its goal says goal_reached and exits 0."""
 import os
@@ -19,7 +20,7 @@ class TickLimitIsNotSuccess(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_fault_outcome_")
-        cls.mission = m.mission_variant(cls.dir, "waypoints_current",
+        cls.mission = m.mission_variant(cls.dir, "waypoints_current_paper",
                                         [("current: {speed_mps: 1.0, direction_deg: 90.0}",
                                           "current: {speed_mps: 1.0, direction_deg: 180.0}")],
                                         name="waypoints_current_south")

@@ -77,10 +77,13 @@ class Waypoints(WaypointMission, unittest.TestCase):
 class WaypointsInCurrent(WaypointMission, unittest.TestCase):
     mission = "waypoints_current"
 
-    def test_the_current_pushes_the_vehicle_off_the_legs(self):
-        # 1 m/s across the legs: pure pursuit of the waypoints bends the track (paper: MSE ~800 m^2),
-        # far more than without current (< 1 m^2 here); the current is really applied.
-        self.assertGreater(self.metrics["cross_track_mse_m2"], 50.0)
+    def test_the_current_is_applied_and_allowed_for(self):
+        # 1 m/s towards +y, mostly along the legs: the mission takes far fewer ticks than without
+        # current (3052 here), so the current is really applied; and guidance's estimate of it
+        # keeps the track on the legs (issue 17: cross-track MSE <= 5 m^2; the paper's pursuit,
+        # waypoints_current_paper, bends it to hundreds of m^2).
+        self.assertLess(self.metrics["ticks"], 2500)
+        self.assertLessEqual(self.metrics["cross_track_mse_m2"], 5.0)
 
 
 class WaypointsThroughTheBridge(WaypointMission, unittest.TestCase):

@@ -64,9 +64,11 @@ struct Flown {
   Mode final_mode;
 };
 
-// A vehicle at 1.5 m/s that turns towards psi_ref at most 6 deg/s (a heading loop), pinged by
-// the sonar of a 30 deg cable, steered by guidance with these parameters.
-Flown fly_30_deg_cable(const GuidanceParams& p, double x0, double y0, int ticks) {
+// A vehicle at 1.5 m/s through the water that turns towards psi_ref at most 6 deg/s (a heading
+// loop), pinged by the sonar of a 30 deg cable, steered by guidance with these parameters, in a
+// current of (current_north, current_east) m/s.
+Flown fly_30_deg_cable(const GuidanceParams& p, double x0, double y0, int ticks, double current_north = 0,
+                       double current_east = 0) {
   const double T = 0.5, U = 1.5, max_turn = deg2rad(6.0) * T;
   plant::CableSonar sonar(sonar_on_30_deg_cable());
   Guidance g(p, static_cast<std::uint64_t>(ticks) + 1, T);
@@ -89,8 +91,8 @@ Flown fly_30_deg_cable(const GuidanceParams& p, double x0, double y0, int ticks)
       ++n;
     }
     psi = wrap_pi(psi + std::clamp(angle_diff(out.psi_ref, psi), -max_turn, max_turn));
-    x += U * std::cos(psi) * T;
-    y += U * std::sin(psi) * T;
+    x += (U * std::cos(psi) + current_north) * T;
+    y += (U * std::sin(psi) + current_east) * T;
   }
   return {starboard_of_cable(x, y), std::sqrt(sq / n), g.cable_line().direction(), out.mode};
 }
@@ -158,6 +160,26 @@ TEST(CableGuidance, BiasIsPerpendicularToA30DegCable) {
   EXPECT_NEAR(f.final_offset_m, 10.0, 0.3);
   EXPECT_LT(f.rms_reported_error_m, 0.3);
   EXPECT_NEAR(f.direction_rad, kCableDir, deg2rad(1.0));
+}
+
+TEST(CableGuidance, IlosLearnsTheCrabOfACurrentAcrossTheCable) {
+  // 0.5 m/s across the 30 deg cable, towards its port side (towards -60 deg). Pursuit of the
+  // biased echo is LOS with the echo's 20 m as lookahead: it settles lookahead * tan(crab) short,
+  // 20 * tan(asin(0.5 / 1.5)) = 7.1 m. Integral LOS on the same geometry settles on the bias; with
+  // kappa 0 it is the pursuit exactly.
+  const double cn = 0.5 * std::cos(kCableDir - kPi / 2), ce = 0.5 * std::sin(kCableDir - kPi / 2);
+  const Flown pursuit = fly_30_deg_cable(cable_params(), 100, -60, 2400, cn, ce);
+  EXPECT_NEAR(pursuit.final_offset_m, 10.0 - 7.07, 0.4);
+  GuidanceParams p = cable_params();
+  p.steering = Steering::kIlos;
+  p.ilos_kappa = 1.0;
+  const Flown ilos = fly_30_deg_cable(p, 100, -60, 2400, cn, ce);
+  EXPECT_EQ(ilos.final_mode, Mode::kPursuitBiased);
+  EXPECT_NEAR(ilos.final_offset_m, 10.0, 0.3);
+  EXPECT_LT(ilos.rms_reported_error_m, 0.3);
+  p.ilos_kappa = 0.0;
+  const Flown no_integral = fly_30_deg_cable(p, 100, -60, 2400, cn, ce);
+  EXPECT_NEAR(no_integral.final_offset_m, pursuit.final_offset_m, 0.05);
 }
 
 TEST(CableGuidance, ThePapersBiasOnYWouldSettleElsewhere) {
@@ -241,29 +263,29 @@ msg::TargetContact contact(std::uint64_t seq, bool valid, double x = 0, double y
 TEST(EchoLostWatch, WarnsThenAbortsAtTheRightTicks) {
   EchoLostWatch w(5.0, 30.0, 0.5);  // more than 10 ticks lost: warning; more than 60: abort
   for (std::uint64_t k = 0; k < 10; ++k)
-    EXPECT_EQ(w.update(k, contact(k, true, 100 + k, 10), 0, 0).kind, EchoVerdict::Kind::kNone);
+    EXPECT_EQ(w.update(k, contact(k, true, 100 + k, 10), 0, 0).kind, Verdict::Kind::kNone);
   // The last echo at tick 9. Tick 19 is 10 ticks (5 s) later: not yet longer than 5 s.
-  for (std::uint64_t k = 10; k < 20; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, EchoVerdict::Kind::kNone);
-  const EchoVerdict warn = w.update(20, contact(20, false), 50, 60);
-  ASSERT_EQ(warn.kind, EchoVerdict::Kind::kWarning);
+  for (std::uint64_t k = 10; k < 20; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone);
+  const Verdict warn = w.update(20, contact(20, false), 50, 60);
+  ASSERT_EQ(warn.kind, Verdict::Kind::kWarning);
   EXPECT_NE(warn.text.find("5.5 s"), std::string::npos) << warn.text;
   EXPECT_NE(warn.text.find("since tick 9"), std::string::npos) << warn.text;
   EXPECT_NE(warn.text.find("(109.0, 10.0)"), std::string::npos) << warn.text;  // where the last echo was
   EXPECT_NE(warn.text.find("(50.0, 60.0)"), std::string::npos) << warn.text;   // where the vehicle is
-  for (std::uint64_t k = 21; k < 70; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, EchoVerdict::Kind::kNone) << k;
-  const EchoVerdict abort = w.update(70, contact(70, false), 50, 60);
-  ASSERT_EQ(abort.kind, EchoVerdict::Kind::kAbort);
+  for (std::uint64_t k = 21; k < 70; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone) << k;
+  const Verdict abort = w.update(70, contact(70, false), 50, 60);
+  ASSERT_EQ(abort.kind, Verdict::Kind::kAbort);
   EXPECT_NE(abort.text.find("30.5 s"), std::string::npos) << abort.text;
-  EXPECT_EQ(w.update(71, contact(71, false), 0, 0).kind, EchoVerdict::Kind::kNone);  // said once
+  EXPECT_EQ(w.update(71, contact(71, false), 0, 0).kind, Verdict::Kind::kNone);  // said once
 }
 
 TEST(EchoLostWatch, NoEchoSinceTheStartCountsFromTheFirstTick) {
   EchoLostWatch w(5.0, 30.0, 0.5);
-  for (std::uint64_t k = 0; k < 10; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, EchoVerdict::Kind::kNone);
-  EXPECT_EQ(w.update(10, contact(10, false), 0, 0).kind, EchoVerdict::Kind::kWarning);
-  for (std::uint64_t k = 11; k < 60; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, EchoVerdict::Kind::kNone);
-  const EchoVerdict abort = w.update(60, contact(60, false), 0, 0);
-  ASSERT_EQ(abort.kind, EchoVerdict::Kind::kAbort);
+  for (std::uint64_t k = 0; k < 10; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone);
+  EXPECT_EQ(w.update(10, contact(10, false), 0, 0).kind, Verdict::Kind::kWarning);
+  for (std::uint64_t k = 11; k < 60; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone);
+  const Verdict abort = w.update(60, contact(60, false), 0, 0);
+  ASSERT_EQ(abort.kind, Verdict::Kind::kAbort);
   EXPECT_NE(abort.text.find("none since tick 0"), std::string::npos) << abort.text;
 }
 
@@ -272,12 +294,12 @@ TEST(EchoLostWatch, EachLossIsWarnedOfAndAnEchoEndsIt) {
   int warnings = 0;
   std::uint64_t k = 0;
   for (int loss = 0; loss < 3; ++loss) {
-    EXPECT_EQ(w.update(k, contact(k, true), 0, 0).kind, EchoVerdict::Kind::kNone);
+    EXPECT_EQ(w.update(k, contact(k, true), 0, 0).kind, Verdict::Kind::kNone);
     ++k;
     for (int i = 0; i < 40; ++i, ++k) {  // 20 s without an echo: more than 5, less than 30
-      const EchoVerdict v = w.update(k, contact(k, false), 0, 0);
-      EXPECT_NE(v.kind, EchoVerdict::Kind::kAbort);
-      warnings += v.kind == EchoVerdict::Kind::kWarning;
+      const Verdict v = w.update(k, contact(k, false), 0, 0);
+      EXPECT_NE(v.kind, Verdict::Kind::kAbort);
+      warnings += v.kind == Verdict::Kind::kWarning;
     }
   }
   EXPECT_EQ(warnings, 3);
@@ -294,28 +316,28 @@ TEST(EchoLostWatch, TenPercentMissedPingsNeverTriggerTheDefaults) {
   for (std::uint64_t k = 0; k < 100000; ++k) {
     const plant::Contact c = sonar.ping(k, 100, 0, 100, 0);
     missed += c.valid ? 0 : 1;
-    ASSERT_EQ(w.update(k, contact(k, c.valid, c.x, c.y), 100, 0).kind, EchoVerdict::Kind::kNone) << k;
+    ASSERT_EQ(w.update(k, contact(k, c.valid, c.x, c.y), 100, 0).kind, Verdict::Kind::kNone) << k;
   }
   EXPECT_GT(missed, 9000);  // the pings were being missed all along
 }
 
-TEST(GuidanceLogic, EchoVerdictFromTheMissionsKeys) {
+TEST(GuidanceLogic, VerdictFromTheMissionsKeys) {
   MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
   m.guidance.echo_lost_warn_s = 2.0;  // more than 4 ticks
   m.guidance.echo_lost_abort_s = 4.0;  // more than 8 ticks
   GuidanceLogic g(m);
   msg::VehicleState s;
   s.vehicle_id(m.vehicle_id);
-  std::vector<EchoVerdict::Kind> kinds;
+  std::vector<Verdict::Kind> kinds;
   for (std::uint64_t k = 0; k < 12; ++k) {
     s.seq(k);
     msg::TargetContact c = contact(k, k == 0, 20, 10);
     c.vehicle_id(m.vehicle_id);
     g.step(s, &c);
-    kinds.push_back(g.echo_verdict().kind);
+    kinds.push_back(g.verdict().kind);
   }
   for (std::uint64_t k = 0; k < 12; ++k) {
-    const auto expected = k == 5 ? EchoVerdict::Kind::kWarning : k == 9 ? EchoVerdict::Kind::kAbort : EchoVerdict::Kind::kNone;
+    const auto expected = k == 5 ? Verdict::Kind::kWarning : k == 9 ? Verdict::Kind::kAbort : Verdict::Kind::kNone;
     EXPECT_EQ(kinds[k], expected) << k;
   }
 }

@@ -147,9 +147,10 @@ TEST(MissionConfig, InvalidYamlIsReportedWithItsLine) {
 }
 
 TEST(MissionConfig, ValuesForTheOtherGuidanceLawAreUnknownKeys) {
-  // A waypoint mission must not carry the pursuit keys (they would silently do nothing).
+  // A waypoint mission must not carry the pursuit keys (they would silently do nothing). The cable's
+  // steering (ilos, ilos_kappa) is a waypoint law's key too: given its lookahead it stays valid.
   MissionVariant m("  law: pure_pursuit ",
-                   "  law: waypoints\n  acceptance_radius_vehicle_lengths: 2.0\n  waypoints:\n"
+                   "  law: waypoints\n  acceptance_radius_vehicle_lengths: 2.0\n  lookahead_m: 20.0\n  waypoints:\n"
                    "    - {x_m: 0, y_m: 0}\n    - {x_m: 100, y_m: 100}\n ");
   // The cable goal's offset tolerance (goal:, before guidance: in the file) is the first such key
   // (a waypoint mission has a goal too: its hold window and calm vehicle); the pursuit keys of

@@ -137,6 +137,16 @@ struct GuidanceParams {
   Steering steering = Steering::kPursuit;
   double lookahead_m = 20;         // LOS / ILOS lookahead distance Delta
   double ilos_kappa = 1;           // ILOS integral gain
+  // Waypoints: the current as guidance estimates it (services/guidance/current_estimate.hpp),
+  // from the track over the ground and the speed through the water. Absent (the paper): none.
+  struct CurrentWatch {
+    bool enabled = false;
+    double filter_s = 30;                 // the estimate's time constant
+    bool compensate = true;               // fly the heading that makes good the steering's course
+    double min_speed_made_good_mps = 0.1; // a leg made good slower than this is unreachable
+    double unreachable_abort_s = 60;      // unreachable for longer: the mission is aborted
+  } current;
+  double speed_through_water_mps = 0;     // the vehicle's (its speed_mps)
   // Pursuit laws. What the echo is of (plant.target.kind): for a cable the bias is applied
   // perpendicular to the cable's direction, which guidance estimates from its echoes
   // (services/guidance/cable_line_estimate.hpp).
