@@ -27,6 +27,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts", "lib"))
+import paper_comparison  # noqa: E402
 import variants  # noqa: E402
 import yaml  # noqa: E402
 
@@ -191,6 +192,38 @@ def write_markdown(path, cells, analysis, grid, command, seconds):
         f.write("\n".join(lines) + "\n")
 
 
+def readme_tables(cells, analysis, grid):
+    """The README's condensed map, one table per controller: ok, LC +/-amplitude (a limit cycle in
+    the goal's window), "m off" (cable goal missed: the offset RMS of the last 100 ticks), or the
+    outcome; and the linear analysis's least damping."""
+    def word(c, mission):
+        if c is None:
+            return "failed to fly"
+        if c["outcome"] == "goal_reached":
+            return "ok"
+        if c["limit_cycle_deg"]:
+            return f"**LC ±{c['limit_cycle_deg']:.0f}°**"
+        if mission == "cable" and (c.get("offset_rms_last_100_m") or 0) > 1.0:
+            return f"{c['offset_rms_last_100_m']:.1f} m off"
+        return {"tick_limit": "ticks ran out", "goal_missed": "not calm", "aborted": "aborted"}.get(c["outcome"], c["outcome"])
+    lines = []
+    for controller in CONTROLLERS:
+        lines += ["", f"## README table, controller {controller}", "",
+                  "| world | cable, linear | cable, nonlinear | waypoints, linear | waypoints, nonlinear | damping (linear analysis) |",
+                  "|---|---|---|---|---|---|"]
+        for sc in grid:
+            row = [word(cells.get((mission, controller, plant, sc[1])), mission) for mission in MISSIONS for plant in PLANTS]
+            a = analysis.get((controller, sc[1]))
+            damping = "(as nominal)" if sc[0] == "current" else "n/a" if a is None else \
+                f"{a['least_damped']['damping']:.3f}" + ("" if a["stable"] else " (unstable)")
+            lines.append(f"| {sc[1]} | " + " | ".join(row) + f" | {damping} |")
+        missed = sum(1 for k, c in cells.items() if k[1] == controller and c["outcome"] != "goal_reached")
+        cycles = sum(1 for k, c in cells.items() if k[1] == controller and c["limit_cycle_deg"])
+        lines += ["", f"{controller}: {cycles} of {sum(1 for k in cells if k[1] == controller)} cells end on a limit cycle, "
+                  f"{missed} miss their goal."]
+    return lines
+
+
 def plot(out, cells, grid):
     import matplotlib
     matplotlib.use("Agg")
@@ -231,6 +264,38 @@ def plot(out, cells, grid):
     return paths
 
 
+def compare(args):
+    """The calibrated comparison with the paper (scripts/lib/paper_comparison.py), appended to
+    robustness.md and written to comparison.json."""
+    todo, waypoints = paper_comparison.flights(ROOT, args.out, args.seeds)
+    with open(todo[0][1]) as f:
+        doc = yaml.safe_load(f)
+    with open(os.path.join(ROOT, "config", "vehicles", "nps_auv.yaml")) as f:
+        radius = float(doc["guidance"]["acceptance_radius_vehicle_lengths"]) * float(yaml.safe_load(f)["length_m"])
+    rows = {}
+
+    def run(job):
+        key, path, out = job
+        rc, metrics, last = fly(args.build_dir, path, out)
+        if metrics is None:
+            return key, None, last
+        return key, {"outcome": metrics["outcome"], **paper_comparison.measures(os.path.join(out, "log.csv"), waypoints, radius)}, last
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        for i, (key, row, last) in enumerate(pool.map(run, todo), 1):
+            if row is None:
+                print(f"\nrobustness: comparison {key}: {last[0]}", file=sys.stderr)
+            else:
+                rows[key] = row
+            print(f"\r[comparison {i}/{len(todo)}] {' '.join(map(str, key)):50s}", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    with open(os.path.join(args.out, "comparison.json"), "w") as f:
+        json.dump([{"controller": k[0], "world": k[1], "solver": k[2], "seed": k[3], **v} for k, v in rows.items()], f, indent=1)
+    with open(os.path.join(args.out, "robustness.md"), "a") as f:
+        f.write("\n".join(paper_comparison.markdown(rows, args.seeds, args.command)) + "\n")
+    return len(rows) == len(todo)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
@@ -238,7 +303,11 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--command", default="scripts/robustness.sh")
+    ap.add_argument("--seeds", type=int, default=None,
+                    help="GA seeds of the calibrated comparison (default 5, --quick 1; 0: none)")
     args = ap.parse_args()
+    if args.seeds is None:
+        args.seeds = 1 if args.quick else 5
     os.makedirs(args.out, exist_ok=True)
     grid = scenarios(args.quick)
     jobs = []
@@ -287,11 +356,15 @@ def main():
                    "analysis": [{"controller": k[0], "world": k[1], **(v or {})} for k, v in analysis.items()]},
                   f, indent=1)
     write_markdown(os.path.join(args.out, "robustness.md"), cells, analysis, grid, args.command, seconds)
+    with open(os.path.join(args.out, "robustness.md"), "a") as f:
+        f.write("\n".join(readme_tables(cells, analysis, grid)) + "\n")
+    compared = compare(args) if args.seeds > 0 else True
     pngs = plot(args.out, cells, grid)
     print(f"robustness: {len(cells)}/{len(jobs)} flights in {seconds:.0f} s; "
           f"{sum(1 for c in cells.values() if c['outcome'] != 'goal_reached')} did not reach their goal; "
+          f"the calibrated comparison in {time.monotonic() - t0 - seconds:.0f} s; "
           f"{os.path.join(args.out, 'robustness.md')}, {len(pngs)} PNGs", file=sys.stderr)
-    return 0 if len(cells) == len(jobs) else 1
+    return 0 if len(cells) == len(jobs) and compared else 1
 
 
 if __name__ == "__main__":
