@@ -69,8 +69,9 @@ guidance:
   cable_direction_filter_gain: 0.1   # ...filtered, this gain per valid echo
   # Integral LOS along the offset line (not the paper's pure pursuit of the biased echo, which is
   # LOS with the echo's 20 m as lookahead and no integral action: a current across the cable
-  # leaves it lookahead * tan(crab) off, 7 m at 0.5 m/s, 18 m at 1 m/s). kappa 1 reaches the goal
-  # in 1 m/s from every direction on the robustness map; 0.5 misses across the cable, 4 rings.
+  # leaves it lookahead * tan(crab) off, 7 m at 0.5 m/s, 18 m at 1 m/s). In 1 m/s from each of 8
+  # directions (2000 ticks, the robustness map's) kappa 0.5, 1 and 2 reach the goal in all, 4 in
+  # none (it rings: rudder std up to 16 deg); 1, the middle.
   steering: ilos            # pursuit (the paper) | ilos (integral action across the offset line)
   ilos_kappa: 1.0
   echo_lost_warn_s: 5.0     # [s] no valid echo for longer: a warning (event echo_lost)
