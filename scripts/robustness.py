@@ -69,6 +69,19 @@ def model_for_speed(base_model, speed, out):
     return out
 
 
+def schedule_at(mpc, speed):
+    """An mpc section with a speed schedule, its mpc.model swapped for the schedule's entry at speed."""
+    entries = [mpc["model"]] + [e["model"] for e in mpc["model_schedule"]]
+    speeds = []
+    for path in entries:
+        with open(path) as f:
+            speeds.append(float(yaml.safe_load(f)["speed_mps"]))
+    match = [p for p, s in zip(entries, speeds) if abs(s - speed) < 1e-6]
+    if not match:
+        raise SystemExit(f"robustness: the speed schedule has no model at {speed} m/s")
+    return {**mpc, "model": match[0], "model_schedule": [{"model": p} for p in entries if p != match[0]]}
+
+
 def cell_files(work, mission, controller, plant, scenario):
     """Writes the vehicle and mission copies of one cell; returns the mission path."""
     axis, label, scales, speed, current = scenario
@@ -84,9 +97,7 @@ def cell_files(work, mission, controller, plant, scenario):
     if CONTROLLERS[controller]:
         with open(os.path.join(here, CONTROLLERS[controller] + ".yaml")) as f:
             paper = yaml.safe_load(f)
-        mpc = paper["mpc"]
-        mpc["model"] = os.path.normpath(os.path.join(here, mpc["model"]))
-        changes["mpc"] = mpc
+        changes["mpc"] = variants.absolute_models(paper["mpc"], here)
     vscales = dict(scales)
     if speed is not None:
         vscales["speed_mps"] = speed
@@ -94,7 +105,11 @@ def cell_files(work, mission, controller, plant, scenario):
     path = variants.write_mission(base, os.path.join(d, "mission.yaml"), changes)
     with open(path) as f:
         m = yaml.safe_load(f)
-    if speed is not None:
+    if speed is not None and "model_schedule" in m["mpc"]:
+        # The controller schedules its model by speed: the entry for this speed becomes mpc.model
+        # (the one at the vehicle's speed), the old one an entry of the schedule.
+        m["mpc"] = schedule_at(m["mpc"], speed)
+    elif speed is not None:
         m["mpc"]["model"] = model_for_speed(m["mpc"]["model"], speed, os.path.join(d, "model.yaml"))
         # The paper's fleeing point, where it is one, flees at the vehicle's speed (Eq. 20).
         if m["plant"].get("target", {}).get("kind") == "fleeing_point":

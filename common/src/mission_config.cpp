@@ -1,5 +1,7 @@
 #include "auv/common/mission_config.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
@@ -348,6 +350,21 @@ MissionConfig load_mission(const std::string& path) {
     mpc.fail("model", "the yaw model in " + model_file + " is for " +
                           std::to_string(m.mpc.model.speed_mps) + " m/s but the vehicle runs at " +
                           std::to_string(m.vehicle.speed_mps) + " m/s");
+  if (mpc.has("model_schedule")) {
+    m.mpc.schedule.push_back(m.mpc.model);
+    for (const ConfigSection& e : mpc.sections("model_schedule")) {
+      const std::string file = e.path("model");
+      YawModelParams y = load_yaw_model(file);
+      for (const YawModelParams& other : m.mpc.schedule)
+        if (std::abs(other.speed_mps - y.speed_mps) < 1e-6)
+          e.fail("model", "the yaw model in " + file + " is for " + short_text(y.speed_mps) +
+                              " m/s, a speed the schedule (with mpc.model) already has");
+      m.mpc.schedule.push_back(std::move(y));
+    }
+    if (m.mpc.schedule.size() < 2) mpc.fail("model_schedule", "the list is empty: a schedule needs another speed");
+    std::sort(m.mpc.schedule.begin(), m.mpc.schedule.end(),
+              [](const YawModelParams& a, const YawModelParams& b) { return a.speed_mps < b.speed_mps; });
+  }
   m.mpc.solver = mpc.choice("solver", {"ga", "qp"}) == "qp" ? SolverKind::kQp : SolverKind::kGa;
   m.mpc.prediction_horizon = static_cast<int>(mpc.integer("prediction_horizon", 1, 100));
   m.mpc.control_horizon = static_cast<int>(mpc.integer("control_horizon", 1, 100));
@@ -409,6 +426,22 @@ MissionConfig load_mission(const std::string& path) {
 
   f.check_no_unknown_keys();
   return m;
+}
+
+YawModelParams scheduled_model(const std::vector<YawModelParams>& schedule, double speed_mps) {
+  if (speed_mps <= schedule.front().speed_mps) return schedule.front();
+  if (speed_mps >= schedule.back().speed_mps) return schedule.back();
+  std::size_t i = 1;
+  while (schedule[i].speed_mps < speed_mps) ++i;
+  const YawModelParams &lo = schedule[i - 1], &hi = schedule[i];
+  const double t = (speed_mps - lo.speed_mps) / (hi.speed_mps - lo.speed_mps);
+  const auto mix = [t](double a, double b) { return a + t * (b - a); };
+  YawModelParams y;
+  y.a = mix(lo.a, hi.a), y.b = mix(lo.b, hi.b), y.c = mix(lo.c, hi.c);
+  y.d = mix(lo.d, hi.d), y.e = mix(lo.e, hi.e), y.f = mix(lo.f, hi.f);
+  y.speed_mps = speed_mps;
+  y.produced_by = "interpolated in the speed schedule";
+  return y;
 }
 
 const char* to_string(ClockMode c) { return c == ClockMode::kRealtime ? "realtime" : "lockstep"; }

@@ -73,7 +73,17 @@ guidance:
   echo_lost_warn_s: 5.0     # [s] no valid echo for longer: a warning (event echo_lost)
   echo_lost_abort_s: 30.0   # [s] no valid echo for longer: the mission is aborted
 mpc:
-  model: ../models/nps_auv_u1_5.yaml
+  # The yaw model by speed: each identified by auv_identify on this mission's nonlinear, noisy
+  # plant at its speed (its produced_by line says how); the MPC interpolates between them at the
+  # measured surge speed (the vehicle slows by up to 40 % in a hard turn). Measured with auv_sim
+  # against the Nomoto reduction at 1.5 m/s only: little changes on these missions, which fly at
+  # one speed (waypoints effort 347 against 355 deg/km, the rest within the noise).
+  model: ../models/nps_auv_u1_5_nonlinear.yaml   # at the vehicle's speed_mps
+  model_schedule:
+    - {model: ../models/nps_auv_u1_0_nonlinear.yaml}
+    - {model: ../models/nps_auv_u1_25_nonlinear.yaml}
+    - {model: ../models/nps_auv_u1_75_nonlinear.yaml}
+    - {model: ../models/nps_auv_u2_0_nonlinear.yaml}
   solver: ga                # ga (paper) | qp (exact optimum)
   # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
   # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it

@@ -64,7 +64,7 @@ def flights(root, work, seeds):
         default = yaml.safe_load(f)
     default_changes = {"plant.model": default["plant"]["model"], "plant.noise": default["plant"]["noise"],
                        "guidance": {**default["guidance"], "waypoints": zig["guidance"]["waypoints"]},
-                       "mpc": {**default["mpc"], "model": os.path.normpath(os.path.join(here, default["mpc"]["model"]))},
+                       "mpc": variants.absolute_models(default["mpc"], here),
                        "mission.ticks": default["mission"]["ticks"]}
     out = []
     for controller in ("paper", "default"):
@@ -74,8 +74,7 @@ def flights(root, work, seeds):
                 d = os.path.join(work, "comparison", name)
                 changes = dict(default_changes) if controller == "default" else {}
                 changes["mission.name"] = name
-                mpc = dict(changes.get("mpc", zig["mpc"]))
-                mpc["model"] = os.path.normpath(os.path.join(here, mpc["model"]))
+                mpc = variants.absolute_models(changes.get("mpc", zig["mpc"]), here)
                 mpc["solver"] = solver
                 mpc["ga"] = {**mpc["ga"], "seed": seed}
                 changes["mpc"] = mpc

@@ -61,13 +61,24 @@ def _set(doc, dotted, value):
     node[parts[-1]] = value
 
 
+def absolute_models(mpc, here):
+    """An mpc section with its yaw-model files (model, model_schedule) named by absolute path, from
+    paths relative to the folder here."""
+    mpc = dict(mpc)
+    mpc["model"] = os.path.normpath(os.path.join(here, mpc["model"]))
+    if "model_schedule" in mpc:
+        mpc["model_schedule"] = [{**e, "model": os.path.normpath(os.path.join(here, e["model"]))}
+                                 for e in mpc["model_schedule"]]
+    return mpc
+
+
 def write_mission(base, out, changes):
     """A copy of the mission file base with dotted keys set (a value None removes the key), its
     vehicle and yaw-model files named by absolute path."""
     doc = _load(base)
     here = os.path.dirname(os.path.abspath(base))
     doc["vehicle"] = os.path.normpath(os.path.join(here, doc["vehicle"]))
-    doc["mpc"]["model"] = os.path.normpath(os.path.join(here, doc["mpc"]["model"]))
+    doc["mpc"] = absolute_models(doc["mpc"], here)
     for key, value in changes.items():
         if value is None:
             parts = key.split(".")

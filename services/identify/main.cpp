@@ -73,6 +73,8 @@ auv::ProgramInfo program_info() {
       {"hold-samples", "H", "minimum hold of each PRBS level, in samples (default 4)"},
       {"seed", "S", "PRBS seed (default 1); the validation record uses S+1"},
       {"structure", "NAME", "yaw-rate (default: a = c = 0, b = 1) or full (all of a..f)"},
+      {"speed", "U", "fly the vehicle at U m/s instead of its speed_mps (a model for another speed:\n"
+                     "                         the MPC's speed schedule, mpc.model_schedule)"},
   };
   return p;
 }
@@ -171,7 +173,17 @@ int main(int argc, char** argv) {
   if (const auto s = cli.value("structure"); s && !id::parse_structure(*s, &structure))
     cli.usage_error("option --structure expects full or yaw-rate, got '" + *s + "'");
 
-  const auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
+  auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
+  // Another speed: the vehicle's, from which the plant's coefficients, its propeller and its
+  // initial surge follow; the mission's mpc section is not used by the (open-loop) experiment.
+  if (const auto v = cli.value("speed")) {
+    char* end = nullptr;
+    errno = 0;
+    const double u = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end != '\0' || errno != 0 || !std::isfinite(u) || u < 0.2 || u > 5.0)
+      cli.usage_error("option --speed expects a speed in [0.2, 5] m/s, got '" + *v + "'");
+    mission.vehicle.speed_mps = u;
+  }
   const double amplitude_deg = parse_amplitude(cli, rad2deg(mission.vehicle.rudder_limit_rad));
   const double amplitude = auv::deg2rad(amplitude_deg);
   const double T = mission.sample_period_s;

@@ -41,6 +41,16 @@ MpcOutput MpcController::step(const MpcInput& in) {
     update_course_offset(in);
     psi_ref = wrap_pi(in.psi_ref - course_offset_);
   }
+  if (!p_.schedule.empty()) {
+    // The yaw model at the measured speed: the turn rate a rudder angle gives grows with the
+    // speed (about as U^2), and the nonlinear vehicle slows by up to 40 % in a hard turn. Rounded
+    // to the centimetre per second: the same speed, the same model, no rebuild for noise.
+    const double speed = std::round(std::clamp(in.u, 0.0, 10.0) * 100.0) / 100.0;
+    if (speed != model_speed_) {
+      model_ = discretise_zoh(scheduled_model(p_.schedule, speed), period_s_);
+      model_speed_ = speed;
+    }
+  }
   MpcProblem prob = make_problem(model_, p_.prediction_horizon, p_.control_horizon, p_.q, p_.r, p_.rudder_limit_rad,
                                  in.psi, in.r, psi_ref, in.u_prev);
   prob.du_max = p_.rudder_rate_limit_radps * period_s_;

@@ -21,6 +21,7 @@ struct MpcInput {
   double x = 0, y = 0; // [m] measured position (the offset-free estimate uses its change)
   double psi = 0;      // [rad] measured heading
   double r = 0;        // [rad/s] measured yaw rate
+  double u = 0;        // [m/s] measured surge speed through the water (the speed schedule)
   double psi_ref = 0;  // [rad] reference heading of the same tick
   double u_prev = 0;   // [rad] rudder in place now
 };
@@ -51,6 +52,7 @@ class MpcController {
   MpcParams p_;
   double period_s_;
   DiscreteYawModel model_;
+  double model_speed_ = -1;  // speed schedule: the speed model_ was made for (-1: none yet)
   GaOptimizer ga_;
   std::vector<double> previous_;  // last tick's move sequence (warm start)
   bool have_last_ = false;

@@ -34,6 +34,7 @@ msg::RudderCommand MpcLogic::step(const msg::VehicleState& s, const msg::Heading
   in.y = s.y();
   in.psi = s.psi();
   in.r = s.r();
+  in.u = s.u();
   in.psi_ref = ref.psi_ref();
   in.u_prev = s.rudder();
   const auto t0 = std::chrono::steady_clock::now();

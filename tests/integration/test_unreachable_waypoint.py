@@ -61,9 +61,16 @@ class UnreachableWaypointIsSaid(unittest.TestCase):
         # Said within two filter time constants (30 s each) of the start, ended one abort time later.
         self.assertLess(int(said[0]["seq"]), 120)
         self.assertLess(len(rows), 120 + 121 + 5)
-        # Not flailed: the rudder at its limit on a few ticks of one turn, not on most of them.
-        at_limit = sum(1 for r in flown if abs(math.degrees(float(r["rudder_rad"]))) > 24.9)
-        self.assertLess(at_limit, 0.15 * len(flown), f"{at_limit} of {len(flown)} ticks at the rudder limit")
+        # Not flailed: the rudder at its limit in two turns only, a short one when the estimate
+        # first gives the crab (after 10 s) and the one into the current after the warning (about
+        # 105 deg at full rudder: under 60 ticks); then off it for the hold.
+        warned = int(said[0]["seq"])
+        at_limit = [int(r["seq"]) for r in flown if abs(math.degrees(float(r["rudder_rad"]))) > 24.0]
+        before, after = [s for s in at_limit if s < warned], [s for s in at_limit if s >= warned]
+        self.assertLessEqual(len(before), 15, before)
+        self.assertTrue(after, "no turn into the current")
+        self.assertLess(after[-1] - after[0], 60, after)
+        self.assertLess(after[-1], int(flown[-1]["seq"]) - 60, after)
         # After the warning the heading is held into the current (towards 180 deg), within 10 deg.
         held = [float(r["psi_ref_rad"]) for r in flown if int(r["seq"]) > int(said[0]["seq"])]
         self.assertTrue(held)

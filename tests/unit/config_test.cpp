@@ -169,7 +169,7 @@ TEST(MissionConfig, DuplicateKeyNamesBothLines) {
 }
 
 TEST(MissionConfig, PathKeysMustNameARegularFile) {
-  MissionVariant dir("model: ../models/nps_auv_u1_5.yaml", "model: " + kRepo + "/config/models");
+  MissionVariant dir("model: ../models/nps_auv_u1_5_nonlinear.yaml", "model: " + kRepo + "/config/models");
   const auv::ConfigError e = expect_error(dir);
   EXPECT_EQ(e.key_path(), "mpc.model");
   EXPECT_NE(e.reason().find("is a directory"), std::string::npos) << e.what();

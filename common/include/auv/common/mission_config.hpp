@@ -210,8 +210,16 @@ struct MpcParams {
   double rudder_rate_limit_radps = 0;
   GaParams ga;
   OffsetFreeParams offset_free;
-  YawModelParams model;
+  YawModelParams model;  // at the vehicle's speed
+  // mpc.model_schedule: the yaw model by surge speed, model and the schedule's models together,
+  // sorted by speed; the MPC interpolates between them at the measured speed through the water.
+  // Empty: model at every speed (the paper).
+  std::vector<YawModelParams> schedule;
 };
+
+// The schedule's model at speed_mps: each of a..f linear in the speed between the two entries
+// around it, the end entry's beyond the ends.
+YawModelParams scheduled_model(const std::vector<YawModelParams>& schedule, double speed_mps);
 
 // When a mission counts as a success (metrics.json outcome goal_reached). Waypoint missions: every
 // waypoint accepted. Cable missions: the offset error held within the tolerance over the last
