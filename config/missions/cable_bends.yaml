@@ -14,7 +14,7 @@
 # offset-free MPC (mpc.offset_free, which flew this mission before) does the same in the MPC,
 # with the rudder std over the last 100 ticks 1.05 deg against ILOS's 0.42 deg (auv_sim, seed 1).
 # The world is the shipped default's, one that disagrees with the controller: the nonlinear NPS AUV,
-# navigation noise, the MPC at Hp 15 on its identified linear yaw model. The paper's world (linear
+# navigation noise, the MPC at Hp 15 on linear yaw models identified at five speeds. The paper's world (linear
 # plant, no noise, Table 1): the *_paper missions.
 mission:
   name: cable_bends
@@ -91,7 +91,8 @@ mpc:
   solver: ga                # ga (paper) | qp (exact optimum)
   # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
   # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it
-  # 0.77 at nominal and at least 0.60 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s. The rest is Table 1.
+  # 0.60 at nominal and at least 0.50 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s (the identified
+  # models below; 0.77 and 0.60 on the Nomoto one). The rest is Table 1.
   prediction_horizon: 15    # Hp (paper Table 1: 5; cable_tracking_paper keeps it)
   control_horizon: 3        # Hc
   q: 1.0                    # weight on the heading error [1/rad^2]
