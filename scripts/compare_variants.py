@@ -30,6 +30,13 @@ PAPER = {
     "waypoints_current": "MSE ≈ 800 m², rudder std ≈ 10° (other waypoints, +y current)",
 }
 DIRECTIONS = list(range(0, 360, 45))
+# The variants are measured in the paper's world (linear plant, no noise, the fleeing point, pursuit,
+# Table 1): each row's mission is flown from its *_paper file; the cable over 1000 ticks, not the
+# paper's 300, to see its steady state. (The shipped missions of the same names fly the default's
+# world: scripts/robustness.sh measures that.)
+FILES = {"cable_tracking": ("cable_tracking_paper", [("  ticks: 300 ", "  ticks: 1000 ")]),
+         "waypoints": ("waypoints_paper", []),
+         "waypoints_current": ("waypoints_current_paper", [])}
 STEADY_FROM_TICK = 500  # the cable's steady state: the rudder std over ticks 500..999
 
 
@@ -103,9 +110,10 @@ def replace_ga(text, block):
 
 
 def variant_file(folder, index, mission, replacements, seed, direction=None):
-    with open(os.path.join(ROOT, "config", "missions", mission + ".yaml")) as f:
+    file, own = FILES[mission]
+    with open(os.path.join(ROOT, "config", "missions", file + ".yaml")) as f:
         text = f.read()
-    for old, new in replacements:
+    for old, new in own + list(replacements):
         if old == "GA":
             text = replace_ga(text, new)
             continue
