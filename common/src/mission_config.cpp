@@ -418,6 +418,13 @@ MissionConfig load_mission(const std::string& path) {
   }
   const int seeds = int{m.mpc.ga.seed_hold} + int{m.mpc.ga.seed_zero} + int{m.mpc.ga.warm_start};
   if (seeds >= m.mpc.ga.population) ga.fail("first_generation", "more seeded individuals than the population holds");
+  m.mpc.reference_preview = mpc.boolean_or("reference_preview", false);
+  if (m.mpc.reference_preview && (m.guidance.law != GuidanceLaw::kWaypoints || m.guidance.steering == Steering::kPursuit))
+    mpc.fail("reference_preview", "guidance previews the reference of waypoint legs flown by los or ilos only");
+  if (m.mpc.reference_preview && m.mpc.prediction_horizon > 32)
+    mpc.fail("reference_preview", "previews at most 32 ticks (HeadingReference.psi_ref_preview): prediction_horizon is " +
+                                      std::to_string(m.mpc.prediction_horizon));
+  if (m.mpc.reference_preview) m.guidance.preview_ticks = m.mpc.prediction_horizon;
   if (mpc.has("offset_free")) {
     const ConfigSection of = mpc.section("offset_free");
     m.mpc.offset_free.enabled = of.boolean("enabled");

@@ -95,6 +95,12 @@ mpc:
   # in the GA (each plan repaired into it) and in the exact QP: the plan is one the rudder can fly.
   # Table 1 has none: its plans ask for moves the actuator cannot make within the tick.
   rudder_rate_limit_deg_per_s: 20.0
+  # The reference previewed over the horizon: guidance foresees each waypoint's turn (the next
+  # leg's course from the tick the circle of acceptance is reached at the speed made good), and
+  # the MPC starts it in time instead of after the step. On waypoints_zigzag_paper's 95 deg turns
+  # (the default's guidance and MPC, auv_sim): cross-track MSE 17.5 -> 2.3 m^2, rudder std 9.3 ->
+  # 7.6 deg; on these long legs 0.13 -> 0.30 m^2 and 1.73 -> 2.08 deg (the turn starts earlier).
+  reference_preview: true
   ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
     population: 100
     generations: 10

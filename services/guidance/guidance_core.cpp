@@ -219,7 +219,35 @@ GuidanceOutput Guidance::waypoints(const GuidanceInput& in) {
   if (p_.steering != Steering::kPursuit && along > std::hypot(w.x_m - leg_x0_, w.y_m - leg_y0_))
     out.psi_ref = wrap_pi(out.los_angle);
   if (p_.current.enabled) make_good_in_current(path, out);
+  if (p_.preview_ticks > 0 && p_.steering != Steering::kPursuit && !out.leg_unreachable) preview_turn(in, path, out);
   return out;
+}
+
+// Along a leg LOS's reference is steady; what changes it is the waypoint's acceptance, when the
+// next leg's course takes over in one step. Seen coming, the MPC starts the turn before it.
+void Guidance::preview_turn(const GuidanceInput& in, double path, GuidanceOutput& out) const {
+  const auto& wps = p_.waypoints;
+  const std::size_t next = static_cast<std::size_t>(active_) + 1;
+  if (next >= wps.size()) return;  // the last leg: nothing ahead to turn to
+  const Waypoint& w = wps[static_cast<std::size_t>(active_)];
+  const bool current = p_.current.enabled && p_.current.compensate && current_.usable();
+  const double U = p_.speed_through_water_mps;
+  double made_good = U;
+  if (current) {
+    const CourseSolution leg = solve_course(path, U, current_.north(), current_.east());
+    if (leg.feasible) made_good = leg.speed_made_good;
+  }
+  const double to_circle = std::max(0.0, std::hypot(w.x_m - in.x, w.y_m - in.y) - p_.acceptance_radius_m);
+  const double ticks_to_switch = to_circle / (std::max(made_good, 0.1) * period_s_);
+  const double next_path = std::atan2(wps[next].y_m - w.y_m, wps[next].x_m - w.x_m);
+  double next_ref = next_path;
+  if (current) {
+    const CourseSolution c = solve_course(next_path, U, current_.north(), current_.east());
+    if (c.feasible) next_ref = c.heading;
+  }
+  out.preview.resize(static_cast<std::size_t>(p_.preview_ticks));
+  for (int j = 1; j <= p_.preview_ticks; ++j)
+    out.preview[static_cast<std::size_t>(j - 1)] = static_cast<double>(j) < ticks_to_switch ? out.psi_ref : wrap_pi(next_ref);
 }
 
 // The steering's psi_ref is the course to make good; in a current the heading differs from it by

@@ -53,6 +53,10 @@ struct GuidanceOutput {
   double current_north = 0, current_east = 0;  // [m/s] the estimate
   double speed_made_good = 0;  // [m/s] along the active leg, at best
   double current_cross = 0;    // [m/s] the current's part across the active leg
+  // [rad] the reference foreseen for ticks k+1 .. k+preview_ticks (waypoints by LOS / ILOS with
+  // preview_ticks): this leg's until the circle of acceptance is reached at the speed made good,
+  // then the next leg's course. Empty: none foreseen (no next leg, or no preview).
+  std::vector<double> preview;
 };
 
 class Guidance {
@@ -70,6 +74,7 @@ class Guidance {
   GuidanceOutput cable_pursuit(const GuidanceInput& in);
   GuidanceOutput waypoints(const GuidanceInput& in);
   void make_good_in_current(double path, GuidanceOutput& out);
+  void preview_turn(const GuidanceInput& in, double path, GuidanceOutput& out) const;
   // The pursuit laws' turn towards an aim point at (r, h) from the vehicle (Eq. 5, 4): the LOS
   // angle and psi_ref into out.
   void steer_to(double r, double h, GuidanceOutput& out);

@@ -165,6 +165,7 @@ msg::HeadingReference GuidanceLogic::step(const msg::VehicleState& s, const msg:
   ref.waypoints_reached(static_cast<std::uint32_t>(out.waypoints_reached));
   ref.cross_track_error(out.cross_track);
   ref.mission_complete(out.mission_complete);
+  ref.psi_ref_preview(out.preview);
   return ref;
 }
 

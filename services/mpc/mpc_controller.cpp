@@ -54,6 +54,15 @@ MpcOutput MpcController::step(const MpcInput& in) {
   MpcProblem prob = make_problem(model_, p_.prediction_horizon, p_.control_horizon, p_.q, p_.r, p_.rudder_limit_rad,
                                  in.psi, in.r, psi_ref, in.u_prev);
   prob.du_max = p_.rudder_rate_limit_radps * period_s_;
+  if (p_.reference_preview && !in.psi_ref_preview.empty()) {
+    // The foreseen reference, as offsets from this tick's (the offset-free shift applies to all);
+    // past the preview's end its last value is held.
+    prob.ref_preview.resize(static_cast<std::size_t>(prob.hp));
+    for (int i = 0; i < prob.hp; ++i) {
+      const std::size_t k = std::min(static_cast<std::size_t>(i), in.psi_ref_preview.size() - 1);
+      prob.ref_preview[static_cast<std::size_t>(i)] = angle_diff(in.psi_ref_preview[k], in.psi_ref);
+    }
+  }
   MpcOutput out;
   // The exact optimum is cheap (microseconds): computed every tick, it is the QP solver's answer
   // and, in GA mode, the yardstick of the GA's.

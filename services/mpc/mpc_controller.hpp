@@ -23,6 +23,7 @@ struct MpcInput {
   double r = 0;        // [rad/s] measured yaw rate
   double u = 0;        // [m/s] measured surge speed through the water (the speed schedule)
   double psi_ref = 0;  // [rad] reference heading of the same tick
+  std::vector<double> psi_ref_preview;  // [rad] foreseen for k+1, k+2, ... (mpc.reference_preview)
   double u_prev = 0;   // [rad] rudder in place now
 };
 

@@ -1,5 +1,6 @@
 #include "mpc_logic.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -23,6 +24,8 @@ std::string MpcLogic::why_rejected(const msg::HeadingReference& r) {
   std::string why;
   if (r.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(r.vehicle_id()) + ", not this one";
   else if (!std::isfinite(r.psi_ref())) why = "psi_ref is NaN or inf";
+  else if (std::any_of(r.psi_ref_preview().begin(), r.psi_ref_preview().end(), [](double v) { return !std::isfinite(v); }))
+    why = "psi_ref_preview holds NaN or inf";
   if (!why.empty()) ++rejected_;
   return why;
 }
@@ -36,6 +39,7 @@ msg::RudderCommand MpcLogic::step(const msg::VehicleState& s, const msg::Heading
   in.r = s.r();
   in.u = s.u();
   in.psi_ref = ref.psi_ref();
+  in.psi_ref_preview = ref.psi_ref_preview();
   in.u_prev = s.rudder();
   const auto t0 = std::chrono::steady_clock::now();
   const MpcOutput out = core_.step(in);

@@ -28,7 +28,10 @@ struct MpcProblem {
   // The tick's data
   double psi0 = 0;     // [rad] measured heading, already on the branch nearest psi_ref
   double r0 = 0;       // [rad/s] measured yaw rate
-  double psi_ref = 0;  // [rad] held over the horizon
+  double psi_ref = 0;  // [rad] held over the horizon, unless previewed:
+  // [rad] the previewed reference's offset from psi_ref at each step k+1 .. k+hp (size hp); empty:
+  // psi_ref held over the horizon (the paper).
+  std::vector<double> ref_preview;
   double u_prev = 0;   // [rad] rudder in place now
 };
 

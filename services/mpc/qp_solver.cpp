@@ -31,7 +31,8 @@ QuadraticForm quadratic_form(const MpcProblem& p) {
   for (int j = 1; j < hc; ++j) D(j, j - 1) = -1.0;
   Eigen::VectorXd d0 = Eigen::VectorXd::Zero(hc);
   d0(0) = p.u_prev;
-  const Eigen::VectorXd e_free = psi_free.array() - p.psi_ref;
+  Eigen::VectorXd e_free = psi_free.array() - p.psi_ref;
+  if (!p.ref_preview.empty()) e_free -= Eigen::Map<const Eigen::VectorXd>(p.ref_preview.data(), hp);
 
   QuadraticForm f;
   f.H = 2.0 * (p.q * phi.transpose() * phi + p.r * D.transpose() * D);

@@ -147,6 +147,9 @@ struct GuidanceParams {
     double unreachable_abort_s = 60;      // unreachable for longer: the mission is aborted
   } current;
   double speed_through_water_mps = 0;     // the vehicle's (its speed_mps)
+  // Waypoints steered by LOS / ILOS: how many ticks ahead to preview the reference (the MPC's
+  // prediction horizon when mpc.reference_preview; 0: none).
+  int preview_ticks = 0;
   // Pursuit laws. What the echo is of (plant.target.kind): for a cable the bias is applied
   // perpendicular to the cable's direction, which guidance estimates from its echoes
   // (services/guidance/cable_line_estimate.hpp).
@@ -208,6 +211,9 @@ struct MpcParams {
   // The rudder's slew rate as a constraint of the optimisation (|u_j - u_{j-1}| <= rate x T, the
   // first move from the rudder in place), in the GA and in the exact QP; 0: none (Table 1).
   double rudder_rate_limit_radps = 0;
+  // Fly the reference guidance previews over the horizon (HeadingReference.psi_ref_preview): a
+  // waypoint's turn is seen coming. false: psi_ref held over the horizon (the paper).
+  bool reference_preview = false;
   GaParams ga;
   OffsetFreeParams offset_free;
   YawModelParams model;  // at the vehicle's speed
