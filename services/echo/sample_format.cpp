@@ -95,6 +95,7 @@ std::vector<Field> fields(const msg::HeadingReference& m) {
       .real("psi_ref", m.psi_ref()).integer("mode", m.mode()).real("los_angle", m.los_angle())
       .integer("waypoint_index", m.waypoint_index()).integer("waypoints_reached", m.waypoints_reached())
       .real("cross_track_error", m.cross_track_error()).boolean("mission_complete", m.mission_complete())
+      .integer("psi_ref_preview_ticks", static_cast<long long>(m.psi_ref_preview().size()))
       .out;
 }
 
