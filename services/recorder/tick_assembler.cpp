@@ -64,6 +64,12 @@ void TickAssembler::on_state(const msg::VehicleState& s, std::uint64_t writer, d
     std::snprintf(text, sizeof text, "tick %llu: auv/state comes from another writer from here on (a restarted "
                   "vehicle side)", static_cast<unsigned long long>(s.seq()));
     discontinuity_notes_.push_back(text);
+  } else if (behind && last_written_ && s == *last_written_) {
+    // The tick last written, again and unchanged: the vehicle side's re-send of the tick that was
+    // in hand, delivered after the next one (seen under 20 % packet loss at tick 0, while the plant
+    // repeats its first state until every peer answers). It says nothing new.
+    ++late_resends_;
+    return;
   } else if (behind) {
     // One writer sends its ticks in order and re-sends only the tick in hand, which is never
     // written before the next one arrives: an older tick from it is its flight starting over.

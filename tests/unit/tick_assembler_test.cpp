@@ -112,6 +112,20 @@ TEST(TickAssembler, AStateGoingBackEndsTheLog) {
   EXPECT_TRUE(a.take_final_rows(0.2).empty());
 }
 
+TEST(TickAssembler, TheLastWrittenTickResentUnchangedIsNotAFlightStartingOver) {
+  // Under packet loss the plant's repeated state of the tick in hand can arrive after the next
+  // one: the same sample again, not a new flight. A changed one still is.
+  TickAssembler a(params());
+  for (std::uint64_t k = 0; k < 5; ++k) feed_tick(a, k, 0.0);
+  ASSERT_EQ(a.take_final_rows(0.0).size(), 4u);  // ticks 0..3
+  a.on_state(state(3, 0.75 * 3), 7, 0.1, 0);
+  EXPECT_EQ(a.failure(), "");
+  feed_tick(a, 5, 0.2);
+  EXPECT_EQ(a.take_final_rows(0.2).size(), 1u);  // tick 4, once
+  a.on_state(state(4, 99.0), 7, 0.3, 0);         // tick 4 again, but another state
+  EXPECT_NE(a.failure().find("went back from tick 4 to tick 4"), std::string::npos) << a.failure();
+}
+
 TEST(TickAssembler, ANewSourceIsFlaggedOnceAndTwoSourcesEndTheLog) {
   TickAssembler a(params());
   for (std::uint64_t k = 0; k < 3; ++k) feed_tick(a, k, 0.0);
