@@ -264,8 +264,8 @@ void Guidance::make_good_in_current(double path, GuidanceOutput& out) {
   out.speed_made_good = leg.speed_made_good;
   out.current_cross = leg.cross;
   // In at min_speed_made_good, out at twice it: an estimate near the line does not flicker.
-  const double min = p_.current.min_speed_made_good_mps;
-  const bool can = leg.feasible && leg.speed_made_good > (unreachable_ ? 2 * min : min);
+  const double min_made_good = p_.current.min_speed_made_good_mps;
+  const bool can = leg.feasible && leg.speed_made_good > (unreachable_ ? 2 * min_made_good : min_made_good);
   unreachable_ = !can && current_.settled();  // said only on a settled estimate
   out.leg_unreachable = unreachable_;
   if (unreachable_) {
@@ -278,12 +278,12 @@ void Guidance::make_good_in_current(double path, GuidanceOutput& out) {
   // steering's that can be made good, between the two (bisection; the leg's end is feasible).
   const double turn = angle_diff(out.psi_ref, path);
   CourseSolution course = solve_course(out.psi_ref, U, current_.north(), current_.east());
-  if (!course.feasible || course.speed_made_good < min) {
+  if (!course.feasible || course.speed_made_good < min_made_good) {
     double lo = 0, hi = 1;
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (lo + hi);
       const CourseSolution c = solve_course(path + mid * turn, U, current_.north(), current_.east());
-      (c.feasible && c.speed_made_good >= min ? lo : hi) = mid;
+      (c.feasible && c.speed_made_good >= min_made_good ? lo : hi) = mid;
     }
     course = solve_course(path + lo * turn, U, current_.north(), current_.east());
   }

@@ -67,8 +67,8 @@ void TickAssembler::on_state(const msg::VehicleState& s, std::uint64_t writer, d
   } else if (behind && last_written_ && s == *last_written_) {
     // The tick last written, again and unchanged: the vehicle side's re-send of the tick that was
     // in hand, delivered after the next one (seen under 20 % packet loss at tick 0, while the plant
-    // repeats its first state until every peer answers). It says nothing new.
-    ++late_resends_;
+    // repeats its first state until every peer answers). It says nothing new, as a re-sent sample
+    // of a written tick in slot() does not.
     return;
   } else if (behind) {
     // One writer sends its ticks in order and re-sends only the tick in hand, which is never

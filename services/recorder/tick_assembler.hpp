@@ -106,7 +106,6 @@ class TickAssembler {
   std::optional<std::uint64_t> writer_;  // the writer of the states written
   unsigned source_changes_ = 0;
   std::optional<msg::VehicleState> last_written_;
-  std::uint64_t late_resends_ = 0;  // the last written tick's state again, unchanged (ignored)
   std::optional<std::uint64_t> last_seq_;
   double started_s_ = -1, last_progress_s_ = -1;
   bool complete_ = false;

@@ -55,6 +55,12 @@ def read_log(out):
         return list(csv.DictReader(f))
 
 
+def read_events(out):
+    """events.csv of a flight: what the processes said on auv/event, a dict per row."""
+    with open(os.path.join(out, "events.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def read_metrics(out):
     with open(os.path.join(out, "metrics.json")) as f:
         return json.load(f)

@@ -5,7 +5,6 @@ limit cycle on the offset line; over 1000 ticks it used to be reported goal_reac
 auv_sim and the distributed run (the recorder) must both say tick_limit, exit 3, with a reason
 naming the limit cycle's amplitude and period, and an auv/event limit_cycle in events.csv. The
 nominal vehicle flown the same way is calm and does reach its goal."""
-import csv
 import os
 import shutil
 import subprocess
@@ -16,11 +15,6 @@ import missions as m
 
 sys.path.insert(0, os.path.join(m.ROOT, "scripts", "lib"))
 import variants  # noqa: E402
-
-
-def events(out):
-    with open(os.path.join(out, "events.csv"), newline="") as f:
-        return list(csv.DictReader(f))
 
 
 class LimitCycleIsNotTheGoal(unittest.TestCase):
@@ -54,7 +48,7 @@ class LimitCycleIsNotTheGoal(unittest.TestCase):
         self.assertIs(metrics["limit_cycle"]["seen"], True)
         self.assertIs(metrics["limit_cycle"]["in_goal_window"], True)
         self.assertGreater(metrics["limit_cycle"]["amplitude_deg"], 20)
-        said = [e for e in events(out) if e["code"] == "limit_cycle"]
+        said = [e for e in m.read_events(out) if e["code"] == "limit_cycle"]
         self.assertTrue(said, "no limit_cycle event in events.csv")
         self.assertEqual(said[0]["source"], source)
         self.assertIn("period", said[0]["text"])

@@ -7,7 +7,6 @@ speed through the water, says waypoint_unreachable (a warning, the heading held 
 current), and after guidance.current.unreachable_abort_s ends the mission aborted with the
 reason, in auv_sim and through the real processes alike (the same log). A 1 m/s current from the
 same side is feasible and is flown to the goal."""
-import csv
 import math
 import os
 import shutil
@@ -19,11 +18,6 @@ import missions as m
 
 sys.path.insert(0, os.path.join(m.ROOT, "scripts", "lib"))
 import variants  # noqa: E402
-
-
-def events(out):
-    with open(os.path.join(out, "events.csv"), newline="") as f:
-        return list(csv.DictReader(f))
 
 
 class UnreachableWaypointIsSaid(unittest.TestCase):
@@ -52,7 +46,7 @@ class UnreachableWaypointIsSaid(unittest.TestCase):
         self.assertIs(metrics["completed"], False)
         self.assertIn("waypoint 1 at (50.0, 200.0) m unreachable", metrics["reason"])
         self.assertRegex(metrics["reason"], r"estimated 2\.0\d m/s towards 0 deg")
-        said = [e for e in events(out) if e["code"] == "waypoint_unreachable"]
+        said = [e for e in m.read_events(out) if e["code"] == "waypoint_unreachable"]
         self.assertEqual([e["severity"] for e in said], ["warning", "abort"], said)
         self.assertEqual({e["source"] for e in said}, {"auv_guidance"})
         self.assertIn("holding the heading into the current", said[0]["text"])
@@ -96,7 +90,7 @@ class UnreachableWaypointIsSaid(unittest.TestCase):
         self.assertEqual(p.returncode, m.EXIT_GOAL_REACHED, p.stderr[-2000:])
         metrics = m.read_metrics(out)
         self.assertEqual(metrics["outcome"], "goal_reached", metrics["reason"])
-        self.assertFalse([e for e in events(out) if e["code"] == "waypoint_unreachable"])
+        self.assertFalse([e for e in m.read_events(out) if e["code"] == "waypoint_unreachable"])
         # The target of issue 17: cross-track MSE <= 5 m^2 in a 1 m/s current.
         self.assertLessEqual(metrics["cross_track_mse_m2"], 5.0)
 
