@@ -31,7 +31,7 @@ add_library(auv_bridge_core STATIC bridge_logic.cpp)
 target_include_directories(auv_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_bridge_core PUBLIC auv_vehicle_protocol auv_plant_core auv_common auv_msg_types)
 
-add_executable(auv_bridge main.cpp)
+add_executable(auv_bridge main.cpp bridge_info.cpp)
 target_link_libraries(auv_bridge PRIVATE auv_bridge_core auv_vehicle_link auv_dds)
 
 set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_vehicle_protocol auv_vehicle_link auv_bridge_core)

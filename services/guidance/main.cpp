@@ -9,51 +9,17 @@
 #include "auv/common/runtime.hpp"
 #include "auv/common/vehicle_side.hpp"
 #include "guidance_logic.hpp"
+#include "guidance_info.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-auv::ProgramInfo program_info() {
-  auv::ProgramInfo p;
-  p.name = "auv_guidance";
-  p.summary = "pure pursuit / PNG with bias and waypoint following (paper section 3.1), as a DDS process";
-  p.usage = "auv_guidance MISSION [options]";
-  p.description =
-      "MISSION is a name in config/missions/ or a path to a mission file. For every tick k whose\n"
-      "auv/state (and, for pure pursuit, auv/target) has arrived, publishes auv/heading_ref of seq k.\n"
-      "A repeated state(k) gets the same answer again (the plant re-sends while it waits). Without a\n"
-      "valid target contact the heading is held; none for longer than guidance.echo_lost_warn_s is a\n"
-      "warning (auv/event echo_lost), for longer than echo_lost_abort_s an abort of the mission (exit 4,\n"
-      "the tick unanswered). With guidance.current (waypoints) a leg the estimated current makes\n"
-      "unreachable is a warning (waypoint_unreachable, the heading held into the current), and past\n"
-      "guidance.current.unreachable_abort_s an abort (exit 4). mission_complete is set on the last tick (sample\n"
-      "count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
-      "Restarted mid-flight it resumes pure pursuit (no history needed; for a seabed cable the line\n"
-      "estimate starts afresh from the echoes) and says so; in a waypoint\n"
-      "mission it cannot know which waypoints were reached, so it aborts the mission (exit 4). A\n"
-      "state that goes back in ticks (another flight of the vehicle) is not answered; no state for a\n"
-      "deadline mid-mission is reported as the vehicle side missing (auv/event, auv/counters).\n"
-      "Exit codes: 0 stopped, 1 failure, 2 bad configuration, 4 aborted the mission.";
-  p.interface =
-      "auv_guidance\n"
-      "  reads  auv/state        auv::msg::VehicleState     profile state_reader\n"
-      "  reads  auv/target       auv::msg::TargetContact    profile target_reader (pure pursuit only)\n"
-      "  writes auv/heading_ref  auv::msg::HeadingReference profile heading_ref_writer, one per tick\n"
-      "  writes auv/event, auv/counters                    rejections, a missing vehicle side, aborts\n"
-      "  files  MISSION (sections mission, vehicle, guidance)\n" +
-      std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") +
-              auv::example_mission_yaml();
-  p.options = auv::node_cli_options();
-  return p;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auv::ProgramInfo info = program_info();
+  const auv::ProgramInfo info = auv::guidance_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   const auv::NodeSetup setup = auv::setup_node(cli, info.name);
   const auv::MissionConfig& mission = setup.mission;

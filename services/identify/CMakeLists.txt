@@ -6,7 +6,7 @@ target_include_directories(auv_identify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_identify_core PUBLIC auv_common auv_mpc_core auv_plant_core)
 
 # auv_identify: drives the plant core open loop with the PRBS, fits, writes a model file. No DDS.
-add_executable(auv_identify main.cpp)
+add_executable(auv_identify main.cpp identify_info.cpp)
 target_link_libraries(auv_identify PRIVATE auv_identify_core)
 
 set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_identify_core)

@@ -20,7 +20,7 @@ add_custom_command(
   COMMENT "Embedding the monitor's page (services/monitor/web)"
   VERBATIM)
 
-add_executable(auv_monitor main.cpp ${AUV_WEB_INC})
+add_executable(auv_monitor main.cpp monitor_info.cpp ${AUV_WEB_INC})
 target_include_directories(auv_monitor PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(auv_monitor PRIVATE auv_monitor_core auv_dds PkgConfig::HTTPLIB Threads::Threads)
 

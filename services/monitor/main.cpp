@@ -18,48 +18,12 @@
 #include "auv/common/tool.hpp"
 #include "fleet_view.hpp"
 #include "web_assets.inc"
+#include "monitor_info.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 namespace mon = auv::monitor;
-
-auv::ProgramInfo program_info() {
-  auv::ProgramInfo p;
-  p.name = "auv_monitor";
-  p.summary = "a live web page of every vehicle: track, heading, rudder, flags, cost ratio, tick rate";
-  p.usage = "auv_monitor [--port P] [--bind ADDR] [--mission MISSION] [--vehicle N] [options]";
-  p.description =
-      "Serves http://ADDR:P/ (default 127.0.0.1:8765; --port 0 picks a free port) and prints the URL on\n"
-      "stdout. The page shows, for every vehicle it hears (or --vehicle N only): its track on a map with\n"
-      "the cable (the sonar echoes of it) and, with --mission, the mission's waypoints and circles of\n"
-      "acceptance; heading against the guidance reference; actual and commanded rudder against the\n"
-      "limits; the status flags and the failsafe; the GA cost over the exact optimum (latest and median\n"
-      "of the last 100); the tick rate; the latest events. A vehicle with no state for --silence seconds\n"
-      "(default 2) is shown silent. The page is updated by server-sent events (/events) at most every\n"
-      "--update-ms (default 250; in realtime every tick) and at least once a second; /api/state is the\n"
-      "same snapshot as JSON. The page's files are built into the program: no network is needed.\n"
-      "Readers: the recorder's profile (transient local, keep last 1000), so a monitor started late\n"
-      "draws the flight so far. Runs until SIGINT/SIGTERM.\n"
-      "Exit codes: 0 stopped, 1 cannot serve (port in use...) or DDS failure, 2 bad command line or mission.";
-  p.interface =
-      "auv_monitor\n"
-      "  reads  auv/state, auv/target, auv/heading_ref, auv/rudder   profile recorder_reader\n"
-      "  reads  auv/event                                           profile event_reader\n"
-      "  serves GET /  /app.js  /style.css  /api/state (JSON)  /events (text/event-stream)\n"
-      "  writes stdout (the URL); nothing on DDS\n";
-  p.example = std::string("# auv_monitor --mission reads a mission file for its waypoints and rudder limit:\n") +
-              auv::example_mission_yaml();
-  p.options = auv::tool_cli_options();
-  p.options.insert(p.options.begin(),
-                   {{"port", "P", "TCP port (default 8765; 0: any free port)"},
-                    {"bind", "ADDR", "address to listen on (default 127.0.0.1: this host only)"},
-                    {"mission", "MISSION", "a mission (name or file) whose waypoints and rudder limit to draw, for "
-                                           "--vehicle N or else the mission's vehicle"},
-                    {"silence", "S", "seconds without a state before a vehicle is shown silent (default 2)"},
-                    {"update-ms", "MS", "at most one page update per MS milliseconds (default 250)"}});
-  return p;
-}
 
 // The latest snapshot, handed from the DDS loop to the HTTP threads.
 class SnapshotHub {
@@ -109,7 +73,7 @@ double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auv::ProgramInfo info = program_info();
+  const auv::ProgramInfo info = auv::monitor_info();
   const auv::CommandLine cli(info, argc, argv, 0, 0);
   const auv::ToolSetup setup = auv::setup_tool(cli, info.name);
   const int port = static_cast<int>(cli.integer_or("port", 8765, 0, 65535));

@@ -2,7 +2,7 @@ add_library(auv_plant_core STATIC plant_core.cpp plant_logic.cpp nps_auv_dynamic
 target_include_directories(auv_plant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_plant_core PUBLIC auv_common auv_msg_types)
 
-add_executable(auv_plant main.cpp)
+add_executable(auv_plant main.cpp plant_info.cpp)
 target_link_libraries(auv_plant PRIVATE auv_plant_core auv_dds)
 
 set_property(GLOBAL APPEND PROPERTY AUV_CORE_LIBS auv_plant_core)

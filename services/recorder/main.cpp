@@ -21,63 +21,13 @@
 #include "auv/common/vehicle_side.hpp"
 #include "mission_log.hpp"
 #include "tick_assembler.hpp"
+#include "recorder_info.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 namespace rec = auv::recorder;
-
-auv::ProgramInfo program_info() {
-  auv::ProgramInfo p;
-  p.name = "auv_recorder";
-  p.summary = "the mission log: every topic to CSV, the processes' events, and the metrics with the outcome";
-  p.usage = "auv_recorder MISSION --out DIR [--progress] [options]";
-  p.description =
-      "MISSION is a name in config/missions/ or a path to a mission file. Writes DIR/log.csv (one\n"
-      "row per tick, every field, SI units), DIR/timing.csv (wall-clock receive and solve times),\n"
-      "DIR/events.csv (what the processes reported on auv/event), DIR/metrics.json (rewritten every\n"
-      "second and at the end, atomically) and DIR/mission.yaml (the mission flown). Rows are written\n"
-      "whole and at once: a killed run keeps every tick it had; on a full disk the files end with their\n"
-      "last whole row, metrics.json keeps its last complete version, and the recorder ends the mission\n"
-      "naming the file and the error.\n"
-      "A row is written once its tick is final: the next tick's state is in, or it is the last; a tick\n"
-      "still missing samples (or holding a failsafe command) 1 s after the next state is written as it\n"
-      "is, the samples that never came NaN and flagged in the column missing (1 contact, 2 reference,\n"
-      "4 rudder); so is one still incomplete when 50 later ticks (or the last one) are complete; a tick\n"
-      "whose state never came is skipped and counted (ticks_skipped). The column discontinuity flags a jump no vehicle can make (1) and a\n"
-      "new source of auv/state (2); a state that goes back in ticks ends the log there.\n"
-      "How it ends (metrics.json outcome and reason, and the exit code):\n"
-      "  goal_reached (0)  the tick marked mission_complete is written and the mission's goal is met,\n"
-      "                    the vehicle calm over the goal's hold_s (no limit cycle, goal.calm swings)\n"
-      "  tick_limit (3)    the last tick is written, the goal is not met\n"
-      "  goal_missed (3)   every waypoint was accepted, but the vehicle was not calm (its reason says how)\n"
-      "  aborted (4)       a process published an abort on auv/event (its reason is kept), no new\n"
-      "                    auv/state for mission.stall_timeout_s + 2 s, the flight went back or has two\n"
-      "                    sources, the disk is full, or SIGINT/SIGTERM before the end\n"
-      "Exit codes also: 1 failure, 2 bad configuration.\n"
-      "The progress line (--progress) goes to stderr, everything else to stdout.";
-  p.interface =
-      "auv_recorder\n"
-      "  reads  auv/state        auv::msg::VehicleState     profile recorder_reader\n"
-      "  reads  auv/target       auv::msg::TargetContact    profile recorder_reader\n"
-      "  reads  auv/heading_ref  auv::msg::HeadingReference profile recorder_reader\n"
-      "  reads  auv/rudder       auv::msg::RudderCommand    profile recorder_reader\n"
-      "  reads  auv/event        auv::msg::MissionEvent     profile event_reader\n"
-      "  reads  auv/counters     auv::msg::ProcessCounters  profile counters_reader\n"
-      "  writes auv/event, auv/counters (its own: storage faults, limit cycles seen, ticks written)\n"
-      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n" +
-      std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_recorder reads the whole mission file (for the metrics):\n") +
-              auv::example_mission_yaml();
-  p.options = auv::dds_cli_options();
-  p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
-  p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
-                                       {"progress", "", "show a progress line on stderr"},
-                                       {"preflight", "", "only check that no process serves this vehicle on the domain yet "
-                                                         "(exit 0; 5 naming them when some do), then exit"}});
-  return p;
-}
 
 // Between notifications, drain anyway this often: the first sample of a run sometimes comes with no
 // listener notification (seen as tick 0 taken at the next periodic drain), and this bounds that.
@@ -88,7 +38,7 @@ double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auv::ProgramInfo info = program_info();
+  const auv::ProgramInfo info = auv::recorder_info();
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   const auv::NodeSetup setup = auv::setup_node(cli, info.name);
   const auv::MissionConfig& mission = setup.mission;
