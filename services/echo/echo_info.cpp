@@ -4,6 +4,7 @@
 #include <string>
 
 #include "auv/common/cli.hpp"
+#include "auv/common/tool.hpp"
 
 auv::ProgramInfo auv::echo_info() {
   auv::ProgramInfo p;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "auv/common/cli.hpp"
+#include "auv/common/tool.hpp"
 #include "auv/common/mission_config.hpp"
 
 auv::ProgramInfo auv::monitor_info() {
