@@ -150,6 +150,7 @@ bool Signal::wait_until(std::chrono::steady_clock::time_point deadline) {
 
 Participant::Participant(const DdsOptions& options, const std::string& name)
     : endpoint_observer_(options.endpoint_observer),
+      deadline_s_(options.deadline_s),
       filter_(options.filter_by_vehicle),
       filter_vehicle_(options.filter_vehicle) {
   std::string qos = options.qos_file;

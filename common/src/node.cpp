@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "auv/common/config_reader.hpp"
+#include "auv/common/failsafe.hpp"
 #include "auv/common/vehicle_side.hpp"
 
 namespace auv {
@@ -36,6 +37,7 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   s.dds.user_data = announce(program, s.mission.vehicle_id);
   s.dds.partition = vehicle_partition(s.mission.vehicle_id);
+  s.dds.deadline_s = failsafe::deadline_s(s.mission.sample_period_s);
   // How vehicles are kept apart: the partition (default), or a content-filtered topic on the key
   // (AUV_ISOLATION=filter, to compare the two: scripts/bench_fleet.sh --isolation).
   if (const char* iso = std::getenv("AUV_ISOLATION"); iso && *iso) {

@@ -19,7 +19,8 @@
   is no multicast, auv_participant_discovery_server discovers through a Fast DDS Discovery Server.
 
   Timing is chosen for the 2 Hz loop (T = 0.5 s):
-  - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes;
+  - deadline 750 ms (1.5 T) on state and rudder: a missed deadline drives the failsafes (the nodes
+    set it from the mission's sample period: common/include/auv/common/failsafe.hpp);
   - heartbeat 50 ms instead of the 3 s default, so one lost packet costs tens of ms, not seconds;
   - readers on the control path keep the last 8 and the nodes take them all, acting on the latest
     of their own vehicle's processes: with the last 1, any other sample of the instance (another

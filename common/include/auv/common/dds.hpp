@@ -69,6 +69,9 @@ struct DdsOptions {
   std::string user_data;
   // Told about every remote writer and reader discovered, changed or removed (null: nobody).
   EndpointObserver* endpoint_observer = nullptr;
+  // > 0: the deadline of every endpoint whose QoS profile has one (state, rudder), instead of the
+  // profile's: the mission's failsafe::deadline_s, so that it follows the sample period.
+  double deadline_s = 0;
 };
 
 // Another participant of the domain, as discovery announced it.
@@ -220,6 +223,11 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
 
   // This participant's GUID prefix (hex), as participant_of() gives it for its endpoints.
   const std::string& prefix() const { return prefix_; }
+  // An endpoint's deadline from its profile, replaced by DdsOptions::deadline_s when both are set.
+  void apply_deadline(eprosima::fastdds::dds::DeadlineQosPolicy& deadline) const {
+    if (deadline_s_ > 0 && deadline.period != eprosima::fastrtps::c_TimeInfinite)
+      deadline.period = eprosima::fastrtps::Duration_t(deadline_s_);
+  }
   // The other participants discovery knows now (they are removed when they leave or their lease
   // expires), by GUID prefix.
   std::map<std::string, PeerInfo> peers() const;
@@ -252,6 +260,7 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
   void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
   EndpointObserver* endpoint_observer_ = nullptr;
+  double deadline_s_ = 0;
   eprosima::fastdds::dds::TopicDescription* filtered(eprosima::fastdds::dds::Topic* topic);
   bool filter_ = false;
   std::uint32_t filter_vehicle_ = 0;
@@ -270,7 +279,11 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
  public:
   explicit Writer(Participant& p, const std::string& profile = TopicTraits<Msg>::kWriterProfile)
       : participant_(p) {
-    writer_ = p.publisher()->create_datawriter_with_profile(p.topic<Msg>(), profile, this);
+    eprosima::fastdds::dds::DataWriterQos qos;
+    if (p.publisher()->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
+      p.apply_deadline(qos.deadline());
+      writer_ = p.publisher()->create_datawriter(p.topic<Msg>(), qos, this);
+    }
     if (!writer_)
       throw DdsError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName +
                      " from QoS profile '" + profile + "' (is it in the QoS file?)");
@@ -376,7 +389,11 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   Reader(Participant& p, Signal& signal,
          const std::string& profile = TopicTraits<Msg>::kReaderProfile)
       : participant_(p), signal_(signal) {
-    reader_ = p.subscriber()->create_datareader_with_profile(p.reader_topic<Msg>(), profile, this);
+    eprosima::fastdds::dds::DataReaderQos qos;
+    if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
+      p.apply_deadline(qos.deadline());
+      reader_ = p.subscriber()->create_datareader(p.reader_topic<Msg>(), qos, this);
+    }
     if (!reader_)
       throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName +
                      " from QoS profile '" + profile + "' (is it in the QoS file?)");
