@@ -75,13 +75,4 @@ void Health::flush(std::chrono::milliseconds timeout) {
   if (left.count() > 0) counters_.wait_for_acknowledgments(left);
 }
 
-bool StateWentBack::check(Health& health, std::uint64_t state_seq, std::optional<std::uint64_t> answered_seq) {
-  if (!answered_seq || state_seq + 1 >= *answered_seq) return false;
-  if (count_++ == 0)
-    health.warn(state_seq, "state_went_back", "auv/state went back from tick " + std::to_string(*answered_seq) +
-                                                  " to tick " + std::to_string(state_seq) +
-                                                  " (another flight of this vehicle?): not answered");
-  return true;
-}
-
 }  // namespace auv

@@ -237,4 +237,17 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   return text;
 }
 
+bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout) {
+  VehicleSideGuard guard(participant, vehicle_id);
+  const std::string in_progress = guard.flight_in_progress(timeout, std::chrono::milliseconds(150));
+  if (guard.refuse(program)) return true;
+  if (in_progress.empty()) return false;
+  std::cerr << program << ": refusing to start: " << in_progress << std::endl;
+  health.abort(0, "restart_refused", "a restarted " + program + " refused to fly vehicle " + std::to_string(vehicle_id) +
+                                         " again from tick 0 (" + in_progress + "); the simulated vehicle's state was lost with the plant");
+  health.flush(std::chrono::seconds(2));
+  return true;
+}
+
 }  // namespace auv

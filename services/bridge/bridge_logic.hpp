@@ -10,6 +10,7 @@
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/note.hpp"
 #include "plant_core.hpp"
 #include "plausibility.hpp"
 #include "vehicle_protocol.hpp"
@@ -100,6 +101,17 @@ class BridgeLogic {
   std::uint64_t implausible_states() const { return implausible_; }    // $PAUVN flagged STATUS_IMPLAUSIBLE
   std::uint64_t unexpected_sentences() const { return unexpected_; }
   std::uint64_t link_lost_events() const { return link_lost_events_; }
+
+  // What a person should hear of a call's actions: a missed rudder deadline, a rejected command, a
+  // sentence dropped by a sequence rule, an implausible state, an unexpected sentence, the link lost
+  // or restored. The drops a flood can cause by the thousand are log_only(): stderr, rate-limited.
+  Notes notes(const Actions& a) const;
+  static bool log_only(const Note& n);
+  // The logic's counters on auv/counters (metrics.json processes.auv_bridge), and the exit
+  // summary's lines (each "program: ..."), with the link's drops (dropped: their count and classes).
+  Counters counters() const;
+  std::string summary(const std::string& program, std::uint64_t send_failures, std::uint64_t dropped,
+                      const std::string& dropped_classes) const;
 
  private:
   enum class SeqClass { kPast, kCurrent, kAhead, kFuture };

@@ -160,4 +160,20 @@ void LinkPump::run() {
   }
 }
 
+Counters LinkPump::counters() const {
+  const ErrorCounts d = dropped();
+  Counters c{{"link_datagrams", datagrams()}, {"link_sentences", sentences()}, {"link_duplicates", duplicates()},
+             {"link_overflowed", overflowed()}, {"dropped_lines", d.total()}};
+  for (std::size_t i = 0; i < kParseErrorCount; ++i)
+    c.emplace_back(std::string("dropped_") + to_string(static_cast<ParseError>(i)), d.by_class[i]);
+  return c;
+}
+
+std::string LinkPump::summary() const {
+  const auto n = [](std::uint64_t v) { return std::to_string(v); };
+  return program_ + ": link input: " + n(datagrams()) + " datagrams, " + n(bytes()) + " bytes, " + n(sentences()) +
+         " sentences, " + n(duplicates()) + " duplicates, " + n(overflowed()) + " overflowed, " + n(tags_unchecked()) +
+         " tags unchecked, " + n(log_lines_suppressed()) + " drop log lines suppressed\n";
+}
+
 }  // namespace auv::link

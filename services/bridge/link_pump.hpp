@@ -16,6 +16,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "auv/common/note.hpp"
 #include "line_assembler.hpp"
 #include "link_transport.hpp"
 
@@ -72,6 +73,9 @@ class LinkPump {
   std::uint64_t duplicates() const;                           // SentenceQueue::duplicates
   std::uint64_t overflowed() const;                           // SentenceQueue::overflowed
   std::uint64_t log_lines_suppressed() const { return suppressed_; }  // drops not logged (rate limit)
+  // The pump's counters on auv/counters (one per drop class) and the exit summary's lines.
+  Counters counters() const;
+  std::string summary() const;
 
  private:
   void run();

@@ -169,4 +169,104 @@ msg::HeadingReference GuidanceLogic::step(const msg::VehicleState& s, const msg:
   return ref;
 }
 
+GuidanceAnswering::GuidanceAnswering(const MissionConfig& mission, double deadline_s, double now_s)
+    : mission_(mission), logic_(mission), deadline_s_(deadline_s), last_state_s_(now_s) {}
+
+void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
+  if (ended_) return;
+  if (const std::string why = logic_.why_rejected(s); !why.empty()) {
+    notes.push_back(warning_note(s.seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    return;
+  }
+  last_state_s_ = now_s;
+  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes)) return;
+  if (!state_ && s.seq() > 0) {
+    if (mission_.guidance.law == GuidanceLaw::kWaypoints) {
+      end_ = abort_note(s.seq(), "joined_mid_flight",
+                        "auv_guidance joined vehicle " + std::to_string(mission_.vehicle_id) + "'s waypoint mission at tick " +
+                            std::to_string(s.seq()) + " with no record of the waypoints already reached: it cannot steer "
+                            "it on honestly");
+      ended_ = true;
+      return;
+    }
+    // A seabed cable's line estimate is history too, but one the echoes rebuild within a baseline
+    // of travel (the heading held meanwhile, 20 s at most, once the bias is due).
+    const bool cable = mission_.plant.target.kind == TargetKind::kCable;
+    notes.push_back(warning_note(s.seq(), "joined_mid_flight",
+                                 "joined the flight at tick " + std::to_string(s.seq()) +
+                                     (cable ? ": the cable's line estimate starts afresh from the echoes"
+                                      : mission_.guidance.law == GuidanceLaw::kPng ? ": the PNG reference starts again on the line of sight"
+                                                                                   : ": pure pursuit needs no history")));
+  }
+  state_ = s;
+  fresh_state_ = true;
+  vehicle_missing_ = false;
+}
+
+void GuidanceAnswering::take_contact(const msg::TargetContact& c, Notes& notes) {
+  if (ended_) return;
+  if (const std::string why = logic_.why_rejected(c); !why.empty()) {
+    notes.push_back(warning_note(c.seq(), "rejected_target", "rejected a target sample of tick " + std::to_string(c.seq()) + ": " + why));
+    return;
+  }
+  contact_ = c;
+}
+
+GuidanceStep GuidanceAnswering::answer(double now_s) {
+  GuidanceStep out;
+  out.seq = tick();
+  const bool fresh = fresh_state_;
+  fresh_state_ = false;
+  if (end_) {  // said once, by the step after it was found
+    out.notes.push_back(*end_);
+    out.abort = true;
+    end_.reset();
+    return out;
+  }
+  if (ended_ || !state_) return out;
+  // No state at all (not even the lockstep re-sends) for a deadline, mid-mission: the vehicle side
+  // is gone. Said once per gap and counted.
+  if (!vehicle_missing_ && state_->seq() + 1 < mission_.ticks && now_s - last_state_s_ > deadline_s_) {
+    vehicle_missing_ = true;
+    ++vehicle_missing_events_;
+    out.notes.push_back(warning_note(state_->seq(), "vehicle_missing",
+                                     "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) + " ms after tick " +
+                                         std::to_string(state_->seq()) + ": the vehicle side (auv_plant or auv_bridge) is missing"));
+    out.due = CountersDue::kNow;  // the mission may be ending: the counters now
+  }
+  if (answered_ && answered_->seq() == state_->seq()) {
+    if (fresh) out.ref = *answered_;  // the vehicle side asks again: the same answer
+    return out;
+  }
+  const bool need_contact = logic_.needs_contact();
+  if (need_contact && (!contact_ || contact_->seq() != state_->seq())) return out;
+  const msg::HeadingReference ref = logic_.step(*state_, need_contact ? &*contact_ : nullptr);
+  const Verdict& verdict = logic_.verdict();
+  if (verdict.kind == Verdict::Kind::kAbort) {
+    // The sonar has lost the cable for good, or the current the waypoint: this tick is not
+    // answered and the mission ends.
+    out.notes.push_back(abort_note(state_->seq(), verdict.code, verdict.text));
+    out.abort = ended_ = true;
+    return out;
+  }
+  if (verdict.kind == Verdict::Kind::kWarning) out.notes.push_back(warning_note(state_->seq(), verdict.code, verdict.text));
+  answered_ = ref;
+  out.ref = ref;
+  out.seq = ref.seq();
+  if (ref.mission_complete()) out.due = CountersDue::kFinal;
+  return out;
+}
+
+Counters GuidanceAnswering::counters() const {
+  return {{"ticks_answered", answered_ ? answered_->seq() + 1 : 0},
+          {"rejected_samples", logic_.rejected()},
+          {"vehicle_missing_events", vehicle_missing_events_},
+          {"states_gone_back", went_back_.count()}};
+}
+
+std::string GuidanceAnswering::summary() const {
+  return "stopped after tick " + (answered_ ? std::to_string(answered_->seq()) : std::string("none")) + ", " +
+         std::to_string(logic_.rejected()) + " rejected samples";
+}
+
 }  // namespace auv::guidance

@@ -3,10 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "auv_msgs/auv_msgs.h"
+#include "auv/common/answering.hpp"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/note.hpp"
 #include "guidance_core.hpp"
 
 namespace auv::guidance {
@@ -81,6 +84,52 @@ class GuidanceLogic {
   UnreachableLegWatch leg_watch_;
   Verdict verdict_;
   std::uint64_t rejected_ = 0;
+};
+
+// What auv_guidance does after a step: write the reference, say the notes (an abort among them
+// ends the mission: nothing more is answered), publish the counters of tick seq.
+struct GuidanceStep {
+  std::optional<msg::HeadingReference> ref;
+  Notes notes;
+  std::uint64_t seq = 0;
+  CountersDue due = CountersDue::kPeriodic;
+  bool abort = false;
+};
+
+// auv_guidance's answering rules, with time as an argument (monotonic seconds), so that every
+// rule is unit-tested and auv_sim answers by them:
+//   - a tick is answered when its state is in, and its contact when the law needs one;
+//   - a repeated state (the vehicle side asks again) gets the same reference again;
+//   - what the sonar and the current do (Verdict) is said; an abort verdict answers nothing more;
+//   - no state at all for the deadline mid-mission: the vehicle side is missing (said once per gap);
+//   - a state behind the tick answered (another flight of this vehicle) is not answered;
+//   - joining a flight mid-way: waypoint following cannot go on honestly (which waypoints were
+//     reached died with the process): the mission ends; the pursuit laws and the cable say so.
+// The node checks who wrote a sample (AdmittedReader) before it comes here.
+class GuidanceAnswering {
+ public:
+  GuidanceAnswering(const MissionConfig& mission, double deadline_s, double now_s);
+  void take_state(const msg::VehicleState& s, double now_s, Notes& notes);
+  void take_contact(const msg::TargetContact& c, Notes& notes);
+  GuidanceStep answer(double now_s);
+  bool ended() const { return ended_; }  // an abort was said: nothing more is answered
+  Counters counters() const;
+  std::uint64_t tick() const { return answered_ ? answered_->seq() : 0; }  // of the last answer
+  std::string summary() const;  // "stopped after tick 12, 0 rejected samples"
+
+ private:
+  MissionConfig mission_;
+  GuidanceLogic logic_;
+  double deadline_s_;
+  std::optional<msg::VehicleState> state_;
+  std::optional<msg::TargetContact> contact_;
+  std::optional<msg::HeadingReference> answered_;
+  bool fresh_state_ = false;
+  double last_state_s_;
+  bool vehicle_missing_ = false, ended_ = false;
+  std::optional<Note> end_;  // the abort said by take_state, for the next answer()
+  std::uint64_t vehicle_missing_events_ = 0;
+  StateWentBack went_back_;
 };
 
 }  // namespace auv::guidance

@@ -71,4 +71,96 @@ msg::RudderCommand MpcLogic::failsafe(std::uint64_t seq) const {
   return cmd;
 }
 
+MpcAnswering::MpcAnswering(const MissionConfig& mission, double deadline_s, double now_s)
+    : mission_(mission),
+      logic_(mission),
+      deadline_s_(deadline_s),
+      last_progress_s_(now_s),
+      last_state_s_(now_s),
+      last_missing_failsafe_s_(now_s) {}
+
+void MpcAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
+  if (const std::string why = logic_.why_rejected(s); !why.empty()) {
+    notes.push_back(warning_note(s.seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    return;
+  }
+  last_state_s_ = now_s;
+  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes)) return;
+  if (!state_ && s.seq() > 0 && (mission_.mpc.ga.warm_start || mission_.mpc.offset_free.enabled))
+    notes.push_back(warning_note(s.seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s.seq()) +
+                                                                   ": the warm start and the offset-free estimate start afresh"));
+  if (!state_ || s.seq() != state_->seq()) last_progress_s_ = now_s;
+  state_ = s;
+  fresh_state_ = true;
+  vehicle_missing_ = false;
+}
+
+void MpcAnswering::take_ref(const msg::HeadingReference& r, Notes& notes) {
+  if (const std::string why = logic_.why_rejected(r); !why.empty()) {
+    notes.push_back(warning_note(r.seq(), "rejected_ref", "rejected a heading reference of tick " + std::to_string(r.seq()) + ": " + why));
+    return;
+  }
+  ref_ = r;
+}
+
+MpcStep MpcAnswering::answer(double now_s) {
+  MpcStep out;
+  const bool fresh = fresh_state_;
+  fresh_state_ = false;
+  if (!state_) return out;
+  out.seq = state_->seq();
+  // No state at all for a deadline mid-mission: the vehicle side is gone. Said, and neutral for the
+  // tick that should have come, once per deadline.
+  if (state_->seq() + 1 < mission_.ticks && now_s - last_state_s_ > deadline_s_ &&
+      now_s - last_missing_failsafe_s_ > deadline_s_) {
+    if (!vehicle_missing_) {
+      ++vehicle_missing_events_;
+      out.notes.push_back(warning_note(state_->seq(), "vehicle_missing",
+                                       "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) +
+                                           " ms after tick " + std::to_string(state_->seq()) +
+                                           ": the vehicle side (auv_plant or auv_bridge) is missing; neutral rudder (failsafe)"));
+    }
+    vehicle_missing_ = true;
+    out.command = logic_.failsafe(state_->seq() + 1);
+    ++failsafes_;
+    last_missing_failsafe_s_ = now_s;
+    out.due = CountersDue::kNow;  // the mission may be ending: the counters now
+    return out;
+  }
+  if (answered_ && answered_->seq() == state_->seq() && !answered_->failsafe()) {
+    if (fresh) out.command = *answered_;  // the vehicle side asks again: the same answer
+    return out;
+  }
+  if (ref_ && ref_->seq() == state_->seq()) {
+    answered_ = logic_.step(*state_, *ref_);
+    out.command = *answered_;
+    last_progress_s_ = now_s;
+    if (ref_->mission_complete()) out.due = CountersDue::kFinal;
+    return out;
+  }
+  // The inputs of the tick in hand are missing: after one deadline, the neutral failsafe command.
+  if (now_s - last_progress_s_ > deadline_s_) {
+    answered_ = logic_.failsafe(state_->seq());
+    out.command = *answered_;
+    ++failsafes_;
+    last_progress_s_ = now_s;
+    out.notes.push_back(warning_note(state_->seq(), "failsafe", "no heading reference for tick " + std::to_string(state_->seq()) +
+                                                                    " within the deadline: neutral rudder (failsafe)"));
+  }
+  return out;
+}
+
+Counters MpcAnswering::counters() const {
+  return {{"ticks_answered", answered_ && !answered_->failsafe() ? answered_->seq() + 1 : 0},
+          {"failsafe_commands", failsafes_},
+          {"vehicle_missing_events", vehicle_missing_events_},
+          {"rejected_samples", logic_.rejected()},
+          {"states_gone_back", went_back_.count()}};
+}
+
+std::string MpcAnswering::summary() const {
+  return "stopped after tick " + (answered_ ? std::to_string(answered_->seq()) : std::string("none")) + ", " +
+         std::to_string(failsafes_) + " failsafe commands, " + std::to_string(logic_.rejected()) + " rejected samples";
+}
+
 }  // namespace auv::mpc

@@ -85,6 +85,68 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t 
   return CommandVerdict::kAccepted;
 }
 
+TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t writer, const WriterNames& names) {
+  TakenCommand t;
+  t.verdict = verdict(cmd, writer);
+  const std::string tick = std::to_string(cmd.seq()), at = std::to_string(seq_);
+  switch (t.verdict) {
+    case CommandVerdict::kAccepted:
+      break;
+    case CommandVerdict::kSecondWriter:
+      ++second_writer_;
+      t.note = warning_note(seq_, "second_writer",
+                            "did not apply a command for tick " + tick + " from a second writer of auv/rudder (" +
+                                names(writer) + "): vehicle " + std::to_string(mission_.vehicle_id) + " is commanded by " +
+                                names(*source_.locked()));
+      break;
+    case CommandVerdict::kPastTick:
+      ++stale_;  // a repeat of the tick just answered is normal; older ones (a flood) are worth a line
+      if (cmd.seq() + 1 < seq_)
+        t.note = warning_note(seq_, "stale_command", "dropped a command for past tick " + tick + " (stale) at tick " + at);
+      break;
+    case CommandVerdict::kFutureTick:
+      ++future_;
+      t.note = warning_note(seq_, "future_command", "dropped a command for tick " + tick + ", not yet started (at tick " + at + ")");
+      break;
+    case CommandVerdict::kOtherVehicle:
+      ++foreign_;
+      t.note = warning_note(seq_, "foreign_command", "dropped a command for vehicle " + std::to_string(cmd.vehicle_id()));
+      break;
+    case CommandVerdict::kInvalidValue:
+      t.note = warning_note(seq_, "invalid_command", "rejected " + std::string(describe(t.verdict)) + " for tick " + tick);
+      break;
+    case CommandVerdict::kFailsafeCommand:
+      ++mpc_failsafe_;
+      t.note = warning_note(seq_, "failsafe_command",
+                            "tick " + tick + ": the MPC sent its failsafe command (its inputs were late); waiting for its "
+                            "real answer" + (mission_.clock == ClockMode::kRealtime ? " until the tick's deadline" : ""));
+      break;
+  }
+  return t;
+}
+
+std::optional<Note> PlantLogic::check_commanding_writer(bool live) {
+  if (!source_.locked() || live) return std::nullopt;
+  source_.release();
+  ++writer_changes_;
+  return warning_note(seq_, "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
+                                                          std::to_string(mission_.vehicle_id) +
+                                                          " is gone; the next to answer takes over");
+}
+
+Counters PlantLogic::counters(std::uint64_t missed) const {
+  return {{"ticks_flown", seq_},
+          {"failsafe_ticks", failsafe_ticks()},
+          {"missed_commands", missed},
+          {"rejected_invalid_commands", rejected_},
+          {"stale_commands", stale_},
+          {"future_commands", future_},
+          {"foreign_commands", foreign_},
+          {"mpc_failsafe_commands", mpc_failsafe_},
+          {"second_writer_commands", second_writer_},
+          {"commanding_writer_changes", writer_changes_}};
+}
+
 namespace {
 std::string state_fault(const VehicleTruth& t, double speed_mps) {
   const double v = t.lateral(kV), r = t.lateral(kR), psi = t.lateral(kPsi), p = t.lateral(kP), phi = t.lateral(kPhi);

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/note.hpp"
 #include "plant_core.hpp"
 #include "seabed_cable.hpp"
 
@@ -24,6 +26,14 @@ enum class CommandVerdict {
   kSecondWriter,        // from another writer of auv/rudder than the one commanding this vehicle
 };
 const char* describe(CommandVerdict v);  // for the log: "a command for a past tick (stale)"
+
+// A rudder command as the vehicle side takes it: its verdict, and what a person should hear of it.
+struct TakenCommand {
+  CommandVerdict verdict = CommandVerdict::kAccepted;
+  std::optional<Note> note;
+};
+// Who a DDS writer is, for the notes ("auv_mpc (pid 12) on host"): the node asks DDS; tests make one up.
+using WriterNames = std::function<std::string(std::uint64_t writer)>;
 
 class PlantLogic {
  public:
@@ -45,6 +55,16 @@ class PlantLogic {
     return verdict(cmd, writer) == CommandVerdict::kAccepted;
   }
   CommandVerdict verdict(const msg::RudderCommand& cmd, std::uint64_t writer = 1);
+  // verdict(), counted by kind (counters()) and said: a second writer's, a stale one more than a
+  // tick old (a repeat of the last answered tick is normal), a future one, another vehicle's, an
+  // invalid value, the MPC's failsafe command (its inputs were late).
+  TakenCommand take(const msg::RudderCommand& cmd, std::uint64_t writer, const WriterNames& names);
+  // The commanding writer is gone (its liveliness lost, an MPC killed): released, counted and said;
+  // the next writer to answer takes over. Nothing when live or none commands.
+  std::optional<Note> check_commanding_writer(bool live);
+  // The plant's counters on auv/counters (metrics.json processes.auv_plant), with missed: the ticks
+  // flown without an answer (VehicleTicks).
+  Counters counters(std::uint64_t missed) const;
   // The commanding writer is gone (liveliness lost, unmatched): the next writer to answer takes over.
   void release_writer() { source_.release(); }
   std::optional<std::uint64_t> commanding_writer() const { return source_.locked(); }
@@ -67,6 +87,7 @@ class PlantLogic {
   std::uint64_t seq_ = 0;
   std::uint32_t status_ = 0;
   std::uint64_t rejected_ = 0;
+  std::uint64_t stale_ = 0, future_ = 0, foreign_ = 0, mpc_failsafe_ = 0, second_writer_ = 0, writer_changes_ = 0;
   Measurement measured_{};
   CommandSource source_;
   AppliedCommand applied_;  // over the period that ended at this tick: in state()

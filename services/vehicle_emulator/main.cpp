@@ -2,6 +2,7 @@
 // of auv_plant, so a hardware-in-the-loop run can be flown and compared on one machine. It speaks
 // only the link protocol (docs/vehicle-protocol.md); it joins no DDS domain.
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <iostream>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "auv/common/cli.hpp"
 #include "auv/common/config_reader.hpp"
+#include "auv/common/failsafe.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
@@ -18,6 +20,7 @@
 #include "link_config.hpp"
 #include "link_transport.hpp"
 #include "plant_logic.hpp"
+#include "vehicle_ticks.hpp"
 #include "vehicle_emulator_info.hpp"
 
 namespace {
@@ -81,8 +84,8 @@ int main(int argc, char** argv) {
   auv::RateLimitedLog log(info.name);
   try {
     std::unique_ptr<auv::link::Transport> transport = auv::link::open_transport(link, auv::link::LinkSide::kVehicle);
-    // The vehicle's watchdog uses the rudder deadline of the default QoS profile (1.5 T), as auv_sim.
-    auv::plant::PlantLogic plant(mission, 1.5 * mission.sample_period_s);
+    // The vehicle's watchdog holds a demand over the loop's deadline (failsafe.hpp), as auv_plant.
+    auv::plant::PlantLogic plant(mission, auv::failsafe::deadline_s(mission.sample_period_s));
     auv::link::SentenceReader reader(link.max_line_length, key ? &*key : nullptr);
     std::optional<auv::link::Authenticator> signer;
     if (key) signer.emplace(*key);
@@ -90,8 +93,6 @@ int main(int argc, char** argv) {
     auv::link::ErrorCounts dropped;
     std::uint64_t demands = 0, failsafe_demands = 0, stale = 0, unexpected = 0, watchdog_ticks = 0, send_failures = 0;
     const bool realtime = mission.clock == auv::ClockMode::kRealtime;
-    const auto period_ns = static_cast<std::int64_t>(mission.sample_period_s * 1e9);
-    std::optional<auv::PeriodicClock> clock;  // realtime: starts once the bridge has answered tick 0
     // Fault injection: a key that is not the link's (bad tags), the lines of the last ticks (replay).
     auv::link::Authenticator other_key(auv::link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a"));
     std::deque<std::string> sent_lines;
@@ -114,45 +115,54 @@ int main(int argc, char** argv) {
       }
     };
 
-    while (!auv::stop_requested() && plant.seq() < mission.ticks) {
+    // The tick protocol is auv_plant's (VehicleTicks): tick 0 unpaced until the bridge answers it
+    // (the handshake, whose answer flies), then realtime paced from there, lockstep as fast as the
+    // demands come; unanswered sentences re-sent every 250 ms. No stall or start-up limit: the
+    // bridge decides those. A tick without a demand in time flies on the vehicle's own watchdog.
+    auv::plant::TickRules rules;
+    rules.realtime = realtime;
+    rules.period_s = mission.sample_period_s;
+    rules.ticks = mission.ticks;
+    rules.report_period_s = auv::plant::kForever;
+    rules.fly_handshake_answer = true;
+    auv::plant::VehicleTicks ticks(rules);
+    std::string lines;  // the tick in hand's sentences, as sent
+    std::optional<auv::msg::RudderCommand> cmd;
+    const auto act = [&](const auv::plant::TickActions& a) {
+      if (a.fly_missing) {
+        ++watchdog_ticks;
+        log.warn("missed", "no rudder demand for tick " + std::to_string(plant.seq()) + " in time: the vehicle's watchdog decides");
+      }
+      if (a.fly || a.fly_missing) plant.advance(a.fly ? &*cmd : nullptr);
+      cmd.reset();
+      if (a.resend) send(lines);
+      if (!a.publish || a.resend) return;
       const std::uint64_t k = plant.seq();
-      if (clock) clock->sleep_until_tick(k);
       auv::link::NavSentence nav = auv::bridge::to_nav(plant.state());
-      for (const auto& a : attacks)
-        if (a.tick == k && a.kind == auv::emulator::AttackKind::kGlitch) nav.x_m += auv::emulator::kForgedOffset_m;
-      const std::string lines =
-          auv::link::encode(nav, auth) + auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
+      for (const auto& at : attacks)
+        if (at.tick == k && at.kind == auv::emulator::AttackKind::kGlitch) nav.x_m += auv::emulator::kForgedOffset_m;
+      lines = auv::link::encode(nav, auth) + auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
       send(lines);
       sent_lines.push_back(lines);
       if (sent_lines.size() > 6) sent_lines.pop_front();
-      for (const auto& a : attacks) {
-        if (a.tick != k) continue;
+      for (const auto& at : attacks) {
+        if (at.tick != k) continue;
         const std::string extra = auv::emulator::attack_lines(
-            a.kind, auv::bridge::to_nav(plant.state()), lines, sent_lines.size() == 6 ? sent_lines.front() : "", auth,
+            at.kind, auv::bridge::to_nav(plant.state()), lines, sent_lines.size() == 6 ? sent_lines.front() : "", auth,
             other_key);
         if (!extra.empty()) send(extra);
-        std::cerr << info.name << ": fault injection: " << auv::emulator::to_string(a.kind) << " at tick " << k << std::endl;
+        std::cerr << info.name << ": fault injection: " << auv::emulator::to_string(at.kind) << " at tick " << k << std::endl;
       }
       if (flood && flood->tick == k && !flooder.t.joinable())
         flooder.t = std::thread([&transport, spec = *flood, name = info.name] { run_flood(*transport, spec, name); });
-      // Paced: until just before the next tick is due. Unpaced (lockstep, or the start gate):
-      // as long as it takes, repeating the sentences every 250 ms in case a datagram was lost.
-      const auto until = clock ? Clock::now() + std::chrono::nanoseconds(clock->tick_time_ns(k + 1) - auv::monotonic_ns()) - 2ms
-                               : Clock::time_point::max();
-      auto resend_at = Clock::now() + 250ms;
-      std::optional<auv::msg::RudderCommand> cmd;
-      while (!cmd && !auv::stop_requested()) {
-        const auto now = Clock::now();
-        if (now >= until) break;
-        if (!clock && now >= resend_at) {
-          send(lines);
-          resend_at = now + 250ms;
-        }
-        const auto wake = clock ? until : resend_at;
-        const auto wait = std::max(1ms, std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));
-        auv::link::ReadResult r = transport->receive(std::min<std::chrono::milliseconds>(wait, 250ms));
-        if (r.status == auv::link::ReadResult::Status::kError) log.warn("link", r.error);
-        if (r.status != auv::link::ReadResult::Status::kData) continue;
+    };
+    act(ticks.start(auv::monotonic_s()));
+    while (!auv::stop_requested() && !ticks.done()) {
+      const double in_s = std::min(ticks.next_event_s() - auv::monotonic_s(), 0.25);
+      const auto wait = std::max(1ms, std::chrono::milliseconds(static_cast<long long>(std::ceil(1e3 * std::max(0.0, in_s)))));
+      auv::link::ReadResult r = transport->receive(wait);
+      if (r.status == auv::link::ReadResult::Status::kError) log.warn("link", r.error);
+      if (r.status == auv::link::ReadResult::Status::kData) {
         std::vector<auv::link::Received> got;
         auv::link::for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
           for (auto& g : reader.feed(chunk, packet_end)) got.push_back(std::move(g));
@@ -168,25 +178,19 @@ int main(int argc, char** argv) {
           if (!d) {
             ++unexpected;
             log.warn("unexpected", "dropped a $PAUVN/$PAUVS on the vehicle's side (an echo on the line?)");
-          } else if (d->seq == k) {
+          } else if (d->seq == plant.seq() && ticks.awaiting_answer()) {
             const auv::msg::RudderCommand c = auv::bridge::to_command(*d, mission.vehicle_id);
-            if (!cmd && plant.accept(c)) {
-              cmd = c;
-              ++demands;
-              if (d->failsafe) ++failsafe_demands;
-            }
+            if (!plant.accept(c)) continue;
+            cmd = c;
+            ++demands;
+            if (d->failsafe) ++failsafe_demands;
+            act(ticks.answered(auv::monotonic_s()));
           } else {
             ++stale;  // a repeated demand of an earlier tick (the bridge answered a repeated PAUVN)
           }
         }
       }
-      if (auv::stop_requested()) break;
-      if (!cmd) {
-        ++watchdog_ticks;
-        log.warn("missed", "no rudder demand for tick " + std::to_string(k) + " in time: the vehicle's watchdog decides");
-      }
-      plant.advance(cmd ? &*cmd : nullptr);
-      if (realtime && !clock) clock.emplace(auv::monotonic_ns(), period_ns);  // tick 1 is due one period from now
+      act(ticks.on_time(auv::monotonic_s()));
     }
     if (flooder.t.joinable()) flooder.t.join();  // bounded: the flood stops by itself (or on SIGTERM)
     std::cerr << info.name << ": " << plant.seq() << " ticks flown, " << demands << " demands applied ("
@@ -194,7 +198,7 @@ int main(int argc, char** argv) {
               << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, "
               << unexpected << " unexpected sentences, " << send_failures << " send failures\n"
               << info.name << ": dropped lines: " << dropped.total() << " (" << dropped.summary() << ")";
-    if (clock) std::cerr << ", max tick lateness " << clock->max_lateness_ns() / 1000 << " us";
+    if (realtime) std::cerr << ", max tick lateness " << static_cast<long long>(1e6 * ticks.max_lateness_s()) << " us";
     std::cerr << std::endl;
     while (!auv::stop_requested()) std::this_thread::sleep_for(100ms);
     return auv::kExitOk;

@@ -12,14 +12,16 @@
 #include <utility>
 #include <vector>
 
+#include "auv/common/answering.hpp"
 #include "auv/common/dds.hpp"
 #include "auv/common/node.hpp"
+#include "auv/common/note.hpp"
 
 namespace auv {
 
 class Health {
  public:
-  using Counters = std::vector<std::pair<std::string, std::uint64_t>>;
+  using Counters = auv::Counters;
 
   Health(dds::Participant& participant, std::string source, std::uint32_t vehicle_id, double sample_period_s);
   Health(const Health&) = delete;
@@ -31,11 +33,16 @@ class Health {
   // The mission cannot go on: printed and published (never rate-limited) as the reason the
   // mission ends with outcome aborted.
   void abort(std::uint64_t seq, const std::string& code, const std::string& text);
+  // A note of a process's logic, said as a warning or an abort.
+  void say(const Note& note) { note.abort() ? abort(note.seq, note.code, note.text) : warn(note.seq, note.code, note.text); }
+  void say(const Notes& notes) {
+    for (const Note& n : notes) say(n);
+  }
   // When counters go out: kPeriodic when a second has passed since the last time; kNow at once (the
   // mission may be ending); kFinal at once, marked as the flight's last figures (the mission's last
   // tick is handled, or the process stops), which the recorder waits for before metrics.json; all
   // that follow are marked final too.
-  enum class Counting { kPeriodic, kNow, kFinal };
+  using Counting = CountersDue;
   void publish_counters(std::uint64_t seq, const Counters& counters, Counting when = Counting::kPeriodic);
   // Waits, at most timeout, until every matched reader has acknowledged what was published, so
   // that an abort reason or the last counters are not lost when the process exits right after.
@@ -55,19 +62,6 @@ class Health {
   dds::Writer<msg::ProcessCounters> counters_;
   std::chrono::steady_clock::time_point last_counters_{};
   bool final_sent_ = false;  // every counters sample after the first final one is marked final
-};
-
-// A state sample behind the tick already answered belongs to a second flight of this vehicle (a
-// vehicle side flying from tick 0 again): guidance and the MPC do not answer it, count it, and say
-// so once.
-class StateWentBack {
- public:
-  // True (counted, the first one said) when state_seq lies behind the tick answered.
-  bool check(Health& health, std::uint64_t state_seq, std::optional<std::uint64_t> answered_seq);
-  std::uint64_t count() const { return count_; }
-
- private:
-  std::uint64_t count_ = 0;
 };
 
 }  // namespace auv

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <string>
@@ -126,6 +127,25 @@ class RateLimitedLog {
   std::string program_;
   std::chrono::milliseconds interval_;
   std::map<std::string, std::pair<std::chrono::steady_clock::time_point, unsigned long>> last_;
+};
+
+// For what a flood can cause thousands of times a second (a link's dropped sentences): at most one
+// line per key every 2 s, like RateLimitedLog, and the text is made only when the line is printed.
+class ThrottledLog {
+ public:
+  explicit ThrottledLog(std::string program) : program_(std::move(program)) {}
+  template <typename MakeText>
+  void warn(const std::string& key, std::uint64_t so_far, MakeText make_text) {
+    const auto now = std::chrono::steady_clock::now();
+    auto it = last_.find(key);
+    if (it != last_.end() && now - it->second < std::chrono::seconds(2)) return;
+    last_[key] = now;
+    std::cerr << (program_ + ": " + make_text() + " (" + std::to_string(so_far) + " so far)\n") << std::flush;
+  }
+
+ private:
+  std::string program_;
+  std::map<std::string, std::chrono::steady_clock::time_point> last_;
 };
 
 }  // namespace auv

@@ -16,6 +16,8 @@ void request_stop();
 
 // CLOCK_MONOTONIC in ns: one system-wide clock, comparable between processes of this host.
 std::int64_t monotonic_ns();
+// The same in seconds: the time the *_logic state machines take as an argument.
+inline double monotonic_s() { return 1e-9 * static_cast<double>(monotonic_ns()); }
 
 // Wakes at start + k * period on CLOCK_MONOTONIC with absolute deadlines, so lateness of one tick
 // never accumulates into the next. Keeps its own timing counters.

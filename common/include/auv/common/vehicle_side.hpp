@@ -132,4 +132,12 @@ class VehicleSideGuard {
   std::uint32_t vehicle_id_;
 };
 
+// auv_plant's look before it writes anything: true when it must refuse to start, said on stderr:
+// another vehicle side flies the vehicle, or a flight of it is in progress. In the second case its
+// vehicle side is gone (else it was named) with the simulated state: flying again from tick 0
+// would splice two flights into one log, so the mission is aborted (restart_refused) instead.
+// timeout: how long to look for a flight's guidance and MPC (discovered in milliseconds).
+bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout);
+
 }  // namespace auv
