@@ -1,9 +1,8 @@
 #include "bridge_logic.hpp"
 
-#include <cstdio>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "auv/common/angles.hpp"
@@ -20,10 +19,35 @@ BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_
   p.rudder_deadline_s = rudder_deadline_s;
   p.silence_timeout_s = silence_timeout_s;
   p.demand_lead_s = demand_lead_s;
+  p.stall_timeout_s = mission.stall_timeout_s;
   return p;
 }
 
-BridgeLogic::BridgeLogic(const BridgeParams& p) : p_(p), failsafe_(p.rudder_deadline_s, p.sample_period_s) {}
+BridgeLogic::BridgeLogic(const BridgeParams& p)
+    : p_(p), failsafe_(p.rudder_deadline_s, p.sample_period_s), wait_(plant::kForever, 1.0, p.stall_timeout_s) {}
+
+std::optional<Note> BridgeLogic::check_commanding_writer(bool live) {
+  if (!source_.locked() || live) return std::nullopt;
+  source_.release();
+  return plant::commanding_writer_gone_note(tick(), p_.vehicle_id);
+}
+
+Notes BridgeLogic::liveness(double now_s, const std::string& link, const std::function<std::string()>& links) {
+  Notes n;
+  if (!started_s_) started_s_ = now_s;
+  if (!heard_vehicle() && now_s - *started_s_ > p_.startup_timeout_s) {
+    n.push_back(abort_note(0, "startup", "start-up: no valid sentence from the vehicle within " +
+                                             std::to_string(static_cast<long long>(p_.startup_timeout_s)) + " s over " + link));
+    return n;
+  }
+  if (p_.realtime) return n;
+  const std::optional<double> since = waiting_since_s();
+  if (!since) wait_.end();
+  else if (!wait_.waiting() || wait_.since_s() != *since) wait_.begin(*since);
+  if (wait_.stalled(now_s)) n.push_back(plant::stall_note(tick(), p_.stall_timeout_s, links()));
+  else if (wait_.report_due(now_s)) n.push_back(plant::waiting_note(tick(), now_s - wait_.since_s(), links()));
+  return n;
+}
 
 std::uint32_t BridgeLogic::state_bits() const {
   std::uint32_t extra = msg::STATUS_HARDWARE;
@@ -348,6 +372,19 @@ Notes BridgeLogic::notes(const Actions& a) const {
 bool BridgeLogic::log_only(const Note& n) {
   return n.code == "past_seq" || n.code == "future_seq" || n.code == "repeated_seq" || n.code == "implausible" ||
          n.code == "unexpected_sentences";
+}
+
+std::uint64_t BridgeLogic::count_of(const Note& n) const {
+  for (const auto& [name, value] : counters())
+    if (name == n.code) return value;
+  return 0;
+}
+
+std::string BridgeLogic::done_text() const {
+  const std::string answered = std::to_string(answered_count_) + " ticks answered";
+  if (complete_at_ && *complete_at_ + 1 < p_.ticks)
+    return "mission complete at tick " + std::to_string(*complete_at_) + " (guidance), " + answered;
+  return "mission done, " + answered;
 }
 
 Counters BridgeLogic::counters() const {

@@ -5,14 +5,18 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
 #include <set>
 
 #include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
 #include "plant_core.hpp"
+#include "plant_logic.hpp"
 #include "plausibility.hpp"
+#include "vehicle_ticks.hpp"
 #include "vehicle_protocol.hpp"
 
 namespace auv::bridge {
@@ -51,6 +55,8 @@ struct BridgeParams {
   // the bridge's clock has seen pass since the tick in hand began); anything further is future_seq.
   std::uint64_t seq_window_ahead = 3;
   double min_demand_resend_s = 0.1;  // a repeated $PAUVN re-sends the demand at most this often
+  double startup_timeout_s = 30;     // the vehicle must speak within this of the first liveness()
+  double stall_timeout_s = 30;       // lockstep: the longest a tick waits for its command
   link::PlausibilityLimits plausibility;
 };
 BridgeParams bridge_params(const MissionConfig& mission, double rudder_deadline_s, double silence_timeout_s,
@@ -69,6 +75,8 @@ class BridgeLogic {
   void release_writer() { source_.release(); }
   std::optional<std::uint64_t> commanding_writer() const { return source_.locked(); }
   std::uint64_t second_writer_commands() const { return second_writer_; }
+  // The commanding writer gone (live false): released and said; the next to answer takes over.
+  std::optional<Note> check_commanding_writer(bool live);
   // Deadlines: the realtime rudder deadline, the lockstep re-send, the link silence.
   Actions on_time(double now_s);
   // When on_time next has something to do (monotonic seconds); +inf when nothing is pending.
@@ -102,11 +110,20 @@ class BridgeLogic {
   std::uint64_t unexpected_sentences() const { return unexpected_; }
   std::uint64_t link_lost_events() const { return link_lost_events_; }
 
+  // The vehicle side's liveness, as auv_plant's (VehicleTicks): the vehicle must speak within the
+  // start-up timeout of the first call; a lockstep tick waits for its command at most the stall
+  // timeout, said each second. An abort among the notes ends the mission. link: the transport, for
+  // the start-up's reason; links: the loop's endpoints, for the waiting and stall reports.
+  Notes liveness(double now_s, const std::string& link, const std::function<std::string()>& links);
+
   // What a person should hear of a call's actions: a missed rudder deadline, a rejected command, a
   // sentence dropped by a sequence rule, an implausible state, an unexpected sentence, the link lost
   // or restored. The drops a flood can cause by the thousand are log_only(): stderr, rate-limited.
   Notes notes(const Actions& a) const;
   static bool log_only(const Note& n);
+  std::uint64_t count_of(const Note& n) const;  // the counter a note counts under (its code)
+  // The line that says the flight is over: "mission complete at tick 40 (guidance), 41 ticks answered".
+  std::string done_text() const;
   // The logic's counters on auv/counters (metrics.json processes.auv_bridge), and the exit
   // summary's lines (each "program: ..."), with the link's drops (dropped: their count and classes).
   Counters counters() const;
@@ -143,6 +160,8 @@ class BridgeLogic {
   bool link_lost_ = false;
   bool done_ = false;
   std::optional<std::uint64_t> complete_at_;  // guidance's mark
+  std::optional<double> started_s_;           // the first liveness()
+  plant::AnswerWait wait_;
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,

@@ -146,6 +146,21 @@ LinkKey load_link_key(const std::string& path) {
   }
 }
 
+LinkConfig load_link_or_exit(const CommandLine& cli, LinkSide side, const std::string& program) {
+  LinkConfig link;
+  try {
+    link = load_link_config(resolve_link_path(cli.value_or("link", "udp")));
+  } catch (const ConfigError& e) {
+    std::cerr << program << ": configuration error: " << e.what() << "\n";
+    std::exit(kExitConfigError);
+  }
+  if (auto d = cli.value("device")) {
+    if (link.transport != TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
+    (side == LinkSide::kBridge ? link.bridge_device : link.vehicle_device) = *d;
+  }
+  return link;
+}
+
 std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program) {
   if (auto k = cli.value("key")) link.key_file = *k;
   if (link.key_file.empty()) return std::nullopt;

@@ -59,6 +59,11 @@ class KeyFileError : public std::runtime_error {
 // 0400: a key others can read authenticates them too).
 LinkKey load_link_key(const std::string& path);
 
+// The link file of --link (a name in config/bridge/ or a path; default udp), with --device over the
+// serial device of this end (side kBridge: bridge_device, else vehicle_device). On a bad file it prints
+// why and exits with kExitConfigError; --device on a UDP link is a usage error.
+LinkConfig load_link_or_exit(const CommandLine& cli, LinkSide side, const std::string& program);
+
 // The key of this program's end: --key FILE (cli) over link.auth.key_file, loaded; none when neither
 // names one. On a key file it cannot use it prints why and exits with kExitConfigError, before any
 // DDS entity or the link exists.

@@ -176,4 +176,16 @@ std::string LinkPump::summary() const {
          " tags unchecked, " + n(log_lines_suppressed()) + " drop log lines suppressed\n";
 }
 
+std::vector<Received> read_sentences(Transport& transport, SentenceReader& reader, std::chrono::milliseconds wait,
+                                     std::string* error) {
+  std::vector<Received> got;
+  const ReadResult r = transport.receive(wait);
+  if (r.status == ReadResult::Status::kError) *error = r.error;
+  if (r.status != ReadResult::Status::kData) return got;
+  for_each_chunk(r, [&](std::string_view chunk, bool packet_end) {
+    for (auto& g : reader.feed(chunk, packet_end)) got.push_back(std::move(g));
+  });
+  return got;
+}
+
 }  // namespace auv::link

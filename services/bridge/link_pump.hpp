@@ -98,4 +98,9 @@ class LinkPump {
   std::thread thread_;  // last: starts once everything it uses exists
 };
 
+// LinkPump's single-threaded sibling, for the vehicle's end of the link (the emulator): one read
+// of at most wait, every line in it parsed. A transport error is put in *error.
+std::vector<Received> read_sentences(Transport& transport, SentenceReader& reader, std::chrono::milliseconds wait,
+                                     std::string* error);
+
 }  // namespace auv::link

@@ -9,22 +9,9 @@
 #include "auv/common/loop_node.hpp"
 #include "bridge_info.hpp"
 #include "bridge_logic.hpp"
-#include "vehicle_ticks.hpp"
 #include "link_config.hpp"
 #include "link_pump.hpp"
 #include "link_transport.hpp"
-
-
-namespace {
-
-// The counter a log-only note counts under (its code is the counter's name).
-std::uint64_t count_of(const auv::Counters& counters, const std::string& name) {
-  for (const auto& [n, v] : counters)
-    if (n == name) return v;
-  return 0;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace std::chrono_literals;
@@ -32,17 +19,7 @@ int main(int argc, char** argv) {
   const auv::CommandLine cli(info, argc, argv, 1, 1);
   auv::NodeSetup setup = auv::setup_node(cli, info.name);
   auv::apply_clock_option(cli, setup.mission);
-  auv::link::LinkConfig link;
-  try {
-    link = auv::link::load_link_config(auv::link::resolve_link_path(cli.value_or("link", "udp")));
-  } catch (const auv::ConfigError& e) {
-    std::cerr << info.name << ": configuration error: " << e.what() << "\n";
-    return auv::kExitConfigError;
-  }
-  if (auto d = cli.value("device")) {
-    if (link.transport != auv::link::TransportKind::kSerial) cli.usage_error("--device needs a serial link file");
-    link.bridge_device = *d;
-  }
+  auv::link::LinkConfig link = auv::link::load_link_or_exit(cli, auv::link::LinkSide::kBridge, info.name);
   const std::optional<auv::link::LinkKey> key = auv::link::load_key_or_exit(cli, link, info.name);
   const auv::MissionConfig& mission = setup.mission;
   auv::install_stop_handlers();
@@ -63,6 +40,7 @@ int main(int argc, char** argv) {
         auv::bridge::bridge_params(mission, rudder.reader().deadline_s(), link.silence_timeout_s, link.demand_lead_s);
     params.seq_window_ahead = link.seq_window_ahead;
     params.plausibility = link.plausibility;
+    params.startup_timeout_s = 1e-3 * static_cast<double>(setup.startup_timeout.count());
     auv::bridge::BridgeLogic bridge(params);
     const auv::VehicleSideLinks loop(state_writer, target_writer, rudder.reader(), setup.with_recorder);
     const auto links = [&] { return loop.text(); };
@@ -97,7 +75,7 @@ int main(int argc, char** argv) {
       }
       for (const auv::Note& n : bridge.notes(a))
         if (auv::bridge::BridgeLogic::log_only(n))
-          drops.warn(n.code, count_of(bridge.counters(), n.code), [&n] { return n.text; });
+          drops.warn(n.code, bridge.count_of(n), [&n] { return n.text; });
         else
           node.health().say(n);
     };
@@ -115,10 +93,7 @@ int main(int argc, char** argv) {
     };
     auv::link::LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, [&node] { node.signal().notify(); },
                              info.name);
-    // A lockstep tick waits on the MPC as auv_plant's does: said each second, a stall ends the mission.
-    auv::plant::AnswerWait wait(auv::plant::kForever, 1.0, mission.stall_timeout_s);
     bool summarised = false;
-    const double started_s = auv::monotonic_s();
     while (!auv::stop_requested()) {
       node.signal().wait_until(auv::wake_at(bridge.next_event_s(), 100ms));
       const auto take_completion = [&] {
@@ -128,51 +103,33 @@ int main(int argc, char** argv) {
       take_completion();  // first: the vehicle's next tick must not start past the complete one
       for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
       if (const std::string e = pump.take_error(); !e.empty()) node.health().warn(bridge.tick(), "link", e);
-      if (const auto w = bridge.commanding_writer(); w && !rudder.reader().writer_live(*w)) {
-        bridge.release_writer();
-        node.health().warn(bridge.tick(), "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
-                                                                        std::to_string(mission.vehicle_id) +
-                                                                        " is gone; the next to answer takes over");
-      }
+      const auto commanding = bridge.commanding_writer();
+      if (const auto gone = bridge.check_commanding_writer(!commanding || rudder.reader().writer_live(*commanding)))
+        node.health().say(*gone);
       while (auto m = rudder.take()) {
         const std::uint64_t writer = auv::dds::writer_id(m->writer);
         const auv::bridge::Actions a = bridge.on_rudder(m->msg, writer);
         if (a.second_writer)
-          node.health().warn(bridge.tick(), "second_writer",
-                             "did not apply a command for tick " + std::to_string(m->msg.seq()) + " from a second writer of "
-                             "auv/rudder (" + rudder.reader().writer_participant(writer) + "): vehicle " +
-                                 std::to_string(mission.vehicle_id) + " is commanded by " +
-                                 rudder.reader().writer_participant(*bridge.commanding_writer()));
+          node.health().say(auv::plant::second_writer_note(bridge.tick(), m->msg, mission.vehicle_id,
+                                                           rudder.reader().writer_participant(writer),
+                                                           rudder.reader().writer_participant(*bridge.commanding_writer())));
         act(a);
       }
       take_completion();  // and after the rudder: the complete tick's answer ends the flight at once
       const double t = auv::monotonic_s();
       act(bridge.on_time(t));
       node.health().publish_counters(bridge.tick(), counters(pump));
-      // Liveness, as auv_plant's: the vehicle must speak within the start-up timeout.
-      if (!bridge.heard_vehicle() && t - started_s > 1e-3 * static_cast<double>(setup.startup_timeout.count())) {
-        summary(pump);
-        return node.abort(auv::abort_note(0, "startup", "start-up: no valid sentence from the vehicle within " +
-                                                            std::to_string(setup.startup_timeout.count() / 1000) + " s over " +
-                                                            transport->describe()));
-      }
-      if (mission.clock == auv::ClockMode::kLockstep) {
-        const auto since = bridge.waiting_since_s();
-        if (!since) wait.end();
-        else if (!wait.waiting() || wait.since_s() != *since) wait.begin(*since);
-        if (wait.stalled(t)) {
-          summary(pump);
-          return node.abort(auv::plant::stall_note(bridge.tick(), mission.stall_timeout_s, links()));
+      for (const auv::Note& n : bridge.liveness(t, transport->describe(), links)) {
+        if (!n.abort()) {
+          node.health().say(n);
+          continue;
         }
-        if (wait.report_due(t)) node.health().say(auv::plant::waiting_note(bridge.tick(), t - wait.since_s(), links()));
+        summary(pump);
+        return node.abort(n);
       }
       if (bridge.done() && !summarised) {
         node.health().publish_counters(bridge.tick(), counters(pump), auv::Health::Counting::kFinal);
-        if (const auto at = bridge.completed_at(); at && *at + 1 < mission.ticks)
-          std::cerr << "auv_bridge: mission complete at tick " << *at << " (guidance), ";
-        else
-          std::cerr << "auv_bridge: mission done, ";
-        std::cerr << bridge.ticks_answered() << " ticks answered" << std::endl;
+        std::cerr << "auv_bridge: " << bridge.done_text() << std::endl;
         summarised = true;
       }
     }

@@ -85,6 +85,18 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t 
   return CommandVerdict::kAccepted;
 }
 
+Note second_writer_note(std::uint64_t at, const msg::RudderCommand& cmd, std::uint32_t vehicle_id,
+                        const std::string& writer, const std::string& commanding) {
+  return warning_note(at, "second_writer", "did not apply a command for tick " + std::to_string(cmd.seq()) +
+                                               " from a second writer of auv/rudder (" + writer + "): vehicle " +
+                                               std::to_string(vehicle_id) + " is commanded by " + commanding);
+}
+
+Note commanding_writer_gone_note(std::uint64_t at, std::uint32_t vehicle_id) {
+  return warning_note(at, "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " + std::to_string(vehicle_id) +
+                                                        " is gone; the next to answer takes over");
+}
+
 TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t writer, const WriterNames& names) {
   TakenCommand t;
   t.verdict = verdict(cmd, writer);
@@ -94,10 +106,7 @@ TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t write
       break;
     case CommandVerdict::kSecondWriter:
       ++second_writer_;
-      t.note = warning_note(seq_, "second_writer",
-                            "did not apply a command for tick " + tick + " from a second writer of auv/rudder (" +
-                                names(writer) + "): vehicle " + std::to_string(mission_.vehicle_id) + " is commanded by " +
-                                names(*source_.locked()));
+      t.note = second_writer_note(seq_, cmd, mission_.vehicle_id, names(writer), names(*source_.locked()));
       break;
     case CommandVerdict::kPastTick:
       ++stale_;  // a repeat of the tick just answered is normal; older ones (a flood) are worth a line
@@ -129,9 +138,7 @@ std::optional<Note> PlantLogic::check_commanding_writer(bool live) {
   if (!source_.locked() || live) return std::nullopt;
   source_.release();
   ++writer_changes_;
-  return warning_note(seq_, "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " +
-                                                          std::to_string(mission_.vehicle_id) +
-                                                          " is gone; the next to answer takes over");
+  return commanding_writer_gone_note(seq_, mission_.vehicle_id);
 }
 
 Counters PlantLogic::counters(std::uint64_t missed) const {

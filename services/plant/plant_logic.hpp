@@ -32,6 +32,12 @@ struct TakenCommand {
   CommandVerdict verdict = CommandVerdict::kAccepted;
   std::optional<Note> note;
 };
+// The notes of the one-commanding-writer rule (CommandSource), as auv_plant and auv_bridge say them.
+// at: the tick in hand; writer, commanding: who they are, for a person.
+Note second_writer_note(std::uint64_t at, const msg::RudderCommand& cmd, std::uint32_t vehicle_id,
+                        const std::string& writer, const std::string& commanding);
+Note commanding_writer_gone_note(std::uint64_t at, std::uint32_t vehicle_id);
+
 // Who a DDS writer is, for the notes ("auv_mpc (pid 12) on host"): the node asks DDS; tests make one up.
 using WriterNames = std::function<std::string(std::uint64_t writer)>;
 

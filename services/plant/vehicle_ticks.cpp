@@ -15,6 +15,14 @@ TickRules plant_tick_rules(const MissionConfig& mission, double startup_timeout_
   return r;
 }
 
+TickRules vehicle_tick_rules(const MissionConfig& mission) {
+  TickRules r = plant_tick_rules(mission, kForever);
+  r.stall_timeout_s = kForever;
+  r.report_period_s = kForever;
+  r.fly_handshake_answer = true;
+  return r;
+}
+
 void AnswerWait::begin(double now_s) {
   waiting_ = true;
   since_s_ = now_s;

@@ -44,6 +44,9 @@ struct TickRules {
 };
 // The rules of auv_plant (and auv_sim) for a mission.
 TickRules plant_tick_rules(const MissionConfig& mission, double startup_timeout_s);
+// The rules of a vehicle behind auv_bridge (the emulator): the handshake's answer flies, and no
+// stall, start-up limit or report of its own (the bridge has them).
+TickRules vehicle_tick_rules(const MissionConfig& mission);
 
 // One tick waiting for its answer in lockstep: when to re-send, when to say it waits, when it has
 // stalled. auv_plant and the emulator through VehicleTicks; auv_bridge directly (its ticks are the

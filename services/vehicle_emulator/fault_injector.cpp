@@ -1,0 +1,70 @@
+#include "fault_injector.hpp"
+
+#include <chrono>
+#include <iostream>
+
+#include "auv/common/runtime.hpp"
+
+namespace auv::emulator {
+
+FaultInjector::FaultInjector(std::vector<Attack> attacks, std::optional<FloodSpec> flood, link::Transport& transport,
+                             link::Authenticator* auth, std::string program)
+    : attacks_(std::move(attacks)),
+      flood_(flood),
+      transport_(transport),
+      auth_(auth),
+      program_(std::move(program)),
+      other_key_(link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a")) {}
+
+FaultInjector::~FaultInjector() { join(); }
+
+void FaultInjector::join() {
+  if (flooder_.joinable()) flooder_.join();
+}
+
+link::NavSentence FaultInjector::navigation(std::uint64_t k, link::NavSentence nav) const {
+  for (const auto& a : attacks_)
+    if (a.tick == k && a.kind == AttackKind::kGlitch) nav.x_m += kForgedOffset_m;
+  return nav;
+}
+
+void FaultInjector::after_tick(std::uint64_t k, const link::NavSentence& true_nav, const std::string& lines,
+                               const std::function<void(const std::string&)>& send) {
+  sent_lines_.push_back(lines);
+  if (sent_lines_.size() > 6) sent_lines_.pop_front();
+  for (const auto& a : attacks_) {
+    if (a.tick != k) continue;
+    const std::string extra =
+        attack_lines(a.kind, true_nav, lines, sent_lines_.size() == 6 ? sent_lines_.front() : "", auth_, other_key_);
+    if (!extra.empty()) send(extra);
+    std::cerr << program_ << ": fault injection: " << to_string(a.kind) << " at tick " << k << std::endl;
+  }
+  if (flood_ && flood_->tick == k && !flooder_.joinable()) flooder_ = std::thread([this, spec = *flood_] { run_flood(spec); });
+}
+
+// Sends spec.rate_per_s junk datagrams per second for spec.seconds on the vehicle's own socket (UDP
+// send is safe beside the main thread's), paced on the monotonic clock; stops by itself.
+void FaultInjector::run_flood(FloodSpec spec) {
+  using Clock = std::chrono::steady_clock;
+  std::cerr << program_ << ": flood: sending " << spec.rate_per_s << " junk datagrams/s for " << spec.seconds
+            << " s from tick " << spec.tick << std::endl;
+  const auto t0 = Clock::now();
+  const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(spec.seconds));
+  std::uint64_t sent = 0, failed = 0;
+  std::string err;
+  auto next = t0;
+  while (!stop_requested()) {
+    const auto now = Clock::now();
+    if (now >= end) break;
+    const auto due = static_cast<std::uint64_t>(spec.rate_per_s * std::chrono::duration<double>(now - t0).count());
+    for (; sent < due; ++sent)
+      if (!transport_.send(junk_datagram(sent), err)) ++failed;
+    next += std::chrono::milliseconds(1);
+    std::this_thread::sleep_until(next);
+  }
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::cerr << program_ << ": flood: sent " << sent << " datagrams in " << took << " s (" << (took > 0 ? sent / took : 0)
+            << " datagrams/s), " << failed << " not sent" << std::endl;
+}
+
+}  // namespace auv::emulator

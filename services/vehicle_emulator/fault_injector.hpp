@@ -1,0 +1,47 @@
+// The emulator's fault injection as it runs on the link (--attack, --flood): what fault_injection.hpp
+// decides, sent at its tick, and the flood's thread, paced on the monotonic clock, stopped by itself.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fault_injection.hpp"
+#include "link_transport.hpp"
+
+namespace auv::emulator {
+
+class FaultInjector {
+ public:
+  // send: sends lines on the vehicle's link (counting failures); program: for the log lines.
+  FaultInjector(std::vector<Attack> attacks, std::optional<FloodSpec> flood, link::Transport& transport,
+                link::Authenticator* auth, std::string program);
+  ~FaultInjector();  // joins the flood's thread (bounded: the flood stops by itself or on SIGTERM)
+  FaultInjector(const FaultInjector&) = delete;
+  FaultInjector& operator=(const FaultInjector&) = delete;
+
+  // The vehicle's navigation of tick k as it goes out: 500 m off with a glitch at k.
+  link::NavSentence navigation(std::uint64_t k, link::NavSentence nav) const;
+  // After the vehicle's own lines of tick k went out: the attacks of tick k, the flood from its tick.
+  void after_tick(std::uint64_t k, const link::NavSentence& true_nav, const std::string& lines,
+                  const std::function<void(const std::string&)>& send);
+  void join();
+
+ private:
+  void run_flood(FloodSpec spec);
+
+  std::vector<Attack> attacks_;
+  std::optional<FloodSpec> flood_;
+  link::Transport& transport_;
+  link::Authenticator* auth_;
+  std::string program_;
+  link::Authenticator other_key_;       // a key that is not the link's (bad tags)
+  std::deque<std::string> sent_lines_;  // the vehicle's lines of the last ticks (replay)
+  std::thread flooder_;
+};
+
+}  // namespace auv::emulator
