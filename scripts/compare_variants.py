@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Flies every mission with every guidance / MPC variant in auv_sim and prints one markdown table
-beside the paper's figures (the table of the README), then the current-direction sweep of the
-current mission for every variant. Each variant is the shipped mission file with a few keys
-changed; the changed copies and the results go to results/compare/.
+beside the paper's figures (the variant table of docs/paper-and-variants.md), then the
+current-direction sweep of the current mission for every variant. Each variant is the shipped
+mission file with a few keys changed; the changed copies and the results go to results/compare/.
 
     scripts/compare_variants.py [--build-dir DIR] [--out DIR] [--seeds N] [--jobs J] [--no-directions]
 
@@ -23,7 +23,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# What the paper printed (section 4), and what it can be compared with: see the README.
+# What the paper printed (section 4), and what it can be compared with: see docs/paper-and-variants.md.
 PAPER = {
     "cable_tracking": "Figs 8–10: no figure printed",
     "waypoints": "MSE ≈ 45 m², rudder std ≈ 5° (other waypoints)",
@@ -55,7 +55,7 @@ def ga_block(encoding="binary", bits=12, gray=True, selection="sus", fitness="in
     return ("GA", "\n".join(lines) + "\n")
 
 
-# The GA rows: the shipped default first, then the paper's GA read other ways, then the older GA.
+# The GA rows: the shipped default first, then the paper's GA read other ways, then a real-coded GA.
 GA_ROWS = [
     ("GA (shipped): binary 12 bits, Gray, SUS on 1/J, seeds hold + zero", []),
     ("GA: binary 12 bits, roulette on 1/J, random start (the paper, no a-priori knowledge)",
@@ -67,10 +67,9 @@ GA_ROWS = [
     ("GA: binary 12 bits, no Gray code, SUS on 1/J, seeds hold + zero", [ga_block(gray=False)]),
     ("GA: binary 12 bits, Gray, SUS on 1/J, seed hold only", [ga_block(first=("hold",))]),
     ("GA: shipped + previous plan shifted (warm start)", [ga_block(first=("hold", "zero", "previous"))]),
-    ("GA before issue 12: real-coded, tournament, random start", [ga_block(encoding="real", selection="tournament",
-                                                                           first=())]),
-    ("GA before issue 12, warm start (previous plan)", [ga_block(encoding="real", selection="tournament",
-                                                                 first=("previous",))]),
+    ("GA: real-coded, tournament, random start", [ga_block(encoding="real", selection="tournament", first=())]),
+    ("GA: real-coded, tournament, warm start (previous plan)", [ga_block(encoding="real", selection="tournament",
+                                                                         first=("previous",))]),
 ]
 
 ILOS = [("  steering: pursuit ", "  steering: ilos "), ("  # lookahead_m: 20.0 ", "  lookahead_m: 20.0 "),

@@ -207,10 +207,10 @@ def write_markdown(path, cells, analysis, grid, command, seconds):
         f.write("\n".join(lines) + "\n")
 
 
-def readme_tables(cells, analysis, grid):
-    """The README's condensed map, one table per controller: ok, LC +/-amplitude (a limit cycle in
-    the goal's window), "m off" (cable goal missed: the offset RMS of the last 100 ticks), or the
-    outcome; and the linear analysis's least damping."""
+def condensed_tables(cells, analysis, grid):
+    """The condensed map of docs/paper-and-variants.md, one table per controller: ok, LC +/-amplitude
+    (a limit cycle in the goal's window), "m off" (cable goal missed: the offset RMS of the last 100
+    ticks), or the outcome; and the linear analysis's least damping."""
     def word(c, mission):
         if c is None:
             return "failed to fly"
@@ -223,7 +223,7 @@ def readme_tables(cells, analysis, grid):
         return {"tick_limit": "ticks ran out", "goal_missed": "not calm", "aborted": "aborted"}.get(c["outcome"], c["outcome"])
     lines = []
     for controller in CONTROLLERS:
-        lines += ["", f"## README table, controller {controller}", "",
+        lines += ["", f"## Condensed table (docs/paper-and-variants.md), controller {controller}", "",
                   "| world | cable, linear | cable, nonlinear | waypoints, linear | waypoints, nonlinear | damping (linear analysis) |",
                   "|---|---|---|---|---|---|"]
         for sc in grid:
@@ -372,7 +372,7 @@ def main():
                   f, indent=1)
     write_markdown(os.path.join(args.out, "robustness.md"), cells, analysis, grid, args.command, seconds)
     with open(os.path.join(args.out, "robustness.md"), "a") as f:
-        f.write("\n".join(readme_tables(cells, analysis, grid)) + "\n")
+        f.write("\n".join(condensed_tables(cells, analysis, grid)) + "\n")
     compared = compare(args) if args.seeds > 0 else True
     pngs = plot(args.out, cells, grid)
     print(f"robustness: {len(cells)}/{len(jobs)} flights in {seconds:.0f} s; "
