@@ -27,7 +27,7 @@ if [ "${AUV_PARTICIPANT_PROFILE:-}" = auv_participant_network ]; then
     echo "entrypoint: no default or multicast route in this container: DDS discovery of the profile" >&2
     echo "entrypoint: auv_participant_network (multicast 239.255.0.1) cannot reach the other containers." >&2
     echo "entrypoint: attach the container to a bridge network (the compose file's 'auv'), or choose the" >&2
-    echo "entrypoint: discovery server profile (auv_participant_discovery_server, README 'Discovery without multicast')." >&2
+    echo "entrypoint: discovery server profile (auv_participant_discovery_server, docs/fleet-and-hosts.md 'Discovery without multicast')." >&2
     exit 2
   fi
 fi

@@ -86,7 +86,7 @@ mpc:
     - {model: ../models/nps_auv_u2_0_nonlinear.yaml}
   solver: ga                # ga (paper) | qp (exact optimum)
   # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
-  # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it
+  # rings into limit cycles in a world that disagrees with it (docs/paper-and-variants.md, robustness map); Hp 15 damps it
   # 0.60 at nominal and at least 0.50 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s (the identified
   # models below; 0.77 and 0.60 on the Nomoto one). The rest is Table 1.
   prediction_horizon: 15    # Hp (paper Table 1: 5; cable_tracking_paper keeps it)
@@ -98,7 +98,7 @@ mpc:
   # in the GA (each plan repaired into it) and in the exact QP: the plan is one the rudder can fly.
   # Table 1 has none: its plans ask for moves the actuator cannot make within the tick.
   rudder_rate_limit_deg_per_s: 20.0
-  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
+  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: docs/paper-and-variants.md)
     population: 100
     generations: 10
     mutation_probability: 0.05    # per bit of the string (encoding: real: per gene)

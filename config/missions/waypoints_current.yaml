@@ -47,7 +47,7 @@ guidance:
   # LOS along the leg, not the paper's pursuit of the waypoint (waypoints_paper keeps that): the
   # course steered is the leg's, whatever the current, and the current's crab comes from guidance's
   # estimate of it (below) on every leg at once. Measured on the robustness map's 1 m/s currents
-  # (README): pursuit with the estimate 2-13 m^2 cross-track MSE, ILOS (kappa 1) alone 0.4-30 m^2
+  # (docs/paper-and-variants.md): pursuit with the estimate 2-13 m^2 cross-track MSE, ILOS (kappa 1) alone 0.4-30 m^2
   # (each leg's drift learnt afresh), ILOS with the estimate 0.3-3.1 m^2 (two integral actions for
   # nothing), LOS with it 0.2-2.5 m^2.
   steering: los             # pursuit (the paper: head for the active waypoint) | los | ilos (Fossen)
@@ -83,7 +83,7 @@ mpc:
     - {model: ../models/nps_auv_u2_0_nonlinear.yaml}
   solver: ga                # ga (paper) | qp (exact optimum)
   # Hp 15, not Table 1's 5: on this vehicle Table 1's loop is damped 0.06 (auv_loop_analysis) and
-  # rings into limit cycles in a world that disagrees with it (README, robustness map); Hp 15 damps it
+  # rings into limit cycles in a world that disagrees with it (docs/paper-and-variants.md, robustness map); Hp 15 damps it
   # 0.60 at nominal and at least 0.50 over yaw terms x 0.7..1.3 and 1.0..2.0 m/s (the identified
   # models below; 0.77 and 0.60 on the Nomoto one). The rest is Table 1.
   prediction_horizon: 15    # Hp (paper Table 1: 5; cable_tracking_paper keeps it)
@@ -101,7 +101,7 @@ mpc:
   # (the default's guidance and MPC, auv_sim): cross-track MSE 17.5 -> 2.3 m^2, rudder std 9.3 ->
   # 7.6 deg; on these long legs 0.13 -> 0.30 m^2 and 1.73 -> 2.08 deg (the turn starts earlier).
   reference_preview: true
-  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
+  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: docs/paper-and-variants.md)
     population: 100
     generations: 10
     mutation_probability: 0.05    # per bit of the string (encoding: real: per gene)

@@ -58,7 +58,7 @@ mpc:
   q: 1.0                    # weight on the heading error [1/rad^2]
   r: 0.5                    # weight on the rudder moves [1/rad^2]
   rudder_limit_deg: 25.0
-  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: README)
+  ga:                       # the GA of paper section 3.2.1 at the Table 1 numbers (variants: docs/paper-and-variants.md)
     population: 100
     generations: 10
     mutation_probability: 0.05    # per bit of the string (encoding: real: per gene)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Smoke test of the benchmark suite: `scripts/bench.sh --quick` runs to the end and produces every
 figure it promises, as numbers, each with its baseline and ratio. Speeds are never asserted here:
-a benchmark is not a timed test (targets are judged from a full run, see README "Benchmarks").
+a benchmark is not a timed test (targets are judged from a full run, see docs/benchmarks.md).
 
     /usr/bin/python3 tests/integration/test_bench_smoke.py --build-dir DIR [--domain N] [unittest args]
 

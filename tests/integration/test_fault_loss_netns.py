@@ -19,10 +19,10 @@ import netns
 NODES = [("rec", "auv_recorder"), ("gui", "auv_guidance"), ("mpc", "auv_mpc"), ("pla", "auv_plant")]
 LOSS_PERCENT = 20
 TICKS = 100
-# Bounds, from the runs written down in the README (with margin): see test_* below. Most runs have
-# 0-3 failsafe ticks and missed commands, one had 11; without repair (a lost sample stays lost) a
-# tick needs four samples through 20 % loss, 0.8^4 = 41 % of ticks would be served: 59 of 100 would
-# fail. 20 tells repair from no repair without failing on a bad draw.
+# Bounds, from the runs written down in docs/failures-and-outcomes.md (with margin): see test_*
+# below. Most runs have 0-3 failsafe ticks and missed commands, one had 11; without repair (a lost
+# sample stays lost) a tick needs four samples through 20 % loss, 0.8^4 = 41 % of ticks would be
+# served: 59 of 100 would fail. 20 tells repair from no repair without failing on a bad draw.
 MAX_FAILSAFE_TICKS = 20
 MAX_MISSED_COMMANDS = 20
 MAX_OFFSET_RMS_CHANGE_M = 0.5

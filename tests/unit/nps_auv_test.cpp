@@ -267,8 +267,8 @@ TurningCircle turning_circle(double rudder_rad, PlantModel model = PlantModel::k
 
 }  // namespace
 
-// The figures README.md quotes ("The nonlinear plant"): run this test with --gtest_filter and read its
-// output line.
+// The figures docs/architecture.md quotes ("What each part computes", Vehicle): run this test with
+// --gtest_filter and read its output line.
 TEST(NpsAuvPlant, TurningCircleAtFullRudder) {
   const TurningCircle port = turning_circle(deg2rad(25));
   const TurningCircle starboard = turning_circle(deg2rad(-25));
@@ -281,8 +281,9 @@ TEST(NpsAuvPlant, TurningCircleAtFullRudder) {
               100 * (1 - port.steady_u_mps / 1.5), port.steady_diameter_m, rad2deg(port.steady_phi_rad),
               starboard.tactical_diameter_m, rad2deg(starboard.steady_r_radps), starboard.steady_u_mps,
               linear.tactical_diameter_m, rad2deg(linear.steady_r_radps));
-  // Bounds around the measured figures (README.md: 26.1 m, 20.4 m, -4.01 deg/s, 0.891 m/s): a sign or
-  // scaling error in a term moves them out. Positive rudder turns to port: the yaw rate negative.
+  // Bounds around the measured figures (docs/architecture.md: 26.1 m, 20.4 m, -4.01 deg/s,
+  // 0.891 m/s): a sign or scaling error in a term moves them out. Positive rudder turns to port:
+  // the yaw rate negative.
   EXPECT_NEAR(port.tactical_diameter_m, 26.1, 2.0);
   EXPECT_NEAR(port.advance_m, 20.4, 2.0);
   EXPECT_NEAR(rad2deg(port.steady_r_radps), -4.01, 0.3);
