@@ -16,6 +16,7 @@ endforeach()
 add_subdirectory(integration)
 
 # The documentation's rules: README.md at most 300 lines, every relative link (and heading anchor) in
-# README.md and docs/*.md resolves, no issue numbers (tests/docs_check.py).
+# README.md and docs/*.md resolves, no issue numbers (tests/docs_check.py). Skipped where the tree
+# has no documentation (the tests' container: .dockerignore).
 add_test(NAME DocsCheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.py --root ${AUV_SOURCE_DIR})
-set_tests_properties(DocsCheck PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(DocsCheck PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)

@@ -7,7 +7,8 @@
 
     tests/docs_check.py [--root DIR]      (default: the repository holding this script)
 
-Exit code 0 when every rule holds, 1 naming each violation by file and line."""
+Exit code 0 when every rule holds, 1 naming each violation by file and line, 77 (skipped) in a tree
+without README.md (the tests' container leaves the documentation out)."""
 import argparse
 import glob
 import os
@@ -95,6 +96,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     args = ap.parse_args()
+    if not os.path.isfile(os.path.join(args.root, "README.md")):
+        # The tests' container leaves the documentation out (.dockerignore: *.md, docs/), so that
+        # editing it does not rebuild the image: nothing to check there.
+        print(f"docs_check: skipped: no README.md in {args.root} (a tree without its documentation, "
+              "e.g. the tests' container)", file=sys.stderr)
+        return 77
     problems = check(args.root)
     for p in problems:
         print("docs_check: " + p, file=sys.stderr)
