@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
 # Installs the Debian packages this project builds and runs with, only those that are missing.
 # Safe to call on every build: when everything is present it does nothing and prints nothing.
-# The last line of PACKAGES is for tests only: a second DDS vendor (the interop test) and a
-# headless browser (the monitor's page test).
+# The last line of PACKAGES is for tests only: a second DDS vendor (the interop test), a
+# headless browser (the monitor's page test) and a JSON Schema validator (the missions' schema test).
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; echo "Usage: scripts/bootstrap.sh"; exit 0 ;; esac
 
 PACKAGES=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libyaml-cpp-dev libssl-dev
+  libeigen3-dev libyaml-cpp-dev libssl-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-yaml
   socat iproute2 procps nftables
   libcpp-httplib-dev
-  cyclonedds-dev cyclonedds-tools chromium
+  cyclonedds-dev cyclonedds-tools chromium python3-jsonschema
 )
 
 missing=()

@@ -14,3 +14,13 @@ foreach(src ${unit_sources})
 endforeach()
 
 add_subdirectory(integration)
+
+# The parameter declarations (common/src/params/): their committed outputs are current, and the
+# shipped missions are valid against the schema (Debian's python3-jsonschema). Cheap: label unit.
+add_test(NAME ParamsDocsCurrent
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/params/check_generated_current.py
+                 --build-dir ${CMAKE_BINARY_DIR} --source-dir ${CMAKE_SOURCE_DIR})
+add_test(NAME MissionSchema
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/params/test_mission_schema.py
+                 --build-dir ${CMAKE_BINARY_DIR} --source-dir ${CMAKE_SOURCE_DIR})
+set_tests_properties(ParamsDocsCurrent MissionSchema PROPERTIES LABELS unit TIMEOUT 60)

@@ -223,6 +223,11 @@ ConfigSection ConfigSection::section(const std::string& key) const {
   return ConfigSection(file_, n, child_path(key));
 }
 
+ConfigSection ConfigSection::section_or_empty(const std::string& key) const {
+  if (has(key)) return section(key);
+  return ConfigSection(file_, YAML::Node(YAML::NodeType::Map), child_path(key));
+}
+
 std::vector<ConfigSection> ConfigSection::sections(const std::string& key) const {
   const YAML::Node n = value(key);
   if (!n.IsSequence()) fail(key, "expected a list, got " + describe(n));

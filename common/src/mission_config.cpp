@@ -14,6 +14,7 @@
 #include "auv/common/angles.hpp"
 #include "auv/common/config_reader.hpp"
 #include "auv/common/lateral_model.hpp"
+#include "auv/common/params.hpp"
 
 namespace auv {
 namespace {
@@ -85,30 +86,28 @@ std::string short_text(double v) {
 }
 
 // plant.target when enabled: the keys of its kind, and none of the other kind's (a key that would
-// be ignored is an error, not a surprise).
-void read_target(const ConfigSection& tgt, TargetParams& t) {
-  t.kind = tgt.choice("kind", {"fleeing_point", "cable"}) == "cable" ? TargetKind::kCable : TargetKind::kFleeingPoint;
+// be ignored is an error, not a surprise). Types, ranges and allowed values: common/src/params/.
+void read_target(const params::ParamReader& tgt, TargetParams& t) {
+  t.kind = tgt.choice("kind") == "cable" ? TargetKind::kCable : TargetKind::kFleeingPoint;
   const std::vector<const char*> fleeing_keys = {"x0_m", "y0_m", "speed_mps", "heading_deg"};
   const std::vector<const char*> cable_keys = {"cable", "lookahead_m", "echo_noise_m", "miss_probability", "seed"};
   if (t.kind == TargetKind::kFleeingPoint) {
     for (const char* key : cable_keys)
       if (tgt.has(key)) tgt.fail(key, "applies to kind: cable only");
-    t.x0_m = tgt.number("x0_m", -kBig, kBig);
-    t.y0_m = tgt.number("y0_m", -kBig, kBig);
-    t.speed_mps = tgt.number("speed_mps", 0, 20);
-    t.heading_rad = tgt.angle_deg("heading_deg", -360, 360);
-    t.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
+    t.x0_m = tgt.number("x0_m");
+    t.y0_m = tgt.number("y0_m");
+    t.speed_mps = tgt.number("speed_mps");
+    t.heading_rad = tgt.radians("heading_deg");
+    t.sonar_range_m = tgt.number("sonar_range_m");
     return;
   }
   for (const char* key : fleeing_keys)
     if (tgt.has(key))
       tgt.fail(key, "applies to kind: fleeing_point only (a cable lies still on the seabed: its polyline is in cable)");
-  const std::vector<ConfigSection> points = tgt.sections("cable");
-  if (points.size() < 2)
-    tgt.fail("cable", "needs at least 2 points ({x_m, y_m}), has " + std::to_string(points.size()));
+  const std::vector<params::ParamReader> points = tgt.sections("cable");
   double length_m = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    t.cable.push_back({points[i].number("x_m", -kBig, kBig), points[i].number("y_m", -kBig, kBig)});
+    t.cable.push_back({points[i].number("x_m"), points[i].number("y_m")});
     if (i == 0) continue;
     const double segment_m = std::hypot(t.cable[i].x_m - t.cable[i - 1].x_m, t.cable[i].y_m - t.cable[i - 1].y_m);
     // A segment without length has no direction: the cable's direction there is undefined.
@@ -116,39 +115,38 @@ void read_target(const ConfigSection& tgt, TargetParams& t) {
       points[i].fail("", "the same point as cable[" + std::to_string(i - 1) + "] (a zero-length segment)");
     length_m += segment_m;
   }
-  t.sonar_range_m = tgt.number("sonar_range_m", 1, kBig);
-  t.lookahead_m = tgt.number("lookahead_m", 0.1, 10000);
+  t.sonar_range_m = tgt.number("sonar_range_m");
+  t.lookahead_m = tgt.number("lookahead_m");
   if (t.lookahead_m >= t.sonar_range_m)
     tgt.fail("lookahead_m", "must be shorter than sonar_range_m (" + short_text(t.sonar_range_m) +
                                 " m): the echo would never be within the sonar's range");
   if (t.lookahead_m >= length_m)
     tgt.fail("lookahead_m", "must be shorter than the cable (" + short_text(length_m) + " m): there would be no echo");
-  t.echo_noise_m = tgt.number("echo_noise_m", 0, 100);
-  t.miss_probability = tgt.number("miss_probability", 0, 1);
-  if (t.miss_probability >= 1)
-    tgt.fail("miss_probability", "must be in [0, 1): at 1 the sonar never returns an echo");
-  t.seed = static_cast<std::uint64_t>(tgt.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  t.echo_noise_m = tgt.number("echo_noise_m");
+  t.miss_probability = tgt.number("miss_probability");  // [0, 1): at 1 the sonar never returns an echo
+  t.seed = static_cast<std::uint64_t>(tgt.integer("seed"));
 }
 
 // The pursuit laws' keys for the target's kind, and the sonar watch of both kinds.
-void read_cable_guidance(const ConfigSection& g, MissionConfig& m) {
+void read_cable_guidance(const params::ParamReader& g, MissionConfig& m) {
   GuidanceParams& p = m.guidance;
   p.target_kind = m.plant.target.kind;
   if (p.target_kind == TargetKind::kCable) {
-    p.cable_direction_baseline_m = g.number_or("cable_direction_baseline_m", p.cable_direction_baseline_m, 1, 1000);
-    p.cable_direction_filter_gain =
-        g.number_or("cable_direction_filter_gain", p.cable_direction_filter_gain, 0.001, 1);
+    p.cable_direction_baseline_m = g.number("cable_direction_baseline_m");
+    p.cable_direction_filter_gain = g.number("cable_direction_filter_gain");
     // pursuit: the paper's, of the biased echo; ilos: integral action across the offset line.
-    p.steering = g.choice_or("steering", "pursuit", {"pursuit", "ilos"}) == "ilos" ? Steering::kIlos : Steering::kPursuit;
+    const std::string steering = g.choice("steering");
+    if (steering == "los") g.fail("steering", "'los' is not one of: pursuit, ilos (los follows waypoint legs)");
+    p.steering = steering == "ilos" ? Steering::kIlos : Steering::kPursuit;
     if (p.steering == Steering::kIlos && p.law == GuidanceLaw::kPng)
       g.fail("steering", "ilos steers along the offset line; png turns with the line of sight: choose one");
-    if (p.steering == Steering::kIlos) p.ilos_kappa = g.number("ilos_kappa", 0, 100);
+    if (p.steering == Steering::kIlos) p.ilos_kappa = g.number("ilos_kappa");
   } else {
     for (const char* key : {"cable_direction_baseline_m", "cable_direction_filter_gain", "steering", "ilos_kappa"})
       if (g.has(key)) g.fail(key, "applies to plant.target.kind: cable only");
   }
-  p.echo_lost_warn_s = g.number_or("echo_lost_warn_s", p.echo_lost_warn_s, m.sample_period_s, 1e6);
-  p.echo_lost_abort_s = g.number_or("echo_lost_abort_s", p.echo_lost_abort_s, m.sample_period_s, 1e6);
+  p.echo_lost_warn_s = g.number("echo_lost_warn_s");
+  p.echo_lost_abort_s = g.number("echo_lost_abort_s");
   if (p.echo_lost_abort_s <= p.echo_lost_warn_s)
     g.fail("echo_lost_abort_s", "must be longer than echo_lost_warn_s (" + short_text(p.echo_lost_warn_s) +
                                     " s): the warning comes first");
@@ -219,24 +217,20 @@ YawModelParams read_yaw_model(const ConfigFile& f) {
 }
 
 // The goal's hold window and what counts as a calm vehicle in it (offset_tolerance_m: cable only,
-// read with the guidance law). Absent keys keep GoalParams' defaults.
-void read_goal(const ConfigSection& goal, MissionConfig& m) {
+// read with the guidance law). Absent keys, and absent maps, take their declared defaults.
+void read_goal(const params::ParamReader& goal, MissionConfig& m) {
   GoalParams& g = m.goal;
   // Longer than the mission is allowed (a short test flight): the goal then cannot be reached, and
   // the outcome says the offset was not held over hold_s.
-  g.hold_s = goal.number_or("hold_s", g.hold_s, 0, 1e9);
-  if (goal.has("calm")) {
-    const ConfigSection calm = goal.section("calm");
-    if (calm.has("rudder_swing_max_deg")) g.rudder_swing_max_rad = calm.angle_deg("rudder_swing_max_deg", 0.01, 180);
-    if (calm.has("heading_swing_max_deg")) g.heading_swing_max_rad = calm.angle_deg("heading_swing_max_deg", 0.01, 360);
-  }
-  if (goal.has("limit_cycle")) {
-    const ConfigSection lc = goal.section("limit_cycle");
-    if (lc.has("rudder_swing_deg")) g.limit_cycle_rudder_swing_rad = lc.angle_deg("rudder_swing_deg", 0.1, 180);
-    if (lc.has("heading_swing_deg")) g.limit_cycle_heading_swing_rad = lc.angle_deg("heading_swing_deg", 0.1, 360);
-    g.limit_cycle_periods = static_cast<int>(lc.integer_or("periods", g.limit_cycle_periods, 1, 100));
-    g.limit_cycle_max_period_s = lc.number_or("max_period_s", g.limit_cycle_max_period_s, 2 * m.sample_period_s, 1e6);
-  }
+  g.hold_s = goal.number("hold_s");
+  const params::ParamReader calm = goal.section_or_empty("calm");
+  g.rudder_swing_max_rad = calm.radians("rudder_swing_max_deg");
+  g.heading_swing_max_rad = calm.radians("heading_swing_max_deg");
+  const params::ParamReader lc = goal.section_or_empty("limit_cycle");
+  g.limit_cycle_rudder_swing_rad = lc.radians("rudder_swing_deg");
+  g.limit_cycle_heading_swing_rad = lc.radians("heading_swing_deg");
+  g.limit_cycle_periods = static_cast<int>(lc.integer("periods"));
+  g.limit_cycle_max_period_s = lc.number("max_period_s");
 }
 
 template <typename T, typename Reader>
@@ -259,91 +253,87 @@ YawModelParams load_yaw_model(const std::string& path) {
 
 MissionConfig load_mission(const std::string& path) {
   ConfigFile f(path);
-  const ConfigSection root = f.root();
+  // Each key's type, range, allowed values and default come from its declaration (common/src/params/);
+  // what is left here is which keys apply together, and the checks across keys.
+  const params::ParamReader root(f.root(), params::mission_params());
   MissionConfig m;
   m.file = path;
 
-  const ConfigSection mis = root.section("mission");
+  const params::ParamReader mis = root.section("mission");
   m.name = mis.text("name");
-  m.sample_period_s = mis.number("sample_period_s", 0.01, 10);
-  m.ticks = static_cast<std::uint64_t>(mis.integer("ticks", 1, 100000000));
-  m.clock = mis.choice("clock", {"lockstep", "realtime"}) == "realtime" ? ClockMode::kRealtime
-                                                                         : ClockMode::kLockstep;
-  m.vehicle_id = static_cast<std::uint32_t>(mis.integer("vehicle_id", 0, 0xffffffffLL));
-  m.stall_timeout_s = mis.number_or("stall_timeout_s", 10.0, 1.0, 3600.0);
+  m.sample_period_s = mis.number("sample_period_s");
+  m.ticks = static_cast<std::uint64_t>(mis.integer("ticks"));
+  m.clock = mis.choice("clock") == "realtime" ? ClockMode::kRealtime : ClockMode::kLockstep;
+  m.vehicle_id = static_cast<std::uint32_t>(mis.integer("vehicle_id"));
+  m.stall_timeout_s = mis.number("stall_timeout_s");
   if (m.stall_timeout_s <= 2 * m.sample_period_s)
     mis.fail("stall_timeout_s", "must be longer than two sample periods (" + std::to_string(2 * m.sample_period_s) + " s)");
 
   const std::string vehicle_file = root.path("vehicle");
   m.vehicle = load_vehicle(vehicle_file);
 
-  const ConfigSection plant = root.section("plant");
-  const ConfigSection init = plant.section("initial");
-  m.plant.x0_m = init.number("x_m", -kBig, kBig);
-  m.plant.y0_m = init.number("y_m", -kBig, kBig);
-  m.plant.psi0_rad = wrap_pi(init.angle_deg("psi_deg", -360, 360));
-  m.plant.inner_steps = static_cast<int>(plant.integer("inner_steps", 1, 10000));
-  m.plant.model = plant.choice("model", {"linear", "nonlinear"}) == "nonlinear" ? PlantModel::kNonlinear
-                                                                               : PlantModel::kLinear;
+  const params::ParamReader plant = root.section("plant");
+  const params::ParamReader init = plant.section("initial");
+  m.plant.x0_m = init.number("x_m");
+  m.plant.y0_m = init.number("y_m");
+  m.plant.psi0_rad = wrap_pi(init.radians("psi_deg"));
+  m.plant.inner_steps = static_cast<int>(plant.integer("inner_steps"));
+  m.plant.model = plant.choice("model") == "nonlinear" ? PlantModel::kNonlinear : PlantModel::kLinear;
   if (m.plant.model == PlantModel::kNonlinear && !m.vehicle.nonlinear)
     throw ConfigError(vehicle_file, "nonlinear",
                       "missing: mission " + path + " asks for plant.model: nonlinear, which needs the vehicle's "
                       "nonlinear coefficients (see config/vehicles/nps_auv.yaml)");
-  const ConfigSection cur = plant.section("current");
-  m.plant.current.speed_mps = cur.number("speed_mps", 0, 5);
-  m.plant.current.direction_rad = cur.angle_deg("direction_deg", -360, 360);
-  const ConfigSection tgt = plant.section("target");
+  const params::ParamReader cur = plant.section("current");
+  m.plant.current.speed_mps = cur.number("speed_mps");
+  m.plant.current.direction_rad = cur.radians("direction_deg");
+  const params::ParamReader tgt = plant.section("target");
   m.plant.target.enabled = tgt.boolean("enabled");
   if (m.plant.target.enabled) read_target(tgt, m.plant.target);
-  const ConfigSection noise = plant.section("noise");
+  const params::ParamReader noise = plant.section("noise");
   m.plant.noise.enabled = noise.boolean("enabled");
-  m.plant.noise.seed = static_cast<std::uint64_t>(noise.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
-  m.plant.noise.position_m = noise.number("position_m", 0, 100);
-  m.plant.noise.heading_rad = noise.angle_deg("heading_deg", 0, 90);
-  m.plant.noise.yaw_rate_radps = noise.angle_deg("yaw_rate_deg_per_s", 0, 90);
-  m.plant.noise.position_correlation_s = noise.number_or("position_correlation_s", 0, 0, 1e6);
+  m.plant.noise.seed = static_cast<std::uint64_t>(noise.integer("seed"));
+  m.plant.noise.position_m = noise.number("position_m");
+  m.plant.noise.heading_rad = noise.radians("heading_deg");
+  m.plant.noise.yaw_rate_radps = noise.radians("yaw_rate_deg_per_s");
+  m.plant.noise.position_correlation_s = noise.number("position_correlation_s");
   m.plant.noise.sample_period_s = m.sample_period_s;
 
-  const ConfigSection g = root.section("guidance");
-  const std::string law = g.choice("law", {"pure_pursuit", "png", "waypoints"});
+  const params::ParamReader g = root.section("guidance");
+  const std::string law = g.choice("law");
   if (law != "waypoints") {
     m.guidance.law = law == "png" ? GuidanceLaw::kPng : GuidanceLaw::kPurePursuit;
     if (!m.plant.target.enabled)
       g.fail("law", law + " needs a target: set plant.target.enabled to true");
-    m.guidance.navigation_constant = g.number("navigation_constant", 0.01, 100);
-    m.guidance.bias_m = g.number("bias_m", -kBig, kBig);
-    m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples", 0, 100000000));
+    m.guidance.navigation_constant = g.number("navigation_constant");
+    m.guidance.bias_m = g.number("bias_m");
+    m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples"));
     read_cable_guidance(g, m);
-    if (root.has("goal"))
-      m.goal.offset_tolerance_m = root.section("goal").number("offset_tolerance_m", 0.001, 1e6);
+    m.goal.offset_tolerance_m = root.section_or_empty("goal").number("offset_tolerance_m");
   } else {
     m.guidance.law = GuidanceLaw::kWaypoints;
-    for (const ConfigSection& w : g.sections("waypoints"))
-      m.guidance.waypoints.push_back({w.number("x_m", -kBig, kBig), w.number("y_m", -kBig, kBig)});
-    if (m.guidance.waypoints.empty()) g.fail("waypoints", "the list is empty");
-    m.guidance.acceptance_radius_m =
-        g.number("acceptance_radius_vehicle_lengths", 0.1, 100) * m.vehicle.length_m;
-    const std::string steering = g.choice_or("steering", "pursuit", {"pursuit", "los", "ilos"});
+    for (const params::ParamReader& w : g.sections("waypoints"))
+      m.guidance.waypoints.push_back({w.number("x_m"), w.number("y_m")});
+    m.guidance.acceptance_radius_m = g.number("acceptance_radius_vehicle_lengths") * m.vehicle.length_m;
+    const std::string steering = g.choice("steering");
     m.guidance.steering = steering == "los" ? Steering::kLos : steering == "ilos" ? Steering::kIlos
                                                                                   : Steering::kPursuit;
-    if (m.guidance.steering != Steering::kPursuit)
-      m.guidance.lookahead_m = g.number("lookahead_m", 0.1, 10000);
-    if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa", 0, 100);
+    if (m.guidance.steering != Steering::kPursuit) m.guidance.lookahead_m = g.number("lookahead_m");
+    if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa");
     if (g.has("current")) {
-      const ConfigSection c = g.section("current");
+      const params::ParamReader c = g.section("current");
       auto& w = m.guidance.current;
       w.enabled = true;
-      w.filter_s = c.number("filter_s", m.sample_period_s, 3600);
+      w.filter_s = c.number("filter_s");
       w.compensate = c.boolean("compensate");
-      w.min_speed_made_good_mps = c.number("min_speed_made_good_mps", 0, 10);
-      w.unreachable_abort_s = c.number("unreachable_abort_s", m.sample_period_s, 1e6);
+      w.min_speed_made_good_mps = c.number("min_speed_made_good_mps");
+      w.unreachable_abort_s = c.number("unreachable_abort_s");
     }
   }
   m.guidance.speed_through_water_mps = m.vehicle.speed_mps;
 
-  if (root.has("goal")) read_goal(root.section("goal"), m);
+  read_goal(root.section_or_empty("goal"), m);
 
-  const ConfigSection mpc = root.section("mpc");
+  const params::ParamReader mpc = root.section("mpc");
   const std::string model_file = mpc.path("model");
   m.mpc.model = load_yaw_model(model_file);
   if (std::abs(m.mpc.model.speed_mps - m.vehicle.speed_mps) > 1e-6)
@@ -352,7 +342,7 @@ MissionConfig load_mission(const std::string& path) {
                           std::to_string(m.vehicle.speed_mps) + " m/s");
   if (mpc.has("model_schedule")) {
     m.mpc.schedule.push_back(m.mpc.model);
-    for (const ConfigSection& e : mpc.sections("model_schedule")) {
+    for (const params::ParamReader& e : mpc.sections("model_schedule")) {
       const std::string file = e.path("model");
       YawModelParams y = load_yaw_model(file);
       for (const YawModelParams& other : m.mpc.schedule)
@@ -361,75 +351,69 @@ MissionConfig load_mission(const std::string& path) {
                               " m/s, a speed the schedule (with mpc.model) already has");
       m.mpc.schedule.push_back(std::move(y));
     }
-    if (m.mpc.schedule.size() < 2) mpc.fail("model_schedule", "the list is empty: a schedule needs another speed");
     std::sort(m.mpc.schedule.begin(), m.mpc.schedule.end(),
               [](const YawModelParams& a, const YawModelParams& b) { return a.speed_mps < b.speed_mps; });
   }
-  m.mpc.solver = mpc.choice("solver", {"ga", "qp"}) == "qp" ? SolverKind::kQp : SolverKind::kGa;
-  m.mpc.prediction_horizon = static_cast<int>(mpc.integer("prediction_horizon", 1, 100));
-  m.mpc.control_horizon = static_cast<int>(mpc.integer("control_horizon", 1, 100));
+  m.mpc.solver = mpc.choice("solver") == "qp" ? SolverKind::kQp : SolverKind::kGa;
+  m.mpc.prediction_horizon = static_cast<int>(mpc.integer("prediction_horizon"));
+  m.mpc.control_horizon = static_cast<int>(mpc.integer("control_horizon"));
   if (m.mpc.control_horizon > m.mpc.prediction_horizon)
     mpc.fail("control_horizon", "must not exceed prediction_horizon");
-  m.mpc.q = mpc.number("q", 0, 1e6);
-  m.mpc.r = mpc.number("r", 0, 1e6);
-  m.mpc.rudder_limit_rad = mpc.angle_deg("rudder_limit_deg", 0.1, 60);
+  m.mpc.q = mpc.number("q");
+  m.mpc.r = mpc.number("r");
+  m.mpc.rudder_limit_rad = mpc.radians("rudder_limit_deg");
   if (m.mpc.rudder_limit_rad > m.vehicle.rudder_limit_rad + 1e-12)
     mpc.fail("rudder_limit_deg", "exceeds the vehicle's steering limit of " +
                                      std::to_string(rad2deg(m.vehicle.rudder_limit_rad)) + " deg");
-  if (mpc.has("rudder_rate_limit_deg_per_s")) {
-    m.mpc.rudder_rate_limit_radps = mpc.angle_deg("rudder_rate_limit_deg_per_s", 0.1, 1000);
+  if (mpc.has("rudder_rate_limit_deg_per_s")) {  // absent: no slew constraint
+    m.mpc.rudder_rate_limit_radps = mpc.radians("rudder_rate_limit_deg_per_s");
     if (m.mpc.rudder_rate_limit_radps > m.vehicle.rudder_rate_limit_radps + 1e-12)
       mpc.fail("rudder_rate_limit_deg_per_s", "exceeds the vehicle's steering slew rate of " +
                                                   std::to_string(rad2deg(m.vehicle.rudder_rate_limit_radps)) + " deg/s");
   }
-  const ConfigSection ga = mpc.section("ga");
-  m.mpc.ga.population = static_cast<int>(ga.integer("population", 2, 100000));
-  m.mpc.ga.generations = static_cast<int>(ga.integer("generations", 1, 100000));
-  m.mpc.ga.mutation_probability = ga.number("mutation_probability", 0, 1);
-  m.mpc.ga.crossover_probability = ga.number("crossover_probability", 0, 1);
-  m.mpc.ga.elites = static_cast<int>(ga.integer("elites", 0, 100000));
+  const params::ParamReader ga = mpc.section("ga");
+  m.mpc.ga.population = static_cast<int>(ga.integer("population"));
+  m.mpc.ga.generations = static_cast<int>(ga.integer("generations"));
+  m.mpc.ga.mutation_probability = ga.number("mutation_probability");
+  m.mpc.ga.crossover_probability = ga.number("crossover_probability");
+  m.mpc.ga.elites = static_cast<int>(ga.integer("elites"));
   if (m.mpc.ga.elites >= m.mpc.ga.population) ga.fail("elites", "must be smaller than population");
-  m.mpc.ga.seed = static_cast<std::uint64_t>(ga.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  m.mpc.ga.seed = static_cast<std::uint64_t>(ga.integer("seed"));
   if (ga.has("warm_start"))
     ga.fail("warm_start", "replaced by first_generation: {previous_plan: true} (and hold, zero: the other seeds)");
-  m.mpc.ga.encoding = ga.choice("encoding", {"binary", "real"}) == "real" ? GaEncoding::kReal : GaEncoding::kBinary;
+  m.mpc.ga.encoding = ga.choice("encoding") == "real" ? GaEncoding::kReal : GaEncoding::kBinary;
   if (m.mpc.ga.encoding == GaEncoding::kBinary) {
-    m.mpc.ga.bits_per_gene = static_cast<int>(ga.integer("bits_per_gene", 2, 30));
+    m.mpc.ga.bits_per_gene = static_cast<int>(ga.integer("bits_per_gene"));
     m.mpc.ga.gray_code = ga.boolean("gray_code");
   } else {
     for (const char* key : {"bits_per_gene", "gray_code"})
       if (ga.has(key)) ga.fail(key, "applies to encoding: binary only");
   }
-  const std::string selection = ga.choice("selection", {"roulette", "sus", "tournament"});
+  const std::string selection = ga.choice("selection");
   m.mpc.ga.selection = selection == "sus" ? GaSelection::kSus
                        : selection == "tournament" ? GaSelection::kTournament
                                                    : GaSelection::kRoulette;
   if (m.mpc.ga.selection != GaSelection::kTournament)
-    m.mpc.ga.fitness = ga.choice("fitness", {"inverse", "window"}) == "window" ? GaFitness::kWindow : GaFitness::kInverse;
+    m.mpc.ga.fitness = ga.choice("fitness") == "window" ? GaFitness::kWindow : GaFitness::kInverse;
   else if (ga.has("fitness"))
     ga.fail("fitness", "applies to selection: roulette or sus only (a tournament compares costs)");
   // Absent: a random first generation only, as the paper's GA without a-priori knowledge.
-  m.mpc.ga.seed_hold = m.mpc.ga.seed_zero = m.mpc.ga.warm_start = false;
-  if (ga.has("first_generation")) {
-    const ConfigSection first = ga.section("first_generation");
-    m.mpc.ga.seed_hold = first.boolean_or("hold", false);
-    m.mpc.ga.seed_zero = first.boolean_or("zero", false);
-    m.mpc.ga.warm_start = first.boolean_or("previous_plan", false);
-  }
+  const params::ParamReader first = ga.section_or_empty("first_generation");
+  m.mpc.ga.seed_hold = first.boolean("hold");
+  m.mpc.ga.seed_zero = first.boolean("zero");
+  m.mpc.ga.warm_start = first.boolean("previous_plan");
   const int seeds = int{m.mpc.ga.seed_hold} + int{m.mpc.ga.seed_zero} + int{m.mpc.ga.warm_start};
   if (seeds >= m.mpc.ga.population) ga.fail("first_generation", "more seeded individuals than the population holds");
-  m.mpc.reference_preview = mpc.boolean_or("reference_preview", false);
+  m.mpc.reference_preview = mpc.boolean("reference_preview");
   if (m.mpc.reference_preview && (m.guidance.law != GuidanceLaw::kWaypoints || m.guidance.steering == Steering::kPursuit))
     mpc.fail("reference_preview", "guidance previews the reference of waypoint legs flown by los or ilos only");
   if (m.mpc.reference_preview && m.mpc.prediction_horizon > 32)
     mpc.fail("reference_preview", "previews at most 32 ticks (HeadingReference.psi_ref_preview): prediction_horizon is " +
                                       std::to_string(m.mpc.prediction_horizon));
   if (m.mpc.reference_preview) m.guidance.preview_ticks = m.mpc.prediction_horizon;
-  if (mpc.has("offset_free")) {
-    const ConfigSection of = mpc.section("offset_free");
-    m.mpc.offset_free.enabled = of.boolean("enabled");
-    m.mpc.offset_free.filter_gain = of.number_or("filter_gain", 0.3, 0.001, 1.0);
-  }
+  const params::ParamReader offset_free = mpc.section_or_empty("offset_free");
+  m.mpc.offset_free.enabled = offset_free.boolean("enabled");
+  m.mpc.offset_free.filter_gain = offset_free.number("filter_gain");
 
   f.check_no_unknown_keys();
   return m;

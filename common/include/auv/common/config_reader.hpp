@@ -50,6 +50,8 @@ class ConfigSection {
   // readable regular file.
   std::string path(const std::string& key) const;
   ConfigSection section(const std::string& key) const;
+  // The map at key, or a map of no keys at that path when the file has none (an optional map).
+  ConfigSection section_or_empty(const std::string& key) const;
   // Sequences of maps (e.g. a waypoint list).
   std::vector<ConfigSection> sections(const std::string& key) const;
 
