@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # A seabed cable with two bends, in a cross current: 600 m north (+x), a 30 deg bend to starboard,
 # 500 m, a 60 deg bend to port, 700 m. The current, 0.4 m/s towards the east (+y), runs straight
 # across the first leg; it then sets across the second and third legs at 60 deg (0.35 m/s across),

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # Cable tracking (paper section 4, Figs 8-10) on a cable lying on the seabed, run long enough to
 # show the converged offset. The paper's geometry: the cable along +x through the target frame
 # (0, 10), the vehicle starting at (0, 200), 190 m to its side, pure pursuit (k = 1) of the latest
@@ -57,7 +58,7 @@ goal:                       # when the mission counts as a success (metrics.json
     periods: 3              # for this many periods (a decaying transient shrinks below 0.6 of its first)
     max_period_s: 60.0      # slower swings are manoeuvres (the cable's bends), not a limit cycle
 guidance:
-  law: pure_pursuit         # pure_pursuit | waypoints
+  law: pure_pursuit         # pure_pursuit | png | waypoints (every key: docs/parameters.md)
   navigation_constant: 1.0  # k of paper Eq. 3; k = 1 is pure pursuit
   bias_m: 10.0              # the vehicle settles bias_m to starboard of the cable (for this cable: at y_cable + bias_m)
   bias_after_samples: 40

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # Cable tracking exactly as the paper ran it: 300 samples (paper section 4, Figs 8-10).
 # With equal speeds pure pursuit converges slowly, so after 300 samples the vehicle is still closing
 # on the 10 m offset line; cable_tracking.yaml runs the same mission long enough to converge.

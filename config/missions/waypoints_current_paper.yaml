@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # Waypoint following in a 1 m/s current towards +y (paper section 4, Figs 13-14; paper: MSE about 800 m^2, rudder std about 10 deg).
 # Waypoints: the SIMnpsauv list of Fossen's MSS (cybergalactic/MSS, CRAFT/AUV/SIMnpsauv.m @736a3d1,
 # transcribed in the project's reference notes, vehicle-models.md 4b; x north, y east, metres, depths

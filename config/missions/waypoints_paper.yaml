@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # Waypoint following without current (paper section 4, Figs 11-12; paper: cross-track MSE about 45 m^2, rudder std about 5 deg).
 # Waypoints: the SIMnpsauv list of Fossen's MSS (cybergalactic/MSS, CRAFT/AUV/SIMnpsauv.m @736a3d1,
 # transcribed in the project's reference notes, vehicle-models.md 4b; x north, y east, metres, depths

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../mission.schema.json
 # Waypoints calibrated to the paper's figure (section 4, Figs 11-12: cross-track MSE about 45 m^2
 # without current, rudder std about 5 deg) for a fair comparison: the paper's waypoints (Healey &
 # Lienard 1993) are not public, and the MSS list (waypoints_paper) has long straight legs whose MSE
