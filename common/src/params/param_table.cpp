@@ -154,7 +154,7 @@ double ParamReader::number(const std::string& key) const {
   if (d.max_exclusive && v >= d.max) {
     char bounds[64];
     std::snprintf(bounds, sizeof bounds, "[%g, %g)", min, d.max);
-    fail(key, "value " + section_.text(key) + " is out of range " + bounds);
+    fail(key, "value " + section_.text(key) + " is out of range " + bounds + (d.max_reason.empty() ? "" : ": " + d.max_reason));
   }
   context_->numbers_read[d.key] = v;
   return v;

@@ -50,7 +50,8 @@ std::vector<ParamDecl> plant_section_params() {
                  "sonar_range_m and the cable"),
       number("plant.target.echo_noise_m").range(0, 100).in("m").when("plant.target.kind", kCable).eg("0.2")
           .means("standard deviation of the echo position, on x and on y"),
-      number("plant.target.miss_probability").range(0, 1).below(1).when("plant.target.kind", kCable).eg("0.1")
+      number("plant.target.miss_probability").range(0, 1).below(1, "at 1 the sonar never returns an echo")
+          .when("plant.target.kind", kCable).eg("0.1")
           .means("how often a ping returns no echo (the contact is then invalid)"),
       integer("plant.target.seed").irange(0, INT64_MAX).when("plant.target.kind", kCable).eg("11")
           .means("the sonar's own random streams (noise and missed pings)"),

@@ -41,6 +41,7 @@ struct ParamDecl {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool max_exclusive = false;
+  std::string max_reason;
   std::int64_t int_min = std::numeric_limits<std::int64_t>::min();
   std::int64_t int_max = std::numeric_limits<std::int64_t>::max();
   // A lower bound from a value read earlier in the file: at least min_factor times that key's value
@@ -63,7 +64,8 @@ struct ParamDecl {
 
   // The builder the declaration files use: number("mpc.q").range(0, 1e6).unit("1/rad^2").means("...").
   ParamDecl& range(double lo, double hi) { min = lo, max = hi; return *this; }
-  ParamDecl& below(double hi) { max = hi, max_exclusive = true; return *this; }
+  // An exclusive upper bound, and why the bound itself is not allowed (said with the error).
+  ParamDecl& below(double hi, const std::string& why) { max = hi, max_exclusive = true, max_reason = why; return *this; }
   ParamDecl& irange(std::int64_t lo, std::int64_t hi) { int_min = lo, int_max = hi; return *this; }
   ParamDecl& at_least(const std::string& other_key, double factor = 1) { min_of = other_key, min_factor = factor; return *this; }
   ParamDecl& optional(const std::string& fallback_yaml) { required = false, default_yaml = fallback_yaml; return *this; }
