@@ -569,3 +569,56 @@ TEST(BridgeLogic, SentencesAndMessagesConvertFieldForField) {
   EXPECT_EQ(cmd.delta(), 0.0);
   EXPECT_FALSE(cmd.failsafe());  // the bridge decided already: the vehicle applies the demand as it is
 }
+
+// The bridge's liveness rules (BridgeLogic::liveness), as auv_plant's: the vehicle must speak
+// within the start-up timeout; a lockstep tick's wait for its command is said each second and
+// ends the mission at the stall timeout; realtime has no lockstep wait.
+TEST(BridgeLiveness, AVehicleSilentPastTheStartupTimeoutAbortsTheMission) {
+  BridgeParams p = params(false);
+  p.startup_timeout_s = 3;
+  BridgeLogic b(p);
+  const auto links = [] { return std::string("links"); };
+  EXPECT_TRUE(b.liveness(10.0, "udp 127.0.0.1:1", links).empty());
+  EXPECT_TRUE(b.liveness(13.0, "udp 127.0.0.1:1", links).empty());
+  const Notes n = b.liveness(13.1, "udp 127.0.0.1:1", links);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_TRUE(n[0].abort());
+  EXPECT_EQ(n[0].code, "startup");
+  EXPECT_NE(n[0].text.find("within 3 s over udp 127.0.0.1:1"), std::string::npos);
+}
+
+TEST(BridgeLiveness, ALockstepTickWaitingForItsCommandIsSaidEachSecondThenStalls) {
+  BridgeParams p = params(false);
+  p.stall_timeout_s = 4;
+  BridgeLogic b(p);
+  const auto links = [] { return std::string("links"); };
+  b.liveness(0.0, "link", links);
+  b.on_sentence(nav(0), 1.0);
+  b.on_sentence(contact(0), 1.0);
+  EXPECT_TRUE(b.liveness(1.5, "link", links).empty());
+  Notes n = b.liveness(2.0, "link", links);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_EQ(n[0].code, "waiting");
+  EXPECT_TRUE(b.liveness(2.5, "link", links).empty());  // once a second
+  n = b.liveness(5.0, "link", links);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_EQ(n[0].code, "stall");
+  EXPECT_TRUE(n[0].abort());
+}
+
+TEST(BridgeLiveness, AnAnsweredTickEndsTheWaitAndRealtimeHasNone) {
+  BridgeParams p = params(false);
+  p.stall_timeout_s = 4;
+  BridgeLogic b(p);
+  const auto links = [] { return std::string(); };
+  b.liveness(0.0, "link", links);
+  b.on_sentence(nav(0), 1.0);
+  b.on_sentence(contact(0), 1.0);
+  b.on_rudder(rudder(0, 0.1));
+  EXPECT_TRUE(b.liveness(9.0, "link", links).empty());  // answered: nothing waits
+  BridgeLogic rt(params(true));
+  rt.liveness(0.0, "link", links);
+  rt.on_sentence(nav(0), 1.0);
+  rt.on_sentence(contact(0), 1.0);
+  EXPECT_TRUE(rt.liveness(9.0, "link", links).empty());
+}
