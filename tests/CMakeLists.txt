@@ -14,3 +14,16 @@ foreach(src ${unit_sources})
 endforeach()
 
 add_subdirectory(integration)
+
+# Every program's --help, --interface, --example and --version (tests/unit/program_cli_test.py).
+set(auv_cli_programs "")
+foreach(t auv_bridge auv_echo auv_guidance auv_identify auv_loop_analysis auv_monitor auv_mpc auv_plant
+          auv_recorder auv_sim auv_vehicle_emulator)
+  if(TARGET ${t})
+    list(APPEND auv_cli_programs $<TARGET_FILE:${t}>)
+  endif()
+endforeach()
+add_test(NAME ProgramCli
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/program_cli_test.py
+                 --source-dir ${CMAKE_SOURCE_DIR} --build-dir ${CMAKE_BINARY_DIR} ${auv_cli_programs})
+set_tests_properties(ProgramCli PROPERTIES LABELS unit TIMEOUT 120)

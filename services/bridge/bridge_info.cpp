@@ -33,12 +33,12 @@ auv::ProgramInfo auv::bridge_info() {
       "once with STATUS_IMPLAUSIBLE, counted and not taken. With a key (link.auth.key_file or --key)\n"
       "every sentence carries an HMAC-SHA256 tag. The flight ends once tick ticks - 1 is answered, or\n"
       "the tick guidance marks the mission complete (the last waypoint). The counts are printed at exit.\n"
-      "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.\n"
-      "Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command line or config.";
+      "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.";
   p.interface =
       "auv_bridge (the same DDS interface as auv_plant)\n"
-      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status | STATUS_HARDWARE;\n"
-      "                                                  | STATUS_IMPLAUSIBLE on a state that cannot be the vehicle's)\n"
+      "  writes auv/state      auv::msg::VehicleState    profile state_writer   each PAUVN (status\n"
+      "                                                  | STATUS_HARDWARE; | STATUS_IMPLAUSIBLE on a state\n"
+      "                                                  that cannot be the vehicle's)\n"
       "  writes auv/target     auv::msg::TargetContact   profile target_writer  each PAUVS\n"
       "  reads  auv/rudder     auv::msg::RudderCommand   profile rudder_reader  seq k answers tick k;\n"
       "                                                  deadline (1.5 T) -> hold one tick, then failsafe\n"
@@ -56,5 +56,10 @@ auv::ProgramInfo auv::bridge_info() {
                     {"device", "TTY", "serial link: the tty to open instead of link.serial.bridge_device"},
                     {"key", "FILE", "authenticate the link with this pre-shared key (instead of link.auth.key_file)"},
                     auv::clock_cli_option()});
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, "failure (e.g. the link cannot be opened)"},
+                  {auv::kExitUsage, "bad command line or configuration (mission, link file, key)"},
+                  {auv::kExitAborted, "aborted the mission (the start-up cannot close the loop, or a stall)"},
+                  {auv::kExitRefused, "refused to start: another vehicle side flies this vehicle"}};
   return p;
 }

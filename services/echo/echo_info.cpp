@@ -4,6 +4,7 @@
 #include <string>
 
 #include "auv/common/cli.hpp"
+#include "auv/common/tool.hpp"
 
 auv::ProgramInfo auv::echo_info() {
   auv::ProgramInfo p;
@@ -29,9 +30,7 @@ auv::ProgramInfo auv::echo_info() {
       "writer, the writer's durability at least the reader's (volatile < transient_local < transient <\n"
       "persistent), its deadline at most the reader's, its liveliness kind at least the reader's and its\n"
       "lease at most the reader's, and the same ownership kind. auv_echo's own endpoints are not listed.\n"
-      "Ends on Ctrl-C, after --count samples, or after --timeout seconds.\n"
-      "Exit codes: 0 ok (--count reached, --list printed, stopped), 1 fewer than --count samples before\n"
-      "the timeout or a DDS failure, 2 bad command line.";
+      "Ends on Ctrl-C, after --count samples, or after --timeout seconds.";
   p.interface =
       "auv_echo\n"
       "  reads  TOPIC (one of the six)  profile recorder_reader (state, target, heading_ref, rudder),\n"
@@ -50,5 +49,8 @@ auv::ProgramInfo auv::echo_info() {
                     {"timeout", "S", "stop after S seconds (exit 1 if --count was not reached)"},
                     {"wait", "S", "with --list: how long to listen to discovery first (default 2)"},
                     {"profile", "NAME", "the reader's QoS profile instead of the topic's (see above)"}});
+  p.exit_codes = {{auv::kExitOk, "ok (--count reached, --list printed, stopped)"},
+                  {auv::kExitFailure, "fewer than --count samples before the timeout, or a DDS failure"},
+                  {auv::kExitUsage, "bad command line"}};
   return p;
 }

@@ -20,14 +20,14 @@ auv::ProgramInfo auv::guidance_info() {
       "warning (auv/event echo_lost), for longer than echo_lost_abort_s an abort of the mission (exit 4,\n"
       "the tick unanswered). With guidance.current (waypoints) a leg the estimated current makes\n"
       "unreachable is a warning (waypoint_unreachable, the heading held into the current), and past\n"
-      "guidance.current.unreachable_abort_s an abort (exit 4). mission_complete is set on the last tick (sample\n"
-      "count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
+      "guidance.current.unreachable_abort_s an abort (exit 4). mission_complete is set on the last\n"
+      "tick (sample count reached, or last waypoint accepted). Runs until stopped (SIGINT/SIGTERM).\n"
       "Restarted mid-flight it resumes pure pursuit (no history needed; for a seabed cable the line\n"
-      "estimate starts afresh from the echoes) and says so; in a waypoint\n"
-      "mission it cannot know which waypoints were reached, so it aborts the mission (exit 4). A\n"
-      "state that goes back in ticks (another flight of the vehicle) is not answered; no state for a\n"
-      "deadline mid-mission is reported as the vehicle side missing (auv/event, auv/counters).\n"
-      "Exit codes: 0 stopped, 1 failure, 2 bad configuration, 4 aborted the mission.";
+      "estimate starts afresh from the echoes) and says so; in a waypoint mission it cannot know\n"
+      "which waypoints were reached, so it aborts the mission (exit 4). A state that goes back in\n"
+      "ticks (another flight of the vehicle) is not answered; no state for a deadline mid-mission is\n"
+      "reported as the vehicle side missing (auv/event, auv/counters). A second auv_guidance of the\n"
+      "same vehicle refuses to answer (exit 5).";
   p.interface =
       "auv_guidance\n"
       "  reads  auv/state        auv::msg::VehicleState     profile state_reader\n"
@@ -39,5 +39,11 @@ auv::ProgramInfo auv::guidance_info() {
   p.example = std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, ""},
+                  {auv::kExitAborted, "aborted the mission (sonar lost, a waypoint unreachable, joined a "
+                                      "waypoint mission mid-flight)"},
+                  {auv::kExitRefused, "refused to start: another auv_guidance serves this vehicle"}};
   return p;
 }

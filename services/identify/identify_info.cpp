@@ -26,9 +26,7 @@ auv::ProgramInfo auv::identify_info() {
       "Writes FILE in the format of config/models/nps_auv_u1_5.yaml (set mpc.model of a mission to it)\n"
       "and prints a report: a..f, the fit residual, the regressor's condition number, a comparison with\n"
       "the Nomoto-derived model (step response, steady turn rate per degree of rudder) and the\n"
-      "prediction errors of both on a second, fresh PRBS record (seed S+1).\n"
-      "Exit codes: 0 done, 1 failure (the data could not be fitted, FILE not written),\n"
-      "2 bad command line or configuration.";
+      "prediction errors of both on a second, fresh PRBS record (seed S+1).";
   p.interface =
       "auv_identify uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
@@ -43,14 +41,17 @@ auv::ProgramInfo auv::identify_info() {
   p.options = {
       {"out", "FILE", "the model file to write (required), e.g. config/models/my_model.yaml"},
       {"samples", "N", "record length in samples (default 2000 = 1000 s at 2 Hz)"},
-      {"amplitude-deg", "A", "PRBS amplitude, +-A deg of steering command (default 2; raise it when the\n"
-                             "                         mission's sensor noise is on: yaw-rate noise biases the fit\n"
-                             "                         by about var(noise)/var(r))"},
+      {"amplitude-deg", "A", "PRBS amplitude, +-A deg of steering command (default 2; raise it when the "
+                             "mission's sensor noise is on: yaw-rate noise biases the fit by about "
+                             "var(noise)/var(r))"},
       {"hold-samples", "H", "minimum hold of each PRBS level, in samples (default 4)"},
       {"seed", "S", "PRBS seed (default 1); the validation record uses S+1"},
       {"structure", "NAME", "yaw-rate (default: a = c = 0, b = 1) or full (all of a..f)"},
-      {"speed", "U", "fly the vehicle at U m/s instead of its speed_mps (a model for another speed:\n"
-                     "                         the MPC's speed schedule, mpc.model_schedule)"},
+      {"speed", "U", "fly the vehicle at U m/s instead of its speed_mps (a model for another speed: "
+                     "the MPC's speed schedule, mpc.model_schedule)"},
   };
+  p.exit_codes = {{auv::kExitOk, "done"},
+                  {auv::kExitFailure, "failure (the data could not be fitted, FILE not written)"},
+                  {auv::kExitUsage, ""}};
   return p;
 }

@@ -21,15 +21,17 @@ auv::ProgramInfo auv::loop_analysis_info() {
       "and period, the dominant pole (largest |z|), the least damped oscillating one, and the loop on\n"
       "the model. The actuator's slew limit and the rudder limit are not in it: a lightly damped loop\n"
       "here is one the limits turn into a limit cycle.\n"
-      "--json prints one JSON object instead (scripts/robustness.sh reads it).\n"
-      "Exit codes: 0 printed (a loop unstable on the vehicle is printed, not an error), 1 failure,\n"
-      "2 bad command line or configuration.";
+      "--json prints one JSON object instead (scripts/robustness.sh reads it).";
   p.interface =
       "auv_loop_analysis uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
       "writes: the analysis, on standard output\n";
-  p.example = std::string("# auv_loop_analysis reads vehicle (coefficients, speed), mission.sample_period_s and mpc:\n") +
+  p.example = std::string("# auv_loop_analysis reads vehicle (coefficients, speed), mission.sample_period_s\n"
+                          "# and mpc:\n") +
               auv::example_mission_yaml();
   p.options = {{"json", "", "one JSON object on standard output"}};
+  p.exit_codes = {{auv::kExitOk, "printed (a loop unstable on the vehicle is printed, not an error)"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, ""}};
   return p;
 }

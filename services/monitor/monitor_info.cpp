@@ -5,6 +5,7 @@
 
 #include "auv/common/cli.hpp"
 #include "auv/common/mission_config.hpp"
+#include "auv/common/tool.hpp"
 
 auv::ProgramInfo auv::monitor_info() {
   auv::ProgramInfo p;
@@ -22,8 +23,7 @@ auv::ProgramInfo auv::monitor_info() {
       "--update-ms (default 250; in realtime every tick) and at least once a second; /api/state is the\n"
       "same snapshot as JSON. The page's files are built into the program: no network is needed.\n"
       "Readers: the recorder's profile (transient local, keep last 1000), so a monitor started late\n"
-      "draws the flight so far. Runs until SIGINT/SIGTERM.\n"
-      "Exit codes: 0 stopped, 1 cannot serve (port in use...) or DDS failure, 2 bad command line or mission.";
+      "draws the flight so far. Runs until SIGINT/SIGTERM.";
   p.interface =
       "auv_monitor\n"
       "  reads  auv/state, auv/target, auv/heading_ref, auv/rudder   profile recorder_reader\n"
@@ -40,5 +40,8 @@ auv::ProgramInfo auv::monitor_info() {
                                            "--vehicle N or else the mission's vehicle"},
                     {"silence", "S", "seconds without a state before a vehicle is shown silent (default 2)"},
                     {"update-ms", "MS", "at most one page update per MS milliseconds (default 250)"}});
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, "cannot serve (port in use...) or a DDS failure"},
+                  {auv::kExitUsage, "bad command line or mission"}};
   return p;
 }

@@ -21,8 +21,8 @@ auv::ProgramInfo auv::mpc_info() {
       "neutral failsafe command (failsafe = true) once per deadline; with no state at all for a\n"
       "deadline mid-mission (the vehicle side missing) likewise, for the tick that should have come,\n"
       "said on auv/event and counted on auv/counters. A state that goes back in ticks (another\n"
-      "flight of the vehicle) is not answered. Runs until stopped.\n"
-      "Exit codes: 0 stopped, 1 failure, 2 bad configuration.";
+      "flight of the vehicle) is not answered. A second auv_mpc of the same vehicle refuses to answer\n"
+      "(exit 5). Runs until stopped.";
   p.interface =
       "auv_mpc\n"
       "  reads  auv/state        auv::msg::VehicleState     profile state_reader\n"
@@ -34,5 +34,10 @@ auv::ProgramInfo auv::mpc_info() {
   p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") +
               auv::example_mission_yaml();
   p.options = auv::node_cli_options();
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, "bad command line or configuration (also a GA budget that does not fit "
+                                    "the sample period)"},
+                  {auv::kExitRefused, "refused to start: another auv_mpc serves this vehicle"}};
   return p;
 }

@@ -23,13 +23,12 @@ auv::ProgramInfo auv::plant_info() {
       "no answer: the tick waits on for the real one (realtime: until its deadline). The flight\n"
       "ends after the tick guidance marks mission_complete (or the mission's last tick); it then\n"
       "keeps its last state published until stopped (SIGINT/SIGTERM).\n"
-      "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge flies\n"
-      "this vehicle, or a flight of it is in progress (guidance or the MPC hold a later tick): a\n"
-      "restarted plant would fly it again from tick 0. It aborts the mission (exit 4, the reason on\n"
+      "Before writing anything it refuses to start (exit 5) when another auv_plant or auv_bridge\n"
+      "flies this vehicle, or a flight of it is in progress (guidance or the MPC hold a later tick):\n"
+      "a restarted plant would fly it again from tick 0. It aborts the mission (exit 4, the reason on\n"
       "auv/event for the recorder) when the start-up cannot close the loop within --startup-timeout,\n"
       "when no command closes a tick for mission.stall_timeout_s, or when the simulated state is not\n"
-      "finite or beyond anything the vehicle can do.\n"
-      "Exit codes: 0 stopped, 1 failure, 2 bad configuration, 4 aborted the mission, 5 refused to start.";
+      "finite or beyond anything the vehicle can do.";
   p.interface =
       "auv_plant (the auv_bridge offers exactly the same interface)\n"
       "  writes auv/state      auv::msg::VehicleState    profile state_writer   every tick\n"
@@ -48,5 +47,10 @@ auv::ProgramInfo auv::plant_info() {
   p.options.insert(p.options.begin(), {auv::clock_cli_option(), auv::start_cli_option()});
   p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
                                          "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, ""},
+                  {auv::kExitAborted, "aborted the mission (start-up, stall, a state beyond the vehicle)"},
+                  {auv::kExitRefused, "refused to start: another vehicle side, or a flight in progress"}};
   return p;
 }

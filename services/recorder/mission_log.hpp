@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "auv_msgs/auv_msgs.h"
+#include "auv/common/exit_codes.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/runtime.hpp"
 #include "oscillation.hpp"
@@ -54,8 +55,8 @@ const char* to_string(Outcome o);  // in_progress, goal_reached, tick_limit, abo
 // The exit code of auv_recorder, auv_sim and run_mission.sh for that outcome: 0 goal reached,
 // 3 tick limit or goal missed (flown to the end, goal not reached), 4 aborted.
 int exit_code(Outcome o);
-constexpr int kExitTickLimit = 3;
-constexpr int kExitAborted = 4;
+using ::auv::kExitAborted;    // exit_codes.hpp
+using ::auv::kExitTickLimit;  // exit_codes.hpp
 
 struct MissionOutcome {
   Outcome outcome = Outcome::kInProgress;

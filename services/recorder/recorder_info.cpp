@@ -23,8 +23,9 @@ auv::ProgramInfo auv::recorder_info() {
       "still missing samples (or holding a failsafe command) 1 s after the next state is written as it\n"
       "is, the samples that never came NaN and flagged in the column missing (1 contact, 2 reference,\n"
       "4 rudder); so is one still incomplete when 50 later ticks (or the last one) are complete; a tick\n"
-      "whose state never came is skipped and counted (ticks_skipped). The column discontinuity flags a jump no vehicle can make (1) and a\n"
-      "new source of auv/state (2); a state that goes back in ticks ends the log there.\n"
+      "whose state never came is skipped and counted (ticks_skipped). The column discontinuity flags\n"
+      "a jump no vehicle can make (1) and a new source of auv/state (2); a state that goes back in\n"
+      "ticks ends the log there.\n"
       "How it ends (metrics.json outcome and reason, and the exit code):\n"
       "  goal_reached (0)  the tick marked mission_complete is written and the mission's goal is met,\n"
       "                    the vehicle calm over the goal's hold_s (no limit cycle, goal.calm swings)\n"
@@ -33,7 +34,6 @@ auv::ProgramInfo auv::recorder_info() {
       "  aborted (4)       a process published an abort on auv/event (its reason is kept), no new\n"
       "                    auv/state for mission.stall_timeout_s + 2 s, the flight went back or has two\n"
       "                    sources, the disk is full, or SIGINT/SIGTERM before the end\n"
-      "Exit codes also: 1 failure, 2 bad configuration.\n"
       "The progress line (--progress) goes to stderr, everything else to stdout.";
   p.interface =
       "auv_recorder\n"
@@ -52,7 +52,13 @@ auv::ProgramInfo auv::recorder_info() {
   p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
   p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
                                        {"progress", "", "show a progress line on stderr"},
-                                       {"preflight", "", "only check that no process serves this vehicle on the domain yet "
-                                                         "(exit 0; 5 naming them when some do), then exit"}});
+                                       {"preflight", "", "only check that no process serves this vehicle on the domain "
+                                                         "yet (exit 0; 5 naming them when some do), then exit"}});
+  p.exit_codes = {{auv::kExitOk, "goal reached (--preflight: no process serves this vehicle yet)"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, ""},
+                  {auv::kExitTickLimit, "tick limit or goal missed"},
+                  {auv::kExitAborted, "aborted"},
+                  {auv::kExitRefused, "--preflight: processes serve this vehicle already (it names them)"}};
   return p;
 }

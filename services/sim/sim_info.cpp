@@ -22,15 +22,14 @@ auv::ProgramInfo auv::sim_info() {
       "                              the speed as in the mission; ends with the mean over the\n"
       "                              directions and the worst one\n"
       "A..B is every integer from A to B; A..B/S every S-th.\n"
-      "The last line on stderr says how the mission ended (metrics.json outcome) and why.\n"
-      "Exit codes: 0 goal reached (a sweep: every run), 3 tick limit or goal missed (flown to the\n"
-      "end, goal not reached: not there, or not calm), 4 aborted, 1 failure, 2 bad command line or\n"
-      "configuration.";
+      "The last line on stderr says how the mission ended (metrics.json outcome) and why; the exit\n"
+      "code of a sweep is its worst run's.";
   p.interface =
       "auv_sim uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
-      "writes: DIR/log.csv, DIR/timing.csv, DIR/events.csv (limit cycles seen, guidance's echo_lost, waypoint_unreachable),\n"
-      "        DIR/metrics.json, DIR/mission.yaml (the mission file, not in a sweep)\n";
+      "writes: DIR/log.csv, DIR/timing.csv, DIR/events.csv (limit cycles seen, guidance's echo_lost,\n"
+      "        waypoint_unreachable), DIR/metrics.json, DIR/mission.yaml (the mission file, not in a\n"
+      "        sweep)\n";
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
   p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
                {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
@@ -38,5 +37,11 @@ auv::ProgramInfo auv::sim_info() {
                {"quiet", "", "no progress line"},
                auv::vehicle_cli_option(),
                auv::start_cli_option()};
+  p.exit_codes = {{auv::kExitOk, "goal reached (a sweep: every run)"},
+                  {auv::kExitFailure, ""},
+                  {auv::kExitUsage, ""},
+                  {auv::kExitTickLimit, "tick limit or goal missed (flown to the end, the goal not reached: "
+                                        "not there, or not calm)"},
+                  {auv::kExitAborted, "aborted"}};
   return p;
 }

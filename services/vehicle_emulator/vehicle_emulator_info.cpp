@@ -21,8 +21,7 @@ auv::ProgramInfo auv::vehicle_emulator_info() {
       "in time goes to the vehicle's own watchdog, auv_plant's rule (hold one tick, then neutral and\n"
       "STATUS_FAILSAFE_RUDDER in its status field). Bad lines are counted per class, logged\n"
       "(rate-limited) and dropped; the counts are printed at the end of the mission. Stays until\n"
-      "SIGINT/SIGTERM. Exit codes: 0 stopped, 1 failure (e.g. the link cannot be opened), 2 bad command\n"
-      "line or configuration.\n"
+      "SIGINT/SIGTERM.\n"
       "Fault injection, for the tests of auv_bridge's link (what anyone sending from the vehicle's\n"
       "address could do), right after the vehicle's own sentences of TICK:\n"
       "  --attack future@T   a $PAUVN of seq T+1000000 (tagged when the link has a key)\n"
@@ -49,5 +48,8 @@ auv::ProgramInfo auv::vehicle_emulator_info() {
                {"flood", "RATE:SECONDS@TICK", "fault injection: a flood of junk datagrams (UDP)"},
                auv::clock_cli_option(),
                auv::start_cli_option()};
+  p.exit_codes = {{auv::kExitOk, "stopped"},
+                  {auv::kExitFailure, "failure (e.g. the link cannot be opened)"},
+                  {auv::kExitUsage, ""}};
   return p;
 }

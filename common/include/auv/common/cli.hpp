@@ -1,13 +1,20 @@
-// Command line of every program: positional arguments, --options, and the three questions every
-// executable answers: --help, --example (an annotated config it accepts), --interface (topics).
+// Command line of every program: positional arguments, --options, and the four questions every
+// executable answers: --help, --example (an annotated config it accepts), --interface (topics),
+// --version. Everything they print fits in kHelpColumns.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "auv/common/exit_codes.hpp"
+
 namespace auv {
+
+// The widest line --help, --example and --interface print.
+constexpr std::size_t kHelpColumns = 100;
 
 struct CliOption {
   std::string name;   // without the dashes: "domain"
@@ -15,27 +22,43 @@ struct CliOption {
   std::string help;
 };
 
+// One exit code a program can return, and what it means for that program (empty: the meaning of
+// exit_codes.hpp's table).
+struct ExitCodeUse {
+  int code;
+  std::string meaning;
+};
+
 struct ProgramInfo {
   std::string name;         // auv_plant
   std::string summary;      // one line
-  std::string usage;        // "auv_plant MISSION [options]"
-  std::string description;  // a few lines: what it does, how it ends, exit codes
-  std::string interface;    // what it reads and writes (topics, files)
-  std::string example;      // an annotated config it accepts
+  std::string usage;        // "auv_plant MISSION [options]"; lines longer than kHelpColumns are wrapped
+  std::string description;  // what it does, how it ends; lines longer than kHelpColumns are wrapped
+  std::string interface;    // what it reads and writes (topics, files); rows too wide are wrapped
+  std::string example;      // an annotated config it accepts; printed as it is
   std::vector<CliOption> options;
+  std::vector<ExitCodeUse> exit_codes;  // every code it can return (empty: 0, 1 and 2), for --help
 };
 
 // The options every DDS process takes.
 std::vector<CliOption> dds_cli_options();
 
-// Exit codes shared by every program.
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;  // bad command line or bad configuration
+// The --help text (what CommandLine prints on --help), every line at most kHelpColumns wide.
+std::string help_text(const ProgramInfo& info);
+
+// "auv_plant 0.1.0 (git 1a2b3c4d5e6f)": the CMake project version and the git revision built.
+std::string version_line(const std::string& program);
+
+// Wraps each line of text longer than width at spaces (not inside [...]); a continuation line is
+// indented by `hanging` spaces, or, when hanging is npos, aligned with the line's text: after its
+// indent and, for an indented table row, after its first gap of two or more spaces.
+std::string wrap_lines(const std::string& text, std::size_t width = kHelpColumns,
+                       std::size_t hanging = std::string::npos);
 
 class CommandLine {
  public:
-  // Prints and exits on --help, --example, --interface (0) and on a bad command line (2).
+  // Prints and exits on --help, --example, --interface, --version (0) and on a bad command line
+  // (kExitUsage).
   CommandLine(const ProgramInfo& info, int argc, char** argv, std::size_t min_positional,
               std::size_t max_positional);
   const std::vector<std::string>& positional() const { return positional_; }

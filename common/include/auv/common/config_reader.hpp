@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "auv/common/exit_codes.hpp"
+
 namespace auv {
 
 class ConfigError : public std::runtime_error {
@@ -28,8 +30,7 @@ class ConfigError : public std::runtime_error {
 // permission), or "" when it can.
 std::string unreadable_file_reason(const std::string& path);
 
-// Exit code of every program when its configuration is rejected (before any DDS entity exists).
-constexpr int kExitConfigError = 2;
+// kExitConfigError: the exit code of every program when its configuration is rejected.
 
 // One YAML file opened for strict reading. Keep the ConfigFile alive while its sections are read;
 // call check_no_unknown_keys() after the last read so a misspelt key is an error, not a default.
