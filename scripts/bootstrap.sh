@@ -9,7 +9,7 @@ case "${1:-}" in -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; echo "Usa
 PACKAGES=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libyaml-cpp-dev libssl-dev
+  libeigen3-dev libyaml-cpp-dev libssl-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-yaml
   socat iproute2 procps nftables

@@ -163,50 +163,45 @@ std::string list_text(const std::vector<Endpoint>& endpoints, const std::map<std
 
 std::string list_json(const std::vector<Endpoint>& endpoints, const std::map<std::string, ParticipantInfo>& participants,
                       const std::string& filter) {
-  std::string out = "{\"participants\":[";
-  bool first = true;
-  for (const auto& [prefix, p] : participants) {
-    out += std::string(first ? "" : ",") + "{\"guid_prefix\":" + json_string(prefix) + ",\"name\":" +
-           json_string(p.name) + ",\"user_data\":" + json_string(p.user_data) + "}";
-    first = false;
-  }
-  out += "],\"topics\":[";
-  first = true;
+  Json who = Json::array();
+  for (const auto& [prefix, p] : participants)
+    who.push_back({{"guid_prefix", prefix}, {"name", p.name}, {"user_data", p.user_data}});
+  Json topics = Json::array();
   for (const auto& [topic, list] : by_topic(endpoints, participants, filter)) {
-    out += std::string(first ? "" : ",") + "{\"topic\":" + json_string(topic) + ",\"endpoints\":[";
-    first = false;
-    bool first_e = true;
+    Json eps = Json::array();
     for (const Endpoint* e : list) {
       const EndpointQos& q = e->qos;
-      out += std::string(first_e ? "" : ",") + "{\"kind\":" + json_string(e->writer ? "writer" : "reader") +
-             ",\"participant\":" + json_string(name_of(participants, e->participant)) +
-             ",\"guid\":" + json_string(e->guid) + ",\"type\":" + json_string(e->type) +
-             ",\"reliable\":" + (q.reliable ? "true" : "false") +
-             ",\"durability\":" + json_string(durability_name(q.durability)) +
-             ",\"deadline_s\":" + json_number(q.deadline_s) +
-             ",\"liveliness\":" + json_string(liveliness_name(q.liveliness)) +
-             ",\"liveliness_lease_s\":" + json_number(q.liveliness_lease_s) + ",\"partitions\":[";
-      first_e = false;
-      for (std::size_t i = 0; i < q.partitions.size(); ++i) out += (i ? "," : "") + json_string(q.partitions[i]);
-      out += "],\"matches\":[";
-      std::string mism;
-      bool fm = true;
+      Json matches = Json::array(), mismatches = Json::array();
       for (const Endpoint* o : list) {
         if (o->writer == e->writer) continue;
         const std::string why = e->writer ? mismatch(*e, *o) : mismatch(*o, *e);
-        const std::string who = json_string(name_of(participants, o->participant));
-        if (why.empty()) {
-          out += std::string(fm ? "" : ",") + who;
-          fm = false;
-        } else {
-          mism += std::string(mism.empty() ? "" : ",") + "{\"participant\":" + who + ",\"reason\":" + json_string(why) + "}";
-        }
+        const std::string name = name_of(participants, o->participant);
+        if (why.empty())
+          matches.push_back(name);
+        else
+          mismatches.push_back({{"participant", name}, {"reason", why}});
       }
-      out += "],\"mismatches\":[" + mism + "]}";
+      Json ep;
+      ep["kind"] = e->writer ? "writer" : "reader";
+      ep["participant"] = name_of(participants, e->participant);
+      ep["guid"] = e->guid;
+      ep["type"] = e->type;
+      ep["reliable"] = q.reliable;
+      ep["durability"] = durability_name(q.durability);
+      ep["deadline_s"] = q.deadline_s;  // infinite: null
+      ep["liveliness"] = liveliness_name(q.liveliness);
+      ep["liveliness_lease_s"] = q.liveliness_lease_s;
+      ep["partitions"] = q.partitions;
+      ep["matches"] = std::move(matches);
+      ep["mismatches"] = std::move(mismatches);
+      eps.push_back(std::move(ep));
     }
-    out += "]}";
+    topics.push_back({{"topic", topic}, {"endpoints", std::move(eps)}});
   }
-  return out + "]}";
+  Json out;
+  out["participants"] = std::move(who);
+  out["topics"] = std::move(topics);
+  return dump_json(out);
 }
 
 }  // namespace auv::echo

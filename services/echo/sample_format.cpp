@@ -6,62 +6,33 @@
 
 namespace auv::echo {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string text_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
 
+std::string text_string(const std::string& s) { return dump_json(Json(s)); }
+
 namespace {
 
 struct Builder {
   std::vector<Field> out;
   Builder& real(const char* name, double v) {
-    out.push_back({name, json_number(v), text_number(v)});
+    out.push_back({name, Json(v), text_number(v)});
     return *this;
   }
   template <typename Int>
   Builder& integer(const char* name, Int v) {
-    const std::string t = std::to_string(v);
-    out.push_back({name, t, t});
+    out.push_back({name, Json(v), std::to_string(v)});
     return *this;
   }
   Builder& boolean(const char* name, bool v) {
-    out.push_back({name, v ? "true" : "false", v ? "true" : "false"});
+    out.push_back({name, Json(v), v ? "true" : "false"});
     return *this;
   }
   Builder& text(const char* name, const std::string& v) {
-    const std::string q = json_string(v);
-    out.push_back({name, q, q});
+    out.push_back({name, Json(v), text_string(v)});
     return *this;
   }
 };
@@ -118,15 +89,14 @@ std::vector<Field> fields(const msg::ProcessCounters& m) {
   Builder b;
   b.integer("vehicle_id", m.vehicle_id()).text("source", m.source().to_string()).integer("seq", m.seq())
       .real("stamp", m.stamp()).boolean("final_figures", m.final_figures());
-  std::string json = "[", text = "{";
+  Json json = Json::array();
+  std::string text = "{";
   for (std::size_t i = 0; i < m.counters().size(); ++i) {
     const msg::Counter& c = m.counters()[i];
-    const std::string sep = i == 0 ? "" : ", ";
-    json += (i == 0 ? "" : ",") + std::string("{\"name\":") + json_string(c.name().to_string()) +
-            ",\"value\":" + std::to_string(c.value()) + "}";
-    text += sep + c.name().to_string() + "=" + std::to_string(c.value());
+    json.push_back({{"name", c.name().to_string()}, {"value", c.value()}});
+    text += (i == 0 ? "" : ", ") + c.name().to_string() + "=" + std::to_string(c.value());
   }
-  b.out.push_back({"counters", json + "]", text + "}"});
+  b.out.push_back({"counters", json, text + "}"});
   return b.out;
 }
 
@@ -137,9 +107,9 @@ std::string to_text(const std::string& topic, const std::vector<Field>& fields) 
 }
 
 std::string to_json(const std::string& topic, const std::string& type, const std::vector<Field>& fields) {
-  std::string obj = "{\"topic\":" + json_string(topic) + ",\"type\":" + json_string(type);
-  for (const Field& f : fields) obj += "," + json_string(f.name) + ":" + f.json;
-  return obj + "}";
+  Json obj = {{"topic", topic}, {"type", type}};
+  for (const Field& f : fields) obj[f.name] = f.json;
+  return dump_json(obj);
 }
 
 }  // namespace auv::echo

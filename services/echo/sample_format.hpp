@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "auv/common/json.hpp"
 #include "auv_msgs/auv_msgs.h"
 
 namespace auv::echo {
@@ -12,7 +13,7 @@ namespace auv::echo {
 // One field of a sample: its IDL name, as a JSON value and as text.
 struct Field {
   std::string name;
-  std::string json;  // a JSON value: doubles with 17 significant digits (exact), NaN/inf as null
+  Json json;         // its JSON value: doubles written exactly (shortest round trip), NaN/inf null
   std::string text;  // for a person: doubles with 10 significant digits, nan/inf as such
 };
 
@@ -28,9 +29,7 @@ std::string to_text(const std::string& topic, const std::vector<Field>& fields);
 // {"topic":"auv/state","type":"auv::msg::VehicleState","vehicle_id":1,"seq":12,...}
 std::string to_json(const std::string& topic, const std::string& type, const std::vector<Field>& fields);
 
-// JSON pieces, shared with the listing and the monitor.
-std::string json_string(const std::string& s);  // quoted and escaped
-std::string json_number(double v);              // %.17g, null when not finite
-std::string text_number(double v);              // %.10g
+std::string text_number(double v);  // %.10g
+std::string text_string(const std::string& s);  // quoted and escaped as a JSON string
 
 }  // namespace auv::echo

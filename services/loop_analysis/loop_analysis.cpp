@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
+#include "auv/common/json.hpp"
 #include "auv/common/lateral_model.hpp"
 #include "mpc_controller.hpp"
 #include "yaw_model.hpp"
@@ -96,6 +99,37 @@ LoopAnalysis analyse_loop(const MissionConfig& mission) {
   const Eigen::Matrix<double, 1, 2> Km(a.gains.k_psi, a.gains.k_r);
   a.model_dominant = closed_loop_poles<2>(m.Ad, m.Bd, Km, a.gains.k_u, T).front();
   return a;
+}
+
+namespace {
+// %.10g, as the text output: the double nearest that text; null when not finite.
+Json figure(double v) {
+  if (!std::isfinite(v)) return Json(nullptr);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return Json(std::strtod(buf, nullptr));
+}
+Json pole_json(const Pole& p) {
+  return {{"re", figure(p.z.real())},
+          {"im", figure(p.z.imag())},
+          {"magnitude", figure(p.magnitude)},
+          {"damping", figure(p.damping)},
+          {"period_s", figure(p.period_s)}};
+}
+}  // namespace
+
+std::string to_json(const MissionConfig& mission, const LoopAnalysis& a) {
+  Json j;
+  j["mission"] = mission.name;
+  j["speed_mps"] = figure(mission.vehicle.speed_mps);
+  j["k_psi"] = figure(a.gains.k_psi);
+  j["k_r"] = figure(a.gains.k_r);
+  j["k_u"] = figure(a.gains.k_u);
+  j["stable"] = a.stable;
+  j["dominant"] = pole_json(a.dominant);
+  j["least_damped"] = pole_json(a.least_damped);
+  j["model_dominant"] = pole_json(a.model_dominant);
+  return dump_json(j);
 }
 
 }  // namespace auv::analysis

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <complex>
+#include <string>
 #include <vector>
 
 #include "auv/common/mission_config.hpp"
@@ -41,5 +42,10 @@ struct LoopAnalysis {
 
 // The mission's MPC closed around its vehicle (MissionConfig::vehicle at vehicle.speed_mps).
 LoopAnalysis analyse_loop(const MissionConfig& mission);
+
+// What auv_loop_analysis --json prints (one line, no newline): the mission's name, speed, gains,
+// stability and the dominant, least damped and model-dominant poles ({re, im, magnitude, damping,
+// period_s}), numbers to 10 significant digits, null when not finite.
+std::string to_json(const MissionConfig& mission, const LoopAnalysis& a);
 
 }  // namespace auv::analysis

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
+#include "auv/common/json.hpp"
 #include "sample_format.hpp"
 
 namespace auv::monitor {
@@ -16,24 +18,23 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr std::size_t kCostRatios = 100;
 constexpr std::size_t kEvents = 8;
 
-using echo::json_number;
-using echo::json_string;
+// A number of the snapshot: exact; NaN and infinities are written null.
+Json number(double v) { return Json(v); }
+Json degrees(double rad) { return number(rad * kDeg); }
 
-std::string degrees(double rad) { return json_number(rad * kDeg); }
-
-// Map coordinates: centimetres are plenty for a page, and keep the snapshot small.
-std::string coordinate(double v) {
-  if (!std::isfinite(v)) return "null";
+// Map coordinates: centimetres are plenty for a page, and keep the snapshot small (the double
+// nearest v rounded to 2 decimals, which is written with at most 2 decimals).
+Json coordinate(double v) {
+  if (!std::isfinite(v)) return Json(nullptr);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
+  return Json(std::strtod(buf, nullptr));
 }
 
-std::string points_json(const std::vector<std::pair<double, double>>& pts) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    s += (i ? ",[" : "[") + coordinate(pts[i].first) + "," + coordinate(pts[i].second) + "]";
-  return s + "]";
+Json points_json(const std::vector<std::pair<double, double>>& pts) {
+  Json a = Json::array();
+  for (const auto& [x, y] : pts) a.push_back(Json::array({coordinate(x), coordinate(y)}));
+  return a;
 }
 
 double wrap(double a) {
@@ -192,81 +193,90 @@ double FleetView::tick_rate_hz(const VehicleView& v) const {
 }
 
 std::string FleetView::snapshot_json(double now_s) const {
-  std::string out = "{\"now_s\":" + json_number(now_s) + ",\"silence_s\":" + json_number(params_.silence_s) +
-                    ",\"vehicles\":[";
-  bool first = true;
+  Json vehicles = Json::array();
   for (const auto& [id, v] : vehicles_) {
-    out += first ? "{" : ",{";
-    first = false;
     const double limit = v.overlay && v.overlay->rudder_limit_rad > 0 ? v.overlay->rudder_limit_rad
                                                                         : params_.default_rudder_limit_rad;
-    out += "\"id\":" + std::to_string(id);
-    out += ",\"silent\":" + std::string(silent(v, now_s) ? "true" : "false");
-    out += ",\"age_s\":" + (v.state ? json_number(now_s - v.last_state_s) : std::string("null"));
-    out += ",\"tick_rate_hz\":" + json_number(tick_rate_hz(v));
-    out += ",\"rudder_limit_deg\":" + degrees(limit);
-    out += ",\"restarts\":" + std::to_string(v.restarts);
+    Json o;
+    o["id"] = id;
+    o["silent"] = silent(v, now_s);
+    o["age_s"] = v.state ? number(now_s - v.last_state_s) : Json(nullptr);
+    o["tick_rate_hz"] = number(tick_rate_hz(v));
+    o["rudder_limit_deg"] = degrees(limit);
+    o["restarts"] = v.restarts;
     if (v.state) {
       const auto& s = *v.state;
-      out += ",\"seq\":" + std::to_string(s.seq()) + ",\"stamp\":" + json_number(s.stamp()) +
-             ",\"x\":" + json_number(s.x()) + ",\"y\":" + json_number(s.y()) + ",\"psi_deg\":" + degrees(s.psi()) +
-             ",\"u\":" + json_number(s.u()) + ",\"rudder_deg\":" + degrees(s.rudder()) +
-             ",\"status\":" + std::to_string(s.status()) + ",\"flags\":[";
-      const auto flags = status_flags(s.status());
-      for (std::size_t i = 0; i < flags.size(); ++i) out += (i ? "," : "") + json_string(flags[i]);
-      out += "]";
+      o["seq"] = s.seq();
+      o["stamp"] = number(s.stamp());
+      o["x"] = number(s.x());
+      o["y"] = number(s.y());
+      o["psi_deg"] = degrees(s.psi());
+      o["u"] = number(s.u());
+      o["rudder_deg"] = degrees(s.rudder());
+      o["status"] = s.status();
+      o["flags"] = status_flags(s.status());
     } else {
-      out += ",\"seq\":null";
+      o["seq"] = nullptr;
     }
     if (v.ref) {
       const auto& r = *v.ref;
-      out += ",\"ref_seq\":" + std::to_string(r.seq()) + ",\"psi_ref_deg\":" + degrees(r.psi_ref()) +
-             ",\"mode\":" + json_string(mode_name(r.mode())) + ",\"cross_track_m\":" + json_number(r.cross_track_error()) +
-             ",\"waypoint_index\":" + std::to_string(r.waypoint_index()) +
-             ",\"waypoints_reached\":" + std::to_string(r.waypoints_reached()) +
-             ",\"mission_complete\":" + (r.mission_complete() ? "true" : "false");
-      if (v.state) out += ",\"heading_error_deg\":" + degrees(wrap(r.psi_ref() - v.state->psi()));
+      o["ref_seq"] = r.seq();
+      o["psi_ref_deg"] = degrees(r.psi_ref());
+      o["mode"] = mode_name(r.mode());
+      o["cross_track_m"] = number(r.cross_track_error());
+      o["waypoint_index"] = r.waypoint_index();
+      o["waypoints_reached"] = r.waypoints_reached();
+      o["mission_complete"] = r.mission_complete();
+      if (v.state) o["heading_error_deg"] = degrees(wrap(r.psi_ref() - v.state->psi()));
     }
     if (v.rudder) {
       const auto& c = *v.rudder;
       const auto ratio = cost_ratio(c);
-      out += ",\"rudder_seq\":" + std::to_string(c.seq()) + ",\"delta_deg\":" + degrees(c.delta()) +
-             ",\"solver\":" + json_string(c.solver() == msg::SOLVER_QP ? "qp" : "ga") +
-             ",\"command_failsafe\":" + (c.failsafe() ? "true" : "false") +
-             ",\"solve_time_us\":" + json_number(c.solve_time_us()) +
-             ",\"cost_ratio\":" + (ratio ? json_number(*ratio) : std::string("null")) +
-             ",\"cost_ratio_p50\":" + json_number(median({v.cost_ratios.begin(), v.cost_ratios.end()}));
+      o["rudder_seq"] = c.seq();
+      o["delta_deg"] = degrees(c.delta());
+      o["solver"] = c.solver() == msg::SOLVER_QP ? "qp" : "ga";
+      o["command_failsafe"] = c.failsafe();
+      o["solve_time_us"] = number(c.solve_time_us());
+      o["cost_ratio"] = ratio ? number(*ratio) : Json(nullptr);
+      o["cost_ratio_p50"] = number(median({v.cost_ratios.begin(), v.cost_ratios.end()}));
     }
-    out += ",\"track\":" + points_json(v.track.points());
-    out += ",\"cable\":" + points_json(v.cable.points());
-    if (v.target && v.target->valid()) out += ",\"target\":[" + coordinate(v.target->x()) + "," + coordinate(v.target->y()) + "]";
+    o["track"] = points_json(v.track.points());
+    o["cable"] = points_json(v.cable.points());
+    if (v.target && v.target->valid()) o["target"] = Json::array({coordinate(v.target->x()), coordinate(v.target->y())});
     if (v.overlay) {
-      out += ",\"mission\":" + json_string(v.overlay->mission) + ",\"waypoints\":" + points_json(v.overlay->waypoints) +
-             ",\"acceptance_m\":" + json_number(v.overlay->acceptance_radius_m);
+      o["mission"] = v.overlay->mission;
+      o["waypoints"] = points_json(v.overlay->waypoints);
+      o["acceptance_m"] = number(v.overlay->acceptance_radius_m);
     }
-    std::string seq = "[", psi = "[", psi_ref = "[", rud = "[", delta = "[";
-    for (std::size_t i = 0; i < v.history.size(); ++i) {
-      const auto& h = v.history[i];
-      const std::string sep = i ? "," : "";
-      seq += sep + std::to_string(h.seq);
-      psi += sep + degrees(h.psi);
-      psi_ref += sep + degrees(h.psi_ref);
-      rud += sep + degrees(h.rudder);
-      delta += sep + degrees(h.delta);
+    Json seq = Json::array(), psi = Json::array(), psi_ref = Json::array(), rud = Json::array(),
+         delta = Json::array();
+    for (const auto& h : v.history) {
+      seq.push_back(h.seq);
+      psi.push_back(degrees(h.psi));
+      psi_ref.push_back(degrees(h.psi_ref));
+      rud.push_back(degrees(h.rudder));
+      delta.push_back(degrees(h.delta));
     }
-    out += ",\"history\":{\"seq\":" + seq + "],\"psi_deg\":" + psi + "],\"psi_ref_deg\":" + psi_ref +
-           "],\"rudder_deg\":" + rud + "],\"delta_deg\":" + delta + "]}";
-    out += ",\"events\":[";
-    for (std::size_t i = 0; i < v.events.size(); ++i) {
-      const auto& e = v.events[i];
-      out += std::string(i ? "," : "") + "{\"seq\":" + std::to_string(e.seq()) + ",\"source\":" +
-             json_string(e.source().to_string()) + ",\"severity\":" +
-             json_string(e.severity() == msg::EVENT_ABORT ? "abort" : "warning") + ",\"code\":" +
-             json_string(e.code().to_string()) + ",\"text\":" + json_string(e.text().to_string()) + "}";
-    }
-    out += "]}";
+    o["history"] = {{"seq", std::move(seq)},
+                    {"psi_deg", std::move(psi)},
+                    {"psi_ref_deg", std::move(psi_ref)},
+                    {"rudder_deg", std::move(rud)},
+                    {"delta_deg", std::move(delta)}};
+    Json events = Json::array();
+    for (const auto& e : v.events)
+      events.push_back({{"seq", e.seq()},
+                        {"source", e.source().to_string()},
+                        {"severity", e.severity() == msg::EVENT_ABORT ? "abort" : "warning"},
+                        {"code", e.code().to_string()},
+                        {"text", e.text().to_string()}});
+    o["events"] = std::move(events);
+    vehicles.push_back(std::move(o));
   }
-  return out + "]}";
+  Json out;
+  out["now_s"] = number(now_s);
+  out["silence_s"] = number(params_.silence_s);
+  out["vehicles"] = std::move(vehicles);
+  return dump_json(out);
 }
 
 }  // namespace auv::monitor

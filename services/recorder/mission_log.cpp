@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/json.hpp"
 #include "auv/common/runtime.hpp"
 
 namespace auv::recorder {
@@ -78,7 +80,7 @@ const char* to_string(Outcome o) {
 
 int exit_code(Outcome o) {
   switch (o) {
-    case Outcome::kGoalReached: return 0;
+    case Outcome::kGoalReached: return kExitOk;
     case Outcome::kTickLimit:
     case Outcome::kGoalMissed: return kExitTickLimit;
     default: return kExitAborted;
@@ -313,11 +315,13 @@ MissionOutcome Metrics::judge_end() const {
 }
 
 namespace {
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
+// A figure of metrics.json: 10 significant digits (the double nearest its %.10g text), null when
+// not finite.
+Json num(double v) {
+  if (!std::isfinite(v)) return Json(nullptr);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  return Json(std::strtod(buf, nullptr));
 }
 double mean(const std::vector<double>& v) {
   return v.empty() ? std::nan("") : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
@@ -368,115 +372,86 @@ Summary Metrics::summary() const {
   return s;
 }
 
-namespace {
-// A JSON string literal: quotes, backslashes and control characters escaped.
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-}  // namespace
-
 std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_ticks) const {
   const Summary sum = summary();
-  std::ostringstream o;
   const bool cable = mission_.guidance.law != GuidanceLaw::kWaypoints;
-  o << "{\n"
-    << "  \"mission\": \"" << mission_.name << "\",\n"
-    << "  \"ticks\": " << ticks_ << ",\n"
-    << "  \"outcome\": \"" << to_string(outcome.outcome) << "\",\n"
-    << "  \"reason\": " << quoted(outcome.reason) << ",\n"
-    << "  \"completed\": " << (outcome.outcome == Outcome::kGoalReached ? "true" : "false") << ",\n"
-    << "  \"incomplete_ticks\": " << skipped_ticks + rows_with_missing_ << ",\n"
-    << "  \"ticks_missing_samples\": " << rows_with_missing_ << ",\n"
-    << "  \"ticks_skipped\": " << skipped_ticks << ",\n"
-    << "  \"mission_time_s\": " << num(ticks_ ? last_stamp_ + mission_.sample_period_s : 0.0) << ",\n"
-    << "  \"sample_period_s\": " << num(mission_.sample_period_s) << ",\n"
-    << "  \"guidance_law\": \"" << to_string(mission_.guidance.law) << "\",\n"
-    << "  \"steering\": \"" << (cable ? "-" : to_string(mission_.guidance.steering)) << "\",\n"
-    << "  \"solver\": \"" << to_string(mission_.mpc.solver) << "\",\n"
-    << "  \"ga_warm_start\": " << (mission_.mpc.ga.warm_start ? "true" : "false") << ",\n"
-    << "  \"offset_free\": " << (mission_.mpc.offset_free.enabled ? "true" : "false") << ",\n"
-    << "  \"rudder_deg\": {\"mean\": " << num(mean(rudder_deg_)) << ", \"std\": " << num(sum.rudder_std_deg)
-    << ", \"max_abs\": " << num(sum.rudder_max_abs_deg) << ", \"std_last_100\": " << num(sum.rudder_std_last_100_deg)
-    << ", \"effort_per_km\": " << num(sum.rudder_effort_deg_per_km) << "},\n"
-    << "  \"distance_through_water_m\": " << num(sum.distance_m) << ",\n"
-    << "  \"cross_track_mse_m2\": " << num(sum.cross_track_mse_m2) << ",\n"
-    << "  \"waypoints_reached\": " << sum.waypoints_reached << ",\n"
-    << "  \"waypoints_total\": " << sum.waypoints_total << ",\n"
-    << "  \"rudder_limit_deg\": " << num(rad2deg(mission_.mpc.rudder_limit_rad)) << ",\n"
-    << "  \"acceptance_radius_m\": " << num(mission_.guidance.acceptance_radius_m) << ",\n"
-    << "  \"waypoints\": [";
-  for (std::size_t i = 0; i < mission_.guidance.waypoints.size(); ++i)
-    o << (i ? ", " : "") << "[" << num(mission_.guidance.waypoints[i].x_m) << ", "
-      << num(mission_.guidance.waypoints[i].y_m) << "]";
-  o << "],\n"
-    << "  \"waypoint_accept_distance_m\": [";
-  for (std::size_t i = 0; i < accept_distance_m_.size(); ++i)
-    o << (i ? ", " : "") << num(accept_distance_m_[i]);
-  o << "],\n";
+  Json o;
+  o["mission"] = mission_.name;
+  o["ticks"] = ticks_;
+  o["outcome"] = to_string(outcome.outcome);
+  o["reason"] = outcome.reason;
+  o["completed"] = outcome.outcome == Outcome::kGoalReached;
+  o["incomplete_ticks"] = skipped_ticks + rows_with_missing_;
+  o["ticks_missing_samples"] = rows_with_missing_;
+  o["ticks_skipped"] = skipped_ticks;
+  o["mission_time_s"] = num(ticks_ ? last_stamp_ + mission_.sample_period_s : 0.0);
+  o["sample_period_s"] = num(mission_.sample_period_s);
+  o["guidance_law"] = to_string(mission_.guidance.law);
+  o["steering"] = cable ? "-" : to_string(mission_.guidance.steering);
+  o["solver"] = to_string(mission_.mpc.solver);
+  o["ga_warm_start"] = mission_.mpc.ga.warm_start;
+  o["offset_free"] = mission_.mpc.offset_free.enabled;
+  o["rudder_deg"] = {{"mean", num(mean(rudder_deg_))},
+                     {"std", num(sum.rudder_std_deg)},
+                     {"max_abs", num(sum.rudder_max_abs_deg)},
+                     {"std_last_100", num(sum.rudder_std_last_100_deg)},
+                     {"effort_per_km", num(sum.rudder_effort_deg_per_km)}};
+  o["distance_through_water_m"] = num(sum.distance_m);
+  o["cross_track_mse_m2"] = num(sum.cross_track_mse_m2);
+  o["waypoints_reached"] = sum.waypoints_reached;
+  o["waypoints_total"] = sum.waypoints_total;
+  o["rudder_limit_deg"] = num(rad2deg(mission_.mpc.rudder_limit_rad));
+  o["acceptance_radius_m"] = num(mission_.guidance.acceptance_radius_m);
+  Json waypoints = Json::array();
+  for (const auto& w : mission_.guidance.waypoints) waypoints.push_back(Json::array({num(w.x_m), num(w.y_m)}));
+  o["waypoints"] = std::move(waypoints);
+  Json accept = Json::array();
+  for (const double d : accept_distance_m_) accept.push_back(num(d));
+  o["waypoint_accept_distance_m"] = std::move(accept);
   if (cable)
-    o << "  \"offset_error_m\": {\"final\": " << num(sum.offset_final_m)
-      << ", \"rms_last_100\": " << num(sum.offset_rms_last_100_m)
-      << ", \"bias_m\": " << num(mission_.guidance.bias_m)
-      << ", \"goal_tolerance\": " << num(mission_.goal.offset_tolerance_m)
-      << ", \"goal_hold_s\": " << num(mission_.goal.hold_s)
-      << ", \"held_s\": " << num(static_cast<double>(held_ticks_) * mission_.sample_period_s) << "},\n";
-  o << "  \"mpc_solve_us\": {\"p50\": " << num(sum.solve_us_p50) << ", \"p99\": "
-    << num(percentile(solve_us_, 99)) << ", \"max\": "
-    << num(solve_us_.empty() ? std::nan("") : *std::max_element(solve_us_.begin(), solve_us_.end())) << "},\n";
+    o["offset_error_m"] = {{"final", num(sum.offset_final_m)},
+                           {"rms_last_100", num(sum.offset_rms_last_100_m)},
+                           {"bias_m", num(mission_.guidance.bias_m)},
+                           {"goal_tolerance", num(mission_.goal.offset_tolerance_m)},
+                           {"goal_hold_s", num(mission_.goal.hold_s)},
+                           {"held_s", num(static_cast<double>(held_ticks_) * mission_.sample_period_s)}};
+  o["mpc_solve_us"] = {
+      {"p50", num(sum.solve_us_p50)},
+      {"p99", num(percentile(solve_us_, 99))},
+      {"max", num(solve_us_.empty() ? std::nan("") : *std::max_element(solve_us_.begin(), solve_us_.end()))}};
   if (!ratio_.empty())
-    o << "  \"ga_qp_cost_ratio\": {\"p50\": " << num(sum.ratio_p50) << ", \"p99\": "
-      << num(sum.ratio_p99) << ", \"max\": "
-      << num(*std::max_element(ratio_.begin(), ratio_.end())) << "},\n";
+    o["ga_qp_cost_ratio"] = {{"p50", num(sum.ratio_p50)},
+                             {"p99", num(sum.ratio_p99)},
+                             {"max", num(*std::max_element(ratio_.begin(), ratio_.end()))}};
   const GoalParams& goal = mission_.goal;
-  o << "  \"calm\": {\"window_s\": " << num(goal.hold_s) << ", \"rudder_swing_deg\": " << num(sum.calm_rudder_swing_deg)
-    << ", \"rudder_swing_max_deg\": " << num(rad2deg(goal.rudder_swing_max_rad))
-    << ", \"heading_swing_deg\": " << num(sum.calm_heading_swing_deg)
-    << ", \"heading_swing_max_deg\": " << num(rad2deg(goal.heading_swing_max_rad)) << "},\n"
-    << "  \"limit_cycle\": {\"seen\": " << (limit_cycle_seen_ ? "true" : "false") << ", \"ticks\": " << limit_cycle_ticks_
-    << ", \"first_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_first_seq_) : "null")
-    << ", \"last_tick\": " << (limit_cycle_seen_ ? std::to_string(limit_cycle_last_seq_) : "null")
-    << ", \"in_goal_window\": " << (limit_cycle_in_window() ? "true" : "false")
-    << ", \"what\": " << quoted(limit_cycle_text()) << ", \"amplitude_deg\": " << num(sum.limit_cycle_amplitude_deg)
-    << ", \"period_s\": " << num(sum.limit_cycle_period_s) << "},\n";
-  o << "  \"discontinuities\": " << discontinuities_ << ",\n"
-    << "  \"discontinuity_ticks\": [";
-  for (std::size_t i = 0; i < discontinuity_ticks_.size(); ++i) o << (i ? ", " : "") << discontinuity_ticks_[i];
-  o << "],\n"
-    << "  \"events\": {";
-  bool first = true;
-  for (const auto& [code, n] : events_by_code_) {
-    o << (first ? "" : ", ") << quoted(code) << ": " << n;
-    first = false;
-  }
-  o << "},\n"
-    << "  \"aborts\": [";
-  for (std::size_t i = 0; i < aborts_.size(); ++i) o << (i ? ", " : "") << quoted(aborts_[i]);
-  o << "],\n"
-    << "  \"processes\": {";
-  first = true;
+  o["calm"] = {{"window_s", num(goal.hold_s)},
+               {"rudder_swing_deg", num(sum.calm_rudder_swing_deg)},
+               {"rudder_swing_max_deg", num(rad2deg(goal.rudder_swing_max_rad))},
+               {"heading_swing_deg", num(sum.calm_heading_swing_deg)},
+               {"heading_swing_max_deg", num(rad2deg(goal.heading_swing_max_rad))}};
+  o["limit_cycle"] = {{"seen", limit_cycle_seen_},
+                      {"ticks", limit_cycle_ticks_},
+                      {"first_tick", limit_cycle_seen_ ? Json(limit_cycle_first_seq_) : Json(nullptr)},
+                      {"last_tick", limit_cycle_seen_ ? Json(limit_cycle_last_seq_) : Json(nullptr)},
+                      {"in_goal_window", limit_cycle_in_window()},
+                      {"what", limit_cycle_text()},
+                      {"amplitude_deg", num(sum.limit_cycle_amplitude_deg)},
+                      {"period_s", num(sum.limit_cycle_period_s)}};
+  o["discontinuities"] = discontinuities_;
+  o["discontinuity_ticks"] = discontinuity_ticks_;
+  Json events = Json::object();
+  for (const auto& [code, n] : events_by_code_) events[code] = n;
+  o["events"] = std::move(events);
+  o["aborts"] = aborts_;
+  Json processes = Json::object();
   for (const auto& [source, entry] : processes_) {
-    o << (first ? "" : ", ") << "\n    " << quoted(source) << ": {\"seq\": " << entry.seq
-      << ", \"final\": " << (entry.final_figures ? "true" : "false");
-    for (const auto& [name, value] : entry.counters) o << ", " << quoted(name) << ": " << value;
-    o << "}";
-    first = false;
+    Json p = {{"seq", entry.seq}, {"final", entry.final_figures}};
+    for (const auto& [name, value] : entry.counters) p[name] = value;
+    processes[source] = std::move(p);
   }
-  o << (processes_.empty() ? "" : "\n  ") << "},\n"
-    << "  \"failsafe_ticks\": " << failsafe_ticks_ << "\n}\n";
-  return o.str();
+  o["processes"] = std::move(processes);
+  o["failsafe_ticks"] = failsafe_ticks_;
+  return dump_json(o, 2) + "\n";
 }
 
 const char* MissionLog::header() {

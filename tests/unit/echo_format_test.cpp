@@ -13,7 +13,7 @@ namespace echo = auv::echo;
 namespace {
 std::string json_field(const std::vector<echo::Field>& f, const std::string& name) {
   for (const auto& x : f)
-    if (x.name == name) return x.json;
+    if (x.name == name) return auv::dump_json(x.json);
   return "<missing>";
 }
 }  // namespace
@@ -34,8 +34,8 @@ TEST(EchoFormat, StateHasEveryFieldInIdlOrder) {
   for (const auto& x : f) names.push_back(x.name);
   EXPECT_EQ(names, (std::vector<std::string>{"vehicle_id", "seq", "stamp", "x", "y", "psi", "u", "v", "r", "p", "phi",
                                              "rudder", "status", "applied_seq", "applied_writer"}));
-  // JSON doubles read back exactly (17 digits); the text keeps 10 for a person.
-  EXPECT_EQ(json_field(f, "x"), "0.10000000000000001");
+  // JSON doubles read back exactly (the shortest text that does); the text keeps 10 for a person.
+  EXPECT_EQ(json_field(f, "x"), "0.1");
   EXPECT_EQ(std::stod(json_field(f, "psi")), 3.141592653589793);
   EXPECT_EQ(json_field(f, "applied_writer"), "18446744073709551615");
   const std::string text = echo::to_text("auv/state", f);
@@ -51,8 +51,9 @@ TEST(EchoFormat, JsonObjectNamesTopicAndType) {
   r.failsafe(true);
   const std::string j = echo::to_json("auv/rudder", "auv::msg::RudderCommand", echo::fields(r));
   EXPECT_EQ(j,
-            "{\"topic\":\"auv/rudder\",\"type\":\"auv::msg::RudderCommand\",\"vehicle_id\":1,\"seq\":2,\"stamp\":0,"
-            "\"delta\":-0.25,\"solver\":0,\"cost\":0,\"optimal_cost\":null,\"solve_time_us\":0,\"failsafe\":true}");
+            "{\"topic\":\"auv/rudder\",\"type\":\"auv::msg::RudderCommand\",\"vehicle_id\":1,\"seq\":2,\"stamp\":0.0,"
+            "\"delta\":-0.25,\"solver\":0,\"cost\":0.0,\"optimal_cost\":null,\"solve_time_us\":0.0,"
+            "\"failsafe\":true}");
   EXPECT_NE(echo::to_text("auv/rudder", echo::fields(r)).find("optimal_cost=nan"), std::string::npos);
 }
 
@@ -63,7 +64,22 @@ TEST(EchoFormat, StringsAreEscaped) {
   e.text("tick \"7\" waits\nfor\tmpc \\ now");
   const auto f = echo::fields(e);
   EXPECT_EQ(json_field(f, "text"), "\"tick \\\"7\\\" waits\\nfor\\tmpc \\\\ now\"");
-  EXPECT_EQ(echo::json_string(std::string("a\x01") + "b"), "\"a\\u0001b\"");
+  EXPECT_EQ(echo::text_string(std::string("a\x01") + "b"), "\"a\\u0001b\"");
+}
+
+// A quote, a backslash, a control character and bytes that are not UTF-8 (a name from a file, a
+// peer's event): the line is still valid JSON, the bad bytes replaced by U+FFFD.
+TEST(EchoFormat, AnyStringGivesValidJson) {
+  auv::msg::MissionEvent e;
+  e.source("auv_\xff\xfeplant");
+  e.code("a\"b\\c\x01d");
+  e.text("caf\xc3\xa9 \xc3(");
+  const std::string j = echo::to_json("auv/event", "auv::msg::MissionEvent", echo::fields(e));
+  auv::Json parsed;
+  ASSERT_NO_THROW(parsed = auv::Json::parse(j)) << j;
+  EXPECT_EQ(parsed["source"], "auv_\xef\xbf\xbd\xef\xbf\xbdplant");
+  EXPECT_EQ(parsed["code"], "a\"b\\c\x01d");
+  EXPECT_EQ(parsed["text"], "caf\xc3\xa9 \xef\xbf\xbd(");
 }
 
 TEST(EchoFormat, CountersAsListAndText) {
@@ -93,7 +109,7 @@ TEST(EchoFormat, OtherTopicsCarryTheirFields) {
   h.mission_complete(true);
   EXPECT_EQ(json_field(echo::fields(h), "waypoint_index"), "-1");
   EXPECT_EQ(json_field(echo::fields(h), "mission_complete"), "true");
-  EXPECT_EQ(echo::json_number(std::numeric_limits<double>::infinity()), "null");
+  EXPECT_EQ(auv::dump_json(auv::Json(std::numeric_limits<double>::infinity())), "null");
 }
 
 namespace {

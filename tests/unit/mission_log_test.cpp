@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/json.hpp"
 #include "mission_log.hpp"
 
 using namespace auv;
@@ -23,10 +24,23 @@ TickRecord tick(std::uint64_t seq, double rudder_deg, std::uint32_t mode, double
   return t;
 }
 
+// The first value named key anywhere in metrics.json (depth first, in the order of the file).
+const Json* find_key(const Json& j, const std::string& key) {
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == key) return &it.value();
+      if (const Json* inner = find_key(it.value(), key)) return inner;
+    }
+  if (j.is_array())
+    for (const Json& e : j)
+      if (const Json* inner = find_key(e, key)) return inner;
+  return nullptr;
+}
 double json_number(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": ");
-  EXPECT_NE(at, std::string::npos) << key;
-  return std::stod(json.substr(at + key.size() + 4));
+  const Json parsed = Json::parse(json);
+  const Json* v = find_key(parsed, key);
+  EXPECT_TRUE(v && v->is_number()) << key << " in " << json;
+  return v && v->is_number() ? v->get<double>() : std::nan("");
 }
 }  // namespace
 
@@ -53,7 +67,7 @@ TEST(Metrics, RudderStatisticsAndOffsetError) {
   EXPECT_NEAR(json_number(j, "rms_last_100"), 0.5, 1e-12);
   // MSE over the biased ticks only: (100 * 9 + 100 * 0.25) / 200
   EXPECT_NEAR(json_number(j, "cross_track_mse_m2"), (900 + 25) / 200.0, 1e-9);
-  EXPECT_NE(j.find("\"completed\": true"), std::string::npos);
+  EXPECT_EQ(Json::parse(j)["completed"], true);
   EXPECT_NEAR(json_number(j, "mission_time_s"), 125.0, 1e-12);
 }
 
@@ -87,8 +101,8 @@ TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
   EXPECT_NE(b.reason.find("9.5 s"), std::string::npos) << b.reason;
   EXPECT_EQ(lost.judge_end().outcome, Outcome::kTickLimit);
   const std::string j = b.reason.empty() ? "" : late.json(b, 0);
-  EXPECT_NE(j.find("\"outcome\": \"tick_limit\""), std::string::npos);
-  EXPECT_NE(j.find("\"completed\": false"), std::string::npos);
+  EXPECT_EQ(Json::parse(j)["outcome"], "tick_limit");
+  EXPECT_EQ(Json::parse(j)["completed"], false);
 }
 
 TEST(Outcome, WaypointGoalIsEveryWaypoint) {
@@ -134,9 +148,11 @@ TEST(Metrics, EventsAndProcessCountersReachTheJson) {
   c.counters().push_back(k);
   metrics.set_process_counters(c);
   const std::string j = metrics.json({Outcome::kAborted, "auv_plant: no \"rudder\""}, 0);
-  EXPECT_NE(j.find("\"auv_plant.stall\": 1"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"auv_mpc\": {\"seq\": 12, \"final\": false, \"failsafe_commands\": 3}"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"reason\": \"auv_plant: no \\\"rudder\\\"\""), std::string::npos) << j;
+  const Json parsed = Json::parse(j);
+  EXPECT_EQ(parsed["events"]["auv_plant.stall"], 1) << j;
+  EXPECT_EQ(parsed["processes"]["auv_mpc"], Json::parse(R"({"seq": 12, "final": false, "failsafe_commands": 3})")) << j;
+  EXPECT_EQ(parsed["processes"]["auv_mpc"].dump(), R"({"seq":12,"final":false,"failsafe_commands":3})");  // in order
+  EXPECT_EQ(parsed["reason"], "auv_plant: no \"rudder\"") << j;
 }
 
 namespace {
@@ -161,7 +177,7 @@ TEST(Metrics, PeriodicCountersAtTheLastTickAreNotTheFinalFigures) {
   metrics.set_process_counters(counters_of("auv_bridge", 23, true));
   EXPECT_TRUE(metrics.counters_not_final(23, false).empty());
   const std::string j = metrics.json({Outcome::kTickLimit, "ticks ran out"}, 0);
-  EXPECT_NE(j.find("\"auv_bridge\": {\"seq\": 23, \"final\": true}"), std::string::npos) << j;
+  EXPECT_EQ(Json::parse(j)["processes"]["auv_bridge"], Json::parse(R"({"seq": 23, "final": true})")) << j;
 }
 
 // After an abort the processes still flying publish no final figures: theirs at the last tick are
@@ -174,5 +190,21 @@ TEST(Metrics, AfterAnAbortCountersAtTheLastTickWillDo) {
   EXPECT_EQ(metrics.counters_not_final(40, true), std::vector<std::string>{"auv_plant"});
   EXPECT_EQ(metrics.counters_not_final(40, false), (std::vector<std::string>{"auv_mpc", "auv_plant"}));
   const std::string j = metrics.json({Outcome::kAborted, "stall"}, 0);
-  EXPECT_NE(j.find("\"auv_plant\": {\"seq\": 39, \"final\": false}"), std::string::npos) << j;
+  EXPECT_EQ(Json::parse(j)["processes"]["auv_plant"], Json::parse(R"({"seq": 39, "final": false})")) << j;
+}
+
+// A mission name and a reason with a quote, a backslash, a control character and bytes that are not
+// UTF-8 (a name from a file): metrics.json is still valid JSON, the bad bytes replaced by U+FFFD.
+TEST(Metrics, AnyNameGivesValidJson) {
+  MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  m.name = "a\"b\\c\x01d\xff";
+  Metrics metrics(m);
+  metrics.add(tick(0, 1, 0, 1), {});
+  const std::string j = metrics.json({Outcome::kAborted, "why \x80\n"}, 0);
+  Json parsed;
+  ASSERT_NO_THROW(parsed = Json::parse(j)) << j;
+  EXPECT_EQ(parsed["mission"], "a\"b\\c\x01d\xef\xbf\xbd");
+  EXPECT_EQ(parsed["reason"], "why \xef\xbf\xbd\n");
+  EXPECT_EQ(parsed.begin().key(), "mission");  // the keys in the order they are written
+  EXPECT_TRUE(parsed["rudder_deg"]["std"].is_null());  // one tick: no standard deviation, null
 }

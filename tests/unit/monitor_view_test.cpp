@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "auv/common/json.hpp"
 #include "fleet_view.hpp"
 
 namespace mon = auv::monitor;
@@ -31,7 +32,14 @@ auv::msg::RudderCommand rudder(std::uint32_t id, std::uint64_t seq, double cost,
   r.optimal_cost(optimal);
   return r;
 }
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+// The snapshot, parsed (it must be valid JSON), and one vehicle of it by id.
+auv::Json snapshot(const mon::FleetView& view, double now_s) { return auv::Json::parse(view.snapshot_json(now_s)); }
+auv::Json vehicle(const auv::Json& snap, std::uint32_t id) {
+  for (const auto& v : snap["vehicles"])
+    if (v["id"] == id) return v;
+  ADD_FAILURE() << "no vehicle " << id << " in " << snap.dump();
+  return auv::Json::object();
+}
 }  // namespace
 
 TEST(MonitorView, VehiclesAreKeptApartByTheirId) {
@@ -44,10 +52,13 @@ TEST(MonitorView, VehiclesAreKeptApartByTheirId) {
   EXPECT_EQ(view.vehicle(1)->track.points().size(), 2u);
   EXPECT_EQ(view.vehicle(2)->track.points().size(), 1u);
   EXPECT_EQ(view.vehicle(1)->state->seq(), 1u);
-  const std::string j = view.snapshot_json(10.6);
-  EXPECT_TRUE(contains(j, "{\"id\":1,\"silent\":false")) << j;
-  EXPECT_TRUE(contains(j, "{\"id\":2,")) << j;
-  EXPECT_TRUE(contains(j, "\"track\":[[0.00,200.00],[0.75,200.00]]")) << j;
+  const auv::Json j = snapshot(view, 10.6);
+  ASSERT_EQ(j["vehicles"].size(), 2u) << j.dump();
+  EXPECT_EQ(j["vehicles"][0].begin().key(), "id");  // the keys in the order they are written
+  EXPECT_EQ(j["vehicles"][0]["id"], 1);
+  EXPECT_EQ(j["vehicles"][0]["silent"], false);
+  EXPECT_EQ(j["vehicles"][1]["id"], 2);
+  EXPECT_EQ(vehicle(j, 1)["track"], auv::Json::parse("[[0, 200], [0.75, 200]]")) << j.dump();
 }
 
 TEST(MonitorView, TickRateFromReceiveTimes) {
@@ -69,11 +80,13 @@ TEST(MonitorView, ASilentVehicleIsShownSilent) {
   view.on_state(state(3, 5, 0, 0), 50.0);
   EXPECT_FALSE(view.silent(*view.vehicle(3), 51.9));
   EXPECT_TRUE(view.silent(*view.vehicle(3), 52.1));
-  EXPECT_TRUE(contains(view.snapshot_json(53.0), "\"silent\":true,\"age_s\":3")) << view.snapshot_json(53.0);
+  EXPECT_EQ(vehicle(snapshot(view, 53.0), 3)["silent"], true);
+  EXPECT_EQ(vehicle(snapshot(view, 53.0), 3)["age_s"], 3.0);
   // A vehicle heard of only by its rudder commands has no state: silent, no position.
   view.on_rudder(rudder(4, 0, 1, 1), 53.0);
   EXPECT_TRUE(view.silent(*view.vehicle(4), 53.0));
-  EXPECT_TRUE(contains(view.snapshot_json(53.0), "{\"id\":4,\"silent\":true,\"age_s\":null")) << view.snapshot_json(53.0);
+  EXPECT_EQ(vehicle(snapshot(view, 53.0), 4)["silent"], true);
+  EXPECT_TRUE(vehicle(snapshot(view, 53.0), 4)["age_s"].is_null());
 }
 
 TEST(MonitorView, HeadingAgainstReferenceAndRudderAgainstLimits) {
@@ -90,14 +103,13 @@ TEST(MonitorView, HeadingAgainstReferenceAndRudderAgainstLimits) {
   ASSERT_EQ(v->history.size(), 1u);
   EXPECT_DOUBLE_EQ(v->history.back().psi_ref, -3.1);
   EXPECT_DOUBLE_EQ(v->history.back().delta, 0.2);
-  const std::string j = view.snapshot_json(1.0);
+  const auv::Json j = vehicle(snapshot(view, 1.0), 1);
   const double wrapped = (-3.1 - 0.1 + 2 * M_PI) * 180 / M_PI;
-  char expect[64];
-  std::snprintf(expect, sizeof expect, "\"heading_error_deg\":%.17g", wrapped);
-  EXPECT_TRUE(contains(j, expect)) << j;
-  EXPECT_TRUE(contains(j, "\"mode\":\"pursuit_biased\"")) << j;
-  EXPECT_TRUE(contains(j, "\"rudder_limit_deg\":25")) << j;  // no mission: the paper's limit
-  EXPECT_TRUE(contains(j, "\"cost_ratio\":1.25,\"cost_ratio_p50\":1.25")) << j;
+  EXPECT_EQ(j["heading_error_deg"].get<double>(), wrapped);  // exact
+  EXPECT_EQ(j["mode"], "pursuit_biased");
+  EXPECT_DOUBLE_EQ(j["rudder_limit_deg"].get<double>(), 25);  // no mission: the paper's limit
+  EXPECT_EQ(j["cost_ratio"], 1.25);
+  EXPECT_EQ(j["cost_ratio_p50"], 1.25);
   // With a mission overlay: its limit and its waypoints.
   mon::MissionOverlay o;
   o.waypoints = {{0, 0}, {100, 50}};
@@ -105,9 +117,10 @@ TEST(MonitorView, HeadingAgainstReferenceAndRudderAgainstLimits) {
   o.rudder_limit_rad = 20 * M_PI / 180;
   o.mission = "waypoints";
   view.set_overlay(1, o);
-  const std::string k = view.snapshot_json(1.0);
-  EXPECT_TRUE(contains(k, "\"waypoints\":[[0.00,0.00],[100.00,50.00]],\"acceptance_m\":10.6")) << k;
-  EXPECT_TRUE(contains(k, "\"rudder_limit_deg\":20")) << k;
+  const auv::Json k = vehicle(snapshot(view, 1.0), 1);
+  EXPECT_EQ(k["waypoints"], auv::Json::parse("[[0, 0], [100, 50]]")) << k.dump();
+  EXPECT_EQ(k["acceptance_m"], 10.6);
+  EXPECT_DOUBLE_EQ(k["rudder_limit_deg"].get<double>(), 20);
 }
 
 TEST(MonitorView, CostRatioNeedsAnOptimum) {
@@ -118,7 +131,8 @@ TEST(MonitorView, CostRatioNeedsAnOptimum) {
   view.on_rudder(rudder(1, 0, 1, 1), 0);
   view.on_rudder(rudder(1, 1, 3, 1), 0);
   view.on_rudder(rudder(1, 2, 2, 1), 0);
-  EXPECT_TRUE(contains(view.snapshot_json(0), "\"cost_ratio\":2,\"cost_ratio_p50\":2")) << view.snapshot_json(0);
+  EXPECT_EQ(vehicle(snapshot(view, 0), 1)["cost_ratio"], 2.0);
+  EXPECT_EQ(vehicle(snapshot(view, 0), 1)["cost_ratio_p50"], 2.0);
 }
 
 TEST(MonitorView, StatusFlagsAndFailsafe) {
@@ -129,9 +143,9 @@ TEST(MonitorView, StatusFlagsAndFailsafe) {
   auto r = rudder(1, 0, 1, 1);
   r.failsafe(true);
   view.on_rudder(r, 0);
-  const std::string j = view.snapshot_json(0);
-  EXPECT_TRUE(contains(j, "\"flags\":[\"failsafe_rudder\",\"rudder_saturated\"]")) << j;
-  EXPECT_TRUE(contains(j, "\"command_failsafe\":true")) << j;
+  const auv::Json j = vehicle(snapshot(view, 0), 1);
+  EXPECT_EQ(j["flags"], auv::Json::parse(R"(["failsafe_rudder", "rudder_saturated"])"));
+  EXPECT_EQ(j["command_failsafe"], true);
 }
 
 TEST(MonitorView, CableFromValidEchoesOnly) {
@@ -181,5 +195,7 @@ TEST(MonitorView, EventsAreKeptLastFew) {
   }
   EXPECT_EQ(view.vehicle(1)->events.size(), 8u);
   EXPECT_EQ(view.vehicle(1)->events.back().seq(), 19u);
-  EXPECT_TRUE(contains(view.snapshot_json(0), "\"severity\":\"abort\",\"code\":\"stall\"")) << view.snapshot_json(0);
+  const auv::Json last = vehicle(snapshot(view, 0), 1)["events"].back();
+  EXPECT_EQ(last["severity"], "abort");
+  EXPECT_EQ(last["code"], "stall");
 }

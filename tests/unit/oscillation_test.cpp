@@ -6,6 +6,7 @@
 #include <random>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/json.hpp"
 #include "mission_log.hpp"
 #include "oscillation.hpp"
 
@@ -127,8 +128,9 @@ TEST(CalmGoal, ACableHeldOnALimitCycleIsNotTheGoal) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0].code, "limit_cycle");
   const std::string j = cycling.json(o, 0);
-  EXPECT_NE(j.find("\"limit_cycle\": {\"seen\": true"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"completed\": false"), std::string::npos);
+  const auv::Json parsed = auv::Json::parse(j);
+  EXPECT_EQ(parsed["limit_cycle"]["seen"], true) << j;
+  EXPECT_EQ(parsed["completed"], false);
 }
 
 TEST(CalmGoal, EveryWaypointOnALimitCycleIsGoalMissed) {
