@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/params.hpp"
+#include "auv/common/version.hpp"
 
 namespace auv {
 
@@ -41,19 +43,115 @@ const char* example_mission_yaml() {
 }
 
 namespace {
-void print_help(const ProgramInfo& info) {
-  std::cout << info.name << " - " << info.summary << "\n\nUsage: " << info.usage << "\n\n"
-            << info.description << "\n\nOptions:\n";
-  for (const auto& o : info.options) {
-    std::string left = "  --" + o.name + (o.value.empty() ? "" : " " + o.value);
-    if (left.size() < 24) left.resize(24, ' ');
-    std::cout << left << " " << o.help << "\n";
-  }
-  std::cout << "  --help                 this text\n"
-               "  --example              print an annotated configuration this program accepts\n"
-               "  --interface            print the topics and files this program reads and writes\n";
+
+// The columns of --help: options and exit codes are indented by two; the help of an option starts
+// at kOptionHelpColumn, the meaning of an exit code at kExitMeaningColumn.
+constexpr std::size_t kOptionHelpColumn = 25;
+constexpr std::size_t kExitMeaningColumn = 6;
+
+// Where a continuation of this line starts: after its indent, and for an indented table row
+// ("  key   what it means"), after the first gap of two or more spaces that follows some text.
+std::size_t hanging_indent(const std::string& line) {
+  const std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+  if (indent == 0) return 0;
+  const std::size_t gap = line.find("  ", indent);
+  if (gap == std::string::npos) return indent;
+  const std::size_t text = line.find_first_not_of(' ', gap);
+  return text == std::string::npos || text >= kHelpColumns / 2 ? indent : text;
 }
+
+// One line wrapped to width: breaks at a space outside [...], continuations indented by hanging.
+std::string wrap_line(const std::string& line, std::size_t width, std::size_t hanging) {
+  std::string out;
+  std::string rest = line;
+  while (rest.size() > width) {
+    std::size_t cut = std::string::npos;
+    int depth = 0;
+    const std::size_t from = rest.find_first_not_of(' ');  // never break inside the indent
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+      const char c = rest[i];
+      if (c == '[') ++depth;
+      if (c == ']' && depth > 0) --depth;
+      if (c == ' ' && depth == 0 && i > from && i <= width) cut = i;
+      if (i > width && cut != std::string::npos) break;
+    }
+    if (cut == std::string::npos) {  // no break outside brackets: any space will do
+      cut = rest.rfind(' ', width);
+      if (cut == std::string::npos || cut <= from) break;  // one word longer than the line
+    }
+    std::size_t end = cut;
+    while (end > 0 && rest[end - 1] == ' ') --end;
+    const std::size_t next = rest.find_first_not_of(' ', cut);
+    if (next == std::string::npos) {  // only spaces after the break
+      rest.resize(end);
+      break;
+    }
+    if (next <= hanging) break;  // the continuation would be no shorter: leave the line as it is
+    out += rest.substr(0, end) + "\n";
+    rest = std::string(hanging, ' ') + rest.substr(next);
+  }
+  return out + rest;
+}
+
 }  // namespace
+
+std::string wrap_lines(const std::string& text, std::size_t width, std::size_t hanging) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t nl = text.find('\n', start);
+    const std::string line = text.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    out += wrap_line(line, width, hanging == std::string::npos ? hanging_indent(line) : hanging);
+    if (nl == std::string::npos) break;
+    out += '\n';
+    start = nl + 1;
+  }
+  return out;
+}
+
+std::string help_text(const ProgramInfo& info) {
+  std::string out = wrap_lines(info.name + " - " + info.summary, kHelpColumns, 2) + "\n\n";
+  // Usage: every line of it (a program may have several forms) continues under the program name.
+  const std::string usage_head = "Usage: ";
+  std::string usage;
+  std::size_t start = 0;
+  while (start <= info.usage.size()) {
+    const std::size_t nl = info.usage.find('\n', start);
+    std::string line = info.usage.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    const std::size_t text = std::min(line.find_first_not_of(' '), line.size());
+    line = (start == 0 ? usage_head : std::string(usage_head.size(), ' ')) + line.substr(text);
+    const std::size_t name_end = line.find(' ', usage_head.size());
+    usage += wrap_line(line, kHelpColumns, name_end == std::string::npos ? usage_head.size() : name_end + 1) + "\n";
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  out += usage + "\n" + wrap_lines(info.description) + "\n\nOptions:\n";
+  std::vector<CliOption> options = info.options;
+  options.push_back({"help", "", "this text"});
+  options.push_back({"example", "", "print an annotated configuration this program accepts"});
+  options.push_back({"interface", "", "print the topics and files this program reads and writes"});
+  options.push_back({"version", "", "print the program's version and git revision"});
+  for (const auto& o : options) {
+    std::string left = "  --" + o.name + (o.value.empty() ? "" : " " + o.value);
+    if (left.size() < kOptionHelpColumn - 1) left.resize(kOptionHelpColumn - 1, ' ');
+    out += wrap_line(left + " " + o.help, kHelpColumns, kOptionHelpColumn) + "\n";
+  }
+  out += "\nExit codes:\n";
+  std::vector<ExitCodeUse> codes = info.exit_codes;
+  if (codes.empty()) codes = {{kExitOk, ""}, {kExitFailure, ""}, {kExitUsage, ""}};
+  for (const auto& c : codes) {
+    const char* fallback = exit_code_meaning(c.code);
+    std::string left = "  " + std::to_string(c.code);
+    left.resize(kExitMeaningColumn, ' ');
+    out += wrap_line(left + (c.meaning.empty() && fallback ? fallback : c.meaning), kHelpColumns, kExitMeaningColumn) +
+           "\n";
+  }
+  return out;
+}
+
+std::string version_line(const std::string& program) {
+  return program + " " + project_version() + " (git " + git_revision() + ")";
+}
 
 CommandLine::CommandLine(const ProgramInfo& info, int argc, char** argv,
                          std::size_t min_positional, std::size_t max_positional)
@@ -61,7 +159,11 @@ CommandLine::CommandLine(const ProgramInfo& info, int argc, char** argv,
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      print_help(info);
+      std::cout << help_text(info);
+      std::exit(kExitOk);
+    }
+    if (a == "--version") {
+      std::cout << version_line(info.name) << "\n";
       std::exit(kExitOk);
     }
     if (a == "--example") {
@@ -69,7 +171,7 @@ CommandLine::CommandLine(const ProgramInfo& info, int argc, char** argv,
       std::exit(kExitOk);
     }
     if (a == "--interface") {
-      std::cout << info.interface;
+      std::cout << wrap_lines(info.interface);  // a table row too wide continues in its column
       std::exit(kExitOk);
     }
     if (a.rfind("--", 0) == 0) {
