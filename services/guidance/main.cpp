@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       node.health().warn(0, "startup", "not every reader of auv/heading_ref is there after the start-up timeout: " +
                                            auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));
     // One auv_guidance per vehicle: a second one (another launch of the same vehicle) must not answer.
-    if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefusedToStart;
+    if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefused;
     auv::guidance::GuidanceAnswering guidance(mission, states.reader().deadline_s(), auv::monotonic_s());
     const auto counters = [&] {
       auv::Counters c = guidance.counters();
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       node.health().publish_counters(step.seq, counters());
       if (step.due != auv::CountersDue::kPeriodic) node.health().publish_counters(step.seq, counters(), step.due);
       if (step.abort) {  // the mission ends here, as auv_sim ends it
-        exit_code = auv::kExitMissionAborted;
+        exit_code = auv::kExitAborted;
         auv::request_stop();
       }
     });

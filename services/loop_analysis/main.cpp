@@ -19,13 +19,6 @@ std::string complex_text(std::complex<double> z) {
   return buf;
 }
 
-std::string pole_json(const auv::analysis::Pole& p) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "{\"re\": %.10g, \"im\": %.10g, \"magnitude\": %.10g, \"damping\": %.10g, \"period_s\": %.10g}",
-                p.z.real(), p.z.imag(), p.magnitude, p.damping, p.period_s);
-  return buf;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,12 +28,8 @@ int main(int argc, char** argv) {
   try {
     const auto a = auv::analysis::analyse_loop(mission);
     if (cli.flag("json")) {
-      std::printf("{\"mission\": \"%s\", \"speed_mps\": %.10g, \"k_psi\": %.10g, \"k_r\": %.10g, \"k_u\": %.10g, "
-                  "\"stable\": %s, \"dominant\": %s, \"least_damped\": %s, \"model_dominant\": %s}\n",
-                  mission.name.c_str(), mission.vehicle.speed_mps, a.gains.k_psi, a.gains.k_r, a.gains.k_u,
-                  a.stable ? "true" : "false", pole_json(a.dominant).c_str(), pole_json(a.least_damped).c_str(),
-                  pole_json(a.model_dominant).c_str());
-      return 0;
+      std::printf("%s\n", auv::analysis::to_json(mission, a).c_str());
+      return auv::kExitOk;
     }
     std::printf("%s: heading loop at %.3g m/s, T = %g s, Hp %d, Hc %d, q %g, r %g\n", mission.name.c_str(),
                 mission.vehicle.speed_mps, mission.sample_period_s, mission.mpc.prediction_horizon,
@@ -57,9 +46,9 @@ int main(int argc, char** argv) {
                 a.least_damped.period_s, a.least_damped.magnitude);
     std::printf("on the MPC's own yaw model: dominant |z| = %.4f, damping %.3f\n", a.model_dominant.magnitude,
                 a.model_dominant.damping);
-    return 0;
+    return auv::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << info.name << ": " << e.what() << "\n";
-    return 1;
+    return auv::kExitFailure;
   }
 }

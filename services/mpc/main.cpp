@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       node.health().warn(0, "startup", "not every reader of auv/rudder is there after the start-up timeout: " +
                                            auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));
     // One auv_mpc per vehicle: a second one (another launch of the same vehicle) must not answer.
-    if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefusedToStart;
+    if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefused;
     auv::mpc::MpcAnswering mpc(mission, states.reader().deadline_s(), auv::monotonic_s());
     const auto counters = [&] {
       auv::Counters c = mpc.counters();

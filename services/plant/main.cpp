@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     auv::LoopNode node(setup, info.name);
     if (auv::restarted_plant_refuses(node.participant(), node.health(), node.program(), mission.vehicle_id,
                                      std::min<std::chrono::milliseconds>(setup.startup_timeout, 2s)))
-      return auv::kExitRefusedToStart;
+      return auv::kExitRefused;
     auv::dds::Writer<auv::msg::VehicleState> state_writer(node.participant());
     auv::dds::Writer<auv::msg::TargetContact> target_writer(node.participant());
     // Only this vehicle's auv_mpc commands its rudder, and only its auv_guidance ends its mission.
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     std::string gate_warning;
     const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (auv::VehicleSideGuard(node.participant(), mission.vehicle_id).refuse(info.name)) return auv::kExitRefusedToStart;
+    if (auv::VehicleSideGuard(node.participant(), mission.vehicle_id).refuse(info.name)) return auv::kExitRefused;
     if (!gate.empty()) return node.abort(auv::abort_note(0, "startup", gate));
     if (!gate_warning.empty()) node.health().warn(0, "startup", gate_warning);
 

@@ -22,10 +22,6 @@
 
 namespace auv {
 
-// Exit codes of the loop's processes beyond cli.hpp's.
-constexpr int kExitMissionAborted = 4;  // this process ended the mission (the reason on auv/event)
-constexpr int kExitRefusedToStart = 5;  // another process already serves this vehicle, or its flight is in progress
-
 class LoopNode {
  public:
   LoopNode(const NodeSetup& setup, const std::string& program)
@@ -47,7 +43,7 @@ class LoopNode {
   int abort(const Note& why) {
     health_.say(why);
     health_.flush(std::chrono::seconds(2));
-    return kExitMissionAborted;
+    return kExitAborted;
   }
   // The end of a run: the final counters, then every reader of the writers (what: their topics,
   // for the line when one lags) acknowledges what was written, then the events and counters.
