@@ -1,12 +1,12 @@
-# auv_monitor: the per-vehicle aggregation (no DDS, no HTTP), the page (web/, embedded at build
-# time) and the thin node serving it with cpp-httplib (Debian's libcpp-httplib-dev: a shared
-# library, found by pkg-config).
+# auv_monitor: the per-vehicle aggregation and when it is published (no DDS, no HTTP), the page
+# (web/, embedded at build time) and the thin node serving it with cpp-httplib (Debian's
+# libcpp-httplib-dev: a shared library, found by pkg-config).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-add_library(auv_monitor_core STATIC fleet_view.cpp)
+add_library(auv_monitor_core STATIC fleet_view.cpp monitor_logic.cpp)
 target_include_directories(auv_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(auv_monitor_core PUBLIC auv_echo_core auv_msg_types)
+target_link_libraries(auv_monitor_core PUBLIC auv_common auv_echo_core auv_msg_types)
 
 set(AUV_WEB_FILES ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/app.js
                   ${CMAKE_CURRENT_SOURCE_DIR}/web/style.css)
@@ -20,7 +20,7 @@ add_custom_command(
   COMMENT "Embedding the monitor's page (services/monitor/web)"
   VERBATIM)
 
-add_executable(auv_monitor main.cpp monitor_info.cpp ${AUV_WEB_INC})
+add_executable(auv_monitor main.cpp monitor_info.cpp monitor_server.cpp ${AUV_WEB_INC})
 target_include_directories(auv_monitor PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(auv_monitor PRIVATE auv_monitor_core auv_dds PkgConfig::HTTPLIB Threads::Threads)
 
