@@ -52,11 +52,39 @@ std::string annotation(const ParamDecl& d, bool applicable) {
   return out;
 }
 
+// The example fits 100 columns (every program's --example): a comment too long to follow its key
+// goes on the lines above it, wrapped, at the key's indent.
+constexpr std::size_t kColumns = 100;
+
+void write_comment_lines(std::ostringstream& out, int indent, const std::string& text) {
+  const std::string lead = std::string(indent, ' ') + "# ";
+  std::string line = lead;
+  std::istringstream words(text);
+  for (std::string w; words >> w;) {
+    if (line.size() > lead.size() && line.size() + 1 + w.size() > kColumns) {
+      out << line << "\n";
+      line = lead;
+    }
+    line += (line.size() > lead.size() ? " " : "") + w;
+  }
+  if (line.size() > lead.size()) out << line << "\n";
+}
+
 void write_line(std::ostringstream& out, int indent, bool commented, const std::string& code, const std::string& comment) {
   std::string line = std::string(indent, ' ') + (commented ? "# " : "") + code;
+  if (commented && comment.empty() && line.size() > kColumns) {  // a note of its own: wrapped
+    write_comment_lines(out, indent, code);
+    return;
+  }
   if (!comment.empty()) {
-    if (line.size() < 40) line.resize(40, ' ');
-    line += "  # " + comment;
+    std::string with = line;
+    if (with.size() < 40) with.resize(40, ' ');
+    with += "  # " + comment;
+    if (with.size() > kColumns) {
+      write_comment_lines(out, indent, comment);
+    } else {
+      line = with;
+    }
   }
   out << line << "\n";
 }
