@@ -97,7 +97,7 @@ int preflight(const NodeSetup& setup) {
     if (served.empty()) return kExitOk;
     std::cerr << "auv_recorder: preflight: vehicle " << mission.vehicle_id << " is already served on DDS domain "
               << setup.dds.domain_id << " by " << served << "; one vehicle has one set of processes" << std::endl;
-    return 5;
+    return kExitRefused;
   } catch (const std::exception& e) {
     std::cerr << "auv_recorder: preflight: " << e.what() << std::endl;
     return kExitFailure;
