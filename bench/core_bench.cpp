@@ -89,8 +89,8 @@ const Flight& flight() {
 
 auv::mpc::MpcProblem problem_of(const auv::mpc::DiscreteYawModel& model, const auv::MpcParams& p,
                                 const auv::mpc::MpcInput& in) {
-  return auv::mpc::make_problem(model, p.prediction_horizon, p.control_horizon, p.q, p.r,
-                                p.rudder_limit_rad, in.psi, in.r, in.psi_ref, in.u_prev);
+  return auv::mpc::make_problem(model, p.prediction_horizon, p.control_horizon, p.q, p.r, p.rudder_limit_rad, in.psi,
+                                in.r, in.psi_ref, in.u_prev);
 }
 
 // Times every step of a benchmark loop: lap() after each step. Reports p50/p99/max in us.
@@ -216,7 +216,8 @@ void BM_GaCostEvaluations(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     double best = 1e300;
-    for (int i = 0; i < n; ++i) best = std::min(best, auv::mpc::cost(problems[k], &genes[static_cast<std::size_t>(i) * g]));
+    for (int i = 0; i < n; ++i)
+      best = std::min(best, auv::mpc::cost(problems[k], &genes[static_cast<std::size_t>(i) * g]));
     benchmark::DoNotOptimize(best);
     if (++k == problems.size()) k = 0;
     times.lap();

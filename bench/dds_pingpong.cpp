@@ -22,9 +22,9 @@
 #include <iostream>
 #include <limits>
 #include <mutex>
-#include <thread>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "auv/common/cli.hpp"
@@ -64,7 +64,8 @@ auv::ProgramInfo program_info() {
   p.options.push_back({"count", "N", "ping: measured round trips (default 2000)"});
   p.options.push_back({"warmup", "N", "ping: unmeasured round trips first (default 100)"});
   p.options.push_back({"samples", "FILE", "ping: write every round trip [ns] to FILE"});
-  p.options.push_back({"period-ms", "P", "ping, listener: one round trip every P ms on absolute deadlines (default 0: back to back)"});
+  p.options.push_back(
+      {"period-ms", "P", "ping, listener: one round trip every P ms on absolute deadlines (default 0: back to back)"});
   return p;
 }
 
@@ -91,9 +92,10 @@ class CallbackReader : private fdds::DataReaderListener {
  public:
   CallbackReader(auv::dds::Participant& p, std::function<void(const Msg&)> on_sample)
       : participant_(p), on_sample_(std::move(on_sample)) {
-    reader_ = p.subscriber()->create_datareader_with_profile(
-        p.template topic<Msg>(), auv::dds::TopicTraits<Msg>::kReaderProfile, this);
-    if (!reader_) throw auv::dds::DdsError("cannot create the reader of " + std::string(auv::dds::TopicTraits<Msg>::kName));
+    reader_ = p.subscriber()->create_datareader_with_profile(p.template topic<Msg>(),
+                                                             auv::dds::TopicTraits<Msg>::kReaderProfile, this);
+    if (!reader_)
+      throw auv::dds::DdsError("cannot create the reader of " + std::string(auv::dds::TopicTraits<Msg>::kName));
   }
   ~CallbackReader() override { participant_.subscriber()->delete_datareader(reader_); }
   int matched() const { return matched_.load(); }
@@ -217,7 +219,8 @@ bool ping_signal(auv::dds::Participant& participant, long count, long warmup, Pi
     if (!got) return seq == kStop;  // the stop sample's answer is not needed
     const auto t1 = Clock::now();
     if (k == 0) res.first_reply_ns = auv::monotonic_ns();
-    if (k >= warmup && seq != kStop) res.rtt_ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+    if (k >= warmup && seq != kStop)
+      res.rtt_ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
   }
   return true;
 }
@@ -264,8 +267,7 @@ bool ping_listener(auv::dds::Participant& participant, long count, long warmup, 
 
 // Paced: one round trip every period on absolute deadlines (auv::PeriodicClock, as the realtime
 // plant), written from this thread; the answer is timed in the listener.
-bool ping_paced(auv::dds::Participant& participant, long count, long warmup, std::int64_t period_ns,
-                PingResult& res) {
+bool ping_paced(auv::dds::Participant& participant, long count, long warmup, std::int64_t period_ns, PingResult& res) {
   auv::dds::Writer<auv::msg::VehicleState> writer(participant);
   std::mutex m;
   std::condition_variable cv;
@@ -326,7 +328,9 @@ int ping(const auv::dds::DdsOptions& dds, bool listener, long count, long warmup
   std::vector<std::int64_t> sorted = res.rtt_ns;
   std::sort(sorted.begin(), sorted.end());
   auto at = [&](double q) {
-    return 1e-3 * static_cast<double>(sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * static_cast<double>(sorted.size())))]);
+    return 1e-3 *
+           static_cast<double>(
+               sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * static_cast<double>(sorted.size())))]);
   };
   double sum = 0;
   for (std::int64_t v : sorted) sum += 1e-3 * static_cast<double>(v);
@@ -348,7 +352,8 @@ int main(int argc, char** argv) {
   if (role != "ping" && role != "pong" && role != "relay")
     cli.usage_error("the role is ping, pong or relay, got '" + role + "'");
   const std::string wakeup = cli.value_or("wakeup", "listener");
-  if (wakeup != "listener" && wakeup != "signal") cli.usage_error("--wakeup expects listener or signal, got '" + wakeup + "'");
+  if (wakeup != "listener" && wakeup != "signal")
+    cli.usage_error("--wakeup expects listener or signal, got '" + wakeup + "'");
   const bool listener = wakeup == "listener";
   const long hops = cli.integer_or("hops", 2, 2, 3);
   auv::dds::DdsOptions dds;
@@ -356,7 +361,8 @@ int main(int argc, char** argv) {
   dds.domain_id = static_cast<int>(cli.integer_or("domain", env_domain ? std::atol(env_domain) : 0, 0, 232));
   dds.qos_file = cli.value_or("qos", "");
   const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
-  dds.participant_profile = cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
+  dds.participant_profile =
+      cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
   const long count = cli.integer_or("count", 2000, 1, 100000000);
   const long warmup = cli.integer_or("warmup", 100, 0, 100000000);
   const std::int64_t period_ns = 1000000LL * cli.integer_or("period-ms", 0, 0, 60000);

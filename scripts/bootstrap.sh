@@ -2,7 +2,8 @@
 # Installs the Debian packages this project builds and runs with, only those that are missing.
 # Safe to call on every build: when everything is present it does nothing and prints nothing.
 # The last line of PACKAGES is for tests only: a second DDS vendor (the interop test), a
-# headless browser (the monitor's page test) and a JSON Schema validator (the missions' schema test).
+# headless browser (the monitor's page test), a JSON Schema validator (the missions' schema test)
+# and clang-format (the test that the code keeps its .clang-format layout).
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; echo "Usage: scripts/bootstrap.sh"; exit 0 ;; esac
 
@@ -14,7 +15,7 @@ PACKAGES=(
   python3 python3-matplotlib python3-yaml
   socat iproute2 procps nftables
   libcpp-httplib-dev
-  cyclonedds-dev cyclonedds-tools chromium python3-jsonschema
+  cyclonedds-dev cyclonedds-tools chromium python3-jsonschema clang-format
 )
 
 missing=()

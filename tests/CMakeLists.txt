@@ -43,3 +43,7 @@ add_test(NAME ProgramCli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/program_cli_test.py
                  --source-dir ${CMAKE_SOURCE_DIR} --build-dir ${CMAKE_BINARY_DIR} ${auv_cli_programs})
 set_tests_properties(ProgramCli PROPERTIES LABELS unit TIMEOUT 120)
+
+# The C++ sources keep .clang-format's layout (tests/format_check.sh; skipped without clang-format).
+add_test(NAME FormatCheck COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${AUV_SOURCE_DIR})
+set_tests_properties(FormatCheck PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -19,16 +19,21 @@ namespace auv {
 std::vector<CliOption> dds_cli_options() {
   return {
       {"domain", "N", "DDS domain id (default: $AUV_DOMAIN_ID, else 0)"},
-      {"qos", "FILE", "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml)"},
-      {"security-dir", "DIR", "DDS-Security credentials from scripts/make_security.sh (default: $AUV_SECURITY_DIR, else none)"},
-      {"participant-profile", "NAME", "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else auv_participant: this host only; auv_participant_network: several hosts)"},
+      {"qos", "FILE",
+       "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml)"},
+      {"security-dir", "DIR",
+       "DDS-Security credentials from scripts/make_security.sh (default: $AUV_SECURITY_DIR, else none)"},
+      {"participant-profile", "NAME",
+       "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else auv_participant: this host only; "
+       "auv_participant_network: several hosts)"},
       vehicle_cli_option(),
   };
 }
 
 CliOption vehicle_cli_option() {
-  return {"vehicle", "N", "the vehicle this process serves (default: the mission's mission.vehicle_id); its DDS "
-                          "partition is vehicle_N, so it hears that vehicle only"};
+  return {"vehicle", "N",
+          "the vehicle this process serves (default: the mission's mission.vehicle_id); its DDS "
+          "partition is vehicle_N, so it hears that vehicle only"};
 }
 
 CliOption start_cli_option() {
@@ -153,8 +158,8 @@ std::string version_line(const std::string& program) {
   return program + " " + project_version() + " (git " + git_revision() + ")";
 }
 
-CommandLine::CommandLine(const ProgramInfo& info, int argc, char** argv,
-                         std::size_t min_positional, std::size_t max_positional)
+CommandLine::CommandLine(const ProgramInfo& info, int argc, char** argv, std::size_t min_positional,
+                         std::size_t max_positional)
     : info_(info) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -218,8 +223,8 @@ long CommandLine::integer_or(const std::string& name, long fallback, long min, l
   char* end = nullptr;
   const long n = std::strtol(v->c_str(), &end, 10);
   if (v->empty() || *end != '\0' || n < min || n > max)
-    usage_error("option --" + name + " expects an integer in [" + std::to_string(min) + ", " +
-                std::to_string(max) + "], got '" + *v + "'");
+    usage_error("option --" + name + " expects an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                "], got '" + *v + "'");
   return n;
 }
 
@@ -232,8 +237,8 @@ void CommandLine::usage_error(const std::string& message) const {
 std::string resolve_mission_path(const CommandLine& cli, const std::string& arg) {
   struct stat st {};
   if (stat(arg.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return arg;
-  const bool looks_like_path = arg.find('/') != std::string::npos ||
-                               (arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml");
+  const bool looks_like_path =
+      arg.find('/') != std::string::npos || (arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml");
   if (!looks_like_path) {
     const std::string p = std::string(AUV_SOURCE_DIR) + "/config/missions/" + arg + ".yaml";
     if (stat(p.c_str(), &st) == 0) return p;

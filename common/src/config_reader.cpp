@@ -5,10 +5,10 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <map>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "auv/common/angles.hpp"
@@ -30,8 +30,7 @@ std::string range_text(double min, double max) {
 }
 
 // Strict number parsing: the whole scalar must be a finite number (no NaN, no inf, no "1.5 m").
-double parse_number(const std::string& file, const std::string& at, const YAML::Node& n, double min,
-                    double max) {
+double parse_number(const std::string& file, const std::string& at, const YAML::Node& n, double min, double max) {
   if (!n.IsScalar()) throw ConfigError(file, at, "expected a number, got " + describe(n));
   const std::string& s = n.Scalar();
   errno = 0;
@@ -40,17 +39,14 @@ double parse_number(const std::string& file, const std::string& at, const YAML::
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
     throw ConfigError(file, at, "expected a number, got " + describe(n));
   if (!std::isfinite(v)) throw ConfigError(file, at, "expected a finite number, got " + describe(n));
-  if (v < min || v > max)
-    throw ConfigError(file, at, "value " + s + " is out of range " + range_text(min, max));
+  if (v < min || v > max) throw ConfigError(file, at, "value " + s + " is out of range " + range_text(min, max));
   return v;
 }
 
 }  // namespace
 
-ConfigError::ConfigError(const std::string& file, const std::string& key_path,
-                         const std::string& reason)
-    : std::runtime_error(file + ": " + (key_path.empty() ? std::string("(top level)") : key_path) +
-                         ": " + reason),
+ConfigError::ConfigError(const std::string& file, const std::string& key_path, const std::string& reason)
+    : std::runtime_error(file + ": " + (key_path.empty() ? std::string("(top level)") : key_path) + ": " + reason),
       file_(file),
       key_path_(key_path),
       reason_(reason) {}
@@ -67,8 +63,9 @@ void check_no_duplicate_keys(const std::string& file, const YAML::Node& node, co
       const int line = kv.first.Mark().line + 1;
       const auto [it, fresh] = seen.emplace(key, line);
       if (!fresh)
-        throw ConfigError(file, child, "duplicate key, on line " + std::to_string(it->second) + " and on line " +
-                                           std::to_string(line) + " (YAML keeps only the first: write it once)");
+        throw ConfigError(file, child,
+                          "duplicate key, on line " + std::to_string(it->second) + " and on line " +
+                              std::to_string(line) + " (YAML keeps only the first: write it once)");
       check_no_duplicate_keys(file, kv.second, child);
     }
   } else if (node.IsSequence()) {
@@ -88,8 +85,7 @@ ConfigFile::ConfigFile(const std::string& file_path)
   try {
     doc_ = YAML::Load(in);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file_path, "", "not valid YAML: " + e.msg + " (line " +
-                                         std::to_string(e.mark.line + 1) + ")");
+    throw ConfigError(file_path, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
   if (!doc_.IsMap()) throw ConfigError(file_path, "", "the top level must be a map of keys");
   check_no_duplicate_keys(file_path, doc_, "");
@@ -107,8 +103,7 @@ void check_map(const ConfigFile& f, const YAML::Node& node, const std::string& p
     if (kv.second.IsMap()) check_map(f, kv.second, child, read);
     if (kv.second.IsSequence()) {
       for (std::size_t i = 0; i < kv.second.size(); ++i) {
-        if (kv.second[i].IsMap())
-          check_map(f, kv.second[i], child + "[" + std::to_string(i) + "]", read);
+        if (kv.second[i].IsMap()) check_map(f, kv.second[i], child + "[" + std::to_string(i) + "]", read);
       }
     }
   }
@@ -122,9 +117,7 @@ ConfigSection::ConfigSection(const ConfigFile* file, YAML::Node node, std::strin
 
 const std::string& ConfigSection::file() const { return file_->file(); }
 
-std::string ConfigSection::child_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string ConfigSection::child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 void ConfigSection::fail(const std::string& key, const std::string& reason) const {
   throw ConfigError(file_->file(), key.empty() ? path_ : child_path(key), reason);
@@ -148,19 +141,16 @@ double ConfigSection::angle_deg(const std::string& key, double min_deg, double m
   return deg2rad(number(key, min_deg, max_deg));
 }
 
-std::int64_t ConfigSection::integer(const std::string& key, std::int64_t min,
-                                    std::int64_t max) const {
+std::int64_t ConfigSection::integer(const std::string& key, std::int64_t min, std::int64_t max) const {
   const YAML::Node n = value(key);
   if (!n.IsScalar()) fail(key, "expected an integer, got " + describe(n));
   const std::string& s = n.Scalar();
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
-    fail(key, "expected an integer, got " + describe(n));
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) fail(key, "expected an integer, got " + describe(n));
   if (v < min || v > max)
-    fail(key, "value " + s + " is out of range [" + std::to_string(min) + ", " +
-                  std::to_string(max) + "]");
+    fail(key, "value " + s + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return v;
 }
 
@@ -179,8 +169,7 @@ std::string ConfigSection::text(const std::string& key) const {
   return n.Scalar();
 }
 
-std::string ConfigSection::choice(const std::string& key,
-                                  const std::vector<std::string>& allowed) const {
+std::string ConfigSection::choice(const std::string& key, const std::vector<std::string>& allowed) const {
   const std::string v = text(key);
   for (const auto& a : allowed)
     if (v == a) return v;
@@ -194,8 +183,7 @@ std::vector<double> ConfigSection::numbers(const std::string& key, double min, d
   if (!n.IsSequence()) fail(key, "expected a list of numbers, got " + describe(n));
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i)
-    out.push_back(parse_number(file_->file(), child_path(key) + "[" + std::to_string(i) + "]", n[i],
-                               min, max));
+    out.push_back(parse_number(file_->file(), child_path(key) + "[" + std::to_string(i) + "]", n[i], min, max));
   return out;
 }
 
@@ -240,13 +228,12 @@ std::vector<ConfigSection> ConfigSection::sections(const std::string& key) const
   return out;
 }
 
-double ConfigSection::number_or(const std::string& key, double fallback, double min,
-                                double max) const {
+double ConfigSection::number_or(const std::string& key, double fallback, double min, double max) const {
   return has(key) ? number(key, min, max) : fallback;
 }
 
-std::int64_t ConfigSection::integer_or(const std::string& key, std::int64_t fallback,
-                                       std::int64_t min, std::int64_t max) const {
+std::int64_t ConfigSection::integer_or(const std::string& key, std::int64_t fallback, std::int64_t min,
+                                       std::int64_t max) const {
   return has(key) ? integer(key, min, max) : fallback;
 }
 

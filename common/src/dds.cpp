@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <fastdds/dds/topic/IContentFilter.hpp>
-#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/log/Log.h>
+#include <fastdds/dds/topic/IContentFilter.hpp>
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 
 #ifndef AUV_SOURCE_DIR
 #error "AUV_SOURCE_DIR must be defined by the build"
@@ -49,8 +49,7 @@ void load_profiles_once(const std::string& qos_file) {
 
 // PKI-DH authentication, signed governance and permissions, AES-GCM: the builtin plugins. The
 // file URIs must be absolute, which is why they are set here rather than in the committed XML.
-void add_security(eprosima::fastdds::dds::DomainParticipantQos& pqos, const std::string& dir,
-                  const std::string& name) {
+void add_security(eprosima::fastdds::dds::DomainParticipantQos& pqos, const std::string& dir, const std::string& name) {
   char* real = realpath(dir.c_str(), nullptr);
   if (!real) throw DdsError("security folder " + dir + " not found (make it with scripts/make_security.sh)");
   const std::string base = real;
@@ -163,8 +162,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
   load_profiles_once(qos);
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos pqos;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) !=
-      ReturnCode_t::RETCODE_OK)
+  if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("participant profile '" + options.participant_profile + "' not found in " + qos);
   pqos.name(name);
   // A Discovery Server client (auv_participant_discovery_server): the servers' addresses from
@@ -181,13 +179,13 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
     discovery.m_DiscoveryServers = list;
   }
   if (!options.user_data.empty())
-    pqos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(options.user_data.begin(), options.user_data.end()));
+    pqos.user_data().data_vec(
+        std::vector<eprosima::fastrtps::rtps::octet>(options.user_data.begin(), options.user_data.end()));
   if (!options.security_dir.empty()) add_security(pqos, options.security_dir, name);
   // The listener hears discovery only (no data callbacks: every reader and writer has its own).
   participant_ = factory->create_participant(options.domain_id, pqos, this, eprosima::fastdds::dds::StatusMask::none());
   if (!participant_)
-    throw DdsError("cannot create the DDS participant '" + name + "' in domain " +
-                   std::to_string(options.domain_id));
+    throw DdsError("cannot create the DDS participant '" + name + "' in domain " + std::to_string(options.domain_id));
   prefix_ = prefix_text(participant_->guid().guidPrefix);
   eprosima::fastdds::dds::PublisherQos pub_qos = eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT;
   eprosima::fastdds::dds::SubscriberQos sub_qos = eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT;
@@ -231,8 +229,8 @@ class VehicleFilter final : public eprosima::fastdds::dds::IContentFilter {
 
 class VehicleFilterFactory : public eprosima::fastdds::dds::IContentFilterFactory {
  public:
-  ReturnCode_t create_content_filter(const char*, const char*, const eprosima::fastdds::dds::TopicDataType*, const char*,
-                                     const ParameterSeq& parameters,
+  ReturnCode_t create_content_filter(const char*, const char*, const eprosima::fastdds::dds::TopicDataType*,
+                                     const char*, const ParameterSeq& parameters,
                                      eprosima::fastdds::dds::IContentFilter*& filter) override {
     if (parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     delete static_cast<VehicleFilter*>(filter);  // IContentFilter has no virtual destructor
@@ -257,8 +255,8 @@ eprosima::fastdds::dds::TopicDescription* Participant::filtered(eprosima::fastdd
   if (it != filtered_.end()) return it->second;
   if (!participant_->lookup_content_filter_factory(kVehicleFilter))
     participant_->register_content_filter_factory(kVehicleFilter, &vehicle_filter_factory());
-  auto* cft = participant_->create_contentfilteredtopic(name, topic, "vehicle_id = %0", {std::to_string(filter_vehicle_)},
-                                                        kVehicleFilter);
+  auto* cft = participant_->create_contentfilteredtopic(name, topic, "vehicle_id = %0",
+                                                        {std::to_string(filter_vehicle_)}, kVehicleFilter);
   if (!cft) throw DdsError("cannot create the content-filtered topic " + name);
   filtered_[name] = cft;
   return cft;
@@ -270,8 +268,7 @@ eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name,
   if (it != topics_.end()) return it->second;
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
     throw DdsError("cannot register the type of topic " + name);
-  auto* t = participant_->create_topic(name, type.get_type_name(),
-                                       eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  auto* t = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (!t) throw DdsError("cannot create topic " + name);
   topics_[name] = t;
   return t;

@@ -19,7 +19,8 @@ Health::Health(dds::Participant& participant, std::string source, std::uint32_t 
       events_(participant),
       counters_(participant) {}
 
-void Health::publish_event(std::uint64_t seq, std::uint32_t severity, const std::string& code, const std::string& text) {
+void Health::publish_event(std::uint64_t seq, std::uint32_t severity, const std::string& code,
+                           const std::string& text) {
   msg::MissionEvent e;
   e.vehicle_id(vehicle_id_);
   e.seq(seq);

@@ -27,16 +27,10 @@ LateralModel build_lateral_model(const VehicleParams& veh, double U) {
   const double Ixz = veh.ixz_kgm2;
 
   LateralModel lm;
-  lm.E << m - Yvd, -Yrd, 0, -(Ypd + mzg), 0,
-          -Nvd, veh.iz_kgm2 - Nrd, 0, -Ixz - Npd, 0,
-          0, 0, 1, 0, 0,
-          -(Kvd + mzg), -Ixz - Krd, 0, veh.ix_kgm2 - Kpd, 0,
-          0, 0, 0, 0, 1;
-  lm.F << Yuv * U, (Yur - m) * U, 0, Yup * U, 0,
-          Nuv * U, Nur * U, 0, Nup * U, 0,
-          0, 1, 0, 0, 0,
-          Kuv * U, (Kur + mzg) * U, 0, Kup * U, -mgbg,
-          0, 0, 0, 1, 0;
+  lm.E << m - Yvd, -Yrd, 0, -(Ypd + mzg), 0, -Nvd, veh.iz_kgm2 - Nrd, 0, -Ixz - Npd, 0, 0, 0, 1, 0, 0, -(Kvd + mzg),
+      -Ixz - Krd, 0, veh.ix_kgm2 - Kpd, 0, 0, 0, 0, 0, 1;
+  lm.F << Yuv * U, (Yur - m) * U, 0, Yup * U, 0, Nuv * U, Nur * U, 0, Nup * U, 0, 0, 1, 0, 0, 0, Kuv * U,
+      (Kur + mzg) * U, 0, Kup * U, -mgbg, 0, 0, 0, 1, 0;
   // The paper steers with the upper and lower bow canards, both driven by one command. The published
   // derivatives are those of the whole steering set: each of the N surfaces gives 1/N of them.
   const int n = veh.steering_surfaces;
@@ -65,7 +59,8 @@ NomotoModel nomoto_from_sway_yaw(const VehicleParams& veh, double U) {
   const double tr = A.trace(), det = A.determinant();
   const double num1 = B(1), num0 = A(1, 0) * B(0) - A(0, 0) * B(1);
   const double disc = tr * tr - 4 * det;
-  if (disc < 0 || det <= 0) throw std::invalid_argument("the sway-yaw model of " + veh.name + " has no two real stable poles");
+  if (disc < 0 || det <= 0)
+    throw std::invalid_argument("the sway-yaw model of " + veh.name + " has no two real stable poles");
   const double p1 = 0.5 * (tr + std::sqrt(disc)), p2 = 0.5 * (tr - std::sqrt(disc));  // both < 0
   NomotoModel n;
   n.K = num0 / det;

@@ -148,8 +148,8 @@ void read_cable_guidance(const params::ParamReader& g, MissionConfig& m) {
   p.echo_lost_warn_s = g.number("echo_lost_warn_s");
   p.echo_lost_abort_s = g.number("echo_lost_abort_s");
   if (p.echo_lost_abort_s <= p.echo_lost_warn_s)
-    g.fail("echo_lost_abort_s", "must be longer than echo_lost_warn_s (" + short_text(p.echo_lost_warn_s) +
-                                    " s): the warning comes first");
+    g.fail("echo_lost_abort_s",
+           "must be longer than echo_lost_warn_s (" + short_text(p.echo_lost_warn_s) + " s): the warning comes first");
 }
 
 VehicleParams read_vehicle(const ConfigFile& f) {
@@ -169,13 +169,27 @@ VehicleParams read_vehicle(const ConfigFile& f) {
   const ConfigSection p = s.section("prime");
   auto c = [&](const char* key) { return p.number(key, -10, 10); };
   auto& d = v.prime;
-  d.yvdot = c("yvdot"); d.yrdot = c("yrdot"); d.ypdot = c("ypdot");
-  d.nvdot = c("nvdot"); d.nrdot = c("nrdot"); d.npdot = c("npdot");
-  d.kvdot = c("kvdot"); d.krdot = c("krdot"); d.kpdot = c("kpdot");
-  d.yv = c("yv"); d.yr = c("yr"); d.yp = c("yp");
-  d.nv = c("nv"); d.nr = c("nr"); d.np = c("np");
-  d.kv = c("kv"); d.kr = c("kr"); d.kp = c("kp");
-  d.ydr = c("ydr"); d.ndr = c("ndr"); d.kdr = c("kdr");
+  d.yvdot = c("yvdot");
+  d.yrdot = c("yrdot");
+  d.ypdot = c("ypdot");
+  d.nvdot = c("nvdot");
+  d.nrdot = c("nrdot");
+  d.npdot = c("npdot");
+  d.kvdot = c("kvdot");
+  d.krdot = c("krdot");
+  d.kpdot = c("kpdot");
+  d.yv = c("yv");
+  d.yr = c("yr");
+  d.yp = c("yp");
+  d.nv = c("nv");
+  d.nr = c("nr");
+  d.np = c("np");
+  d.kv = c("kv");
+  d.kr = c("kr");
+  d.kp = c("kp");
+  d.ydr = c("ydr");
+  d.ndr = c("ndr");
+  d.kdr = c("kdr");
   const ConfigSection st = s.section("steering");
   v.steering_surfaces = static_cast<int>(st.integer("surfaces", 1, 8));
   v.rudder_limit_rad = st.angle_deg("limit_deg", 1, 60);
@@ -185,9 +199,16 @@ VehicleParams read_vehicle(const ConfigFile& f) {
     const ConfigSection nl = s.section("nonlinear");
     auto prime = [&](const char* key) { return nl.number(key, -10, 10); };
     VehicleParams::Nonlinear n{};
-    n.xudot = prime("xudot"); n.xvv = prime("xvv"); n.xrr = prime("xrr"); n.xvr = prime("xvr");
-    n.xvp = prime("xvp"); n.xpp = prime("xpp"); n.xpr = prime("xpr");
-    n.xrdr = prime("xrdr"); n.xvdr = prime("xvdr"); n.xdrdr = prime("xdrdr");
+    n.xudot = prime("xudot");
+    n.xvv = prime("xvv");
+    n.xrr = prime("xrr");
+    n.xvr = prime("xvr");
+    n.xvp = prime("xvp");
+    n.xpp = prime("xpp");
+    n.xpr = prime("xpr");
+    n.xrdr = prime("xrdr");
+    n.xvdr = prime("xvdr");
+    n.xdrdr = prime("xdrdr");
     n.kpn = prime("kpn");
     n.ixy_kgm2 = nl.number("ixy_kgm2", -kBig, kBig);
     n.iyz_kgm2 = nl.number("iyz_kgm2", -kBig, kBig);
@@ -243,13 +264,9 @@ T load_strict(const std::string& path, Reader read) {
 
 }  // namespace
 
-VehicleParams load_vehicle(const std::string& path) {
-  return load_strict<VehicleParams>(path, read_vehicle);
-}
+VehicleParams load_vehicle(const std::string& path) { return load_strict<VehicleParams>(path, read_vehicle); }
 
-YawModelParams load_yaw_model(const std::string& path) {
-  return load_strict<YawModelParams>(path, read_yaw_model);
-}
+YawModelParams load_yaw_model(const std::string& path) { return load_strict<YawModelParams>(path, read_yaw_model); }
 
 MissionConfig load_mission(const std::string& path) {
   ConfigFile f(path);
@@ -267,7 +284,8 @@ MissionConfig load_mission(const std::string& path) {
   m.vehicle_id = static_cast<std::uint32_t>(mis.integer("vehicle_id"));
   m.stall_timeout_s = mis.number("stall_timeout_s");
   if (m.stall_timeout_s <= 2 * m.sample_period_s)
-    mis.fail("stall_timeout_s", "must be longer than two sample periods (" + std::to_string(2 * m.sample_period_s) + " s)");
+    mis.fail("stall_timeout_s",
+             "must be longer than two sample periods (" + std::to_string(2 * m.sample_period_s) + " s)");
 
   const std::string vehicle_file = root.path("vehicle");
   m.vehicle = load_vehicle(vehicle_file);
@@ -281,8 +299,9 @@ MissionConfig load_mission(const std::string& path) {
   m.plant.model = plant.choice("model") == "nonlinear" ? PlantModel::kNonlinear : PlantModel::kLinear;
   if (m.plant.model == PlantModel::kNonlinear && !m.vehicle.nonlinear)
     throw ConfigError(vehicle_file, "nonlinear",
-                      "missing: mission " + path + " asks for plant.model: nonlinear, which needs the vehicle's "
-                      "nonlinear coefficients (see config/vehicles/nps_auv.yaml)");
+                      "missing: mission " + path +
+                          " asks for plant.model: nonlinear, which needs the vehicle's "
+                          "nonlinear coefficients (see config/vehicles/nps_auv.yaml)");
   const params::ParamReader cur = plant.section("current");
   m.plant.current.speed_mps = cur.number("speed_mps");
   m.plant.current.direction_rad = cur.radians("direction_deg");
@@ -302,8 +321,7 @@ MissionConfig load_mission(const std::string& path) {
   const std::string law = g.choice("law");
   if (law != "waypoints") {
     m.guidance.law = law == "png" ? GuidanceLaw::kPng : GuidanceLaw::kPurePursuit;
-    if (!m.plant.target.enabled)
-      g.fail("law", law + " needs a target: set plant.target.enabled to true");
+    if (!m.plant.target.enabled) g.fail("law", law + " needs a target: set plant.target.enabled to true");
     m.guidance.navigation_constant = g.number("navigation_constant");
     m.guidance.bias_m = g.number("bias_m");
     m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples"));
@@ -315,8 +333,9 @@ MissionConfig load_mission(const std::string& path) {
       m.guidance.waypoints.push_back({w.number("x_m"), w.number("y_m")});
     m.guidance.acceptance_radius_m = g.number("acceptance_radius_vehicle_lengths") * m.vehicle.length_m;
     const std::string steering = g.choice("steering");
-    m.guidance.steering = steering == "los" ? Steering::kLos : steering == "ilos" ? Steering::kIlos
-                                                                                  : Steering::kPursuit;
+    m.guidance.steering = steering == "los"    ? Steering::kLos
+                          : steering == "ilos" ? Steering::kIlos
+                                               : Steering::kPursuit;
     if (m.guidance.steering != Steering::kPursuit) m.guidance.lookahead_m = g.number("lookahead_m");
     if (m.guidance.steering == Steering::kIlos) m.guidance.ilos_kappa = g.number("ilos_kappa");
     if (g.has("current")) {
@@ -337,9 +356,8 @@ MissionConfig load_mission(const std::string& path) {
   const std::string model_file = mpc.path("model");
   m.mpc.model = load_yaw_model(model_file);
   if (std::abs(m.mpc.model.speed_mps - m.vehicle.speed_mps) > 1e-6)
-    mpc.fail("model", "the yaw model in " + model_file + " is for " +
-                          std::to_string(m.mpc.model.speed_mps) + " m/s but the vehicle runs at " +
-                          std::to_string(m.vehicle.speed_mps) + " m/s");
+    mpc.fail("model", "the yaw model in " + model_file + " is for " + std::to_string(m.mpc.model.speed_mps) +
+                          " m/s but the vehicle runs at " + std::to_string(m.vehicle.speed_mps) + " m/s");
   if (mpc.has("model_schedule")) {
     m.mpc.schedule.push_back(m.mpc.model);
     for (const params::ParamReader& e : mpc.sections("model_schedule")) {
@@ -363,13 +381,14 @@ MissionConfig load_mission(const std::string& path) {
   m.mpc.r = mpc.number("r");
   m.mpc.rudder_limit_rad = mpc.radians("rudder_limit_deg");
   if (m.mpc.rudder_limit_rad > m.vehicle.rudder_limit_rad + 1e-12)
-    mpc.fail("rudder_limit_deg", "exceeds the vehicle's steering limit of " +
-                                     std::to_string(rad2deg(m.vehicle.rudder_limit_rad)) + " deg");
+    mpc.fail("rudder_limit_deg",
+             "exceeds the vehicle's steering limit of " + std::to_string(rad2deg(m.vehicle.rudder_limit_rad)) + " deg");
   if (mpc.has("rudder_rate_limit_deg_per_s")) {  // absent: no slew constraint
     m.mpc.rudder_rate_limit_radps = mpc.radians("rudder_rate_limit_deg_per_s");
     if (m.mpc.rudder_rate_limit_radps > m.vehicle.rudder_rate_limit_radps + 1e-12)
       mpc.fail("rudder_rate_limit_deg_per_s", "exceeds the vehicle's steering slew rate of " +
-                                                  std::to_string(rad2deg(m.vehicle.rudder_rate_limit_radps)) + " deg/s");
+                                                  std::to_string(rad2deg(m.vehicle.rudder_rate_limit_radps)) +
+                                                  " deg/s");
   }
   const params::ParamReader ga = mpc.section("ga");
   m.mpc.ga.population = static_cast<int>(ga.integer("population"));
@@ -390,7 +409,7 @@ MissionConfig load_mission(const std::string& path) {
       if (ga.has(key)) ga.fail(key, "applies to encoding: binary only");
   }
   const std::string selection = ga.choice("selection");
-  m.mpc.ga.selection = selection == "sus" ? GaSelection::kSus
+  m.mpc.ga.selection = selection == "sus"          ? GaSelection::kSus
                        : selection == "tournament" ? GaSelection::kTournament
                                                    : GaSelection::kRoulette;
   if (m.mpc.ga.selection != GaSelection::kTournament)
@@ -405,11 +424,13 @@ MissionConfig load_mission(const std::string& path) {
   const int seeds = int{m.mpc.ga.seed_hold} + int{m.mpc.ga.seed_zero} + int{m.mpc.ga.warm_start};
   if (seeds >= m.mpc.ga.population) ga.fail("first_generation", "more seeded individuals than the population holds");
   m.mpc.reference_preview = mpc.boolean("reference_preview");
-  if (m.mpc.reference_preview && (m.guidance.law != GuidanceLaw::kWaypoints || m.guidance.steering == Steering::kPursuit))
+  if (m.mpc.reference_preview &&
+      (m.guidance.law != GuidanceLaw::kWaypoints || m.guidance.steering == Steering::kPursuit))
     mpc.fail("reference_preview", "guidance previews the reference of waypoint legs flown by los or ilos only");
   if (m.mpc.reference_preview && m.mpc.prediction_horizon > 32)
-    mpc.fail("reference_preview", "previews at most 32 ticks (HeadingReference.psi_ref_preview): prediction_horizon is " +
-                                      std::to_string(m.mpc.prediction_horizon));
+    mpc.fail("reference_preview",
+             "previews at most 32 ticks (HeadingReference.psi_ref_preview): prediction_horizon is " +
+                 std::to_string(m.mpc.prediction_horizon));
   if (m.mpc.reference_preview) m.guidance.preview_ticks = m.mpc.prediction_horizon;
   const params::ParamReader offset_free = mpc.section_or_empty("offset_free");
   m.mpc.offset_free.enabled = offset_free.boolean("enabled");
@@ -438,16 +459,22 @@ YawModelParams scheduled_model(const std::vector<YawModelParams>& schedule, doub
 const char* to_string(ClockMode c) { return c == ClockMode::kRealtime ? "realtime" : "lockstep"; }
 const char* to_string(GuidanceLaw g) {
   switch (g) {
-    case GuidanceLaw::kWaypoints: return "waypoints";
-    case GuidanceLaw::kPng: return "png";
-    default: return "pure_pursuit";
+    case GuidanceLaw::kWaypoints:
+      return "waypoints";
+    case GuidanceLaw::kPng:
+      return "png";
+    default:
+      return "pure_pursuit";
   }
 }
 const char* to_string(Steering s) {
   switch (s) {
-    case Steering::kLos: return "los";
-    case Steering::kIlos: return "ilos";
-    default: return "pursuit";
+    case Steering::kLos:
+      return "los";
+    case Steering::kIlos:
+      return "ilos";
+    default:
+      return "pursuit";
   }
 }
 const char* to_string(SolverKind s) { return s == SolverKind::kQp ? "qp" : "ga"; }

@@ -10,11 +10,14 @@ namespace auv {
 std::vector<CliOption> tool_cli_options() {
   return {
       {"domain", "N", "DDS domain id (default: $AUV_DOMAIN_ID, else 0)"},
-      {"qos", "FILE", "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml)"},
-      {"participant-profile", "NAME", "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else "
-                                      "auv_participant: this host only)"},
-      {"vehicle", "N", "hear vehicle N only (its DDS partition vehicle_N, and samples of that vehicle_id); default: every "
-                       "vehicle (the partition wildcard vehicle_*)"},
+      {"qos", "FILE",
+       "Fast DDS XML QoS profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/qos/auv_qos.xml)"},
+      {"participant-profile", "NAME",
+       "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else "
+       "auv_participant: this host only)"},
+      {"vehicle", "N",
+       "hear vehicle N only (its DDS partition vehicle_N, and samples of that vehicle_id); default: every "
+       "vehicle (the partition wildcard vehicle_*)"},
   };
 }
 

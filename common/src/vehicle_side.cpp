@@ -54,10 +54,14 @@ std::optional<Announcement> parse_announcement(const std::string& user_data) {
     try {
       if (key == "program") a.program = value;
       else if (key == "host") a.host = value;
-      else if (key == "vehicle") { a.vehicle_id = static_cast<std::uint32_t>(std::stoul(value)); have_vehicle = true; }
-      else if (key == "pid") a.pid = std::stol(value);
-      else if (key == "started_ns") { a.started_ns = std::stoll(value); have_start = true; }
-      else if (key == "side") a.vehicle_side = value == "vehicle";
+      else if (key == "vehicle") {
+        a.vehicle_id = static_cast<std::uint32_t>(std::stoul(value));
+        have_vehicle = true;
+      } else if (key == "pid") a.pid = std::stol(value);
+      else if (key == "started_ns") {
+        a.started_ns = std::stoll(value);
+        have_start = true;
+      } else if (key == "side") a.vehicle_side = value == "vehicle";
     } catch (const std::exception&) {
       return std::nullopt;  // not ours to trust
     }
@@ -102,7 +106,8 @@ bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& wr
   const auto peers = participant_.peers();
   const auto it = peers.find(prefix);
   const auto a = it == peers.end() ? std::nullopt : parse_announcement(it->second.user_data);
-  if (a && a->vehicle_id == vehicle_id_ && std::find(programs_.begin(), programs_.end(), a->program) != programs_.end()) {
+  if (a && a->vehicle_id == vehicle_id_ &&
+      std::find(programs_.begin(), programs_.end(), a->program) != programs_.end()) {
     admitted_.push_back(prefix);
     return true;
   }
@@ -113,7 +118,8 @@ bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& wr
 bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,
                               const std::string& what) {
   if (admits(writer)) return true;
-  health.warn(seq, "unannounced_writer", "dropped " + what + " of tick " + std::to_string(seq) + " from " + describe(writer));
+  health.warn(seq, "unannounced_writer",
+              "dropped " + what + " of tick " + std::to_string(seq) + " from " + describe(writer));
   return false;
 }
 
@@ -131,7 +137,8 @@ std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHan
   const auto it = peers.find(prefix);
   if (it == peers.end()) return "participant " + prefix + ", not yet discovered";
   const std::string user_data = it->second.user_data.substr(0, 160);  // a hostile peer's text, bounded
-  const std::string name = it->second.name.empty() ? "an unnamed participant" : "participant \"" + it->second.name + "\"";
+  const std::string name =
+      it->second.name.empty() ? "an unnamed participant" : "participant \"" + it->second.name + "\"";
   return name + " (" + prefix + "), " +
          (user_data.empty() ? std::string("announcing nothing") : "announcing \"" + user_data + "\"") +
          ": not this vehicle's " + join(programs_, " or ");
@@ -190,8 +197,8 @@ std::string VehicleSideLinks::start_gate(dds::Writer<msg::VehicleState>& state, 
   const std::string seconds = std::to_string(timeout.count() / 1000);
   if (!loop_can_run) return "start-up: the loop's readers are not all there after " + seconds + " s: " + text();
   if (warning)
-    *warning = "start-up: not every reader is there after " + seconds + " s; flying anyway, since the loop can run: " +
-               text();
+    *warning =
+        "start-up: not every reader is there after " + seconds + " s; flying anyway, since the loop can run: " + text();
   return "";
 }
 
@@ -204,7 +211,8 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   // Guidance's and the MPC's writers, by name: another writer of the topics is not them.
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!stop_requested() && std::chrono::steady_clock::now() < until &&
-         (!has_all(refs.matched_participants(), {"auv_guidance"}) || !has_all(rudders.matched_participants(), {"auv_mpc"})))
+         (!has_all(refs.matched_participants(), {"auv_guidance"}) ||
+          !has_all(rudders.matched_participants(), {"auv_mpc"})))
     signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   const auto listen_until = std::chrono::steady_clock::now() + window;
   std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0;
@@ -214,9 +222,11 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
       vehicle_side(participant_, AnnouncedWriters::vehicle_sides(), vehicle_id_);
   while (!stop_requested()) {
     while (auto r = refs.take_sample())
-      if (r->msg.vehicle_id() == vehicle_id_ && r->msg.seq() > ref_seq && guidance.admits(r->writer)) ref_seq = r->msg.seq();
+      if (r->msg.vehicle_id() == vehicle_id_ && r->msg.seq() > ref_seq && guidance.admits(r->writer))
+        ref_seq = r->msg.seq();
     while (auto u = rudders.take_sample())
-      if (u->msg.vehicle_id() == vehicle_id_ && u->msg.seq() > rudder_seq && mpc.admits(u->writer)) rudder_seq = u->msg.seq();
+      if (u->msg.vehicle_id() == vehicle_id_ && u->msg.seq() > rudder_seq && mpc.admits(u->writer))
+        rudder_seq = u->msg.seq();
     while (auto s = states.take_sample())
       if (s->msg.vehicle_id() == vehicle_id_ && vehicle_side.admits(s->writer)) {
         state_seq = std::max<std::uint64_t>(state_seq, s->msg.seq() + 1);
@@ -244,8 +254,9 @@ bool restarted_plant_refuses(dds::Participant& participant, Health& health, cons
   if (guard.refuse(program)) return true;
   if (in_progress.empty()) return false;
   std::cerr << program << ": refusing to start: " << in_progress << std::endl;
-  health.abort(0, "restart_refused", "a restarted " + program + " refused to fly vehicle " + std::to_string(vehicle_id) +
-                                         " again from tick 0 (" + in_progress + "); the simulated vehicle's state was lost with the plant");
+  health.abort(0, "restart_refused",
+               "a restarted " + program + " refused to fly vehicle " + std::to_string(vehicle_id) +
+                   " again from tick 0 (" + in_progress + "); the simulated vehicle's state was lost with the plant");
   health.flush(std::chrono::seconds(2));
   return true;
 }

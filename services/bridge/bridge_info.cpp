@@ -45,8 +45,7 @@ auv::ProgramInfo auv::bridge_info() {
       "  reads  auv/heading_ref auv::msg::HeadingReference profile heading_ref_reader: mission_complete\n"
       "                                                  at tick k ends the flight once k is answered\n"
       "  link   (config/bridge/udp.yaml or serial.yaml), NMEA 0183 framing, CR LF:\n" +
-      auv::link::describe_sentences() +
-      "  files  MISSION (section mission) and the link file\n" +
+      auv::link::describe_sentences() + "  files  MISSION (section mission) and the link file\n" +
       std::string(auv::announced_writers_text());
   p.example = std::string("# auv_bridge reads a link file (--link) and the mission (section mission):\n") +
               auv::link::example_link_yaml();

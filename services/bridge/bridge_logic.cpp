@@ -36,8 +36,9 @@ Notes BridgeLogic::liveness(double now_s, const std::string& link, const std::fu
   Notes n;
   if (!started_s_) started_s_ = now_s;
   if (!heard_vehicle() && now_s - *started_s_ > p_.startup_timeout_s) {
-    n.push_back(abort_note(0, "startup", "start-up: no valid sentence from the vehicle within " +
-                                             std::to_string(static_cast<long long>(p_.startup_timeout_s)) + " s over " + link));
+    n.push_back(abort_note(0, "startup",
+                           "start-up: no valid sentence from the vehicle within " +
+                               std::to_string(static_cast<long long>(p_.startup_timeout_s)) + " s over " + link));
     return n;
   }
   if (p_.realtime) return n;
@@ -261,8 +262,7 @@ double BridgeLogic::next_event_s() const {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   if (done_ || !tick_) return kNever;
   double t = link_lost_ ? kNever : last_heard_s_ + p_.silence_timeout_s;
-  if (!demand_)
-    t = std::min(t, p_.realtime ? nav_time_s_ + p_.sample_period_s - p_.demand_lead_s : resend_at_s_);
+  if (!demand_) t = std::min(t, p_.realtime ? nav_time_s_ + p_.sample_period_s - p_.demand_lead_s : resend_at_s_);
   return t;
 }
 
@@ -345,25 +345,33 @@ Notes BridgeLogic::notes(const Actions& a) const {
   const std::string tick = std::to_string(this->tick()), seq = std::to_string(a.dropped_seq);
   const std::uint64_t k = this->tick();
   if (a.rudder_missed)
-    n.push_back(warning_note(k, "missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle"));
-  if (a.rejected_command) n.push_back(warning_note(k, "invalid_command", "rejected a rudder command (NaN, inf or beyond 90 deg)"));
+    n.push_back(warning_note(
+        k, "missed", "no rudder command for tick " + tick + " in time: the failsafe decision goes to the vehicle"));
+  if (a.rejected_command)
+    n.push_back(warning_note(k, "invalid_command", "rejected a rudder command (NaN, inf or beyond 90 deg)"));
   if (a.past_seq)
-    n.push_back(warning_note(k, "past_seq", "dropped a sentence of seq " + seq + ", before the tick in hand " + tick + " (past_seq)"));
+    n.push_back(warning_note(k, "past_seq",
+                             "dropped a sentence of seq " + seq + ", before the tick in hand " + tick + " (past_seq)"));
   if (a.future_seq)
-    n.push_back(warning_note(k, "future_seq", "dropped a sentence of seq " + seq + ", beyond the window ahead of tick " + tick +
-                                                  " or the mission's end (future_seq)"));
-  if (a.repeated_seq) n.push_back(warning_note(k, "repeated_seq", "dropped a repeated $PAUVS of tick " + seq + " (repeated_seq)"));
+    n.push_back(warning_note(k, "future_seq",
+                             "dropped a sentence of seq " + seq + ", beyond the window ahead of tick " + tick +
+                                 " or the mission's end (future_seq)"));
+  if (a.repeated_seq)
+    n.push_back(warning_note(k, "repeated_seq", "dropped a repeated $PAUVS of tick " + seq + " (repeated_seq)"));
   if (a.implausible)
-    n.push_back(warning_note(k, "implausible", "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
-                                                   link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
-                                                   "): published flagged STATUS_IMPLAUSIBLE, not taken"));
+    n.push_back(warning_note(k, "implausible",
+                             "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
+                                 link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
+                                 "): published flagged STATUS_IMPLAUSIBLE, not taken"));
   if (a.unexpected_sentence)
-    n.push_back(warning_note(k, "unexpected_sentences", "dropped a $PAUVR from the vehicle's side (an echo on the line?)"));
+    n.push_back(
+        warning_note(k, "unexpected_sentences", "dropped a $PAUVR from the vehicle's side (an echo on the line?)"));
   if (a.link_lost) {
     char silence[32];
     std::snprintf(silence, sizeof silence, "%g", p_.silence_timeout_s);
-    n.push_back(warning_note(k, "link_lost", "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
-                                                 ": auv/state flagged failsafe + link lost, rudder neutral"));
+    n.push_back(warning_note(k, "link_lost",
+                             "no valid sentence from the vehicle for " + std::string(silence) + " s at tick " + tick +
+                                 ": auv/state flagged failsafe + link lost, rudder neutral"));
   }
   if (a.link_restored) n.push_back(warning_note(k, "link_restored", "the vehicle speaks again at tick " + tick));
   return n;
@@ -388,22 +396,29 @@ std::string BridgeLogic::done_text() const {
 }
 
 Counters BridgeLogic::counters() const {
-  return {{"ticks_answered", answered_count_},  {"failsafe_ticks", failsafe_ticks_},
-          {"missed_commands", missed_ticks_},   {"rejected_invalid_commands", rejected_},
-          {"link_lost", link_lost_events_},     {"unexpected_sentences", unexpected_},
-          {"past_seq", past_seq_},              {"future_seq", future_seq_},
-          {"repeated_seq", repeated_seq_},      {"implausible", implausible_},
-          {"repeated_navigation", repeated_nav_}, {"demand_resends", demand_resends_},
+  return {{"ticks_answered", answered_count_},
+          {"failsafe_ticks", failsafe_ticks_},
+          {"missed_commands", missed_ticks_},
+          {"rejected_invalid_commands", rejected_},
+          {"link_lost", link_lost_events_},
+          {"unexpected_sentences", unexpected_},
+          {"past_seq", past_seq_},
+          {"future_seq", future_seq_},
+          {"repeated_seq", repeated_seq_},
+          {"implausible", implausible_},
+          {"repeated_navigation", repeated_nav_},
+          {"demand_resends", demand_resends_},
           {"second_writer_commands", second_writer_}};
 }
 
 std::string BridgeLogic::summary(const std::string& program, std::uint64_t send_failures, std::uint64_t dropped,
                                  const std::string& dropped_classes) const {
   const auto n = [](std::uint64_t v) { return std::to_string(v); };
-  return program + ": " + n(answered_count_) + " ticks answered, " + n(failsafe_ticks_) + " failsafe ticks, " + n(missed_ticks_) +
-         " missed rudder deadlines, " + n(rejected_) + " rejected commands, link lost " + n(link_lost_events_) + " times, " +
-         n(send_failures) + " send failures\n" + program + ": dropped lines: " + n(dropped) + " (" + dropped_classes + "), " +
-         n(unexpected_) + " unexpected sentences\n" + program + ": sequence: past_seq " + n(past_seq_) + ", future_seq " +
+  return program + ": " + n(answered_count_) + " ticks answered, " + n(failsafe_ticks_) + " failsafe ticks, " +
+         n(missed_ticks_) + " missed rudder deadlines, " + n(rejected_) + " rejected commands, link lost " +
+         n(link_lost_events_) + " times, " + n(send_failures) + " send failures\n" + program +
+         ": dropped lines: " + n(dropped) + " (" + dropped_classes + "), " + n(unexpected_) +
+         " unexpected sentences\n" + program + ": sequence: past_seq " + n(past_seq_) + ", future_seq " +
          n(future_seq_) + ", repeated_seq " + n(repeated_seq_) + " (dropped); implausible " + n(implausible_) +
          " (flagged, not taken); " + n(repeated_nav_) + " repeated navigation sentences, " + n(demand_resends_) +
          " demands re-sent\n";

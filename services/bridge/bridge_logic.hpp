@@ -7,17 +7,17 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <string>
 #include <set>
+#include <string>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "plant_core.hpp"
 #include "plant_logic.hpp"
 #include "plausibility.hpp"
-#include "vehicle_ticks.hpp"
 #include "vehicle_protocol.hpp"
+#include "vehicle_ticks.hpp"
 
 namespace auv::bridge {
 
@@ -26,20 +26,20 @@ struct Actions {
   std::optional<msg::VehicleState> state;      // write on auv/state
   std::optional<msg::TargetContact> contact;   // write on auv/target
   std::optional<link::DemandSentence> demand;  // send to the vehicle
-  bool rudder_missed = false;    // no rudder command for the tick in time: failsafe decision sent
-  bool rejected_command = false; // a rudder command of this tick was NaN, inf or beyond 90 deg
+  bool rudder_missed = false;                  // no rudder command for the tick in time: failsafe decision sent
+  bool rejected_command = false;               // a rudder command of this tick was NaN, inf or beyond 90 deg
   // Sequence rules (docs/vehicle-protocol.md, "Sequence window"): the sentence was dropped.
-  bool past_seq = false;         // of a tick before the one in hand
-  bool future_seq = false;       // beyond the window ahead of the tick in hand, or beyond the mission
-  bool repeated_seq = false;     // a $PAUVS of the tick in hand, which has its contact already
-  std::uint64_t dropped_seq = 0; // the seq of the sentence dropped by a sequence rule
+  bool past_seq = false;          // of a tick before the one in hand
+  bool future_seq = false;        // beyond the window ahead of the tick in hand, or beyond the mission
+  bool repeated_seq = false;      // a $PAUVS of the tick in hand, which has its contact already
+  std::uint64_t dropped_seq = 0;  // the seq of the sentence dropped by a sequence rule
   // A $PAUVN the vehicle cannot have reached from the previous state: published flagged
   // STATUS_IMPLAUSIBLE (once per seq, once a tick has been taken), not taken as the tick's state.
   std::optional<link::Implausibility> implausible;
   bool unexpected_sentence = false;  // a sentence the vehicle does not send (a $PAUVR): dropped
-  bool link_lost = false;        // the link just went silent
-  bool link_restored = false;    // the vehicle speaks again
-  bool second_writer = false;    // a command from a second writer of auv/rudder: not applied
+  bool link_lost = false;            // the link just went silent
+  bool link_restored = false;        // the vehicle speaks again
+  bool second_writer = false;        // a command from a second writer of auv/rudder: not applied
 };
 
 struct BridgeParams {
@@ -50,7 +50,7 @@ struct BridgeParams {
   double rudder_deadline_s = 0.75;  // the rudder reader's QoS deadline
   double silence_timeout_s = 1.5;
   double demand_lead_s = 0.02;
-  double resend_period_s = 0.25;    // lockstep: state(k) re-sent while rudder(k) is awaited, as auv_plant
+  double resend_period_s = 0.25;  // lockstep: state(k) re-sent while rudder(k) is awaited, as auv_plant
   // A sentence is taken for the tick in hand + 1 .. + seq_window_ahead (realtime: plus the ticks
   // the bridge's clock has seen pass since the tick in hand began); anything further is future_seq.
   std::uint64_t seq_window_ahead = 3;
@@ -144,9 +144,9 @@ class BridgeLogic {
 
   BridgeParams p_;
   plant::RudderFailsafe failsafe_;
-  plant::CommandSource source_;     // one writer of auv/rudder commands the vehicle (as auv_plant)
-  plant::AppliedCommand applied_;   // what flies over the tick in hand's period (its answer)
-  plant::AppliedCommand flown_;     // what flew over the period before the tick in hand (in its state)
+  plant::CommandSource source_;        // one writer of auv/rudder commands the vehicle (as auv_plant)
+  plant::AppliedCommand applied_;      // what flies over the tick in hand's period (its answer)
+  plant::AppliedCommand flown_;        // what flew over the period before the tick in hand (in its state)
   std::optional<std::uint64_t> tick_;  // seq of the tick in hand (none before the vehicle spoke)
   link::NavSentence nav_{};
   std::optional<link::ContactSentence> contact_;        // of the tick in hand
@@ -156,7 +156,7 @@ class BridgeLogic {
   // a lost link (so a vehicle whose navigation really jumped is taken again after the silence).
   std::optional<link::NavSentence> reference_;
   std::set<std::uint64_t> flagged_;  // seqs published flagged implausible (each once), ahead of the tick
-  bool bridge_failsafe_ = false;  // the last decision was the failsafe: flag in the next state
+  bool bridge_failsafe_ = false;     // the last decision was the failsafe: flag in the next state
   bool link_lost_ = false;
   bool done_ = false;
   std::optional<std::uint64_t> complete_at_;  // guidance's mark
@@ -165,8 +165,8 @@ class BridgeLogic {
   double nav_time_s_ = 0, last_heard_s_ = 0, resend_at_s_ = 0;
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
-                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, second_writer_ = 0, demand_resends_ = 0, implausible_ = 0,
-                unexpected_ = 0, link_lost_events_ = 0;
+                future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, second_writer_ = 0, demand_resends_ = 0,
+                implausible_ = 0, unexpected_ = 0, link_lost_events_ = 0;
 };
 
 // Sentence <-> message, field for field (docs/vehicle-protocol.md).

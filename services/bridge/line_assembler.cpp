@@ -67,7 +67,7 @@ std::vector<Received> SentenceReader::feed(std::string_view bytes, bool packet_e
       if (r.sentence) r.line = std::move(e.line);
     } else {
       r.error = e.error;
-      r.detail = e.error == ParseError::kTooLong ? "a line longer than " + std::to_string(max_length_) + " bytes"
+      r.detail = e.error == ParseError::kTooLong     ? "a line longer than " + std::to_string(max_length_) + " bytes"
                  : e.error == ParseError::kTruncated ? "a line cut short before its CR LF"
                                                      : "bytes outside any sentence";
     }

@@ -32,7 +32,8 @@ LinkKey LinkKey::from_hex(std::string_view hex) {
     const int hi = hex_digit(hex[i]), lo = hex_digit(hex[i + 1]);
     if (hi < 0 || lo < 0) {
       OPENSSL_cleanse(k.bytes_.data(), k.bytes_.size());
-      throw std::invalid_argument("a character that is not a hex digit at position " + std::to_string(hi < 0 ? i + 1 : i + 2));
+      throw std::invalid_argument("a character that is not a hex digit at position " +
+                                  std::to_string(hi < 0 ? i + 1 : i + 2));
     }
     k.bytes_.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
   }

@@ -13,7 +13,7 @@
 
 namespace auv::link {
 
-constexpr std::size_t kTagBytes = 32;                // HMAC-SHA256
+constexpr std::size_t kTagBytes = 32;                 // HMAC-SHA256
 constexpr std::size_t kTagHexDigits = 2 * kTagBytes;  // on the wire
 constexpr std::size_t kMinKeyBytes = 16;              // 128 bits; scripts/make_link_key.sh makes 32
 constexpr std::size_t kMaxKeyBytes = 1024;

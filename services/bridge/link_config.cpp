@@ -30,7 +30,8 @@ UdpEndpoint read_endpoint(const ConfigSection& s) {
   UdpEndpoint e;
   e.host = s.text("host");
   in_addr a{};
-  if (inet_pton(AF_INET, e.host.c_str(), &a) != 1) s.fail("host", "expected an IPv4 address such as 127.0.0.1, got '" + e.host + "'");
+  if (inet_pton(AF_INET, e.host.c_str(), &a) != 1)
+    s.fail("host", "expected an IPv4 address such as 127.0.0.1, got '" + e.host + "'");
   e.port = static_cast<int>(s.integer("port", 1, 65535));
   return e;
 }
@@ -60,8 +61,8 @@ LinkConfig load_link_config(const std::string& path) {
   LinkConfig c;
   c.file = path;
   c.transport = link.choice("transport", {"udp", "serial"}) == "udp" ? TransportKind::kUdp : TransportKind::kSerial;
-  c.max_line_length = static_cast<std::size_t>(link.integer(
-      "max_line_length", static_cast<std::int64_t>(longest_valid_sentence()), 65000));
+  c.max_line_length = static_cast<std::size_t>(
+      link.integer("max_line_length", static_cast<std::int64_t>(longest_valid_sentence()), 65000));
   c.silence_timeout_s = link.number("silence_timeout_s", 0.05, 3600);
   c.demand_lead_s = link.number("demand_lead_s", 0, 10);
   c.seq_window_ahead = static_cast<std::uint64_t>(link.integer_or("seq_window_ahead", 3, 1, 100));
@@ -134,15 +135,16 @@ LinkKey load_link_key(const std::string& path) {
   if (!problem.empty()) throw KeyFileError(at + " " + problem);
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   const std::size_t last = text.find_last_not_of(" \t\r\n");
-  const std::string_view hex = first == std::string::npos ? std::string_view()
-                                                          : std::string_view(text).substr(first, last - first + 1);
+  const std::string_view hex =
+      first == std::string::npos ? std::string_view() : std::string_view(text).substr(first, last - first + 1);
   try {
     LinkKey key = LinkKey::from_hex(hex);
     for (char& ch : text) ch = 0;
     return key;
   } catch (const std::invalid_argument& e) {
     for (char& ch : text) ch = 0;
-    throw KeyFileError(at + " is not a key: " + e.what() + " (expected hex digits, as scripts/make_link_key.sh writes)");
+    throw KeyFileError(at + " is not a key: " + e.what() +
+                       " (expected hex digits, as scripts/make_link_key.sh writes)");
   }
 }
 
@@ -179,8 +181,8 @@ std::string LinkConfig::describe(LinkSide side) const {
     return "udp " + local.host + ":" + std::to_string(local.port) + " <-> " + peer.host + ":" +
            std::to_string(peer.port);
   }
-  return "serial " + (side == LinkSide::kBridge ? bridge_device : vehicle_device) + " at " +
-         std::to_string(baud) + " baud";
+  return "serial " + (side == LinkSide::kBridge ? bridge_device : vehicle_device) + " at " + std::to_string(baud) +
+         " baud";
 }
 
 std::string example_link_yaml() {
@@ -193,8 +195,8 @@ std::string example_link_yaml() {
     if (nl == std::string::npos) break;
     start = nl + 1;
   }
-  return std::string(udp_yaml::kExampleMissionYaml) +
-         "\n# ---- or a serial link, config/bridge/serial.yaml: ----\n" + commented;
+  return std::string(udp_yaml::kExampleMissionYaml) + "\n# ---- or a serial link, config/bridge/serial.yaml: ----\n" +
+         commented;
 }
 
 }  // namespace auv::link

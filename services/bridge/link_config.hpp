@@ -27,14 +27,14 @@ struct UdpEndpoint {
 struct LinkConfig {
   std::string file;
   TransportKind transport = TransportKind::kUdp;
-  std::size_t max_line_length = 512;  // [bytes] without CR LF
-  double silence_timeout_s = 1.5;     // no valid sentence for this long: link lost
-  double demand_lead_s = 0.02;        // realtime: the demand leaves this long before the vehicle's next tick
-  std::uint64_t seq_window_ahead = 3; // [ticks] a sentence this far ahead of the tick in hand is still taken
-  PlausibilityLimits plausibility;    // what the vehicle can reach in one period
-  std::string key_file;               // authentication: the pre-shared key's file; empty: no tags
-  UdpEndpoint udp_bridge, udp_vehicle;  // UDP: each end binds its own and sends to the other
-  int baud = 115200;                    // serial: both ends
+  std::size_t max_line_length = 512;          // [bytes] without CR LF
+  double silence_timeout_s = 1.5;             // no valid sentence for this long: link lost
+  double demand_lead_s = 0.02;                // realtime: the demand leaves this long before the vehicle's next tick
+  std::uint64_t seq_window_ahead = 3;         // [ticks] a sentence this far ahead of the tick in hand is still taken
+  PlausibilityLimits plausibility;            // what the vehicle can reach in one period
+  std::string key_file;                       // authentication: the pre-shared key's file; empty: no tags
+  UdpEndpoint udp_bridge, udp_vehicle;        // UDP: each end binds its own and sends to the other
+  int baud = 115200;                          // serial: both ends
   std::string bridge_device, vehicle_device;  // serial: the tty of each end
 
   // A description of this side's end for logs: "udp 127.0.0.1:10110 -> 127.0.0.1:10111".

@@ -41,8 +41,8 @@ std::vector<Input> SentenceQueue::take() {
   return out;
 }
 
-LinkPump::LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key,
-                   std::function<void()> notify, std::string program)
+LinkPump::LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key, std::function<void()> notify,
+                   std::string program)
     : transport_(transport),
       reader_(max_line_length, key),
       notify_(std::move(notify)),
@@ -162,8 +162,11 @@ void LinkPump::run() {
 
 Counters LinkPump::counters() const {
   const ErrorCounts d = dropped();
-  Counters c{{"link_datagrams", datagrams()}, {"link_sentences", sentences()}, {"link_duplicates", duplicates()},
-             {"link_overflowed", overflowed()}, {"dropped_lines", d.total()}};
+  Counters c{{"link_datagrams", datagrams()},
+             {"link_sentences", sentences()},
+             {"link_duplicates", duplicates()},
+             {"link_overflowed", overflowed()},
+             {"dropped_lines", d.total()}};
   for (std::size_t i = 0; i < kParseErrorCount; ++i)
     c.emplace_back(std::string("dropped_") + to_string(static_cast<ParseError>(i)), d.by_class[i]);
   return c;

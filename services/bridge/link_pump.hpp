@@ -65,13 +65,13 @@ class LinkPump {
   std::vector<Input> take();
   std::string take_error();  // the last transport error since the previous call, or ""
 
-  ErrorCounts dropped() const;                                // lines dropped by the reader, per class
-  std::uint64_t datagrams() const { return datagrams_; }      // reads (UDP: datagrams) taken from the transport
+  ErrorCounts dropped() const;                            // lines dropped by the reader, per class
+  std::uint64_t datagrams() const { return datagrams_; }  // reads (UDP: datagrams) taken from the transport
   std::uint64_t bytes() const { return bytes_; }
-  std::uint64_t sentences() const { return sentences_; }      // well-formed (and authenticated) sentences
-  std::uint64_t tags_unchecked() const { return tags_unchecked_; }  // tagged sentences on a link without a key
-  std::uint64_t duplicates() const;                           // SentenceQueue::duplicates
-  std::uint64_t overflowed() const;                           // SentenceQueue::overflowed
+  std::uint64_t sentences() const { return sentences_; }              // well-formed (and authenticated) sentences
+  std::uint64_t tags_unchecked() const { return tags_unchecked_; }    // tagged sentences on a link without a key
+  std::uint64_t duplicates() const;                                   // SentenceQueue::duplicates
+  std::uint64_t overflowed() const;                                   // SentenceQueue::overflowed
   std::uint64_t log_lines_suppressed() const { return suppressed_; }  // drops not logged (rate limit)
   // The pump's counters on auv/counters (one per drop class) and the exit summary's lines.
   Counters counters() const;

@@ -36,15 +36,24 @@ int wait_readable(int fd, std::chrono::milliseconds timeout) {
 
 speed_t speed_of(int baud) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    case 460800: return B460800;
-    case 921600: return B921600;
-    default: throw LinkError("unsupported baud rate " + std::to_string(baud));
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 460800:
+      return B460800;
+    case 921600:
+      return B921600;
+    default:
+      throw LinkError("unsupported baud rate " + std::to_string(baud));
   }
 }
 
@@ -56,7 +65,8 @@ UdpTransport::UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer)
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw LinkError(os_error("cannot create a UDP socket"));
   if (bind(fd_, reinterpret_cast<const sockaddr*>(&l), sizeof l) != 0) {
-    const std::string e = os_error("cannot bind UDP " + text(local) + " (another run using this port? see link.udp in the link file)");
+    const std::string e =
+        os_error("cannot bind UDP " + text(local) + " (another run using this port? see link.udp in the link file)");
     close(fd_);
     throw LinkError(e);
   }

@@ -21,9 +21,9 @@ class LinkError : public std::runtime_error {
 struct ReadResult {
   enum class Status { kData, kTimeout, kError } status = Status::kTimeout;
   std::string bytes;
-  bool packet_end = false;  // the bytes are whole datagrams: a line left open in one is truncated
+  bool packet_end = false;                  // the bytes are whole datagrams: a line left open in one is truncated
   std::vector<std::size_t> datagram_sizes;  // packet_end: the datagrams back to back in bytes, in order
-  std::string error;        // kError: what went wrong (the transport stays usable)
+  std::string error;                        // kError: what went wrong (the transport stays usable)
 };
 
 // Calls f(chunk, packet_end) for each datagram of a UDP read, or once for the bytes of a serial read.

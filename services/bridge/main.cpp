@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
     // As auv_plant: only this vehicle's auv_mpc commands the rudder, and the flight ends at the tick
     // its auv_guidance marks the mission complete (the last waypoint), not at the file's tick cap.
     auv::AdmittedReader<auv::msg::RudderCommand> rudder(node, {"auv_mpc"}, "a rudder command");
-    auv::AdmittedReader<auv::msg::HeadingReference> refs(node, {"auv_guidance"}, "a heading reference saying the mission is complete");
+    auv::AdmittedReader<auv::msg::HeadingReference> refs(node, {"auv_guidance"},
+                                                         "a heading reference saying the mission is complete");
     auv::bridge::BridgeParams params =
         auv::bridge::bridge_params(mission, rudder.reader().deadline_s(), link.silence_timeout_s, link.demand_lead_s);
     params.seq_window_ahead = link.seq_window_ahead;
@@ -71,13 +72,12 @@ int main(int argc, char** argv) {
       std::string err;
       if (a.demand && !transport->send(auv::link::encode(*a.demand, signer ? &*signer : nullptr), err)) {
         ++send_failures;
-        node.health().warn(bridge.tick(), "send", "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
+        node.health().warn(bridge.tick(), "send",
+                           "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
       }
       for (const auv::Note& n : bridge.notes(a))
-        if (auv::bridge::BridgeLogic::log_only(n))
-          drops.warn(n.code, bridge.count_of(n), [&n] { return n.text; });
-        else
-          node.health().say(n);
+        if (auv::bridge::BridgeLogic::log_only(n)) drops.warn(n.code, bridge.count_of(n), [&n] { return n.text; });
+        else node.health().say(n);
     };
     // Every counter of the logic and of the pump, one class per name.
     const auto counters = [&](const auv::link::LinkPump& pump) {
@@ -88,11 +88,11 @@ int main(int argc, char** argv) {
       return c;
     };
     const auto summary = [&](const auv::link::LinkPump& pump) {
-      std::cerr << bridge.summary(info.name, send_failures, pump.dropped().total(), pump.dropped().summary()) << pump.summary()
-                << std::flush;
+      std::cerr << bridge.summary(info.name, send_failures, pump.dropped().total(), pump.dropped().summary())
+                << pump.summary() << std::flush;
     };
-    auv::link::LinkPump pump(*transport, link.max_line_length, key ? &*key : nullptr, [&node] { node.signal().notify(); },
-                             info.name);
+    auv::link::LinkPump pump(
+        *transport, link.max_line_length, key ? &*key : nullptr, [&node] { node.signal().notify(); }, info.name);
     bool summarised = false;
     while (!auv::stop_requested()) {
       node.signal().wait_until(auv::wake_at(bridge.next_event_s(), 100ms));
@@ -110,9 +110,9 @@ int main(int argc, char** argv) {
         const std::uint64_t writer = auv::dds::writer_id(m->writer);
         const auv::bridge::Actions a = bridge.on_rudder(m->msg, writer);
         if (a.second_writer)
-          node.health().say(auv::plant::second_writer_note(bridge.tick(), m->msg, mission.vehicle_id,
-                                                           rudder.reader().writer_participant(writer),
-                                                           rudder.reader().writer_participant(*bridge.commanding_writer())));
+          node.health().say(auv::plant::second_writer_note(
+              bridge.tick(), m->msg, mission.vehicle_id, rudder.reader().writer_participant(writer),
+              rudder.reader().writer_participant(*bridge.commanding_writer())));
         act(a);
       }
       take_completion();  // and after the rudder: the complete tick's answer ends the flight at once

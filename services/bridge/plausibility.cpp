@@ -24,11 +24,16 @@ Implausibility because(ImplausibleRule rule, const char* what, double value, dou
 
 const char* to_string(ImplausibleRule r) {
   switch (r) {
-    case ImplausibleRule::kWaterSpeed: return "water_speed";
-    case ImplausibleRule::kTurnRate: return "turn_rate";
-    case ImplausibleRule::kHeadingChange: return "heading_change";
-    case ImplausibleRule::kPositionJump: return "position_jump";
-    case ImplausibleRule::kRudderRate: return "rudder_rate";
+    case ImplausibleRule::kWaterSpeed:
+      return "water_speed";
+    case ImplausibleRule::kTurnRate:
+      return "turn_rate";
+    case ImplausibleRule::kHeadingChange:
+      return "heading_change";
+    case ImplausibleRule::kPositionJump:
+      return "position_jump";
+    case ImplausibleRule::kRudderRate:
+      return "rudder_rate";
   }
   return "unknown_rule";
 }

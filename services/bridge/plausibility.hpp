@@ -11,11 +11,12 @@ namespace auv::link {
 
 // Limits of the link file's plausibility section (defaults: the NPS AUV at 1.5 m/s, with margin).
 struct PlausibilityLimits {
-  double max_water_speed_mps = 3.0;       // |(u, v)|: twice the NPS AUV's 1.5 m/s through the water
-  double max_ground_speed_mps = 5.0;      // position change over time: water speed plus 2 m/s of current
-  double max_position_jump_m = 5.0;       // added to that: a navigation fix may move the estimate this much
-  double max_turn_rate_radps = 0.2617993877991494;   // 15 deg/s, |r| and heading change (the NPS AUV: 7.2 deg/s at full rudder)
-  double max_rudder_rate_radps = 0.5235987755982988; // 30 deg/s, actual rudder change (the canards slew 20 deg/s)
+  double max_water_speed_mps = 3.0;   // |(u, v)|: twice the NPS AUV's 1.5 m/s through the water
+  double max_ground_speed_mps = 5.0;  // position change over time: water speed plus 2 m/s of current
+  double max_position_jump_m = 5.0;   // added to that: a navigation fix may move the estimate this much
+  double max_turn_rate_radps =
+      0.2617993877991494;  // 15 deg/s, |r| and heading change (the NPS AUV: 7.2 deg/s at full rudder)
+  double max_rudder_rate_radps = 0.5235987755982988;  // 30 deg/s, actual rudder change (the canards slew 20 deg/s)
 };
 
 enum class ImplausibleRule { kWaterSpeed, kTurnRate, kHeadingChange, kPositionJump, kRudderRate };

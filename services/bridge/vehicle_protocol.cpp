@@ -12,10 +12,10 @@ namespace auv::link {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMaxPosition_m = 1e7;    // a mission far larger than any survey area
-constexpr double kMaxSpeed_mps = 20.0;    // well above any AUV
-constexpr double kMaxRate_radps = 10.0;   // the MPC rejects |r| >= 10 rad/s too
-constexpr double kMaxStamp_s = 1e9;       // about 31 years of mission time
+constexpr double kMaxPosition_m = 1e7;   // a mission far larger than any survey area
+constexpr double kMaxSpeed_mps = 20.0;   // well above any AUV
+constexpr double kMaxRate_radps = 10.0;  // the MPC rejects |r| >= 10 rad/s too
+constexpr double kMaxStamp_s = 1e9;      // about 31 years of mission time
 constexpr double kMaxRange_m = 1e8;
 constexpr double kMaxDemand_rad = kPi / 2;  // 90 deg, the limit of auv_plant's accept()
 // Vehicle status bits a vehicle may set itself (STATUS_FAILSAFE_RUDDER | SATURATED | RATE_LIMITED);
@@ -24,7 +24,9 @@ constexpr double kVehicleStatusMask = 7;
 constexpr double kMaxSeq = 18446744073709551615.0;
 
 const std::vector<SentenceSpec> kSpecs = {
-    {"PAUVN", "vehicle -> bridge", "navigation: the vehicle state of tick seq",
+    {"PAUVN",
+     "vehicle -> bridge",
+     "navigation: the vehicle state of tick seq",
      {{"seq", "-", FieldKind::kCount, 0, kMaxSeq, "tick k of the vehicle"},
       {"stamp", "s", FieldKind::kReal, 0, kMaxStamp_s, "mission time of the tick, k*T"},
       {"x", "m", FieldKind::kReal, -kMaxPosition_m, kMaxPosition_m, "north position, earth frame"},
@@ -38,7 +40,9 @@ const std::vector<SentenceSpec> kSpecs = {
       {"rudder", "rad", FieldKind::kReal, -kMaxDemand_rad, kMaxDemand_rad, "actual rudder (positive turns to port)"},
       {"status", "bits", FieldKind::kBits, 0, kVehicleStatusMask,
        "1 vehicle watchdog failsafe, 2 rudder saturated, 4 rudder rate limited"}}},
-    {"PAUVS", "vehicle -> bridge", "sonar contact: the latest echo of the cable at tick seq",
+    {"PAUVS",
+     "vehicle -> bridge",
+     "sonar contact: the latest echo of the cable at tick seq",
      {{"seq", "-", FieldKind::kCount, 0, kMaxSeq, "tick k of the vehicle"},
       {"stamp", "s", FieldKind::kReal, 0, kMaxStamp_s, "mission time of the tick"},
       {"x", "m", FieldKind::kReal, -kMaxPosition_m, kMaxPosition_m, "north position of the echo"},
@@ -46,7 +50,9 @@ const std::vector<SentenceSpec> kSpecs = {
       {"valid", "0/1", FieldKind::kFlag, 0, 1, "0: no echo this tick, x and y are the last one"},
       {"range", "m", FieldKind::kReal, 0, kMaxRange_m, "distance vehicle to echo"},
       {"bearing", "rad", FieldKind::kReal, -kPi, kPi, "direction of the echo, earth frame"}}},
-    {"PAUVR", "bridge -> vehicle", "rudder demand: the rudder to hold over tick seq",
+    {"PAUVR",
+     "bridge -> vehicle",
+     "rudder demand: the rudder to hold over tick seq",
      {{"seq", "-", FieldKind::kCount, 0, kMaxSeq, "the tick it answers (seq of the PAUVN)"},
       {"stamp", "s", FieldKind::kReal, 0, kMaxStamp_s, "mission time of that tick"},
       {"delta", "rad", FieldKind::kReal, -kMaxDemand_rad, kMaxDemand_rad, "demanded rudder (positive turns to port)"},
@@ -117,8 +123,7 @@ std::string shown(std::string_view t) {
 }
 
 // Parses one field by its spec; returns an error result (ok() false, detail set) or nullopt on success.
-std::optional<ParseResult> parse_field(const FieldSpec& f, std::size_t index, std::string_view t,
-                                       Value& out) {
+std::optional<ParseResult> parse_field(const FieldSpec& f, std::size_t index, std::string_view t, Value& out) {
   const std::string at = field_label(f, index);
   if (t.empty()) return failure(ParseError::kMissingField, at + " is empty");
   if (f.kind == FieldKind::kReal) {
@@ -128,7 +133,8 @@ std::optional<ParseResult> parse_field(const FieldSpec& f, std::size_t index, st
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size()) return failure(ParseError::kNotANumber, at + " is not a number: " + shown(t));
+    if (end != text.c_str() + text.size())
+      return failure(ParseError::kNotANumber, at + " is not a number: " + shown(t));
     if (!std::isfinite(v)) return failure(ParseError::kNonFinite, at + " overflows a double: " + shown(t));
     if (v < f.min || v > f.max)
       return failure(ParseError::kOutOfRange, at + " = " + shown(t) + " is outside its range");
@@ -154,7 +160,8 @@ std::optional<ParseResult> parse_field(const FieldSpec& f, std::size_t index, st
       break;
     case FieldKind::kBits: {
       const auto mask = static_cast<unsigned long long>(f.max);
-      if ((v & ~mask) != 0) return failure(ParseError::kOutOfRange, at + " sets a bit outside " + std::to_string(mask) + ": " + shown(t));
+      if ((v & ~mask) != 0)
+        return failure(ParseError::kOutOfRange, at + " sets a bit outside " + std::to_string(mask) + ": " + shown(t));
       break;
     }
     default:
@@ -172,10 +179,14 @@ int hex_value(char c) {
 
 std::size_t field_width(FieldKind k) {
   switch (k) {
-    case FieldKind::kCount: return 20;  // 2^64 - 1
-    case FieldKind::kReal: return 24;   // "-1.2345678901234567e-308"
-    case FieldKind::kFlag: return 1;
-    case FieldKind::kBits: return 10;
+    case FieldKind::kCount:
+      return 20;  // 2^64 - 1
+    case FieldKind::kReal:
+      return 24;  // "-1.2345678901234567e-308"
+    case FieldKind::kFlag:
+      return 1;
+    case FieldKind::kBits:
+      return 10;
   }
   return 24;
 }
@@ -190,18 +201,30 @@ void append_real(std::string& out, double v) {
 
 const char* to_string(ParseError e) {
   switch (e) {
-    case ParseError::kTooLong: return "too_long";
-    case ParseError::kTruncated: return "truncated";
-    case ParseError::kBadFraming: return "bad_framing";
-    case ParseError::kBadChecksum: return "bad_checksum";
-    case ParseError::kUnknownSentence: return "unknown_sentence";
-    case ParseError::kMissingField: return "missing_field";
-    case ParseError::kExtraField: return "extra_field";
-    case ParseError::kNotANumber: return "not_a_number";
-    case ParseError::kNonFinite: return "non_finite";
-    case ParseError::kOutOfRange: return "out_of_range";
-    case ParseError::kUnauthenticated: return "unauthenticated";
-    case ParseError::kBadTag: return "bad_tag";
+    case ParseError::kTooLong:
+      return "too_long";
+    case ParseError::kTruncated:
+      return "truncated";
+    case ParseError::kBadFraming:
+      return "bad_framing";
+    case ParseError::kBadChecksum:
+      return "bad_checksum";
+    case ParseError::kUnknownSentence:
+      return "unknown_sentence";
+    case ParseError::kMissingField:
+      return "missing_field";
+    case ParseError::kExtraField:
+      return "extra_field";
+    case ParseError::kNotANumber:
+      return "not_a_number";
+    case ParseError::kNonFinite:
+      return "non_finite";
+    case ParseError::kOutOfRange:
+      return "out_of_range";
+    case ParseError::kUnauthenticated:
+      return "unauthenticated";
+    case ParseError::kBadTag:
+      return "bad_tag";
   }
   return "unknown_error";
 }
@@ -223,7 +246,7 @@ std::string describe_sentences() {
 std::size_t longest_valid_sentence(bool tagged) {
   std::size_t longest = 0;
   for (const auto& s : kSpecs) {
-    std::size_t n = 1 + std::string_view(s.address).size() + 3;  // '$', address, "*hh"
+    std::size_t n = 1 + std::string_view(s.address).size() + 3;   // '$', address, "*hh"
     for (const auto& f : s.fields) n += 1 + field_width(f.kind);  // ',' + field
     if (n > longest) longest = n;
   }
@@ -238,7 +261,8 @@ std::uint8_t nmea_checksum(std::string_view body) {
 
 ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authenticator* auth) {
   if (line.size() > max_length)
-    return failure(ParseError::kTooLong, std::to_string(line.size()) + " bytes, the maximum is " + std::to_string(max_length));
+    return failure(ParseError::kTooLong,
+                   std::to_string(line.size()) + " bytes, the maximum is " + std::to_string(max_length));
   if (line.empty() || line[0] != '$') return failure(ParseError::kBadFraming, "the line does not start with '$'");
   const std::size_t star = line.find('*');
   if (star == std::string_view::npos) return failure(ParseError::kTruncated, "no '*' checksum trailer");
@@ -352,8 +376,8 @@ std::string encode(const Sentence& s, Authenticator* auth) {
   if (const auto* n = std::get_if<NavSentence>(&s)) {
     body = "PAUVN,";
     body += std::to_string(n->seq);
-    for (double d : {n->stamp_s, n->x_m, n->y_m, n->psi_rad, n->u_mps, n->v_mps, n->r_radps, n->p_radps,
-                     n->phi_rad, n->rudder_rad}) {
+    for (double d : {n->stamp_s, n->x_m, n->y_m, n->psi_rad, n->u_mps, n->v_mps, n->r_radps, n->p_radps, n->phi_rad,
+                     n->rudder_rad}) {
       sep();
       append_real(body, d);
     }

@@ -40,7 +40,7 @@ struct NavSentence {
   double stamp_s = 0;     // [s] mission time of the tick, k * T
   double x_m = 0, y_m = 0;
   double psi_rad = 0, u_mps = 0, v_mps = 0, r_radps = 0, p_radps = 0, phi_rad = 0;
-  double rudder_rad = 0;  // actual deflection
+  double rudder_rad = 0;     // actual deflection
   std::uint32_t status = 0;  // the vehicle's own STATUS_* bits (failsafe of its watchdog, saturated, rate limited)
 };
 
@@ -93,10 +93,10 @@ std::string describe_sentences();
 std::size_t longest_valid_sentence(bool tagged = false);
 
 struct ParseResult {
-  std::optional<Sentence> sentence;  // set on success
+  std::optional<Sentence> sentence;            // set on success
   ParseError error = ParseError::kBadFraming;  // meaningful when sentence is empty
-  std::string detail;                // which field and why, for the log
-  bool tagged = false;               // the line carried a tag (checked only when a key was given)
+  std::string detail;                          // which field and why, for the log
+  bool tagged = false;                         // the line carried a tag (checked only when a key was given)
   bool ok() const { return sentence.has_value(); }
 };
 

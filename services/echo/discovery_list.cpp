@@ -79,10 +79,8 @@ class Discovered : public dds::EndpointObserver {
     e.type = std::move(type);
     e.qos = std::move(qos);
     std::lock_guard<std::mutex> lock(mutex_);
-    if (removed)
-      endpoints_.erase(e.guid);
-    else
-      endpoints_[e.guid] = e;
+    if (removed) endpoints_.erase(e.guid);
+    else endpoints_[e.guid] = e;
   }
   mutable std::mutex mutex_;
   std::map<std::string, Endpoint> endpoints_;

@@ -10,7 +10,9 @@ auv::ProgramInfo auv::echo_info() {
   auv::ProgramInfo p;
   p.name = "auv_echo";
   p.summary = "prints the samples of a topic as they arrive, or lists the writers and readers on the domain";
-  p.usage = "auv_echo TOPIC [--vehicle N] [--json] [--count N] [--timeout S] [options]\n       auv_echo --list [--vehicle N] [--json] [--wait S] [options]";
+  p.usage =
+      "auv_echo TOPIC [--vehicle N] [--json] [--count N] [--timeout S] [options]\n       auv_echo --list [--vehicle N] "
+      "[--json] [--wait S] [options]";
   p.description =
       "TOPIC is one of auv/state, auv/target, auv/heading_ref, auv/rudder, auv/event, auv/counters.\n"
       "Each sample is printed on one line as it arrives: the topic, then every field by its IDL name\n"
@@ -37,10 +39,11 @@ auv::ProgramInfo auv::echo_info() {
       "                                 event_reader, counters_reader\n"
       "  reads  DDS discovery (participants, writers, readers)   with --list\n"
       "  writes stdout only; nothing on DDS\n";
-  p.example = "# auv_echo reads no file. For example:\n"
-              "#   auv_echo auv/state --vehicle 1            every state of vehicle 1, one line each\n"
-              "#   auv_echo auv/rudder --json --count 10     ten commands of any vehicle, as JSON\n"
-              "#   auv_echo --list                           who writes and reads what, and what matches\n";
+  p.example =
+      "# auv_echo reads no file. For example:\n"
+      "#   auv_echo auv/state --vehicle 1            every state of vehicle 1, one line each\n"
+      "#   auv_echo auv/rudder --json --count 10     ten commands of any vehicle, as JSON\n"
+      "#   auv_echo --list                           who writes and reads what, and what matches\n";
   p.options = auv::tool_cli_options();
   p.options.insert(p.options.begin(),
                    {{"list", "", "list the participants, topics, writers and readers on the domain instead"},

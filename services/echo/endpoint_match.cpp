@@ -33,19 +33,26 @@ std::string seconds(double s) {
 
 const char* durability_name(Durability d) {
   switch (d) {
-    case Durability::kVolatile: return "volatile";
-    case Durability::kTransientLocal: return "transient_local";
-    case Durability::kTransient: return "transient";
-    case Durability::kPersistent: return "persistent";
+    case Durability::kVolatile:
+      return "volatile";
+    case Durability::kTransientLocal:
+      return "transient_local";
+    case Durability::kTransient:
+      return "transient";
+    case Durability::kPersistent:
+      return "persistent";
   }
   return "?";
 }
 
 const char* liveliness_name(Liveliness l) {
   switch (l) {
-    case Liveliness::kAutomatic: return "automatic";
-    case Liveliness::kManualByParticipant: return "manual_by_participant";
-    case Liveliness::kManualByTopic: return "manual_by_topic";
+    case Liveliness::kAutomatic:
+      return "automatic";
+    case Liveliness::kManualByParticipant:
+      return "manual_by_participant";
+    case Liveliness::kManualByTopic:
+      return "manual_by_topic";
   }
   return "?";
 }
@@ -68,8 +75,8 @@ std::string name_of(const std::map<std::string, ParticipantInfo>& participants, 
 
 // Endpoints of one topic, writers first, each group by participant name.
 std::map<std::string, std::vector<const Endpoint*>> by_topic(const std::vector<Endpoint>& endpoints,
-                                                           const std::map<std::string, ParticipantInfo>& participants,
-                                                           const std::string& filter) {
+                                                             const std::map<std::string, ParticipantInfo>& participants,
+                                                             const std::string& filter) {
   std::map<std::string, std::vector<const Endpoint*>> topics;
   for (const Endpoint& e : endpoints)
     if (in_filter(e, filter)) topics[e.topic].push_back(&e);
@@ -123,8 +130,8 @@ std::string qos_text(const EndpointQos& q) {
   return t;
 }
 
-std::string list_text(const std::vector<Endpoint>& endpoints, const std::map<std::string, ParticipantInfo>& participants,
-                      const std::string& filter) {
+std::string list_text(const std::vector<Endpoint>& endpoints,
+                      const std::map<std::string, ParticipantInfo>& participants, const std::string& filter) {
   std::string out;
   std::size_t writers = 0, readers = 0;
   for (const Endpoint& e : endpoints)
@@ -149,10 +156,8 @@ std::string list_text(const std::vector<Endpoint>& endpoints, const std::map<std
       for (const Endpoint* o : list) {
         if (o->writer == e->writer) continue;
         const std::string why = e->writer ? mismatch(*e, *o) : mismatch(*o, *e);
-        if (why.empty())
-          ok += (ok.empty() ? "" : ", ") + name_of(participants, o->participant);
-        else
-          not_ok += (not_ok.empty() ? "" : "; ") + name_of(participants, o->participant) + " (" + why + ")";
+        if (why.empty()) ok += (ok.empty() ? "" : ", ") + name_of(participants, o->participant);
+        else not_ok += (not_ok.empty() ? "" : "; ") + name_of(participants, o->participant) + " (" + why + ")";
       }
       out += "      matches: " + (ok.empty() ? std::string("none") : ok) + "\n";
       if (!not_ok.empty()) out += "      does not match: " + not_ok + "\n";
@@ -161,8 +166,8 @@ std::string list_text(const std::vector<Endpoint>& endpoints, const std::map<std
   return out;
 }
 
-std::string list_json(const std::vector<Endpoint>& endpoints, const std::map<std::string, ParticipantInfo>& participants,
-                      const std::string& filter) {
+std::string list_json(const std::vector<Endpoint>& endpoints,
+                      const std::map<std::string, ParticipantInfo>& participants, const std::string& filter) {
   Json who = Json::array();
   for (const auto& [prefix, p] : participants)
     who.push_back({{"guid_prefix", prefix}, {"name", p.name}, {"user_data", p.user_data}});
@@ -176,10 +181,8 @@ std::string list_json(const std::vector<Endpoint>& endpoints, const std::map<std
         if (o->writer == e->writer) continue;
         const std::string why = e->writer ? mismatch(*e, *o) : mismatch(*o, *e);
         const std::string name = name_of(participants, o->participant);
-        if (why.empty())
-          matches.push_back(name);
-        else
-          mismatches.push_back({{"participant", name}, {"reason", why}});
+        if (why.empty()) matches.push_back(name);
+        else mismatches.push_back({{"participant", name}, {"reason", why}});
       }
       Json ep;
       ep["kind"] = e->writer ? "writer" : "reader";

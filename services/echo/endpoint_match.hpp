@@ -57,9 +57,9 @@ struct ParticipantInfo {
 // The listing: per topic (sorted), its type(s), each writer and reader with its participant's name
 // and QoS, the endpoints of the other side it matches and those it does not (with the reason).
 // vehicle_partition: when not empty, only endpoints whose partitions match it.
-std::string list_text(const std::vector<Endpoint>& endpoints, const std::map<std::string, ParticipantInfo>& participants,
-                      const std::string& partition_filter);
-std::string list_json(const std::vector<Endpoint>& endpoints, const std::map<std::string, ParticipantInfo>& participants,
-                      const std::string& partition_filter);
+std::string list_text(const std::vector<Endpoint>& endpoints,
+                      const std::map<std::string, ParticipantInfo>& participants, const std::string& partition_filter);
+std::string list_json(const std::vector<Endpoint>& endpoints,
+                      const std::map<std::string, ParticipantInfo>& participants, const std::string& partition_filter);
 
 }  // namespace auv::echo

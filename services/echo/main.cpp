@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     if (!echo::known_topic(topic)) cli.usage_error(echo::unknown_topic_text(topic));
     auv::dds::Participant participant(setup.dds, info.name);
     auv::dds::Signal signal;
-    const std::unique_ptr<echo::TopicEcho> reader = echo::echo_for(topic, participant, signal, cli.value_or("profile", ""));
+    const std::unique_ptr<echo::TopicEcho> reader =
+        echo::echo_for(topic, participant, signal, cli.value_or("profile", ""));
     if (!reader) throw std::logic_error("no reader for " + topic);
     const bool json = cli.flag("json");
     const auto until = timeout_s ? Clock::now() + std::chrono::seconds(timeout_s) : Clock::time_point::max();

@@ -29,7 +29,7 @@ std::string to_text(const std::string& topic, const std::vector<Field>& fields);
 // {"topic":"auv/state","type":"auv::msg::VehicleState","vehicle_id":1,"seq":12,...}
 std::string to_json(const std::string& topic, const std::string& type, const std::vector<Field>& fields);
 
-std::string text_number(double v);  // %.10g
+std::string text_number(double v);              // %.10g
 std::string text_string(const std::string& s);  // quoted and escaped as a JSON string
 
 }  // namespace auv::echo

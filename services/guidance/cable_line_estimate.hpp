@@ -42,8 +42,8 @@ class CableLineEstimate {
   double baseline_m_, gain_;
   std::deque<Echo> window_;  // oldest first; the oldest is the newest's baseline partner
   bool has_line_ = false;
-  double ux_ = 1, uy_ = 0;   // the filtered direction, a unit vector
-  double cx_ = 0, cy_ = 0;   // centroid of the window when the direction was last updated
+  double ux_ = 1, uy_ = 0;  // the filtered direction, a unit vector
+  double cx_ = 0, cy_ = 0;  // centroid of the window when the direction was last updated
 };
 
 }  // namespace auv::guidance

@@ -42,9 +42,9 @@ class CurrentEstimate {
 // when that part across is below the vehicle's speed and the speed along is positive.
 struct CourseSolution {
   bool feasible = false;
-  double heading = 0;    // [rad] to fly (chi when not feasible)
+  double heading = 0;          // [rad] to fly (chi when not feasible)
   double speed_made_good = 0;  // [m/s] along chi over the ground (the best possible when not feasible)
-  double cross = 0;      // [m/s] the current's part across chi, positive to starboard of it
+  double cross = 0;            // [m/s] the current's part across chi, positive to starboard of it
 };
 CourseSolution solve_course(double chi, double speed_through_water, double current_north, double current_east);
 

@@ -133,7 +133,7 @@ GuidanceOutput Guidance::cable_pursuit(const GuidanceInput& in) {
   steer_to(aim_x - in.x, aim_y - in.y, out);
   out.mode = biased ? Mode::kPursuitBiased : Mode::kPursuit;
   // Without a line yet, the distance to the echo: all a vehicle knows then of how far the cable is.
-  out.cross_track = biased ? line_.offset_of(in.x, in.y) - p_.bias_m
+  out.cross_track = biased             ? line_.offset_of(in.x, in.y) - p_.bias_m
                     : line_.has_line() ? line_.offset_of(in.x, in.y)
                                        : std::hypot(in.target_x - in.x, in.target_y - in.y);
   return out;
@@ -247,7 +247,8 @@ void Guidance::preview_turn(const GuidanceInput& in, double path, GuidanceOutput
   }
   out.preview.resize(static_cast<std::size_t>(p_.preview_ticks));
   for (int j = 1; j <= p_.preview_ticks; ++j)
-    out.preview[static_cast<std::size_t>(j - 1)] = static_cast<double>(j) < ticks_to_switch ? out.psi_ref : wrap_pi(next_ref);
+    out.preview[static_cast<std::size_t>(j - 1)] =
+        static_cast<double>(j) < ticks_to_switch ? out.psi_ref : wrap_pi(next_ref);
 }
 
 // The steering's psi_ref is the course to make good; in a current the heading differs from it by

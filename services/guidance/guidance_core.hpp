@@ -34,13 +34,13 @@ struct GuidanceInput {
 enum class Mode : std::uint32_t { kPursuit = 0, kPursuitBiased = 1, kWaypoint = 2, kHold = 3 };
 
 struct GuidanceOutput {
-  double psi_ref = 0;        // [rad] (-pi, pi]
+  double psi_ref = 0;  // [rad] (-pi, pi]
   Mode mode = Mode::kHold;
-  double los_angle = 0;      // [rad]
-  int waypoint_index = -1;   // active waypoint, -1 when not following waypoints
+  double los_angle = 0;     // [rad]
+  int waypoint_index = -1;  // active waypoint, -1 when not following waypoints
   int waypoints_reached = 0;
-  double cross_track = 0;    // [m] to the active leg, or (fleeing point) y - (y_target + bias), or
-                             // (seabed cable) the offset from the estimated cable line - bias
+  double cross_track = 0;  // [m] to the active leg, or (fleeing point) y - (y_target + bias), or
+                           // (seabed cable) the offset from the estimated cable line - bias
   bool mission_complete = false;
   // Set on the tick a waypoint is accepted: its index and the distance to it then [m].
   int accepted_waypoint = -1;
@@ -51,8 +51,8 @@ struct GuidanceOutput {
   bool leg_unreachable = false;
   bool current_settled = false;
   double current_north = 0, current_east = 0;  // [m/s] the estimate
-  double speed_made_good = 0;  // [m/s] along the active leg, at best
-  double current_cross = 0;    // [m/s] the current's part across the active leg
+  double speed_made_good = 0;                  // [m/s] along the active leg, at best
+  double current_cross = 0;                    // [m/s] the current's part across the active leg
   // [rad] the reference foreseen for ticks k+1 .. k+preview_ticks (waypoints by LOS / ILOS with
   // preview_ticks): this leg's until the circle of acceptance is reached at the speed made good,
   // then the next leg's course. Empty: none foreseen (no next leg, or no preview).
@@ -89,13 +89,13 @@ class Guidance {
   bool have_ref_ = false;
   double last_ref_ = 0;
   bool have_los_ = false;
-  double last_los_ = 0;   // PNG: the LOS angle of the previous tick
-  double ilos_int_ = 0;   // ILOS: integral state of the active leg, or of the cable's offset line [m]
+  double last_los_ = 0;             // PNG: the LOS angle of the previous tick
+  double ilos_int_ = 0;             // ILOS: integral state of the active leg, or of the cable's offset line [m]
   double leg_x0_ = 0, leg_y0_ = 0;  // start of the active leg
-  CableLineEstimate line_;           // kind cable: the cable line seen so far
-  CurrentEstimate current_;          // waypoints with guidance.current
-  bool unreachable_ = false;         // the active leg found unreachable (left with hysteresis)
-  bool have_echo_ = false;           // kind cable: a valid echo seen, the last at tick last_echo_seq_
+  CableLineEstimate line_;          // kind cable: the cable line seen so far
+  CurrentEstimate current_;         // waypoints with guidance.current
+  bool unreachable_ = false;        // the active leg found unreachable (left with hysteresis)
+  bool have_echo_ = false;          // kind cable: a valid echo seen, the last at tick last_echo_seq_
   std::uint64_t last_echo_seq_ = 0;
   bool holding_without_line_ = false;  // kind cable: the bias due, no line yet, since tick hold_since_
   std::uint64_t hold_since_ = 0;

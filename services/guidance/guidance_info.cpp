@@ -36,14 +36,15 @@ auv::ProgramInfo auv::guidance_info() {
       "  writes auv/event, auv/counters                    rejections, a missing vehicle side, aborts\n"
       "  files  MISSION (sections mission, vehicle, guidance)\n" +
       std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") +
-              auv::example_mission_yaml();
+  p.example =
+      std::string("# auv_guidance reads the sections mission, vehicle and guidance:\n") + auv::example_mission_yaml();
   p.options = auv::node_cli_options();
   p.exit_codes = {{auv::kExitOk, "stopped"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage, ""},
-                  {auv::kExitAborted, "aborted the mission (sonar lost, a waypoint unreachable, joined a "
-                                      "waypoint mission mid-flight)"},
+                  {auv::kExitAborted,
+                   "aborted the mission (sonar lost, a waypoint unreachable, joined a "
+                   "waypoint mission mid-flight)"},
                   {auv::kExitRefused, "refused to start: another auv_guidance serves this vehicle"}};
   return p;
 }

@@ -33,8 +33,9 @@ Verdict EchoLostWatch::update(std::uint64_t seq, const msg::TargetContact& c, do
   if (lost > abort_after_ticks_) {
     aborted_ = true;
     v.kind = Verdict::Kind::kAbort;
-    v.text = describe(seq, lost, vehicle_x, vehicle_y) + ": the cable is out of the sonar's sight (out of range, or "
-                                                         "past its end); the mission cannot go on";
+    v.text = describe(seq, lost, vehicle_x, vehicle_y) +
+             ": the cable is out of the sonar's sight (out of range, or "
+             "past its end); the mission cannot go on";
   } else if (lost > warn_after_ticks_ && !warned_) {
     warned_ = true;
     v.kind = Verdict::Kind::kWarning;
@@ -101,9 +102,10 @@ std::string UnreachableLegWatch::describe(const GuidanceOutput& out, const Waypo
     std::snprintf(why, sizeof why, "%.2f m/s across the leg, at or above the vehicle's %.2f m/s through the water",
                   std::abs(out.current_cross), speed_);
   else
-    std::snprintf(why, sizeof why,
-                  "%.2f m/s across the leg: at the vehicle's %.2f m/s through the water it makes good %.2f m/s along it",
-                  std::abs(out.current_cross), speed_, out.speed_made_good);
+    std::snprintf(
+        why, sizeof why,
+        "%.2f m/s across the leg: at the vehicle's %.2f m/s through the water it makes good %.2f m/s along it",
+        std::abs(out.current_cross), speed_, out.speed_made_good);
   char text[500];
   std::snprintf(text, sizeof text,
                 "waypoint %d at (%.1f, %.1f) m unreachable: the current, estimated %.2f m/s towards %.0f deg, has %s; "
@@ -123,7 +125,8 @@ GuidanceLogic::GuidanceLogic(const MissionConfig& mission)
 std::string GuidanceLogic::why_rejected(const msg::VehicleState& s) {
   std::string why;
   if (s.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(s.vehicle_id()) + ", not this one";
-  else if (s.status() & msg::STATUS_IMPLAUSIBLE) why = "flagged implausible by the vehicle side (not the vehicle's state)";
+  else if (s.status() & msg::STATUS_IMPLAUSIBLE)
+    why = "flagged implausible by the vehicle side (not the vehicle's state)";
   else if (!std::isfinite(s.x()) || !std::isfinite(s.y()) || !std::isfinite(s.psi())) why = "x, y or psi is NaN or inf";
   if (!why.empty()) ++rejected_;
   return why;
@@ -175,16 +178,19 @@ GuidanceAnswering::GuidanceAnswering(const MissionConfig& mission, double deadli
 void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
   if (ended_) return;
   if (const std::string why = logic_.why_rejected(s); !why.empty()) {
-    notes.push_back(warning_note(s.seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    notes.push_back(warning_note(s.seq(), "rejected_state",
+                                 "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
     return;
   }
   last_state_s_ = now_s;
-  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes)) return;
+  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes))
+    return;
   if (!state_ && s.seq() > 0) {
     if (mission_.guidance.law == GuidanceLaw::kWaypoints) {
       end_ = abort_note(s.seq(), "joined_mid_flight",
-                        "auv_guidance joined vehicle " + std::to_string(mission_.vehicle_id) + "'s waypoint mission at tick " +
-                            std::to_string(s.seq()) + " with no record of the waypoints already reached: it cannot steer "
+                        "auv_guidance joined vehicle " + std::to_string(mission_.vehicle_id) +
+                            "'s waypoint mission at tick " + std::to_string(s.seq()) +
+                            " with no record of the waypoints already reached: it cannot steer "
                             "it on honestly");
       ended_ = true;
       return;
@@ -192,11 +198,12 @@ void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Not
     // A seabed cable's line estimate is history too, but one the echoes rebuild within a baseline
     // of travel (the heading held meanwhile, 20 s at most, once the bias is due).
     const bool cable = mission_.plant.target.kind == TargetKind::kCable;
-    notes.push_back(warning_note(s.seq(), "joined_mid_flight",
-                                 "joined the flight at tick " + std::to_string(s.seq()) +
-                                     (cable ? ": the cable's line estimate starts afresh from the echoes"
-                                      : mission_.guidance.law == GuidanceLaw::kPng ? ": the PNG reference starts again on the line of sight"
-                                                                                   : ": pure pursuit needs no history")));
+    notes.push_back(warning_note(
+        s.seq(), "joined_mid_flight",
+        "joined the flight at tick " + std::to_string(s.seq()) +
+            (cable                                        ? ": the cable's line estimate starts afresh from the echoes"
+             : mission_.guidance.law == GuidanceLaw::kPng ? ": the PNG reference starts again on the line of sight"
+                                                          : ": pure pursuit needs no history")));
   }
   state_ = s;
   fresh_state_ = true;
@@ -206,7 +213,8 @@ void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Not
 void GuidanceAnswering::take_contact(const msg::TargetContact& c, Notes& notes) {
   if (ended_) return;
   if (const std::string why = logic_.why_rejected(c); !why.empty()) {
-    notes.push_back(warning_note(c.seq(), "rejected_target", "rejected a target sample of tick " + std::to_string(c.seq()) + ": " + why));
+    notes.push_back(warning_note(c.seq(), "rejected_target",
+                                 "rejected a target sample of tick " + std::to_string(c.seq()) + ": " + why));
     return;
   }
   contact_ = c;
@@ -230,8 +238,9 @@ GuidanceStep GuidanceAnswering::answer(double now_s) {
     vehicle_missing_ = true;
     ++vehicle_missing_events_;
     out.notes.push_back(warning_note(state_->seq(), "vehicle_missing",
-                                     "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) + " ms after tick " +
-                                         std::to_string(state_->seq()) + ": the vehicle side (auv_plant or auv_bridge) is missing"));
+                                     "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) +
+                                         " ms after tick " + std::to_string(state_->seq()) +
+                                         ": the vehicle side (auv_plant or auv_bridge) is missing"));
     out.due = CountersDue::kNow;  // the mission may be ending: the counters now
   }
   if (answered_ && answered_->seq() == state_->seq()) {
@@ -249,7 +258,8 @@ GuidanceStep GuidanceAnswering::answer(double now_s) {
     out.abort = ended_ = true;
     return out;
   }
-  if (verdict.kind == Verdict::Kind::kWarning) out.notes.push_back(warning_note(state_->seq(), verdict.code, verdict.text));
+  if (verdict.kind == Verdict::Kind::kWarning)
+    out.notes.push_back(warning_note(state_->seq(), verdict.code, verdict.text));
   answered_ = ref;
   out.ref = ref;
   out.seq = ref.seq();

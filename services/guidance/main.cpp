@@ -19,11 +19,13 @@ int main(int argc, char** argv) {
     auv::LoopNode node(setup, info.name);
     // Only this vehicle's plant or bridge says where it is and what its sonar sees.
     auv::AdmittedReader<auv::msg::VehicleState> states(node, auv::AnnouncedWriters::vehicle_sides(), "a state");
-    auv::AdmittedReader<auv::msg::TargetContact> contacts(node, auv::AnnouncedWriters::vehicle_sides(), "a target contact");
+    auv::AdmittedReader<auv::msg::TargetContact> contacts(node, auv::AnnouncedWriters::vehicle_sides(),
+                                                          "a target contact");
     auv::dds::Writer<auv::msg::HeadingReference> ref_writer(node.participant());
     if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
-      node.health().warn(0, "startup", "not every reader of auv/heading_ref is there after the start-up timeout: " +
-                                           auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));
+      node.health().warn(0, "startup",
+                         "not every reader of auv/heading_ref is there after the start-up timeout: " +
+                             auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));
     // One auv_guidance per vehicle: a second one (another launch of the same vehicle) must not answer.
     if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefused;
     auv::guidance::GuidanceAnswering guidance(mission, states.reader().deadline_s(), auv::monotonic_s());

@@ -6,8 +6,7 @@
 
 namespace auv::identify {
 
-PlantRecord record_open_loop(const MissionConfig& mission, const std::vector<double>& u,
-                             std::uint64_t noise_seed) {
+PlantRecord record_open_loop(const MissionConfig& mission, const std::vector<double>& u, std::uint64_t noise_seed) {
   plant::VehicleSimulator sim(mission.vehicle, mission.plant);
   NoiseParams noise_params = mission.plant.noise;
   noise_params.seed = noise_seed;

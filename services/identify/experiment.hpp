@@ -37,16 +37,15 @@ struct ExperimentSpec {
 };
 
 struct PlantRecord {
-  YawRecord record;       // psi (wrapped, as published), r, and the command u
-  int rate_limited = 0;   // periods at whose end the actuator had not reached the command
-  int saturated = 0;      // periods whose command exceeded the travel
+  YawRecord record;      // psi (wrapped, as published), r, and the command u
+  int rate_limited = 0;  // periods at whose end the actuator had not reached the command
+  int saturated = 0;     // periods whose command exceeded the travel
 };
 
 // Runs mission.vehicle / mission.plant (initial state, current, RK4 inner steps, rudder limits;
 // sensor noise as in mission.plant.noise but seeded with noise_seed) open loop: u[k] is held over
 // [kT, (k+1)T), psi[k] and r[k] are measured at kT, T = mission.sample_period_s.
-PlantRecord record_open_loop(const MissionConfig& mission, const std::vector<double>& u,
-                             std::uint64_t noise_seed);
+PlantRecord record_open_loop(const MissionConfig& mission, const std::vector<double>& u, std::uint64_t noise_seed);
 
 // The PRBS of spec (prbs.hpp) through record_open_loop, noise seeded by the mission's noise seed.
 PlantRecord run_experiment(const MissionConfig& mission, const ExperimentSpec& spec);

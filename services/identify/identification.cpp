@@ -7,7 +7,7 @@
 namespace auv::identify {
 
 Identification run_identification(const MissionConfig& mission, const ExperimentSpec& spec, double amplitude_deg,
-                        Structure structure, const std::string& produced_by) {
+                                  Structure structure, const std::string& produced_by) {
   const double T = mission.sample_period_s;
   Identification id;
   id.spec = spec;

@@ -33,6 +33,6 @@ struct Identification {
 };
 
 Identification run_identification(const MissionConfig& mission, const ExperimentSpec& spec, double amplitude_deg,
-                        Structure structure, const std::string& produced_by);
+                                  Structure structure, const std::string& produced_by);
 
 }  // namespace auv::identify

@@ -41,14 +41,16 @@ auv::ProgramInfo auv::identify_info() {
   p.options = {
       {"out", "FILE", "the model file to write (required), e.g. config/models/my_model.yaml"},
       {"samples", "N", "record length in samples (default 2000 = 1000 s at 2 Hz)"},
-      {"amplitude-deg", "A", "PRBS amplitude, +-A deg of steering command (default 2; raise it when the "
-                             "mission's sensor noise is on: yaw-rate noise biases the fit by about "
-                             "var(noise)/var(r))"},
+      {"amplitude-deg", "A",
+       "PRBS amplitude, +-A deg of steering command (default 2; raise it when the "
+       "mission's sensor noise is on: yaw-rate noise biases the fit by about "
+       "var(noise)/var(r))"},
       {"hold-samples", "H", "minimum hold of each PRBS level, in samples (default 4)"},
       {"seed", "S", "PRBS seed (default 1); the validation record uses S+1"},
       {"structure", "NAME", "yaw-rate (default: a = c = 0, b = 1) or full (all of a..f)"},
-      {"speed", "U", "fly the vehicle at U m/s instead of its speed_mps (a model for another speed: "
-                     "the MPC's speed schedule, mpc.model_schedule)"},
+      {"speed", "U",
+       "fly the vehicle at U m/s instead of its speed_mps (a model for another speed: "
+       "the MPC's speed schedule, mpc.model_schedule)"},
   };
   p.exit_codes = {{auv::kExitOk, "done"},
                   {auv::kExitFailure, "failure (the data could not be fitted, FILE not written)"},

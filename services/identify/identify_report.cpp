@@ -34,8 +34,7 @@ std::string command_line(int argc, const char* const* argv, const std::string& c
     const auto eq = a.find('=');
     if (a.rfind("--", 0) == 0 && eq != std::string::npos)
       a = a.substr(0, eq + 1) + portable_path(a.substr(eq + 1), cwd);
-    else
-      a = portable_path(a, cwd);
+    else a = portable_path(a, cwd);
     if (a.empty() || a.find_first_of(" \t'\"\\") != std::string::npos) {
       std::string q = "'";
       for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -57,10 +56,8 @@ std::string yaml_quoted(const std::string& s) {
 
 std::string yaml_number(double v) {
   char buf[64];
-  if (v == std::floor(v) && std::abs(v) < 1e6)
-    std::snprintf(buf, sizeof buf, "%.1f", v == 0 ? 0.0 : v);
-  else
-    std::snprintf(buf, sizeof buf, "%.6g", v);
+  if (v == std::floor(v) && std::abs(v) < 1e6) std::snprintf(buf, sizeof buf, "%.1f", v == 0 ? 0.0 : v);
+  else std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
@@ -79,8 +76,8 @@ std::string report_text(const MissionConfig& mission, const Identification& id) 
   const YawModelParams& model = id.model;
   const YawModelParams& nomoto = id.nomoto;
   std::ostringstream r;
-  r << "auv_identify: mission " << mission.name << ", vehicle " << mission.vehicle.name << " at "
-    << fmt("%.2f", U) << " m/s, T = " << fmt("%g", T) << " s\n"
+  r << "auv_identify: mission " << mission.name << ", vehicle " << mission.vehicle.name << " at " << fmt("%.2f", U)
+    << " m/s, T = " << fmt("%g", T) << " s\n"
     << "experiment: " << samples << " samples (" << fmt("%g", static_cast<double>(samples) * T) << " s), PRBS +-"
     << fmt("%g", id.amplitude_deg) << " deg, hold >= " << id.spec.min_hold_samples << " samples, seed " << id.spec.seed
     << "; current " << fmt("%.2f", mission.plant.current.speed_mps) << " m/s; sensor noise "
@@ -90,10 +87,10 @@ std::string report_text(const MissionConfig& mission, const Identification& id) 
     << fmt("%g", rad2deg(mission.vehicle.rudder_rate_limit_radps)) << " deg/s); still slewing at the end of "
     << id.experiment.rate_limited << " of " << samples << " periods, saturated in " << id.experiment.saturated << "\n"
     << "fit (structure " << to_string(id.structure) << "): " << fit.equations
-    << " equations, regressor condition number " << fmt("%.3g", fit.condition)
-    << " (columns scaled), " << fmt("%.3g", fit.condition_raw) << " (raw)\n"
-    << "  residual (RMS one-step error): heading " << fmt("%.3g", rad2deg(fit.rms_psi_rad))
-    << " deg, yaw rate " << fmt("%.3g", rad2deg(fit.rms_r_radps)) << " deg/s\n\n";
+    << " equations, regressor condition number " << fmt("%.3g", fit.condition) << " (columns scaled), "
+    << fmt("%.3g", fit.condition_raw) << " (raw)\n"
+    << "  residual (RMS one-step error): heading " << fmt("%.3g", rad2deg(fit.rms_psi_rad)) << " deg, yaw rate "
+    << fmt("%.3g", rad2deg(fit.rms_r_radps)) << " deg/s\n\n";
   r << "                                identified      Nomoto (vehicle-models.md 2b)\n";
   auto row = [&](const char* name, double a, double b, const char* f = "%14.6g") {
     r << "  " << name << std::string(28 - std::string(name).size(), ' ') << fmt(f, a) << "  " << fmt(f, b) << "\n";
@@ -140,8 +137,8 @@ std::string model_file_text(const MissionConfig& mission, const Identification& 
     << fmt("%g", mission.vehicle.speed_mps) << " m/s:\n"
     << "#   [psi r]' = [a b; c d] [psi r] + [e f]' u      (u: steering command [rad], psi [rad], r [rad/s])\n"
     << "# Produced by auv_identify (services/identify; the command is produced_by below): the plant\n"
-    << "# core (" << (mission.plant.model == PlantModel::kNonlinear ? "the nonlinear NPS AUV, 8 states"
-                                                                   : "paper Eq. 17, 5 states")
+    << "# core ("
+    << (mission.plant.model == PlantModel::kNonlinear ? "the nonlinear NPS AUV, 8 states" : "paper Eq. 17, 5 states")
     << ", rudder limit and rate limit) of mission " << mission.name << ",\n"
     << "# driven open loop from its initial state by a PRBS of +-" << fmt("%g", id.amplitude_deg)
     << " deg, hold >= " << id.spec.min_hold_samples << " samples, seed " << id.spec.seed << ";\n"
@@ -149,18 +146,17 @@ std::string model_file_text(const MissionConfig& mission, const Identification& 
     << " s. Least squares on the discrete model, then the\n"
     << "# exact continuous model by the matrix logarithm of the ZOH matrix.\n"
     << "# Structure " << to_string(id.structure)
-    << (id.structure == Structure::kYawRate ? " (a = c = 0, b = 1 fixed: psi' = r)." : " (all of a..f fitted).")
-    << "\n"
-    << "# Fit residual (RMS one-step error): heading " << fmt("%.3g", rad2deg(fit.rms_psi_rad))
-    << " deg, yaw rate " << fmt("%.3g", rad2deg(fit.rms_r_radps)) << " deg/s;\n"
+    << (id.structure == Structure::kYawRate ? " (a = c = 0, b = 1 fixed: psi' = r)." : " (all of a..f fitted).") << "\n"
+    << "# Fit residual (RMS one-step error): heading " << fmt("%.3g", rad2deg(fit.rms_psi_rad)) << " deg, yaw rate "
+    << fmt("%.3g", rad2deg(fit.rms_r_radps)) << " deg/s;\n"
     << "# regressor condition number " << fmt("%.3g", fit.condition) << " (columns scaled).\n"
     << "# Nomoto-derived model (vehicle-models.md 2b): d = " << fmt("%.5f", id.nomoto.d)
     << ", f = " << fmt("%.5f", id.nomoto.f) << ".\n"
     << "# Steady turn rate per deg of rudder: " << fmt("%.4f", id.step_fit.back() / one_deg) << " deg/s (this model), "
     << fmt("%.4f", id.step_nomoto.back() / one_deg) << " deg/s (Nomoto).\n"
-    << "# " << id.hp << "-step heading prediction error on a fresh PRBS record: "
-    << fmt("%.3g", rad2deg(id.hp_fit.rms_psi_rad)) << " deg (this model), "
-    << fmt("%.3g", rad2deg(id.hp_nomoto.rms_psi_rad)) << " deg (Nomoto).\n"
+    << "# " << id.hp
+    << "-step heading prediction error on a fresh PRBS record: " << fmt("%.3g", rad2deg(id.hp_fit.rms_psi_rad))
+    << " deg (this model), " << fmt("%.3g", rad2deg(id.hp_nomoto.rms_psi_rad)) << " deg (Nomoto).\n"
     << "# The actuator's rate limit makes the fit depend on the PRBS amplitude (services/identify/\n"
     << "# experiment.hpp). The MPC discretises the model with a zero-order hold at the sample period.\n"
     << "# f < 0: the vehicle's convention, a positive command turns to port.\n"

@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   auv::MissionConfig mission = auv::load_mission_or_exit(cli, info.name);
   // Another speed: the vehicle's, from which the plant's coefficients, its propeller and its
   // initial surge follow; the mission's mpc section is not used by the (open-loop) experiment.
-  mission.vehicle.speed_mps = number_option(cli, "speed", mission.vehicle.speed_mps, 0.2, false, 5.0,
-                                            "a speed in [0.2, 5] m/s");
+  mission.vehicle.speed_mps =
+      number_option(cli, "speed", mission.vehicle.speed_mps, 0.2, false, 5.0, "a speed in [0.2, 5] m/s");
   const double limit_deg = auv::rad2deg(mission.vehicle.rudder_limit_rad);
   const double amplitude_deg =
       number_option(cli, "amplitude-deg", auv::rad2deg(kDefaults.amplitude_rad), 0, true, limit_deg,

@@ -7,8 +7,7 @@
 
 namespace auv::identify {
 
-std::vector<double> prbs(std::size_t samples, double amplitude, int min_hold_samples,
-                         std::uint64_t seed) {
+std::vector<double> prbs(std::size_t samples, double amplitude, int min_hold_samples, std::uint64_t seed) {
   if (!std::isfinite(amplitude) || amplitude <= 0)
     throw std::invalid_argument("prbs: the amplitude must be finite and > 0");
   if (min_hold_samples < 1) throw std::invalid_argument("prbs: the minimum hold must be >= 1 sample");

@@ -16,7 +16,6 @@ namespace auv::identify {
 // flat from DC to about 1 / (3 * min_hold_samples * T), first zero at 1 / (min_hold_samples * T).
 // The same seed gives the same sequence on every machine.
 // Throws std::invalid_argument when amplitude is not finite and > 0 or min_hold_samples < 1.
-std::vector<double> prbs(std::size_t samples, double amplitude, int min_hold_samples,
-                         std::uint64_t seed);
+std::vector<double> prbs(std::size_t samples, double amplitude, int min_hold_samples, std::uint64_t seed);
 
 }  // namespace auv::identify

@@ -79,8 +79,7 @@ void check_record(const YawRecord& rec) {
   if (n < 10) throw std::invalid_argument("identification record: fewer than 10 samples");
   for (std::size_t k = 0; k < n; ++k)
     if (!std::isfinite(rec.psi[k]) || !std::isfinite(rec.r[k]) || !std::isfinite(rec.u[k]))
-      throw std::invalid_argument("identification record: non-finite value at sample " +
-                                  std::to_string(k));
+      throw std::invalid_argument("identification record: non-finite value at sample " + std::to_string(k));
 }
 
 struct LeastSquares {
@@ -104,8 +103,9 @@ LeastSquares solve(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& y) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
   qr.setThreshold(1e-10);
   if (qr.rank() < scaled.cols())
-    throw std::invalid_argument("identification: the regressor is rank deficient (the input does not "
-                                "excite the dynamics: longer record, other seed or shorter hold)");
+    throw std::invalid_argument(
+        "identification: the regressor is rank deficient (the input does not "
+        "excite the dynamics: longer record, other seed or shorter hold)");
   LeastSquares ls;
   ls.theta = norms.cwiseInverse().asDiagonal() * qr.solve(y);
   ls.condition = condition_number(scaled);
@@ -184,8 +184,7 @@ YawFit fit_yaw_model(const YawRecord& record, Structure structure) {
     const mpc::DiscreteYawModel no_e = mpc::discretise_zoh(p, T);
     double num = 0, den = 0;
     for (Eigen::Index k = 0; k < m; ++k) {
-      const double rest = psi[k + 1] - no_e.Ad(0, 0) * psi[k] - no_e.Ad(0, 1) * record.r[k] -
-                          no_e.Bd(0) * record.u[k];
+      const double rest = psi[k + 1] - no_e.Ad(0, 0) * psi[k] - no_e.Ad(0, 1) * record.r[k] - no_e.Bd(0) * record.u[k];
       num += rest * record.u[k];
       den += record.u[k] * record.u[k];
     }
@@ -201,8 +200,7 @@ YawFit fit_yaw_model(const YawRecord& record, Structure structure) {
   return fit;
 }
 
-PredictionError prediction_error(const mpc::DiscreteYawModel& model, const YawRecord& record,
-                                 int steps) {
+PredictionError prediction_error(const mpc::DiscreteYawModel& model, const YawRecord& record, int steps) {
   if (steps < 1) throw std::invalid_argument("prediction_error: steps must be >= 1");
   const std::vector<double> psi = unwrap_angles(record.psi);
   const std::size_t n = psi.size();

@@ -51,14 +51,14 @@ std::vector<double> unwrap_angles(const std::vector<double>& wrapped);
 
 struct YawFit {
   Structure structure = kDefaultStructure;
-  YawModelParams model;              // a..f (speed_mps and produced_by are left to the caller)
-  mpc::DiscreteYawModel discrete;    // the fitted model, discretised exactly (ZOH) at T
-  std::size_t equations = 0;         // one-step equations used (samples - 1)
-  double rms_psi_rad = 0;            // fit residual: RMS one-step prediction error on the record
+  YawModelParams model;            // a..f (speed_mps and produced_by are left to the caller)
+  mpc::DiscreteYawModel discrete;  // the fitted model, discretised exactly (ZOH) at T
+  std::size_t equations = 0;       // one-step equations used (samples - 1)
+  double rms_psi_rad = 0;          // fit residual: RMS one-step prediction error on the record
   double rms_r_radps = 0;
-  double condition = 0;              // 2-norm condition number of the regressor, columns scaled
-                                     // to unit norm (independent of units)
-  double condition_raw = 0;          // the same of the regressor as is (rad, rad/s, rad)
+  double condition = 0;      // 2-norm condition number of the regressor, columns scaled
+                             // to unit norm (independent of units)
+  double condition_raw = 0;  // the same of the regressor as is (rad, rad/s, rad)
 };
 
 // Fits Eq. 19 to the record. Throws std::invalid_argument when the record is unusable (sizes,
@@ -75,8 +75,7 @@ struct PredictionError {
   double rms_r_radps = 0;
   std::size_t count = 0;
 };
-PredictionError prediction_error(const mpc::DiscreteYawModel& model, const YawRecord& record,
-                                 int steps);
+PredictionError prediction_error(const mpc::DiscreteYawModel& model, const YawRecord& record, int steps);
 
 // Yaw rate r[k], k = 0..samples-1, of the discrete model after a step of u at k = 0 from rest.
 std::vector<double> step_response_r(const mpc::DiscreteYawModel& model, double u, std::size_t samples);

@@ -26,8 +26,9 @@ auv::ProgramInfo auv::loop_analysis_info() {
       "auv_loop_analysis uses no DDS topics.\n"
       "reads:  MISSION file, and the vehicle and yaw-model files it names\n"
       "writes: the analysis, on standard output\n";
-  p.example = std::string("# auv_loop_analysis reads vehicle (coefficients, speed), mission.sample_period_s\n"
-                          "# and mpc:\n") +
+  p.example = std::string(
+                  "# auv_loop_analysis reads vehicle (coefficients, speed), mission.sample_period_s\n"
+                  "# and mpc:\n") +
               auv::example_mission_yaml();
   p.options = {{"json", "", "one JSON object on standard output"}};
   p.exit_codes = {{auv::kExitOk, "printed (a loop unstable on the vehicle is printed, not an error)"},

@@ -76,9 +76,12 @@ void ThinnedTrack::clear() {
 
 std::vector<std::string> status_flags(std::uint32_t status) {
   static const std::pair<std::uint32_t, const char*> kBits[] = {
-      {msg::STATUS_FAILSAFE_RUDDER, "failsafe_rudder"}, {msg::STATUS_RUDDER_SATURATED, "rudder_saturated"},
-      {msg::STATUS_RUDDER_RATE_LIMITED, "rudder_rate_limited"}, {msg::STATUS_HARDWARE, "hardware"},
-      {msg::STATUS_LINK_LOST, "link_lost"}, {msg::STATUS_IMPLAUSIBLE, "implausible"}};
+      {msg::STATUS_FAILSAFE_RUDDER, "failsafe_rudder"},
+      {msg::STATUS_RUDDER_SATURATED, "rudder_saturated"},
+      {msg::STATUS_RUDDER_RATE_LIMITED, "rudder_rate_limited"},
+      {msg::STATUS_HARDWARE, "hardware"},
+      {msg::STATUS_LINK_LOST, "link_lost"},
+      {msg::STATUS_IMPLAUSIBLE, "implausible"}};
   std::vector<std::string> out;
   for (const auto& [bit, name] : kBits)
     if (status & bit) out.push_back(name);
@@ -87,10 +90,14 @@ std::vector<std::string> status_flags(std::uint32_t status) {
 
 const char* mode_name(std::uint32_t mode) {
   switch (mode) {
-    case msg::MODE_PURSUIT: return "pursuit";
-    case msg::MODE_PURSUIT_BIASED: return "pursuit_biased";
-    case msg::MODE_WAYPOINT: return "waypoint";
-    case msg::MODE_HOLD: return "hold";
+    case msg::MODE_PURSUIT:
+      return "pursuit";
+    case msg::MODE_PURSUIT_BIASED:
+      return "pursuit_biased";
+    case msg::MODE_WAYPOINT:
+      return "waypoint";
+    case msg::MODE_HOLD:
+      return "hold";
   }
   return "unknown";
 }
@@ -195,8 +202,8 @@ double FleetView::tick_rate_hz(const VehicleView& v) const {
 std::string FleetView::snapshot_json(double now_s) const {
   Json vehicles = Json::array();
   for (const auto& [id, v] : vehicles_) {
-    const double limit = v.overlay && v.overlay->rudder_limit_rad > 0 ? v.overlay->rudder_limit_rad
-                                                                        : params_.default_rudder_limit_rad;
+    const double limit =
+        v.overlay && v.overlay->rudder_limit_rad > 0 ? v.overlay->rudder_limit_rad : params_.default_rudder_limit_rad;
     Json o;
     o["id"] = id;
     o["silent"] = silent(v, now_s);
@@ -242,14 +249,14 @@ std::string FleetView::snapshot_json(double now_s) const {
     }
     o["track"] = points_json(v.track.points());
     o["cable"] = points_json(v.cable.points());
-    if (v.target && v.target->valid()) o["target"] = Json::array({coordinate(v.target->x()), coordinate(v.target->y())});
+    if (v.target && v.target->valid())
+      o["target"] = Json::array({coordinate(v.target->x()), coordinate(v.target->y())});
     if (v.overlay) {
       o["mission"] = v.overlay->mission;
       o["waypoints"] = points_json(v.overlay->waypoints);
       o["acceptance_m"] = number(v.overlay->acceptance_radius_m);
     }
-    Json seq = Json::array(), psi = Json::array(), psi_ref = Json::array(), rud = Json::array(),
-         delta = Json::array();
+    Json seq = Json::array(), psi = Json::array(), psi_ref = Json::array(), rud = Json::array(), delta = Json::array();
     for (const auto& h : v.history) {
       seq.push_back(h.seq);
       psi.push_back(degrees(h.psi));

@@ -16,10 +16,10 @@
 namespace auv::monitor {
 
 struct MonitorParams {
-  double silence_s = 2.0;            // a vehicle whose last state is older than this is shown silent
+  double silence_s = 2.0;               // a vehicle whose last state is older than this is shown silent
   std::size_t max_track_points = 2000;  // per vehicle; beyond, the track is thinned (every other point)
-  std::size_t history_ticks = 240;   // heading and rudder charts: the last ticks
-  double rate_window_s = 5.0;        // tick rate: states received over the last seconds
+  std::size_t history_ticks = 240;      // heading and rudder charts: the last ticks
+  double rate_window_s = 5.0;           // tick rate: states received over the last seconds
   double default_rudder_limit_rad = 25.0 * 3.14159265358979323846 / 180.0;
 };
 
@@ -55,18 +55,18 @@ struct VehicleView {
   std::optional<msg::HeadingReference> ref;
   std::optional<msg::RudderCommand> rudder;
   std::optional<msg::TargetContact> target;
-  double last_state_s = 0;  // receive time of the latest state
-  ThinnedTrack track;       // the vehicle's positions
-  ThinnedTrack cable;       // the valid sonar echoes of the cable (the target)
+  double last_state_s = 0;                                // receive time of the latest state
+  ThinnedTrack track;                                     // the vehicle's positions
+  ThinnedTrack cable;                                     // the valid sonar echoes of the cable (the target)
   std::deque<std::pair<std::uint64_t, double>> arrivals;  // (seq, receive time) of recent states
   struct Tick {
     std::uint64_t seq;
     double psi, psi_ref, rudder, delta;  // [rad]; NaN where not known
   };
   std::deque<Tick> history;
-  std::deque<double> cost_ratios;  // GA cost / exact optimum, the last 100
+  std::deque<double> cost_ratios;        // GA cost / exact optimum, the last 100
   std::deque<msg::MissionEvent> events;  // the last few
-  std::uint64_t restarts = 0;     // states that went back in ticks (a new flight): the track restarts
+  std::uint64_t restarts = 0;            // states that went back in ticks (a new flight): the track restarts
   std::optional<MissionOverlay> overlay;
 };
 
@@ -85,7 +85,9 @@ class FleetView {
   const VehicleView* vehicle(std::uint32_t id) const;
   // Ticks per second of the vehicle's states over the rate window (0 with fewer than two).
   double tick_rate_hz(const VehicleView& v) const;
-  bool silent(const VehicleView& v, double now_s) const { return !v.state || now_s - v.last_state_s > params_.silence_s; }
+  bool silent(const VehicleView& v, double now_s) const {
+    return !v.state || now_s - v.last_state_s > params_.silence_s;
+  }
   // {"now_s":..,"silence_s":..,"vehicles":[{...}, ...]}: everything the page draws.
   std::string snapshot_json(double now_s) const;
 

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "auv/common/cli.hpp"
-#include "auv/common/tool.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/tool.hpp"
 
@@ -37,8 +36,9 @@ auv::ProgramInfo auv::monitor_info() {
   p.options.insert(p.options.begin(),
                    {{"port", "P", "TCP port (default 8765; 0: any free port)"},
                     {"bind", "ADDR", "address to listen on (default 127.0.0.1: this host only)"},
-                    {"mission", "MISSION", "a mission (name or file) whose waypoints and rudder limit to draw, for "
-                                           "--vehicle N or else the mission's vehicle"},
+                    {"mission", "MISSION",
+                     "a mission (name or file) whose waypoints and rudder limit to draw, for "
+                     "--vehicle N or else the mission's vehicle"},
                     {"silence", "S", "seconds without a state before a vehicle is shown silent (default 2)"},
                     {"update-ms", "MS", "at most one page update per MS milliseconds (default 250)"}});
   p.exit_codes = {{auv::kExitOk, "stopped"},

@@ -3,9 +3,9 @@
 // SnapshotHub hands the snapshots from the DDS loop to the HTTP threads.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>

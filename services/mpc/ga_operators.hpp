@@ -58,10 +58,10 @@ class BitFlips {
   int length() const { return static_cast<int>(gene_.size()); }
 
  private:
-  std::vector<double> cdf_;         // cdf_[k] = P(flips <= k), 1 beyond the length (at least 9 entries)
-  std::vector<int> gene_;           // position -> gene
+  std::vector<double> cdf_;          // cdf_[k] = P(flips <= k), 1 beyond the length (at least 9 entries)
+  std::vector<int> gene_;            // position -> gene
   std::vector<std::uint32_t> mask_;  // position -> the bit within the gene
-  std::vector<int> drawn_;          // scratch: the positions of one mutation
+  std::vector<int> drawn_;           // scratch: the positions of one mutation
 };
 
 // Uniform-reset mutation of real genes: each replaced, with probability p, by a value uniform in [lo, hi].
@@ -94,7 +94,7 @@ class Wheel {
   int n_ = 0, last_ = 0;  // last_: the last individual with a non-empty slot
   double total_ = 0;
   std::vector<double> cumulative_;
-  std::vector<int> guide_;  // guide_[b]: the first individual whose slot reaches b * total / n
+  std::vector<int> guide_;          // guide_[b]: the first individual whose slot reaches b * total / n
   mutable std::vector<int> below_;  // scratch of universal(): pointers below each slot's end
 };
 

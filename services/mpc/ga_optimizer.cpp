@@ -92,8 +92,7 @@ GaResult run(const GaParams& p, Codec& codec, const MpcProblem& prob, std::uint6
       wheel.build(fitness.data(), n, p.selection == GaSelection::kRoulette);
       if (p.selection == GaSelection::kRoulette)
         for (int& parent : parents) parent = wheel.spin(rng);
-      else
-        wheel.universal(2 * pairs, rng, parents.data());
+      else wheel.universal(2 * pairs, rng, parents.data());
     }
     int filled = 0, drawn = 0;
     for (; filled < elites; ++filled)

@@ -29,14 +29,16 @@ int main(int argc, char** argv) {
     auv::AdmittedReader<auv::msg::HeadingReference> refs(node, {"auv_guidance"}, "a heading reference");
     auv::dds::Writer<auv::msg::RudderCommand> rudder_writer(node.participant());
     if (!auv::wait_for_readers(rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
-      node.health().warn(0, "startup", "not every reader of auv/rudder is there after the start-up timeout: " +
-                                           auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));
+      node.health().warn(0, "startup",
+                         "not every reader of auv/rudder is there after the start-up timeout: " +
+                             auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));
     // One auv_mpc per vehicle: a second one (another launch of the same vehicle) must not answer.
     if (auv::refuse_second_instance(node.participant(), info.name, mission.vehicle_id)) return auv::kExitRefused;
     auv::mpc::MpcAnswering mpc(mission, states.reader().deadline_s(), auv::monotonic_s());
     const auto counters = [&] {
       auv::Counters c = mpc.counters();
-      c.insert(c.end(), {{"samples_not_from_vehicle_side", states.rejected()}, {"refs_not_from_guidance", refs.rejected()}});
+      c.insert(c.end(),
+               {{"samples_not_from_vehicle_side", states.rejected()}, {"refs_not_from_guidance", refs.rejected()}});
       return c;
     };
     // One step: take what arrived, answer what can be answered; the main loop's period is the

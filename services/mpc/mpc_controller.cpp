@@ -23,8 +23,8 @@ void MpcController::update_course_offset(const MpcInput& in) {
       // Course over the last period against the mean heading over it.
       const double course = std::atan2(dy, dx);
       const double heading = wrap_pi(last_psi_ + 0.5 * angle_diff(in.psi, last_psi_));
-      course_offset_ = wrap_pi(course_offset_ + p_.offset_free.filter_gain *
-                                                    angle_diff(angle_diff(course, heading), course_offset_));
+      course_offset_ = wrap_pi(course_offset_ +
+                               p_.offset_free.filter_gain * angle_diff(angle_diff(course, heading), course_offset_));
     }
   }
   have_last_ = true;

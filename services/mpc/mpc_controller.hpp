@@ -18,18 +18,18 @@ namespace auv::mpc {
 
 struct MpcInput {
   std::uint64_t seq = 0;
-  double x = 0, y = 0; // [m] measured position (the offset-free estimate uses its change)
-  double psi = 0;      // [rad] measured heading
-  double r = 0;        // [rad/s] measured yaw rate
-  double u = 0;        // [m/s] measured surge speed through the water (the speed schedule)
-  double psi_ref = 0;  // [rad] reference heading of the same tick
+  double x = 0, y = 0;                  // [m] measured position (the offset-free estimate uses its change)
+  double psi = 0;                       // [rad] measured heading
+  double r = 0;                         // [rad/s] measured yaw rate
+  double u = 0;                         // [m/s] measured surge speed through the water (the speed schedule)
+  double psi_ref = 0;                   // [rad] reference heading of the same tick
   std::vector<double> psi_ref_preview;  // [rad] foreseen for k+1, k+2, ... (mpc.reference_preview)
-  double u_prev = 0;   // [rad] rudder in place now
+  double u_prev = 0;                    // [rad] rudder in place now
 };
 
 struct MpcOutput {
-  double delta = 0;  // [rad] the first move, within the limit
-  double cost = 0;   // J of the chosen sequence
+  double delta = 0;                                                // [rad] the first move, within the limit
+  double cost = 0;                                                 // J of the chosen sequence
   double optimal_cost = std::numeric_limits<double>::quiet_NaN();  // exact optimum when known
   std::vector<double> sequence;
   double course_offset = 0;  // [rad] offset-free: estimated course over ground minus heading

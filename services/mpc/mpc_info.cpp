@@ -31,13 +31,13 @@ auv::ProgramInfo auv::mpc_info() {
       "  writes auv/event, auv/counters                    rejections, failsafes, a missing vehicle side\n"
       "  files  MISSION (sections mission, vehicle, mpc) and the yaw-model file it names\n" +
       std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") +
-              auv::example_mission_yaml();
+  p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") + auv::example_mission_yaml();
   p.options = auv::node_cli_options();
   p.exit_codes = {{auv::kExitOk, "stopped"},
                   {auv::kExitFailure, ""},
-                  {auv::kExitUsage, "bad command line or configuration (also a GA budget that does not fit "
-                                    "the sample period)"},
+                  {auv::kExitUsage,
+                   "bad command line or configuration (also a GA budget that does not fit "
+                   "the sample period)"},
                   {auv::kExitRefused, "refused to start: another auv_mpc serves this vehicle"}};
   return p;
 }

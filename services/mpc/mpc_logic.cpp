@@ -7,14 +7,15 @@
 
 namespace auv::mpc {
 
-MpcLogic::MpcLogic(const MissionConfig& mission)
-    : mission_(mission), core_(mission.mpc, mission.sample_period_s) {}
+MpcLogic::MpcLogic(const MissionConfig& mission) : mission_(mission), core_(mission.mpc, mission.sample_period_s) {}
 
 std::string MpcLogic::why_rejected(const msg::VehicleState& s) {
   std::string why;
   if (s.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(s.vehicle_id()) + ", not this one";
-  else if (s.status() & msg::STATUS_IMPLAUSIBLE) why = "flagged implausible by the vehicle side (not the vehicle's state)";
-  else if (!std::isfinite(s.psi()) || !std::isfinite(s.r()) || !std::isfinite(s.rudder())) why = "psi, r or rudder is NaN or inf";
+  else if (s.status() & msg::STATUS_IMPLAUSIBLE)
+    why = "flagged implausible by the vehicle side (not the vehicle's state)";
+  else if (!std::isfinite(s.psi()) || !std::isfinite(s.r()) || !std::isfinite(s.rudder()))
+    why = "psi, r or rudder is NaN or inf";
   else if (std::abs(s.r()) >= 10.0) why = "|r| >= 10 rad/s, beyond any vehicle";
   if (!why.empty()) ++rejected_;
   return why;
@@ -24,7 +25,8 @@ std::string MpcLogic::why_rejected(const msg::HeadingReference& r) {
   std::string why;
   if (r.vehicle_id() != mission_.vehicle_id) why = "for vehicle " + std::to_string(r.vehicle_id()) + ", not this one";
   else if (!std::isfinite(r.psi_ref())) why = "psi_ref is NaN or inf";
-  else if (std::any_of(r.psi_ref_preview().begin(), r.psi_ref_preview().end(), [](double v) { return !std::isfinite(v); }))
+  else if (std::any_of(r.psi_ref_preview().begin(), r.psi_ref_preview().end(),
+                       [](double v) { return !std::isfinite(v); }))
     why = "psi_ref_preview holds NaN or inf";
   if (!why.empty()) ++rejected_;
   return why;
@@ -81,14 +83,17 @@ MpcAnswering::MpcAnswering(const MissionConfig& mission, double deadline_s, doub
 
 void MpcAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
   if (const std::string why = logic_.why_rejected(s); !why.empty()) {
-    notes.push_back(warning_note(s.seq(), "rejected_state", "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    notes.push_back(warning_note(s.seq(), "rejected_state",
+                                 "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
     return;
   }
   last_state_s_ = now_s;
-  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes)) return;
+  if (went_back_.check(s.seq(), answered_ ? std::optional<std::uint64_t>(answered_->seq()) : std::nullopt, notes))
+    return;
   if (!state_ && s.seq() > 0 && (mission_.mpc.ga.warm_start || mission_.mpc.offset_free.enabled))
-    notes.push_back(warning_note(s.seq(), "joined_mid_flight", "joined the flight at tick " + std::to_string(s.seq()) +
-                                                                   ": the warm start and the offset-free estimate start afresh"));
+    notes.push_back(warning_note(s.seq(), "joined_mid_flight",
+                                 "joined the flight at tick " + std::to_string(s.seq()) +
+                                     ": the warm start and the offset-free estimate start afresh"));
   if (!state_ || s.seq() != state_->seq()) last_progress_s_ = now_s;
   state_ = s;
   fresh_state_ = true;
@@ -97,7 +102,8 @@ void MpcAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& n
 
 void MpcAnswering::take_ref(const msg::HeadingReference& r, Notes& notes) {
   if (const std::string why = logic_.why_rejected(r); !why.empty()) {
-    notes.push_back(warning_note(r.seq(), "rejected_ref", "rejected a heading reference of tick " + std::to_string(r.seq()) + ": " + why));
+    notes.push_back(warning_note(r.seq(), "rejected_ref",
+                                 "rejected a heading reference of tick " + std::to_string(r.seq()) + ": " + why));
     return;
   }
   ref_ = r;
@@ -115,10 +121,11 @@ MpcStep MpcAnswering::answer(double now_s) {
       now_s - last_missing_failsafe_s_ > deadline_s_) {
     if (!vehicle_missing_) {
       ++vehicle_missing_events_;
-      out.notes.push_back(warning_note(state_->seq(), "vehicle_missing",
-                                       "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) +
-                                           " ms after tick " + std::to_string(state_->seq()) +
-                                           ": the vehicle side (auv_plant or auv_bridge) is missing; neutral rudder (failsafe)"));
+      out.notes.push_back(
+          warning_note(state_->seq(), "vehicle_missing",
+                       "no auv/state for " + std::to_string(static_cast<int>(1000 * deadline_s_)) + " ms after tick " +
+                           std::to_string(state_->seq()) +
+                           ": the vehicle side (auv_plant or auv_bridge) is missing; neutral rudder (failsafe)"));
     }
     vehicle_missing_ = true;
     out.command = logic_.failsafe(state_->seq() + 1);
@@ -144,8 +151,9 @@ MpcStep MpcAnswering::answer(double now_s) {
     out.command = *answered_;
     ++failsafes_;
     last_progress_s_ = now_s;
-    out.notes.push_back(warning_note(state_->seq(), "failsafe", "no heading reference for tick " + std::to_string(state_->seq()) +
-                                                                    " within the deadline: neutral rudder (failsafe)"));
+    out.notes.push_back(warning_note(state_->seq(), "failsafe",
+                                     "no heading reference for tick " + std::to_string(state_->seq()) +
+                                         " within the deadline: neutral rudder (failsafe)"));
   }
   return out;
 }

@@ -6,10 +6,10 @@
 #include <optional>
 #include <string>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/answering.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "mpc_controller.hpp"
 
 namespace auv::mpc {

@@ -6,8 +6,8 @@
 
 namespace auv::mpc {
 
-MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r,
-                        double u_max, double psi, double yaw_rate, double psi_ref, double u_prev) {
+MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r, double u_max, double psi,
+                        double yaw_rate, double psi_ref, double u_prev) {
   MpcProblem p;
   p.model = model;
   p.hp = hp;
@@ -45,7 +45,8 @@ double cost(const MpcProblem& p, const double* u) {
     const double psi_next = A(0, 0) * psi + A(0, 1) * rate + B(0) * ui;
     rate = A(1, 0) * psi + A(1, 1) * rate + B(1) * ui;
     psi = psi_next;
-    const double e = p.ref_preview.empty() ? psi - p.psi_ref : psi - p.psi_ref - p.ref_preview[static_cast<std::size_t>(i)];
+    const double e =
+        p.ref_preview.empty() ? psi - p.psi_ref : psi - p.psi_ref - p.ref_preview[static_cast<std::size_t>(i)];
     j += p.q * e * e;
   }
   return j;

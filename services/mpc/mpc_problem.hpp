@@ -32,12 +32,12 @@ struct MpcProblem {
   // [rad] the previewed reference's offset from psi_ref at each step k+1 .. k+hp (size hp); empty:
   // psi_ref held over the horizon (the paper).
   std::vector<double> ref_preview;
-  double u_prev = 0;   // [rad] rudder in place now
+  double u_prev = 0;  // [rad] rudder in place now
 };
 
 // Builds the tick's problem (wrapping the heading error).
-MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r,
-                        double u_max, double psi, double yaw_rate, double psi_ref, double u_prev);
+MpcProblem make_problem(const DiscreteYawModel& model, int hp, int hc, double q, double r, double u_max, double psi,
+                        double yaw_rate, double psi_ref, double u_prev);
 
 // Brings the moves u[0..hc) within the slew limit, each from the one before (the first from the
 // rudder in place) and within the box: the nearest plan the actuator can fly. No-op without a limit.

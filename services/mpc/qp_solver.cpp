@@ -76,10 +76,16 @@ QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double
       const double d = target(i) - x(i);
       if (d > 0 && x(i) + d > hi) {
         const double a = (hi - x(i)) / d;
-        if (a < alpha) { alpha = a; blocking = i; }
+        if (a < alpha) {
+          alpha = a;
+          blocking = i;
+        }
       } else if (d < 0 && x(i) + d < lo) {
         const double a = (lo - x(i)) / d;
-        if (a < alpha) { alpha = a; blocking = i; }
+        if (a < alpha) {
+          alpha = a;
+          blocking = i;
+        }
       }
     }
     for (int i : free) x(i) += alpha * (target(i) - x(i));
@@ -96,7 +102,10 @@ QpResult solve_box_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double
     for (int i = 0; i < n; ++i) {
       // At lo the cost must not decrease upwards (grad >= 0); at hi not downwards (grad <= 0).
       const double violation = state[i] < 0 ? -grad(i) : state[i] > 0 ? grad(i) : 0.0;
-      if (violation > worst_violation) { worst_violation = violation; worst = i; }
+      if (violation > worst_violation) {
+        worst_violation = violation;
+        worst = i;
+      }
     }
     if (worst < 0) break;  // KKT conditions hold: optimal
     state[worst] = 0;

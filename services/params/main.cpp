@@ -33,7 +33,8 @@ auv::ProgramInfo program_info() {
       "reads:  nothing (the declarations are compiled in); --check: MISSION and the files it names\n"
       "writes: the chosen document, on standard output\n";
   p.example = auv::example_mission_yaml();
-  p.options = {{"markdown", "", "print docs/parameters.md"}, {"schema", "", "print config/mission.schema.json"},
+  p.options = {{"markdown", "", "print docs/parameters.md"},
+               {"schema", "", "print config/mission.schema.json"},
                {"check", "MISSION", "load MISSION strictly; print the first error (file, key, reason)"}};
   return p;
 }

@@ -28,8 +28,8 @@ std::string conditions_text(const ParamDecl& d) {
 
 bool has_range(const ParamDecl& d) {
   return (d.type == ParamType::kNumber && (std::isfinite(d.min) || std::isfinite(d.max))) ||
-         (d.type == ParamType::kInteger &&
-          (d.int_min != std::numeric_limits<std::int64_t>::min() || d.int_max != std::numeric_limits<std::int64_t>::max()));
+         (d.type == ParamType::kInteger && (d.int_min != std::numeric_limits<std::int64_t>::min() ||
+                                            d.int_max != std::numeric_limits<std::int64_t>::max()));
 }
 
 std::string range_text(const ParamDecl& d) {
@@ -108,7 +108,9 @@ nlohmann::ordered_json object_schema(const ParamTable& table, const std::string&
 nlohmann::ordered_json schema_of(const ParamTable& table, const ParamDecl* d, const std::string& key) {
   nlohmann::ordered_json s;
   switch (d->type) {
-    case ParamType::kMap: s = object_schema(table, key); break;
+    case ParamType::kMap:
+      s = object_schema(table, key);
+      break;
     case ParamType::kList:
       s["type"] = "array";
       s["items"] = object_schema(table, key);  // the entries' keys are declared as key[].child
@@ -124,14 +126,24 @@ nlohmann::ordered_json schema_of(const ParamTable& table, const ParamDecl* d, co
       if (d->int_min != std::numeric_limits<std::int64_t>::min()) s["minimum"] = d->int_min;
       if (d->int_max != std::numeric_limits<std::int64_t>::max()) s["maximum"] = d->int_max;
       break;
-    case ParamType::kBool: s["type"] = "boolean"; break;
-    case ParamType::kText: s["type"] = "string"; break;
-    case ParamType::kPath: s["type"] = "string"; s["minLength"] = 1; break;
-    case ParamType::kEnum: s["enum"] = d->choices; break;
+    case ParamType::kBool:
+      s["type"] = "boolean";
+      break;
+    case ParamType::kText:
+      s["type"] = "string";
+      break;
+    case ParamType::kPath:
+      s["type"] = "string";
+      s["minLength"] = 1;
+      break;
+    case ParamType::kEnum:
+      s["enum"] = d->choices;
+      break;
   }
   std::string description = (d->unit.empty() ? "" : "[" + d->unit + "] ") + meaning_text(*d);
   if (!d->min_of.empty()) description += "; " + range_text(*d);
-  if (!d->required && d->default_yaml.empty() && !d->absent_means.empty()) description += " (absent: " + d->absent_means + ")";
+  if (!d->required && d->default_yaml.empty() && !d->absent_means.empty())
+    description += " (absent: " + d->absent_means + ")";
   nlohmann::ordered_json out;
   out["description"] = description;
   if (!d->required && !d->default_yaml.empty()) {

@@ -50,9 +50,10 @@ int main(int argc, char** argv) {
     auv::dds::Writer<auv::msg::TargetContact> target_writer(node.participant());
     // Only this vehicle's auv_mpc commands its rudder, and only its auv_guidance ends its mission.
     auv::AdmittedReader<auv::msg::RudderCommand> rudder(node, {"auv_mpc"}, "a rudder command");
-    auv::AdmittedReader<auv::msg::HeadingReference> refs(node, {"auv_guidance"}, [](const auv::msg::HeadingReference& r) {
-      return r.mission_complete() ? "a heading reference saying the mission is complete" : "a heading reference";
-    });
+    auv::AdmittedReader<auv::msg::HeadingReference> refs(
+        node, {"auv_guidance"}, [](const auv::msg::HeadingReference& r) {
+          return r.mission_complete() ? "a heading reference saying the mission is complete" : "a heading reference";
+        });
     auv::plant::PlantLogic plant(mission, rudder.reader().deadline_s());
     const auv::VehicleSideLinks loop(state_writer, target_writer, rudder.reader(), setup.with_recorder);
     auv::plant::VehicleTicks ticks(auv::plant::plant_tick_rules(mission, 1e-3 * setup.startup_timeout.count()),
@@ -107,8 +108,8 @@ int main(int argc, char** argv) {
     while (!auv::stop_requested() && std::chrono::steady_clock::now() < until &&
            !(state_writer.wait_for_acknowledgments(100ms) && target_writer.wait_for_acknowledgments(100ms))) {
     }
-    std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, " << auv::to_string(mission.clock)
-              << " clock, domain " << setup.dds.domain_id << ")" << std::endl;
+    std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, "
+              << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ")" << std::endl;
     while (!auv::stop_requested() && !ticks.done()) {
       node.signal().wait_until(auv::wake_at(ticks.next_event_s(), 100ms));
       while (auto r = refs.take())
@@ -133,7 +134,8 @@ int main(int argc, char** argv) {
       std::cerr << "auv_plant: mission complete at tick " << *ticks.completed_at() << " (guidance)" << std::endl;
     node.finish(plant.seq(), counters(), "auv/state or auv/target", state_writer, target_writer);
     std::cerr << "auv_plant: " << plant.seq() << " ticks flown, " << plant.failsafe_ticks() << " failsafe ticks, "
-              << plant.rejected() << " invalid commands, " << rudder.reader().deadline_misses() << " rudder deadline misses";
+              << plant.rejected() << " invalid commands, " << rudder.reader().deadline_misses()
+              << " rudder deadline misses";
     if (mission.clock == auv::ClockMode::kRealtime)
       std::cerr << ", max tick lateness " << static_cast<long long>(1e6 * ticks.max_lateness_s()) << " us";
     std::cerr << std::endl;

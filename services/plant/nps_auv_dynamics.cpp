@@ -20,7 +20,8 @@ constexpr double kMinSurgeForEta = 1e-6;
 
 NpsAuvModel build_nps_auv_model(const VehicleParams& veh) {
   if (!veh.nonlinear)
-    throw std::invalid_argument("vehicle " + veh.name + " has no nonlinear coefficients (vehicle file section nonlinear)");
+    throw std::invalid_argument("vehicle " + veh.name +
+                                " has no nonlinear coefficients (vehicle file section nonlinear)");
   const auto& c = veh.prime;
   const auto& n = *veh.nonlinear;
   const double L = veh.length_m;
@@ -38,10 +39,9 @@ NpsAuvModel build_nps_auv_model(const VehicleParams& veh) {
   // MRB + MA on [u v p r] (Fossen 2021 ch. 3, as npsauv.m builds them). Added mass scales as in the
   // linear model: Xudot', Yvdot' x r3; Yrdot', Ypdot', Nvdot', Kvdot' x r4; Nrdot', Npdot', Krdot', Kpdot' x r5.
   const double ixz = veh.ixz_kgm2;
-  m.M << m.mass - n.xudot * r3, 0, 0, 0,
-         0, m.mass - c.yvdot * r3, -m.mass_zg - c.ypdot * r4, -c.yrdot * r4,
-         0, -m.mass_zg - c.kvdot * r4, veh.ix_kgm2 - c.kpdot * r5, -ixz - c.krdot * r5,
-         0, -c.nvdot * r4, -ixz - c.npdot * r5, veh.iz_kgm2 - c.nrdot * r5;
+  m.M << m.mass - n.xudot * r3, 0, 0, 0, 0, m.mass - c.yvdot * r3, -m.mass_zg - c.ypdot * r4, -c.yrdot * r4, 0,
+      -m.mass_zg - c.kvdot * r4, veh.ix_kgm2 - c.kpdot * r5, -ixz - c.krdot * r5, 0, -c.nvdot * r4, -ixz - c.npdot * r5,
+      veh.iz_kgm2 - c.nrdot * r5;
   const Eigen::FullPivLU<Eigen::Matrix4d> lu(m.M);
   if (!lu.isInvertible()) throw std::invalid_argument("the mass matrix of " + veh.name + " is singular");
   m.M_inv = lu.inverse();
@@ -59,9 +59,19 @@ NpsAuvModel build_nps_auv_model(const VehicleParams& veh) {
   m.Xdrdr = r2 * n.xdrdr;
   m.propulsion = r2 * n.cd0;
 
-  m.Yuv = c.yv * r2; m.Yur = c.yr * r3; m.Yup = c.yp * r3; m.Yuud = c.ydr * r2;
-  m.Kuv = c.kv * r3; m.Kur = c.kr * r4; m.Kup = c.kp * r4; m.Kuud = c.kdr * r3; m.Kpn = n.kpn * r4;
-  m.Nuv = c.nv * r3; m.Nur = c.nr * r4; m.Nup = c.np * r4; m.Nuud = c.ndr * r3;
+  m.Yuv = c.yv * r2;
+  m.Yur = c.yr * r3;
+  m.Yup = c.yp * r3;
+  m.Yuud = c.ydr * r2;
+  m.Kuv = c.kv * r3;
+  m.Kur = c.kr * r4;
+  m.Kup = c.kp * r4;
+  m.Kuud = c.kdr * r3;
+  m.Kpn = n.kpn * r4;
+  m.Nuv = c.nv * r3;
+  m.Nur = c.nr * r4;
+  m.Nup = c.np * r4;
+  m.Nuud = c.ndr * r3;
 
   m.cross_flow = half_rho * n.cdy * n.hx_m;
   m.advance_m_per_rad = n.advance_m_per_rad;
@@ -109,8 +119,8 @@ Eigen::Vector4d nps_auv_forces(const NpsAuvModel& m, const NpsState& s, double d
   const double Y = m.Yuv * u * v + m.Yur * u * r + m.Yup * u * p - m.mass * u * r + m.Yuud * u * u * delta + y_cf;
   const double K = m.Kuv * u * v + m.Kur * u * r + m.Kup * u * p + m.mass_zg * u * r - m.ixy * p * r - m.iyz * r * r +
                    m.Kuud * u * u * delta + m.Kpn * u * p * propeller_epsilon(m, eta) - m.weight_zg * std::sin(phi);
-  const double N = m.Nuv * u * v + m.Nur * u * r + m.Nup * u * p + m.ixy * p * p + m.iyz * p * r +
-                   m.Nuud * u * u * delta + n_cf;
+  const double N =
+      m.Nuv * u * v + m.Nur * u * r + m.Nup * u * p + m.ixy * p * p + m.iyz * p * r + m.Nuud * u * u * delta + n_cf;
   return {X, Y, K, N};
 }
 

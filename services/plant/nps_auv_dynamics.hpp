@@ -74,8 +74,8 @@ NpsAuvModel build_nps_auv_model(const VehicleParams& vehicle);
 Eigen::Vector4d nps_auv_forces(const NpsAuvModel& model, const NpsState& s, double rudder_rad);
 
 // The state derivative; current_x/y: the earth-frame current [m/s] (kinematics only).
-NpsState nps_auv_derivative(const NpsAuvModel& model, const NpsState& s, double rudder_rad,
-                            double current_x_mps, double current_y_mps);
+NpsState nps_auv_derivative(const NpsAuvModel& model, const NpsState& s, double rudder_rad, double current_x_mps,
+                            double current_y_mps);
 
 // The propeller's roll-damping factor of npsauv.m: 0 at eta = 1, > 0 when the propeller works
 // harder (eta > 1: the vehicle slower than the shaft speed's equilibrium).

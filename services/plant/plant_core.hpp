@@ -7,19 +7,19 @@
 #include <cstdint>
 #include <optional>
 
+#include "auv/common/lateral_model.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
-#include "auv/common/lateral_model.hpp"
 #include "nps_auv_dynamics.hpp"
 
 namespace auv::plant {
 
 struct VehicleTruth {
-  double t = 0;       // [s] mission time
-  double x = 0, y = 0;  // [m] earth frame (north, east)
+  double t = 0;                       // [s] mission time
+  double x = 0, y = 0;                // [m] earth frame (north, east)
   Vector5 lateral = Vector5::Zero();  // [v r psi p phi], v relative to the water, psi unwrapped
-  double rudder = 0;  // [rad] actual steering deflection
-  double u = 0;       // [m/s] surge through the water: the vehicle's speed (linear), dynamic (nonlinear)
+  double rudder = 0;                  // [rad] actual steering deflection
+  double u = 0;        // [m/s] surge through the water: the vehicle's speed (linear), dynamic (nonlinear)
   double psi() const;  // wrapped to (-pi, pi]
 };
 
@@ -54,8 +54,8 @@ class VehicleSimulator {
 struct Contact {
   double x = 0, y = 0;  // [m] the echo (the last one when not valid)
   bool valid = false;
-  double range = 0;     // [m]
-  double bearing = 0;   // [rad] earth frame
+  double range = 0;    // [m]
+  double bearing = 0;  // [rad] earth frame
 };
 
 class TargetModel {

@@ -10,7 +10,8 @@
 auv::ProgramInfo auv::plant_info() {
   auv::ProgramInfo p;
   p.name = "auv_plant";
-  p.summary = "the simulated AUV (paper Eq. 17 or the nonlinear NPS AUV, kinematics, current, actuator), as a DDS process";
+  p.summary =
+      "the simulated AUV (paper Eq. 17 or the nonlinear NPS AUV, kinematics, current, actuator), as a DDS process";
   p.usage = "auv_plant MISSION [--clock lockstep|realtime] [options]";
   p.description =
       "MISSION is a name in config/missions/ or a path to a mission file. Each tick k the plant\n"
@@ -41,12 +42,12 @@ auv::ProgramInfo auv::plant_info() {
       "                                                  flight of this vehicle already in progress?\n"
       "  files  MISSION (sections mission, vehicle, plant) and the vehicle file it names\n" +
       std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") +
-              auv::example_mission_yaml();
+  p.example = std::string("# auv_plant reads the sections mission, vehicle and plant:\n") + auv::example_mission_yaml();
   p.options = auv::node_cli_options();
   p.options.insert(p.options.begin(), {auv::clock_cli_option(), auv::start_cli_option()});
-  p.options.push_back({"timing", "FILE", "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
-                                         "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
+  p.options.push_back({"timing", "FILE",
+                       "after the last tick, write seq,state_pub_mono_ns,rudder_rx_mono_ns "
+                       "per tick to FILE (CLOCK_MONOTONIC; 0: no command; for benchmarks)"});
   p.exit_codes = {{auv::kExitOk, "stopped"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage, ""},

@@ -57,13 +57,20 @@ msg::TargetContact PlantLogic::contact() {
 
 const char* describe(CommandVerdict v) {
   switch (v) {
-    case CommandVerdict::kAccepted: return "a command for this tick";
-    case CommandVerdict::kOtherVehicle: return "a command for another vehicle";
-    case CommandVerdict::kPastTick: return "a command for a past tick (stale)";
-    case CommandVerdict::kFutureTick: return "a command for a tick not yet started";
-    case CommandVerdict::kInvalidValue: return "a command whose rudder is NaN, inf or beyond 90 deg";
-    case CommandVerdict::kSecondWriter: return "a command from a second writer of auv/rudder (another MPC for this vehicle)";
-    default: return "a failsafe command (the MPC's watchdog): the tick waits for the real answer";
+    case CommandVerdict::kAccepted:
+      return "a command for this tick";
+    case CommandVerdict::kOtherVehicle:
+      return "a command for another vehicle";
+    case CommandVerdict::kPastTick:
+      return "a command for a past tick (stale)";
+    case CommandVerdict::kFutureTick:
+      return "a command for a tick not yet started";
+    case CommandVerdict::kInvalidValue:
+      return "a command whose rudder is NaN, inf or beyond 90 deg";
+    case CommandVerdict::kSecondWriter:
+      return "a command from a second writer of auv/rudder (another MPC for this vehicle)";
+    default:
+      return "a failsafe command (the MPC's watchdog): the tick waits for the real answer";
   }
 }
 
@@ -80,21 +87,23 @@ CommandVerdict PlantLogic::verdict(const msg::RudderCommand& cmd, std::uint64_t 
   // It never makes its writer the one commanding the vehicle; another writer's is a second writer's.
   if (cmd.failsafe())
     return source_.locked() && *source_.locked() != writer ? CommandVerdict::kSecondWriter
-                                                            : CommandVerdict::kFailsafeCommand;
+                                                           : CommandVerdict::kFailsafeCommand;
   if (!source_.admits(writer)) return CommandVerdict::kSecondWriter;
   return CommandVerdict::kAccepted;
 }
 
 Note second_writer_note(std::uint64_t at, const msg::RudderCommand& cmd, std::uint32_t vehicle_id,
                         const std::string& writer, const std::string& commanding) {
-  return warning_note(at, "second_writer", "did not apply a command for tick " + std::to_string(cmd.seq()) +
-                                               " from a second writer of auv/rudder (" + writer + "): vehicle " +
-                                               std::to_string(vehicle_id) + " is commanded by " + commanding);
+  return warning_note(at, "second_writer",
+                      "did not apply a command for tick " + std::to_string(cmd.seq()) +
+                          " from a second writer of auv/rudder (" + writer + "): vehicle " +
+                          std::to_string(vehicle_id) + " is commanded by " + commanding);
 }
 
 Note commanding_writer_gone_note(std::uint64_t at, std::uint32_t vehicle_id) {
-  return warning_note(at, "commanding_writer_gone", "the writer of auv/rudder commanding vehicle " + std::to_string(vehicle_id) +
-                                                        " is gone; the next to answer takes over");
+  return warning_note(at, "commanding_writer_gone",
+                      "the writer of auv/rudder commanding vehicle " + std::to_string(vehicle_id) +
+                          " is gone; the next to answer takes over");
 }
 
 TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t writer, const WriterNames& names) {
@@ -111,24 +120,30 @@ TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t write
     case CommandVerdict::kPastTick:
       ++stale_;  // a repeat of the tick just answered is normal; older ones (a flood) are worth a line
       if (cmd.seq() + 1 < seq_)
-        t.note = warning_note(seq_, "stale_command", "dropped a command for past tick " + tick + " (stale) at tick " + at);
+        t.note =
+            warning_note(seq_, "stale_command", "dropped a command for past tick " + tick + " (stale) at tick " + at);
       break;
     case CommandVerdict::kFutureTick:
       ++future_;
-      t.note = warning_note(seq_, "future_command", "dropped a command for tick " + tick + ", not yet started (at tick " + at + ")");
+      t.note = warning_note(seq_, "future_command",
+                            "dropped a command for tick " + tick + ", not yet started (at tick " + at + ")");
       break;
     case CommandVerdict::kOtherVehicle:
       ++foreign_;
-      t.note = warning_note(seq_, "foreign_command", "dropped a command for vehicle " + std::to_string(cmd.vehicle_id()));
+      t.note =
+          warning_note(seq_, "foreign_command", "dropped a command for vehicle " + std::to_string(cmd.vehicle_id()));
       break;
     case CommandVerdict::kInvalidValue:
-      t.note = warning_note(seq_, "invalid_command", "rejected " + std::string(describe(t.verdict)) + " for tick " + tick);
+      t.note =
+          warning_note(seq_, "invalid_command", "rejected " + std::string(describe(t.verdict)) + " for tick " + tick);
       break;
     case CommandVerdict::kFailsafeCommand:
       ++mpc_failsafe_;
       t.note = warning_note(seq_, "failsafe_command",
-                            "tick " + tick + ": the MPC sent its failsafe command (its inputs were late); waiting for its "
-                            "real answer" + (mission_.clock == ClockMode::kRealtime ? " until the tick's deadline" : ""));
+                            "tick " + tick +
+                                ": the MPC sent its failsafe command (its inputs were late); waiting for its "
+                                "real answer" +
+                                (mission_.clock == ClockMode::kRealtime ? " until the tick's deadline" : ""));
       break;
   }
   return t;
@@ -160,10 +175,11 @@ std::string state_fault(const VehicleTruth& t, double speed_mps) {
   char text[320];
   if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.u) && std::isfinite(v) && std::isfinite(r) &&
         std::isfinite(psi) && std::isfinite(p) && std::isfinite(phi) && std::isfinite(t.rudder))) {
-    std::snprintf(text, sizeof text,
-                  "the simulated state is not finite at t = %.1f s (x %g, y %g, u %g, v %g, r %g, psi %g, p %g, phi %g): "
-                  "the integration diverged (inner_steps too few for the sample period?)",
-                  t.t, t.x, t.y, t.u, v, r, psi, p, phi);
+    std::snprintf(
+        text, sizeof text,
+        "the simulated state is not finite at t = %.1f s (x %g, y %g, u %g, v %g, r %g, psi %g, p %g, phi %g): "
+        "the integration diverged (inner_steps too few for the sample period?)",
+        t.t, t.x, t.y, t.u, v, r, psi, p, phi);
     return text;
   }
   // Far beyond anything the vehicle can do: sway faster than five times its speed, yaw or roll rate
@@ -173,10 +189,11 @@ std::string state_fault(const VehicleTruth& t, double speed_mps) {
   const double max_speed = 5.0 * speed_mps + 1.0;
   if (std::abs(v) > max_speed || std::abs(r) > 10.0 || std::abs(p) > 10.0 || std::abs(phi) > deg2rad(90.0) ||
       t.u <= 0.0 || t.u > max_speed) {
-    std::snprintf(text, sizeof text,
-                  "the simulated state is impossible at t = %.1f s (u %.3g m/s, v %.3g m/s, r %.3g rad/s, p %.3g rad/s, "
-                  "phi %.3g deg): the integration diverged (inner_steps too few for the sample period?)",
-                  t.t, t.u, v, r, p, rad2deg(phi));
+    std::snprintf(
+        text, sizeof text,
+        "the simulated state is impossible at t = %.1f s (u %.3g m/s, v %.3g m/s, r %.3g rad/s, p %.3g rad/s, "
+        "phi %.3g deg): the integration diverged (inner_steps too few for the sample period?)",
+        t.t, t.u, v, r, p, rad2deg(phi));
     return text;
   }
   return "";

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "plant_core.hpp"
 #include "seabed_cable.hpp"
 
@@ -17,13 +17,13 @@ namespace auv::plant {
 
 // What a rudder command is to the tick in hand, so that every rejection is named for its cause.
 enum class CommandVerdict {
-  kAccepted,            // answers this tick: applied
-  kOtherVehicle,        // for another vehicle
-  kPastTick,            // for a tick already flown (stale: a restarted MPC answering the old tick, a repeat)
-  kFutureTick,          // for a tick not yet started (a confused or hostile writer)
-  kInvalidValue,        // NaN, inf or beyond 90 deg: counted in rejected(), never applied
-  kFailsafeCommand,     // the MPC's wall-clock watchdog fired: no answer, the tick waits for the real one
-  kSecondWriter,        // from another writer of auv/rudder than the one commanding this vehicle
+  kAccepted,         // answers this tick: applied
+  kOtherVehicle,     // for another vehicle
+  kPastTick,         // for a tick already flown (stale: a restarted MPC answering the old tick, a repeat)
+  kFutureTick,       // for a tick not yet started (a confused or hostile writer)
+  kInvalidValue,     // NaN, inf or beyond 90 deg: counted in rejected(), never applied
+  kFailsafeCommand,  // the MPC's wall-clock watchdog fired: no answer, the tick waits for the real one
+  kSecondWriter,     // from another writer of auv/rudder than the one commanding this vehicle
 };
 const char* describe(CommandVerdict v);  // for the log: "a command for a past tick (stale)"
 

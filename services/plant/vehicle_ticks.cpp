@@ -48,7 +48,9 @@ double AnswerWait::next_event_s() const {
 }
 
 VehicleTicks::VehicleTicks(const TickRules& rules, std::function<std::string()> links)
-    : rules_(rules), links_(std::move(links)), wait_(rules.resend_period_s, rules.report_period_s, rules.stall_timeout_s) {}
+    : rules_(rules),
+      links_(std::move(links)),
+      wait_(rules.resend_period_s, rules.report_period_s, rules.stall_timeout_s) {}
 
 std::string VehicleTicks::links_text() const { return links_ ? links_() : std::string(); }
 
@@ -57,13 +59,15 @@ std::string seconds(double s) { return std::to_string(static_cast<long long>(s))
 }  // namespace
 
 Note waiting_note(std::uint64_t tick, double waited_s, const std::string& links) {
-  return warning_note(tick, "waiting", "tick " + std::to_string(tick) + ": no auv/rudder for it for " + seconds(waited_s) +
-                                           " s (lockstep waits); " + links);
+  return warning_note(tick, "waiting",
+                      "tick " + std::to_string(tick) + ": no auv/rudder for it for " + seconds(waited_s) +
+                          " s (lockstep waits); " + links);
 }
 
 Note stall_note(std::uint64_t tick, double stall_timeout_s, const std::string& links) {
-  return abort_note(tick, "stall", "stall: no auv/rudder for tick " + std::to_string(tick) + " within mission.stall_timeout_s = " +
-                                       seconds(stall_timeout_s) + " s (lockstep): " + links);
+  return abort_note(tick, "stall",
+                    "stall: no auv/rudder for tick " + std::to_string(tick) +
+                        " within mission.stall_timeout_s = " + seconds(stall_timeout_s) + " s (lockstep): " + links);
 }
 
 TickActions VehicleTicks::start(double now_s) {
@@ -127,22 +131,26 @@ TickActions VehicleTicks::on_time(double now_s) {
   switch (phase_) {
     case Phase::kHandshake:
       if (now_s >= handshake_until_s_)
-        return abort(abort_note(0, "startup", "start-up: the loop did not close: no auv/rudder for tick 0 within " +
-                                    seconds(rules_.startup_timeout_s) + " s (is auv/state reaching the MPC, and its "
-                                    "commands coming back?): " + links_text()));
+        return abort(abort_note(0, "startup",
+                                "start-up: the loop did not close: no auv/rudder for tick 0 within " +
+                                    seconds(rules_.startup_timeout_s) +
+                                    " s (is auv/state reaching the MPC, and its "
+                                    "commands coming back?): " +
+                                    links_text()));
       a.resend = a.publish = wait_.resend_due(now_s);
       return a;
     case Phase::kWaiting:
       if (rules_.realtime) {
         if (now_s < due_s(tick_ + 1) - rules_.margin_s) return a;
         ++missed_;
-        Note missed = warning_note(tick_, "missed", "no rudder command for tick " + std::to_string(tick_) + " in time" +
-                                                        (failsafe_offered_ == tick_ ? " (only the MPC's failsafe command)" : ""));
+        Note missed = warning_note(tick_, "missed",
+                                   "no rudder command for tick " + std::to_string(tick_) + " in time" +
+                                       (failsafe_offered_ == tick_ ? " (only the MPC's failsafe command)" : ""));
         if (now_s - last_answer_s_ > rules_.stall_timeout_s)
-          a = abort(abort_note(tick_, "stall", "stall: no valid rudder command for " + seconds(rules_.stall_timeout_s) +
-                                                   " s (mission.stall_timeout_s, realtime, rudder neutral): " + links_text()));
-        else
-          a = fly(now_s, false);
+          a = abort(abort_note(tick_, "stall",
+                               "stall: no valid rudder command for " + seconds(rules_.stall_timeout_s) +
+                                   " s (mission.stall_timeout_s, realtime, rudder neutral): " + links_text()));
+        else a = fly(now_s, false);
         a.notes.insert(a.notes.begin(), std::move(missed));
         return a;
       }

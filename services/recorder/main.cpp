@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     auv::dds::Signal signal;
     rec::SampleIntake intake(participant, signal, mission.vehicle_id);
     auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
-    rec::TickAssembler assembler(rec::assembler_params(
-        mission, std::chrono::duration<double>(setup.startup_timeout).count()));
+    rec::TickAssembler assembler(
+        rec::assembler_params(mission, std::chrono::duration<double>(setup.startup_timeout).count()));
     rec::Periodic metrics_due(1.0, seconds_now()), progress_due(0.2, seconds_now() - 1.0);
     std::optional<rec::TickRecord> last;
     auto write_rows = [&](const std::vector<rec::Row>& rows) {
@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
           std::cout << "auv_recorder: tick " << seq << " never completed; skipped" << std::endl;
         for (const std::string& note : assembler.take_discontinuity_notes())
           health.warn(assembler.last_seq().value_or(0), "discontinuity", note);
-        for (const auto& note : log.take_limit_cycle_notes()) health.warn(assembler.last_seq().value_or(0), note.code, note.text);
+        for (const auto& note : log.take_limit_cycle_notes())
+          health.warn(assembler.last_seq().value_or(0), note.code, note.text);
         assembler.check_stall(now_s);
         ending.after_step(assembler, log.metrics());
 

@@ -70,20 +70,28 @@ msg::RudderCommand missing_rudder(const msg::VehicleState& s) {
 
 const char* to_string(Outcome o) {
   switch (o) {
-    case Outcome::kGoalReached: return "goal_reached";
-    case Outcome::kTickLimit: return "tick_limit";
-    case Outcome::kAborted: return "aborted";
-    case Outcome::kGoalMissed: return "goal_missed";
-    default: return "in_progress";
+    case Outcome::kGoalReached:
+      return "goal_reached";
+    case Outcome::kTickLimit:
+      return "tick_limit";
+    case Outcome::kAborted:
+      return "aborted";
+    case Outcome::kGoalMissed:
+      return "goal_missed";
+    default:
+      return "in_progress";
   }
 }
 
 int exit_code(Outcome o) {
   switch (o) {
-    case Outcome::kGoalReached: return kExitOk;
+    case Outcome::kGoalReached:
+      return kExitOk;
     case Outcome::kTickLimit:
-    case Outcome::kGoalMissed: return kExitTickLimit;
-    default: return kExitAborted;
+    case Outcome::kGoalMissed:
+      return kExitTickLimit;
+    default:
+      return kExitAborted;
   }
 }
 
@@ -122,8 +130,7 @@ void Metrics::add(const TickRecord& t, const TickTiming& timing) {
   if (!rudder_deg_.empty()) rudder_moves_deg_ += std::abs(rad2deg(t.rudder.delta()) - rudder_deg_.back());
   rudder_deg_.push_back(rad2deg(t.rudder.delta()));
   if (timing.solve_time_us > 0) solve_us_.push_back(timing.solve_time_us);
-  if (std::isfinite(t.rudder.optimal_cost()) && t.rudder.optimal_cost() > 1e-12 &&
-      std::isfinite(t.rudder.cost()))
+  if (std::isfinite(t.rudder.optimal_cost()) && t.rudder.optimal_cost() > 1e-12 && std::isfinite(t.rudder.cost()))
     ratio_.push_back(t.rudder.cost() / t.rudder.optimal_cost());
   const auto mode = t.ref.mode();
   if (mode == msg::MODE_WAYPOINT || mode == msg::MODE_PURSUIT_BIASED)
@@ -174,8 +181,8 @@ void Metrics::watch_calm(const TickRecord& t) {
     }
   } else if (in_limit_cycle_) {
     char text[200];
-    std::snprintf(text, sizeof text, "the oscillation (%s) ended at tick %llu, after %llu ticks", limit_cycle_text().c_str(),
-                  static_cast<unsigned long long>(t.state.seq()),
+    std::snprintf(text, sizeof text, "the oscillation (%s) ended at tick %llu, after %llu ticks",
+                  limit_cycle_text().c_str(), static_cast<unsigned long long>(t.state.seq()),
                   static_cast<unsigned long long>(t.state.seq() - limit_cycle_first_seq_));
     limit_cycle_notes_.push_back({"limit_cycle_ended", text});
   }
@@ -216,8 +223,12 @@ double swing(const std::deque<Metrics::Sample>& w, Field field) {
 }
 }  // namespace
 
-double Metrics::rudder_swing_deg() const { return swing(window_, [](const Sample& s) { return s.rudder_deg; }); }
-double Metrics::heading_swing_deg() const { return swing(window_, [](const Sample& s) { return s.heading_error_deg; }); }
+double Metrics::rudder_swing_deg() const {
+  return swing(window_, [](const Sample& s) { return s.rudder_deg; });
+}
+double Metrics::heading_swing_deg() const {
+  return swing(window_, [](const Sample& s) { return s.heading_error_deg; });
+}
 
 std::string Metrics::calm_problem() const {
   const GoalParams& g = mission_.goal;
@@ -230,14 +241,15 @@ std::string Metrics::calm_problem() const {
   }
   const double rudder = rudder_swing_deg(), heading = heading_swing_deg();
   if (std::isfinite(rudder) && rudder > rad2deg(g.rudder_swing_max_rad)) {
-    std::snprintf(text, sizeof text, "the rudder swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg",
-                  rudder, g.hold_s, rad2deg(g.rudder_swing_max_rad));
+    std::snprintf(text, sizeof text,
+                  "the rudder swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg", rudder,
+                  g.hold_s, rad2deg(g.rudder_swing_max_rad));
     return text;
   }
   if (std::isfinite(heading) && heading > rad2deg(g.heading_swing_max_rad)) {
     std::snprintf(text, sizeof text,
-                  "the heading error swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg", heading,
-                  g.hold_s, rad2deg(g.heading_swing_max_rad));
+                  "the heading error swung %.1f deg (max - min) over the last %g s, more than the goal's %g deg",
+                  heading, g.hold_s, rad2deg(g.heading_swing_max_rad));
     return text;
   }
   return "";
@@ -245,7 +257,8 @@ std::string Metrics::calm_problem() const {
 
 void Metrics::add_event(const msg::MissionEvent& e) {
   ++events_by_code_[e.source().to_string() + "." + e.code().to_string()];
-  if (e.severity() == msg::EVENT_ABORT && aborts_.size() < 20) aborts_.push_back(e.source().to_string() + ": " + e.text().to_string());
+  if (e.severity() == msg::EVENT_ABORT && aborts_.size() < 20)
+    aborts_.push_back(e.source().to_string() + ": " + e.text().to_string());
 }
 
 void Metrics::set_process_counters(const msg::ProcessCounters& c) {
@@ -346,8 +359,8 @@ Summary Metrics::summary() const {
   s.ticks = ticks_;
   s.cross_track_mse_m2 = mean(xte2_);
   s.rudder_std_deg = stddev(rudder_deg_);
-  s.rudder_std_last_100_deg =
-      stddev(std::vector<double>(rudder_deg_.end() - std::min<std::size_t>(100, rudder_deg_.size()), rudder_deg_.end()));
+  s.rudder_std_last_100_deg = stddev(
+      std::vector<double>(rudder_deg_.end() - std::min<std::size_t>(100, rudder_deg_.size()), rudder_deg_.end()));
   s.distance_m = distance_m_;
   s.rudder_effort_deg_per_km = distance_m_ > 0 ? rudder_moves_deg_ / (distance_m_ / 1000.0) : nan;
   s.rudder_max_abs_deg = max_abs(rudder_deg_);
@@ -486,11 +499,11 @@ void MissionLog::write(const TickRecord& t, const TickTiming& timing) {
                 "%.17g,%.17g,%d,%.17g,%.17g,"
                 "%.17g,%u,%.17g,%d,%u,%.17g,"
                 "%d,%.17g,%u,%.17g,%.17g,%d,%u,%u,%lld\n",
-                static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(), s.v(), s.r(),
-                s.p(), s.phi(), s.rudder(), s.status(), c.x(), c.y(), c.valid() ? 1 : 0, c.range(), c.bearing(),
-                r.psi_ref(), r.mode(), r.los_angle(), r.waypoint_index(), r.waypoints_reached(),
-                r.cross_track_error(), r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(),
-                u.optimal_cost(), u.failsafe() ? 1 : 0, t.missing, t.discontinuity,
+                static_cast<unsigned long long>(s.seq()), s.stamp(), s.x(), s.y(), s.psi(), s.u(), s.v(), s.r(), s.p(),
+                s.phi(), s.rudder(), s.status(), c.x(), c.y(), c.valid() ? 1 : 0, c.range(), c.bearing(), r.psi_ref(),
+                r.mode(), r.los_angle(), r.waypoint_index(), r.waypoints_reached(), r.cross_track_error(),
+                r.mission_complete() ? 1 : 0, u.delta(), u.solver(), u.cost(), u.optimal_cost(), u.failsafe() ? 1 : 0,
+                t.missing, t.discontinuity,
                 s.applied_seq() == msg::APPLIED_NONE ? -1LL : static_cast<long long>(s.applied_seq()));
   char trow[160];
   std::snprintf(trow, sizeof trow, "%llu,%.3f,%lld,%lld,%016llx\n", static_cast<unsigned long long>(s.seq()),
@@ -519,8 +532,8 @@ void MissionLog::write_event(const msg::MissionEvent& e) {
   char head[96];
   std::snprintf(head, sizeof head, "%llu,%.17g,", static_cast<unsigned long long>(e.seq()), e.stamp());
   events_.append(std::string(head) + csv_field(e.source().to_string()) + "," +
-                 (e.severity() == msg::EVENT_ABORT ? "abort" : "warning") + "," + csv_field(e.code().to_string()) + "," +
-                 csv_field(e.text().to_string()) + "\n");
+                 (e.severity() == msg::EVENT_ABORT ? "abort" : "warning") + "," + csv_field(e.code().to_string()) +
+                 "," + csv_field(e.text().to_string()) + "\n");
 }
 
 void MissionLog::write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks) {

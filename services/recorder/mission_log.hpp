@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/exit_codes.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/runtime.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "oscillation.hpp"
 
 namespace auv::recorder {
@@ -135,10 +135,10 @@ class Metrics {
   std::uint64_t last_waypoint_seq_ = 0;
   // The calm vehicle of the goal and the limit-cycle watch (GoalParams).
   void watch_calm(const TickRecord& t);
-  std::string calm_problem() const;  // "" when the last hold_s was calm
-  bool limit_cycle_in_window() const;  // one was sustained within the goal's window
+  std::string calm_problem() const;      // "" when the last hold_s was calm
+  bool limit_cycle_in_window() const;    // one was sustained within the goal's window
   std::string limit_cycle_text() const;  // "rudder +/-24.9 deg, period 14.5 s"
-  double rudder_swing_deg() const;   // max - min over the last hold_s
+  double rudder_swing_deg() const;       // max - min over the last hold_s
   double heading_swing_deg() const;
   std::size_t window_ticks_;
   std::deque<Sample> window_;  // the last hold_s

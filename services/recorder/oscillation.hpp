@@ -10,9 +10,9 @@
 namespace auv::recorder {
 
 struct OscillationParams {
-  double min_swing = 10;        // peak to peak [signal units] a half cycle must reach: the hysteresis
-  int min_periods = 3;          // full periods (2 half cycles each) before it counts as sustained
-  double max_period_s = 60;     // slower swings are manoeuvres, not a limit cycle
+  double min_swing = 10;             // peak to peak [signal units] a half cycle must reach: the hysteresis
+  int min_periods = 3;               // full periods (2 half cycles each) before it counts as sustained
+  double max_period_s = 60;          // slower swings are manoeuvres, not a limit cycle
   double min_amplitude_ratio = 0.6;  // smallest over largest half cycle: a decaying transient is below
 };
 

@@ -46,14 +46,15 @@ auv::ProgramInfo auv::recorder_info() {
       "  writes auv/event, auv/counters (its own: storage faults, limit cycles seen, ticks written)\n"
       "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n" +
       std::string(auv::announced_writers_text());
-  p.example = std::string("# auv_recorder reads the whole mission file (for the metrics):\n") +
-              auv::example_mission_yaml();
+  p.example =
+      std::string("# auv_recorder reads the whole mission file (for the metrics):\n") + auv::example_mission_yaml();
   p.options = auv::dds_cli_options();
   p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
   p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
                                        {"progress", "", "show a progress line on stderr"},
-                                       {"preflight", "", "only check that no process serves this vehicle on the domain "
-                                                         "yet (exit 0; 5 naming them when some do), then exit"}});
+                                       {"preflight", "",
+                                        "only check that no process serves this vehicle on the domain "
+                                        "yet (exit 0; 5 naming them when some do), then exit"}});
   p.exit_codes = {{auv::kExitOk, "goal reached (--preflight: no process serves this vehicle yet)"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage, ""},

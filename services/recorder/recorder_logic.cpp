@@ -43,7 +43,8 @@ std::string progress_line(const MissionConfig& mission, const TickRecord& last) 
   return buf.data();
 }
 
-Counters recorder_counters(const Metrics& metrics, const TickAssembler& assembler, std::uint64_t not_from_this_vehicle) {
+Counters recorder_counters(const Metrics& metrics, const TickAssembler& assembler,
+                           std::uint64_t not_from_this_vehicle) {
   return {{"ticks_written", metrics.ticks()},
           {"ticks_skipped", assembler.skipped()},
           {"discontinuities", assembler.discontinuities()},

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "mission_log.hpp"
 #include "tick_assembler.hpp"
 

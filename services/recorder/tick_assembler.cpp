@@ -45,8 +45,8 @@ void TickAssembler::on_state(const msg::VehicleState& s, std::uint64_t writer, d
       std::snprintf(text, sizeof text,
                     "auv/state went back from tick %llu to tick %llu, from another writer (a restarted or a second "
                     "auv_plant/auv_bridge for vehicle %u): the log of this flight ends at tick %llu",
-                    static_cast<unsigned long long>(*next_ - 1), static_cast<unsigned long long>(s.seq()), p_.vehicle_id,
-                    static_cast<unsigned long long>(*next_ - 1));
+                    static_cast<unsigned long long>(*next_ - 1), static_cast<unsigned long long>(s.seq()),
+                    p_.vehicle_id, static_cast<unsigned long long>(*next_ - 1));
       fail(text);
       return;
     }
@@ -61,8 +61,10 @@ void TickAssembler::on_state(const msg::VehicleState& s, std::uint64_t writer, d
     writer_ = writer;
     pending_[s.seq()].discontinuity |= kSourceChanged;
     ++discontinuities_;
-    std::snprintf(text, sizeof text, "tick %llu: auv/state comes from another writer from here on (a restarted "
-                  "vehicle side)", static_cast<unsigned long long>(s.seq()));
+    std::snprintf(text, sizeof text,
+                  "tick %llu: auv/state comes from another writer from here on (a restarted "
+                  "vehicle side)",
+                  static_cast<unsigned long long>(s.seq()));
     discontinuity_notes_.push_back(text);
   } else if (behind && last_written_ && s == *last_written_) {
     // The tick last written, again and unchanged: the vehicle side's re-send of the tick that was
@@ -182,8 +184,8 @@ void TickAssembler::note_jump(const msg::VehicleState& before, Pending& p) {
   std::snprintf(text, sizeof text,
                 "tick %llu: a jump no vehicle can make from tick %llu: moved %.1f m (at most %.1f m possible), turned "
                 "%.1f deg (at most %.1f deg)",
-                static_cast<unsigned long long>(s.seq()), static_cast<unsigned long long>(before.seq()), moved, can_move,
-                rad2deg(turned), rad2deg(can_turn));
+                static_cast<unsigned long long>(s.seq()), static_cast<unsigned long long>(before.seq()), moved,
+                can_move, rad2deg(turned), rad2deg(can_turn));
   discontinuity_notes_.push_back(text);
 }
 

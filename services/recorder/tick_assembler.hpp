@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "auv_msgs/auv_msgs.h"
 #include "auv/common/mission_config.hpp"
+#include "auv_msgs/auv_msgs.h"
 #include "mission_log.hpp"
 
 namespace auv::recorder {
@@ -102,7 +102,7 @@ class TickAssembler {
 
   AssemblerParams p_;
   std::map<std::uint64_t, Pending> pending_;
-  std::optional<std::uint64_t> next_;  // next seq to write
+  std::optional<std::uint64_t> next_;    // next seq to write
   std::optional<std::uint64_t> writer_;  // the writer of the states written
   unsigned source_changes_ = 0;
   std::optional<msg::VehicleState> last_written_;

@@ -63,15 +63,16 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
         timing.solve_time_us = t.rudder.solve_time_us();
         return timing;
       }());
-      for (const auto& note : log.take_limit_cycle_notes()) say({auv::warning_note(t.state.seq(), note.code, note.text)}, t.state, "auv_sim");
+      for (const auto& note : log.take_limit_cycle_notes())
+        say({auv::warning_note(t.state.seq(), note.code, note.text)}, t.state, "auv_sim");
       if (const std::string fault = plant.advance(&t.rudder); !fault.empty() && !ticks.completed_at()) {
         f.outcome = {auv::recorder::Outcome::kAborted, "auv_sim: " + fault};
         break;
       }
       if (!quiet && (plant.seq() % 100 == 0 || ticks.completed_at()))
         std::fprintf(stderr, "\r[%s] tick %llu/%llu  x %8.1f m  y %7.1f m", mission.name.c_str(),
-                     static_cast<unsigned long long>(plant.seq()), static_cast<unsigned long long>(mission.ticks), t.state.x(),
-                     t.state.y());
+                     static_cast<unsigned long long>(plant.seq()), static_cast<unsigned long long>(mission.ticks),
+                     t.state.x(), t.state.y());
     }
     if (a.done || !a.publish) break;  // the flight is over (a lockstep flight never waits here)
     // The tick goes out; guidance and the MPC answer it (a repeat: the same answer).
@@ -104,7 +105,8 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     say(m.notes, t.state, "auv_mpc");
     in_hand = m.command && plant.take(*m.command, 1, unused_names).verdict == auv::plant::CommandVerdict::kAccepted;
     if (!in_hand) {
-      f.outcome = {auv::recorder::Outcome::kAborted, "auv_sim: tick " + std::to_string(plant.seq()) + " was not answered"};
+      f.outcome = {auv::recorder::Outcome::kAborted,
+                   "auv_sim: tick " + std::to_string(plant.seq()) + " was not answered"};
       break;
     }
     t.rudder = *m.command;

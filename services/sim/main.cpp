@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     std::cerr << info.name << ": configuration error: " << e.what() << std::endl;
     return auv::kExitConfigError;
   }
-  mission.mpc.ga.seed = static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
+  mission.mpc.ga.seed =
+      static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
   std::error_code made;
   std::filesystem::create_directories(out, made);  // with its parents, as a user would expect
@@ -49,12 +50,12 @@ int main(int argc, char** argv) {
       }
       const auv::sim::Flight f = auv::sim::fly(mission, out, quiet);
       if (!quiet)
-        std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n",
-                     mission.name.c_str(), static_cast<unsigned long long>(f.summary.ticks), f.seconds,
+        std::fprintf(stderr, "\n[%s] %llu ticks in %.3f s (%.0f ticks/s); results in %s\n", mission.name.c_str(),
+                     static_cast<unsigned long long>(f.summary.ticks), f.seconds,
                      static_cast<double>(f.summary.ticks) / f.seconds, out.c_str());
       // The last line says how the mission ended and why, whatever else was printed.
-      std::fprintf(stderr, "auv_sim: %s: outcome %s: %s\n", mission.name.c_str(), auv::recorder::to_string(f.outcome.outcome),
-                   f.outcome.reason.c_str());
+      std::fprintf(stderr, "auv_sim: %s: outcome %s: %s\n", mission.name.c_str(),
+                   auv::recorder::to_string(f.outcome.outcome), f.outcome.reason.c_str());
       return auv::recorder::exit_code(f.outcome.outcome);
     }
     return auv::sim::sweep(cli, mission, *sweep, out);

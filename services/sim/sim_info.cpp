@@ -10,7 +10,8 @@ auv::ProgramInfo auv::sim_info() {
   auv::ProgramInfo p;
   p.name = "auv_sim";
   p.summary = "fly a mission in one process with the same cores as the distributed system, no DDS";
-  p.usage = "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | current=0,0.5,1 | direction=0..315/45] [--quiet]";
+  p.usage =
+      "auv_sim MISSION [--out DIR] [--seed N] [--sweep seed=1..10 | current=0,0.5,1 | direction=0..315/45] [--quiet]";
   p.description =
       "MISSION is a name in config/missions/ (cable_tracking) or a path to a mission file.\n"
       "Writes DIR/log.csv (one row per tick), DIR/timing.csv, DIR/metrics.json and DIR/mission.yaml,\n"
@@ -40,8 +41,9 @@ auv::ProgramInfo auv::sim_info() {
   p.exit_codes = {{auv::kExitOk, "goal reached (a sweep: every run)"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage, ""},
-                  {auv::kExitTickLimit, "tick limit or goal missed (flown to the end, the goal not reached: "
-                                        "not there, or not calm)"},
+                  {auv::kExitTickLimit,
+                   "tick limit or goal missed (flown to the end, the goal not reached: "
+                   "not there, or not calm)"},
                   {auv::kExitAborted, "aborted"}};
   return p;
 }

@@ -35,12 +35,18 @@ std::string framed(const std::string& body) {
 
 const char* to_string(AttackKind k) {
   switch (k) {
-    case AttackKind::kFuture: return "future";
-    case AttackKind::kPast: return "past";
-    case AttackKind::kForged: return "forged";
-    case AttackKind::kBadTag: return "badtag";
-    case AttackKind::kReplay: return "replay";
-    case AttackKind::kGlitch: return "glitch";
+    case AttackKind::kFuture:
+      return "future";
+    case AttackKind::kPast:
+      return "past";
+    case AttackKind::kForged:
+      return "forged";
+    case AttackKind::kBadTag:
+      return "badtag";
+    case AttackKind::kReplay:
+      return "replay";
+    case AttackKind::kGlitch:
+      return "glitch";
   }
   return "unknown";
 }
@@ -81,8 +87,7 @@ FloodSpec parse_flood(const std::string& spec) {
 }
 
 std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const std::string& sent_k,
-                         const std::string& sent_k_minus_5, link::Authenticator* auth,
-                         link::Authenticator& other_key) {
+                         const std::string& sent_k_minus_5, link::Authenticator* auth, link::Authenticator& other_key) {
   link::NavSentence n = nav_k;
   switch (kind) {
     case AttackKind::kFuture:
@@ -108,20 +113,26 @@ std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const 
 std::string junk_datagram(std::uint64_t i) {
   const std::string n = std::to_string(i);
   switch (i % 8) {
-    case 0: return "garbage " + n + " on the line\r\n";                                   // bad_framing
-    case 1: {  // bad_checksum
+    case 0:
+      return "garbage " + n + " on the line\r\n";  // bad_framing
+    case 1: {                                      // bad_checksum
       std::string line = framed("PAUVN," + std::to_string(3000000000 + i) + ",2.5,1,2,0.1,1.5,0,0,0,0,0,0");
       line[line.size() - 1] = line[line.size() - 1] == '0' ? '1' : '0';
       return line + "\r\n";
     }
-    case 2: return "$PAUVN," + n + ",2.5,1,2";                                            // truncated
-    case 3: return framed("GPGGA," + n + ",4807.038,N") + "\r\n";                         // unknown_sentence
-    case 4: return framed("PAUVN," + n + ",2.5,nan,2,0.1,1.5,0,0,0,0,0,0") + "\r\n";      // non_finite
-    case 5: return framed("PAUVN," + std::to_string(1000000000 + i) + ",2.5,1,2,0.1,1.5,0,0,0,0,0,0") + "\r\n";  // future seq
+    case 2:
+      return "$PAUVN," + n + ",2.5,1,2";  // truncated
+    case 3:
+      return framed("GPGGA," + n + ",4807.038,N") + "\r\n";  // unknown_sentence
+    case 4:
+      return framed("PAUVN," + n + ",2.5,nan,2,0.1,1.5,0,0,0,0,0,0") + "\r\n";  // non_finite
+    case 5:
+      return framed("PAUVN," + std::to_string(1000000000 + i) + ",2.5,1,2,0.1,1.5,0,0,0,0,0,0") + "\r\n";  // future seq
     case 6:  // a made-up tag: bad_tag with a key, future seq without
       return framed("PAUVN," + std::to_string(2000000000 + i) + ",2.5,1,2,0.1,1.5,0,0,0,0,0,0") + "*" +
              std::string(link::kTagHexDigits, 'A') + "\r\n";
-    default: return framed("PAUVS," + n + ",2.5,1,2,7,10,0") + "\r\n";                    // out_of_range
+    default:
+      return framed("PAUVS," + n + ",2.5,1,2,7,10,0") + "\r\n";  // out_of_range
   }
 }
 

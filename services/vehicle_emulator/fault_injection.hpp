@@ -31,9 +31,9 @@ struct Attack {
 std::vector<Attack> parse_attacks(const std::string& spec);
 
 struct FloodSpec {
-  double rate_per_s = 0;  // datagrams per second
-  double seconds = 0;     // how long
-  std::uint64_t tick = 0; // starts when the vehicle sends this tick
+  double rate_per_s = 0;   // datagrams per second
+  double seconds = 0;      // how long
+  std::uint64_t tick = 0;  // starts when the vehicle sends this tick
 };
 // "50000:10@5": 50 000 datagrams/s for 10 s from tick 5. Throws std::invalid_argument.
 FloodSpec parse_flood(const std::string& spec);
@@ -44,8 +44,7 @@ constexpr double kForgedOffset_m = 500.0;  // in range for the protocol, far out
 // navigation of tick k; sent_k, sent_k_minus_5: the vehicle's own lines of those ticks (replay);
 // auth: the vehicle's key (null without); other_key: a key that is not the link's (bad tag).
 std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const std::string& sent_k,
-                         const std::string& sent_k_minus_5, link::Authenticator* auth,
-                         link::Authenticator& other_key);
+                         const std::string& sent_k_minus_5, link::Authenticator* auth, link::Authenticator& other_key);
 
 // The i-th datagram of a flood: one junk line, cycling through malformed lines of every class,
 // well-formed lines of a far-future tick (valid checksum) and lines with a made-up tag.

@@ -39,7 +39,8 @@ void FaultInjector::after_tick(std::uint64_t k, const link::NavSentence& true_na
     if (!extra.empty()) send(extra);
     std::cerr << program_ << ": fault injection: " << to_string(a.kind) << " at tick " << k << std::endl;
   }
-  if (flood_ && flood_->tick == k && !flooder_.joinable()) flooder_ = std::thread([this, spec = *flood_] { run_flood(spec); });
+  if (flood_ && flood_->tick == k && !flooder_.joinable())
+    flooder_ = std::thread([this, spec = *flood_] { run_flood(spec); });
 }
 
 // Sends spec.rate_per_s junk datagrams per second for spec.seconds on the vehicle's own socket (UDP
@@ -63,8 +64,8 @@ void FaultInjector::run_flood(FloodSpec spec) {
     std::this_thread::sleep_until(next);
   }
   const double took = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::cerr << program_ << ": flood: sent " << sent << " datagrams in " << took << " s (" << (took > 0 ? sent / took : 0)
-            << " datagrams/s), " << failed << " not sent" << std::endl;
+  std::cerr << program_ << ": flood: sent " << sent << " datagrams in " << took << " s ("
+            << (took > 0 ? sent / took : 0) << " datagrams/s), " << failed << " not sent" << std::endl;
 }
 
 }  // namespace auv::emulator

@@ -16,12 +16,12 @@
 #include "bridge_logic.hpp"
 #include "fault_injector.hpp"
 #include "line_assembler.hpp"
-#include "link_pump.hpp"
 #include "link_config.hpp"
+#include "link_pump.hpp"
 #include "link_transport.hpp"
 #include "plant_logic.hpp"
-#include "vehicle_ticks.hpp"
 #include "vehicle_emulator_info.hpp"
+#include "vehicle_ticks.hpp"
 
 using namespace std::chrono_literals;
 
@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     const auto act = [&](const auv::plant::TickActions& a) {
       if (a.fly_missing) {
         ++watchdog_ticks;
-        log.warn("missed", "no rudder demand for tick " + std::to_string(plant.seq()) + " in time: the vehicle's watchdog decides");
+        log.warn("missed", "no rudder demand for tick " + std::to_string(plant.seq()) +
+                               " in time: the vehicle's watchdog decides");
       }
       if (a.fly || a.fly_missing) plant.advance(a.fly ? &*cmd : nullptr);
       cmd.reset();
@@ -86,21 +87,23 @@ int main(int argc, char** argv) {
       if (!a.publish || a.resend) return;
       const std::uint64_t k = plant.seq();
       const auv::link::NavSentence nav = auv::bridge::to_nav(plant.state());
-      lines = auv::link::encode(faults.navigation(k, nav), auth) + auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
+      lines = auv::link::encode(faults.navigation(k, nav), auth) +
+              auv::link::encode(auv::bridge::to_sentence(plant.contact()), auth);
       send(lines);
       faults.after_tick(k, nav, lines, send);
     };
     act(ticks.start(auv::monotonic_s()));
     while (!auv::stop_requested() && !ticks.done()) {
       const double in_s = std::min(ticks.next_event_s() - auv::monotonic_s(), 0.25);
-      const auto wait = std::max(1ms, std::chrono::milliseconds(static_cast<long long>(std::ceil(1e3 * std::max(0.0, in_s)))));
+      const auto wait =
+          std::max(1ms, std::chrono::milliseconds(static_cast<long long>(std::ceil(1e3 * std::max(0.0, in_s)))));
       std::string error;
       for (const auto& in : auv::link::read_sentences(*transport, reader, wait, &error)) {
         const auto* d = in.sentence ? std::get_if<auv::link::DemandSentence>(&*in.sentence) : nullptr;
         if (!in.sentence) {
           dropped.add(in.error);
-          log.warn(auv::link::to_string(in.error),
-                   std::string("dropped a line from the bridge (") + auv::link::to_string(in.error) + "): " + in.detail);
+          log.warn(auv::link::to_string(in.error), std::string("dropped a line from the bridge (") +
+                                                       auv::link::to_string(in.error) + "): " + in.detail);
         } else if (!d) {
           ++unexpected;
           log.warn("unexpected", "dropped a $PAUVN/$PAUVS on the vehicle's side (an echo on the line?)");
@@ -121,8 +124,8 @@ int main(int argc, char** argv) {
     faults.join();  // bounded: the flood stops by itself (or on SIGTERM)
     std::cerr << info.name << ": " << plant.seq() << " ticks flown, " << demands << " demands applied ("
               << failsafe_demands << " failsafe), " << watchdog_ticks << " ticks without a demand, "
-              << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, "
-              << unexpected << " unexpected sentences, " << send_failures << " send failures\n"
+              << plant.failsafe_ticks() << " watchdog failsafe ticks, " << stale << " repeated demands, " << unexpected
+              << " unexpected sentences, " << send_failures << " send failures\n"
               << info.name << ": dropped lines: " << dropped.total() << " (" << dropped.summary() << ")";
     if (realtime) std::cerr << ", max tick lateness " << static_cast<long long>(1e6 * ticks.max_lateness_s()) << " us";
     std::cerr << std::endl;

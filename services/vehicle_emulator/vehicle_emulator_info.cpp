@@ -10,8 +10,9 @@ auv::ProgramInfo auv::vehicle_emulator_info() {
   auv::ProgramInfo p;
   p.name = "auv_vehicle_emulator";
   p.summary = "the vehicle at the far end of auv_bridge's link, flown by auv_plant's core";
-  p.usage = "auv_vehicle_emulator MISSION [--link FILE] [--device TTY] [--key FILE] [--clock lockstep|realtime]\n"
-            "                            [--attack KIND@TICK,...] [--flood RATE:SECONDS@TICK]";
+  p.usage =
+      "auv_vehicle_emulator MISSION [--link FILE] [--device TTY] [--key FILE] [--clock lockstep|realtime]\n"
+      "                            [--attack KIND@TICK,...] [--flood RATE:SECONDS@TICK]";
   p.description =
       "MISSION is a name in config/missions/ or a path (sections mission, vehicle, plant: the vehicle\n"
       "it plays is exactly auv_plant's). Each tick k it sends $PAUVN and $PAUVS with seq k, waits for\n"
@@ -38,8 +39,9 @@ auv::ProgramInfo auv::vehicle_emulator_info() {
       auv::link::describe_sentences() +
       "  sends  $PAUVN and $PAUVS each tick; reads $PAUVR\n"
       "  files  MISSION (sections mission, vehicle, plant), the vehicle file it names, the link file\n";
-  p.example = std::string("# auv_vehicle_emulator reads a link file (--link) and the mission (sections mission,\n"
-                          "# vehicle, plant: see auv_plant --example):\n") +
+  p.example = std::string(
+                  "# auv_vehicle_emulator reads a link file (--link) and the mission (sections mission,\n"
+                  "# vehicle, plant: see auv_plant --example):\n") +
               auv::link::example_link_yaml();
   p.options = {{"link", "FILE", "link file, or a name in config/bridge/ (default: udp)"},
                {"device", "TTY", "serial link: the tty to open instead of link.serial.vehicle_device"},

@@ -148,7 +148,7 @@ TEST(LinkAuth, ReaderWithAKeyCountsUntaggedAndBadlyTaggedLines) {
 TEST(LinkKey, HexKeyOfAtLeastSixteenBytes) {
   EXPECT_EQ(key().bytes().size(), 32u);
   EXPECT_EQ(key().bytes()[31], 0x1f);
-  EXPECT_THROW(LinkKey::from_hex("000102030405060708090a0b0c0d0e"), std::invalid_argument);  // 15 bytes
+  EXPECT_THROW(LinkKey::from_hex("000102030405060708090a0b0c0d0e"), std::invalid_argument);     // 15 bytes
   EXPECT_THROW(LinkKey::from_hex("000102030405060708090a0b0c0d0e0f1"), std::invalid_argument);  // odd
   EXPECT_THROW(LinkKey::from_hex("000102030405060708090a0b0c0d0e0g"), std::invalid_argument);
   EXPECT_NO_THROW(LinkKey::from_hex("000102030405060708090A0B0C0D0E0F"));
@@ -190,8 +190,9 @@ TEST(LinkConfig, AuthSectionNamesTheKeyFileRelativeToTheLinkFile) {
   char dir[] = "/tmp/auv_link_auth_XXXXXX";
   ASSERT_TRUE(mkdtemp(dir));
   const std::string link = std::string(dir) + "/link.yaml";
-  const std::string head = "link:\n  transport: udp\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
-                           "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  const std::string head =
+      "link:\n  transport: udp\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
+      "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
   // Every path key must name a readable file (the key's own checks, mode and length, come when it
   // is read).
   std::ofstream(link) << head << "  max_line_length: 512\n  auth: {key_file: link.key}\n";

@@ -82,7 +82,8 @@ std::string config_error(const std::string& yaml) {
   return "(accepted)";
 }
 
-const std::string kUdpHead = "link:\n  transport: udp\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n";
+const std::string kUdpHead =
+    "link:\n  transport: udp\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n";
 
 }  // namespace
 
@@ -148,7 +149,8 @@ TEST(LinkPump, JunkFloodIsCountedWhereItIsReadAndTheVehicleSentencesAllGetThroug
   const LinkKey key = LinkKey::from_hex("000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f");
   Authenticator signer(key);
   std::atomic<int> notified{0};
-  LinkPump pump(bridge, 512, &key, [&] { ++notified; }, "test");
+  LinkPump pump(
+      bridge, 512, &key, [&] { ++notified; }, "test");
   std::string err;
   std::size_t valid_sent = 0;
   for (std::uint64_t i = 0; i < 20000; ++i) {
@@ -247,18 +249,22 @@ TEST(LinkConfig, ShippedFilesLoad) {
 }
 
 TEST(LinkConfig, BadValuesNameTheirKey) {
-  const std::string udp = "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  const std::string udp =
+      "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
   EXPECT_EQ(config_error(kUdpHead + udp), "(accepted)");
   std::string t = kUdpHead + udp;
   EXPECT_EQ(config_error(std::string(t).replace(t.find("udp\n"), 3, "tcp")), "link.transport");
-  EXPECT_EQ(config_error(std::string(t).replace(t.find("512"), 3, "100")), "link.max_line_length");  // below the longest sentence
+  EXPECT_EQ(config_error(std::string(t).replace(t.find("512"), 3, "100")),
+            "link.max_line_length");  // below the longest sentence
   EXPECT_EQ(config_error(std::string(t).replace(t.find("1.5"), 3, "nan")), "link.silence_timeout_s");
   EXPECT_EQ(config_error(std::string(t).replace(t.find("10110"), 5, "70000")), "link.udp.bridge.port");
   EXPECT_EQ(config_error(std::string(t).replace(t.find("127.0.0.1"), 9, "localhost")), "link.udp.bridge.host");
-  EXPECT_EQ(config_error(t + "  serial: {baud: 9600, bridge_device: a, vehicle_device: b}\n"), "link.serial");  // not this transport
+  EXPECT_EQ(config_error(t + "  serial: {baud: 9600, bridge_device: a, vehicle_device: b}\n"),
+            "link.serial");  // not this transport
   EXPECT_EQ(config_error(kUdpHead), "link.udp");
-  const std::string serial = "link:\n  transport: serial\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
-                             "  serial: {baud: 12345, bridge_device: a, vehicle_device: b}\n";
+  const std::string serial =
+      "link:\n  transport: serial\n  max_line_length: 512\n  silence_timeout_s: 1.5\n  demand_lead_s: 0.02\n"
+      "  serial: {baud: 12345, bridge_device: a, vehicle_device: b}\n";
   EXPECT_EQ(config_error(serial), "link.serial.baud");
 }
 
@@ -272,7 +278,8 @@ TEST(LinkConfig, SequenceWindowAndPlausibilityLimitsAreReadStrictly) {
   EXPECT_DOUBLE_EQ(udp.plausibility.max_position_jump_m, defaults.max_position_jump_m);
   EXPECT_DOUBLE_EQ(udp.plausibility.max_turn_rate_radps, defaults.max_turn_rate_radps);
   EXPECT_DOUBLE_EQ(udp.plausibility.max_rudder_rate_radps, defaults.max_rudder_rate_radps);
-  const std::string udp_ends = "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
+  const std::string udp_ends =
+      "  udp:\n    bridge: {host: 127.0.0.1, port: 10110}\n    vehicle: {host: 127.0.0.1, port: 10111}\n";
   EXPECT_EQ(config_error(kUdpHead + "  seq_window_ahead: 0\n" + udp_ends), "link.seq_window_ahead");
   EXPECT_EQ(config_error(kUdpHead + "  seq_window_ahead: 1000\n" + udp_ends), "link.seq_window_ahead");
   EXPECT_EQ(config_error(kUdpHead + "  plausibility: {max_turn_rate_deg_per_s: 20}\n" + udp_ends), "(accepted)");
@@ -320,7 +327,8 @@ TEST(FaultInjection, AttackLinesAreWhatTheyClaim) {
   EXPECT_EQ(std::count(forged.begin(), forged.end(), '*'), 1);  // untagged
   const std::string badtag = auv::emulator::attack_lines(AttackKind::kBadTag, n, "", "", nullptr, other);
   EXPECT_EQ(std::count(badtag.begin(), badtag.end(), '*'), 2);  // tagged (under another key)
-  EXPECT_EQ(auv::emulator::attack_lines(AttackKind::kReplay, n, "now\r\n", "then\r\n", nullptr, other), "then\r\nnow\r\n");
+  EXPECT_EQ(auv::emulator::attack_lines(AttackKind::kReplay, n, "now\r\n", "then\r\n", nullptr, other),
+            "then\r\nnow\r\n");
   // The flood's junk never parses as a sentence of the mission: every line is malformed or of a far tick.
   for (std::uint64_t i = 0; i < 64; ++i) {
     const std::string j = auv::emulator::junk_datagram(i);

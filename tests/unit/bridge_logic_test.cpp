@@ -86,8 +86,8 @@ TEST(BridgeLogic, NavigationBecomesTheStateOfItsTickWithTheHardwareBit) {
 TEST(BridgeLogic, RudderOfTheTickGoesToTheVehicleWithItsSeq) {
   BridgeLogic b(params(false));
   b.on_sentence(nav(0), 10.0);
-  EXPECT_FALSE(b.on_rudder(rudder(1, 0.2)).demand);               // not this tick
-  EXPECT_FALSE(b.on_rudder(rudder(0, 0.2, false, 2)).demand);     // another vehicle
+  EXPECT_FALSE(b.on_rudder(rudder(1, 0.2)).demand);            // not this tick
+  EXPECT_FALSE(b.on_rudder(rudder(0, 0.2, false, 2)).demand);  // another vehicle
   const Actions a = b.on_rudder(rudder(0, 0.2));
   ASSERT_TRUE(a.demand);
   EXPECT_EQ(a.demand->seq, 0u);
@@ -150,7 +150,8 @@ TEST(BridgeLogic, SameFailsafeDecisionsAsThePlant) {
   for (std::size_t k = 0; k < pattern.size(); ++k, t += kT) {
     const Actions a = b.on_sentence(nav(k), t);
     ASSERT_TRUE(a.state);
-    EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, plant.state().status() & msg::STATUS_FAILSAFE_RUDDER) << k;
+    EXPECT_EQ(a.state->status() & msg::STATUS_FAILSAFE_RUDDER, plant.state().status() & msg::STATUS_FAILSAFE_RUDDER)
+        << k;
     const msg::RudderCommand c = rudder(k, 0.05 * static_cast<double>(k % 3));
     if (pattern[k] == 'x') {
       ASSERT_TRUE(b.on_rudder(c).demand);
@@ -428,7 +429,7 @@ TEST(BridgeLogic, ImplausibleStateIsPublishedFlaggedOnceAndNotTaken) {
   ASSERT_TRUE(a.state);
   EXPECT_EQ(a.state->seq(), 6u);
   EXPECT_EQ(a.state->status(), msg::STATUS_HARDWARE | msg::STATUS_IMPLAUSIBLE);
-  EXPECT_EQ(b.tick(), 5u);  // not taken
+  EXPECT_EQ(b.tick(), 5u);       // not taken
   a = b.on_sentence(forged, t);  // again: counted, not published again
   EXPECT_TRUE(a.implausible);
   EXPECT_FALSE(a.state);

@@ -53,7 +53,7 @@ TEST(Plausibility, PositionJumpBeyondGroundSpeedAndFixCorrection) {
 
 TEST(Plausibility, HeadingChangeBeyondTheTurnRateAcrossPlusMinusPi) {
   const NavSentence prev = at(0, 0, 179);
-  EXPECT_FALSE(rule(&prev, at(0, 0, -175)));  // 6 deg across +-180
+  EXPECT_FALSE(rule(&prev, at(0, 0, -175)));                                // 6 deg across +-180
   EXPECT_EQ(rule(&prev, at(0, 0, -170)), ImplausibleRule::kHeadingChange);  // 11 deg > 15 deg/s * 0.5 s
   EXPECT_EQ(rule(&prev, at(0, 0, 0)), ImplausibleRule::kHeadingChange);
 }

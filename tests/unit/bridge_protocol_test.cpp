@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include "line_assembler.hpp"
@@ -60,7 +60,8 @@ std::string nav_with_field(std::size_t i, const std::string& text) {
   body = body.substr(0, body.find('*'));
   std::vector<std::string> parts;
   std::size_t start = 0;
-  for (std::size_t c; (c = body.find(',', start)) != std::string::npos; start = c + 1) parts.push_back(body.substr(start, c - start));
+  for (std::size_t c; (c = body.find(',', start)) != std::string::npos; start = c + 1)
+    parts.push_back(body.substr(start, c - start));
   parts.push_back(body.substr(start));
   parts.at(i) = text;
   std::string out = parts[0];
@@ -74,18 +75,25 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 TEST(VehicleProtocol, ChecksumIsTheXorBetweenDollarAndStar) {
   // The classic NMEA example: $GPGGA... is not ours, so check the definition on a short body.
-  EXPECT_EQ(nmea_checksum("PAUVR,0,0,0,0"), 'P' ^ 'A' ^ 'U' ^ 'V' ^ 'R' ^ ',' ^ '0' ^ ',' ^ '0' ^ ',' ^ '0' ^ ',' ^ '0');
+  EXPECT_EQ(nmea_checksum("PAUVR,0,0,0,0"),
+            'P' ^ 'A' ^ 'U' ^ 'V' ^ 'R' ^ ',' ^ '0' ^ ',' ^ '0' ^ ',' ^ '0' ^ ',' ^ '0');
   const std::string l = encode(DemandSentence{7, 3.5, 0.125, false});
-  EXPECT_EQ(l, "$PAUVR,7,3.5,0.125,0*" + framed("PAUVR,7,3.5,0.125,0").substr(framed("PAUVR,7,3.5,0.125,0").size() - 2) + "\r\n");
+  EXPECT_EQ(l, "$PAUVR,7,3.5,0.125,0*" +
+                   framed("PAUVR,7,3.5,0.125,0").substr(framed("PAUVR,7,3.5,0.125,0").size() - 2) + "\r\n");
   EXPECT_EQ(l.substr(l.size() - 2), "\r\n");
 }
 
 TEST(VehicleProtocol, DocumentedExampleLinesParse) {
   // The example lines of docs/vehicle-protocol.md, checksums included.
-  const ParseResult n = parse_sentence("$PAUVN,42,21,31.5,187.25,-0.10000000000000001,1.5,0.01,-0.002,0.00029999999999999997,0.0040000000000000001,0.20000000000000001,2*46", kMax);
+  const ParseResult n = parse_sentence(
+      "$PAUVN,42,21,31.5,187.25,-0.10000000000000001,1.5,0.01,-0.002,0.00029999999999999997,0.0040000000000000001,0."
+      "20000000000000001,2*46",
+      kMax);
   ASSERT_TRUE(n.ok()) << n.detail;
   EXPECT_EQ(std::get<NavSentence>(*n.sentence).seq, 42u);
-  EXPECT_EQ(line_of(sample_nav()), "$PAUVN,42,21,31.5,187.25,-0.10000000000000001,1.5,0.01,-0.002,0.00029999999999999997,0.0040000000000000001,0.20000000000000001,2*46");
+  EXPECT_EQ(line_of(sample_nav()),
+            "$PAUVN,42,21,31.5,187.25,-0.10000000000000001,1.5,0.01,-0.002,0.00029999999999999997,0."
+            "0040000000000000001,0.20000000000000001,2*46");
   const ParseResult s = parse_sentence("$PAUVS,42,21,31.5,10,1,177.25,-1.5707963267948966*6D", kMax);
   ASSERT_TRUE(s.ok()) << s.detail;
   const ParseResult r = parse_sentence("$PAUVR,42,21,0.087266462599716474,0*64", kMax);
@@ -118,9 +126,16 @@ TEST(VehicleProtocol, RoundTripGivesBackEveryDoubleBitForBit) {
     const auto& m = std::get<NavSentence>(*r.sentence);
     EXPECT_EQ(m.seq, n.seq);
     EXPECT_EQ(m.status, n.status);
-    for (auto [a, b] : {std::pair{m.stamp_s, n.stamp_s}, {m.x_m, n.x_m}, {m.y_m, n.y_m}, {m.psi_rad, n.psi_rad},
-                        {m.u_mps, n.u_mps}, {m.v_mps, n.v_mps}, {m.r_radps, n.r_radps}, {m.p_radps, n.p_radps},
-                        {m.phi_rad, n.phi_rad}, {m.rudder_rad, n.rudder_rad}})
+    for (auto [a, b] : {std::pair{m.stamp_s, n.stamp_s},
+                        {m.x_m, n.x_m},
+                        {m.y_m, n.y_m},
+                        {m.psi_rad, n.psi_rad},
+                        {m.u_mps, n.u_mps},
+                        {m.v_mps, n.v_mps},
+                        {m.r_radps, n.r_radps},
+                        {m.p_radps, n.p_radps},
+                        {m.phi_rad, n.phi_rad},
+                        {m.rudder_rad, n.rudder_rad}})
       ASSERT_TRUE(same_bits(a, b)) << a << " vs " << b;
   }
   ContactSentence c{9, 4.5, -3.25, 1e-9, true, 1234.5, -M_PI};
@@ -141,7 +156,8 @@ TEST(VehicleProtocol, RoundTripGivesBackEveryDoubleBitForBit) {
 TEST(VehicleProtocol, LongestSentenceFitsTheDefaultLimit) {
   NavSentence n;
   n.seq = std::numeric_limits<std::uint64_t>::max();
-  for (double* f : {&n.stamp_s, &n.x_m, &n.y_m, &n.psi_rad, &n.u_mps, &n.v_mps, &n.r_radps, &n.p_radps, &n.phi_rad, &n.rudder_rad})
+  for (double* f :
+       {&n.stamp_s, &n.x_m, &n.y_m, &n.psi_rad, &n.u_mps, &n.v_mps, &n.r_radps, &n.p_radps, &n.phi_rad, &n.rudder_rad})
     *f = -1.2345678901234567e-300;
   n.status = 7;
   EXPECT_LE(line_of(n).size(), longest_valid_sentence());
@@ -155,23 +171,26 @@ TEST(VehicleProtocol, WrongChecksumIsRejected) {
   std::string flipped = line_of(sample_nav());
   flipped[10] = flipped[10] == '1' ? '2' : '1';  // a digit changed in transit
   EXPECT_EQ(error_of(flipped), ParseError::kBadChecksum);
-  EXPECT_EQ(error_of(line_of(sample_nav()).substr(0, line_of(sample_nav()).size() - 2) + "ZZ"), ParseError::kBadChecksum);
+  EXPECT_EQ(error_of(line_of(sample_nav()).substr(0, line_of(sample_nav()).size() - 2) + "ZZ"),
+            ParseError::kBadChecksum);
   // Lower-case hex is read too (some senders write it).
   std::string lower = framed("PAUVR,1,0.5,0,0");
-  for (auto& ch : lower) if (ch >= 'A' && ch <= 'F' && &ch > &lower[lower.find('*')]) ch = static_cast<char>(ch - 'A' + 'a');
+  for (auto& ch : lower)
+    if (ch >= 'A' && ch <= 'F' && &ch > &lower[lower.find('*')]) ch = static_cast<char>(ch - 'A' + 'a');
   EXPECT_TRUE(parse_sentence(lower, kMax).ok());
 }
 
 TEST(VehicleProtocol, TruncatedLineIsRejected) {
   const std::string l = line_of(sample_nav());
-  EXPECT_EQ(error_of(l.substr(0, 40)), ParseError::kTruncated);          // cut inside the fields
+  EXPECT_EQ(error_of(l.substr(0, 40)), ParseError::kTruncated);            // cut inside the fields
   EXPECT_EQ(error_of(l.substr(0, l.size() - 1)), ParseError::kTruncated);  // one checksum digit left
   EXPECT_EQ(error_of(l.substr(0, l.size() - 2)), ParseError::kTruncated);  // '*' and nothing after
   EXPECT_EQ(error_of("$"), ParseError::kTruncated);
 }
 
 TEST(VehicleProtocol, MissingFieldIsRejected) {
-  EXPECT_EQ(error_of(framed("PAUVN,42,21,31.5,187.25,-0.1,1.5,0.01,-0.002,0.0003,0.004,0.2")), ParseError::kMissingField);
+  EXPECT_EQ(error_of(framed("PAUVN,42,21,31.5,187.25,-0.1,1.5,0.01,-0.002,0.0003,0.004,0.2")),
+            ParseError::kMissingField);
   EXPECT_EQ(error_of(framed("PAUVR,1,0.5,0")), ParseError::kMissingField);
   EXPECT_EQ(error_of(framed("PAUVS")), ParseError::kMissingField);
   EXPECT_EQ(error_of(nav_with_field(5, "")), ParseError::kMissingField);  // a null field
@@ -200,16 +219,16 @@ TEST(VehicleProtocol, NanAndInfinityAreRejected) {
 }
 
 TEST(VehicleProtocol, OutOfRangeValuesAreRejected) {
-  EXPECT_EQ(error_of(nav_with_field(5, "3.2")), ParseError::kOutOfRange);      // psi beyond pi
-  EXPECT_EQ(error_of(nav_with_field(3, "1e8")), ParseError::kOutOfRange);      // x beyond 1e7 m
-  EXPECT_EQ(error_of(nav_with_field(6, "25")), ParseError::kOutOfRange);       // u beyond 20 m/s
-  EXPECT_EQ(error_of(nav_with_field(2, "-1")), ParseError::kOutOfRange);       // negative time
-  EXPECT_EQ(error_of(nav_with_field(1, "-1")), ParseError::kOutOfRange);       // negative seq
+  EXPECT_EQ(error_of(nav_with_field(5, "3.2")), ParseError::kOutOfRange);                   // psi beyond pi
+  EXPECT_EQ(error_of(nav_with_field(3, "1e8")), ParseError::kOutOfRange);                   // x beyond 1e7 m
+  EXPECT_EQ(error_of(nav_with_field(6, "25")), ParseError::kOutOfRange);                    // u beyond 20 m/s
+  EXPECT_EQ(error_of(nav_with_field(2, "-1")), ParseError::kOutOfRange);                    // negative time
+  EXPECT_EQ(error_of(nav_with_field(1, "-1")), ParseError::kOutOfRange);                    // negative seq
   EXPECT_EQ(error_of(nav_with_field(1, "18446744073709551616")), ParseError::kOutOfRange);  // 2^64
-  EXPECT_EQ(error_of(nav_with_field(12, "8")), ParseError::kOutOfRange);       // STATUS_HARDWARE is the bridge's
-  EXPECT_EQ(error_of(framed("PAUVR,1,0.5,1.6,0")), ParseError::kOutOfRange);   // beyond 90 deg
-  EXPECT_EQ(error_of(framed("PAUVR,1,0.5,0,2")), ParseError::kOutOfRange);     // a flag is 0 or 1
-  EXPECT_EQ(error_of(framed("PAUVS,1,0.5,0,0,1,-3,0")), ParseError::kOutOfRange);  // negative range
+  EXPECT_EQ(error_of(nav_with_field(12, "8")), ParseError::kOutOfRange);            // STATUS_HARDWARE is the bridge's
+  EXPECT_EQ(error_of(framed("PAUVR,1,0.5,1.6,0")), ParseError::kOutOfRange);        // beyond 90 deg
+  EXPECT_EQ(error_of(framed("PAUVR,1,0.5,0,2")), ParseError::kOutOfRange);          // a flag is 0 or 1
+  EXPECT_EQ(error_of(framed("PAUVS,1,0.5,0,0,1,-3,0")), ParseError::kOutOfRange);   // negative range
   EXPECT_TRUE(parse_sentence(nav_with_field(5, "3.1415926535897931"), kMax).ok());  // pi itself is in
 }
 
@@ -226,7 +245,7 @@ TEST(VehicleProtocol, TooLongLineIsRejected) {
 }
 
 TEST(VehicleProtocol, BadFramingIsRejected) {
-  EXPECT_EQ(error_of("PAUVR,1,0.5,0,0*00"), ParseError::kBadFraming);        // no '$'
+  EXPECT_EQ(error_of("PAUVR,1,0.5,0,0*00"), ParseError::kBadFraming);  // no '$'
   EXPECT_EQ(error_of(""), ParseError::kBadFraming);
   EXPECT_EQ(error_of(framed("PAUVR,1,0.5,0,0") + "xx"), ParseError::kBadFraming);  // text after the checksum
   std::string ctl = framed("PAUVR,1,0.5,0,0");
@@ -297,10 +316,10 @@ TEST(SentenceReader, CountsEveryMalformedClassOnAStream) {
   const std::string good = encode(sample_nav());
   std::string bad_sum = good;
   bad_sum[bad_sum.size() - 3] = bad_sum[bad_sum.size() - 3] == '0' ? '1' : '0';
-  const std::string stream = good + bad_sum + good.substr(0, 30) + "\r\n" +
-                             framed("PAUVR,1,0.5,0") + "\r\n" + nav_with_field(4, "north") + "\r\n" +
-                             framed("PAUVQ,1") + "\r\n" + "$" + std::string(700, '7') + "\r\n" +
-                             nav_with_field(4, "nan") + "\r\n" + nav_with_field(5, "9") + "\r\n" + good;
+  const std::string stream = good + bad_sum + good.substr(0, 30) + "\r\n" + framed("PAUVR,1,0.5,0") + "\r\n" +
+                             nav_with_field(4, "north") + "\r\n" + framed("PAUVQ,1") + "\r\n" + "$" +
+                             std::string(700, '7') + "\r\n" + nav_with_field(4, "nan") + "\r\n" +
+                             nav_with_field(5, "9") + "\r\n" + good;
   ErrorCounts counts;
   int accepted = 0;
   for (const auto& r : reader.feed(stream, false)) {
@@ -308,9 +327,9 @@ TEST(SentenceReader, CountsEveryMalformedClassOnAStream) {
     else counts.add(r.error);
   }
   EXPECT_EQ(accepted, 2);
-  for (ParseError e : {ParseError::kBadChecksum, ParseError::kTruncated, ParseError::kMissingField,
-                       ParseError::kNotANumber, ParseError::kUnknownSentence, ParseError::kTooLong,
-                       ParseError::kNonFinite, ParseError::kOutOfRange})
+  for (ParseError e :
+       {ParseError::kBadChecksum, ParseError::kTruncated, ParseError::kMissingField, ParseError::kNotANumber,
+        ParseError::kUnknownSentence, ParseError::kTooLong, ParseError::kNonFinite, ParseError::kOutOfRange})
     EXPECT_EQ(counts[e], 1u) << to_string(e);
   EXPECT_EQ(counts.total(), 8u);
   EXPECT_NE(counts.summary().find("bad_checksum 1"), std::string::npos);
@@ -352,11 +371,20 @@ TEST(VehicleProtocolFuzz, RandomAndMutatedLinesNeverCrashNorPassGarbage) {
       for (int m = 0; m < mutations && !line.empty(); ++m) {
         const std::size_t at = rng() % line.size();
         switch (rng() % 5) {
-          case 0: line[at] = alphabet[rng() % alphabet.size()]; break;        // replace
-          case 1: line.insert(at, 1, alphabet[rng() % alphabet.size()]); break; // insert
-          case 2: line.erase(at, 1); break;                                      // delete
-          case 3: line.resize(at); break;                                        // truncate
-          default: line[at] = static_cast<char>(line[at] ^ (1 << (rng() % 8))); // bit flip
+          case 0:
+            line[at] = alphabet[rng() % alphabet.size()];
+            break;  // replace
+          case 1:
+            line.insert(at, 1, alphabet[rng() % alphabet.size()]);
+            break;  // insert
+          case 2:
+            line.erase(at, 1);
+            break;  // delete
+          case 3:
+            line.resize(at);
+            break;  // truncate
+          default:
+            line[at] = static_cast<char>(line[at] ^ (1 << (rng() % 8)));  // bit flip
         }
       }
     }

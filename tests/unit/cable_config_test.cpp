@@ -2,11 +2,11 @@
 // every bad cable or sonar value is a ConfigError naming the file, the key and the reason.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
-#include <unistd.h>
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
@@ -37,7 +37,8 @@ auv::ConfigError error_of(const Variant& v) {
 bool says(const auv::ConfigError& e, const std::string& what) { return e.reason().find(what) != std::string::npos; }
 
 const char* kCablePoints =
-    "    cable:                  # [m] the polyline on the seabed, at least 2 points: along +x through the paper's (0, 10),\n"
+    "    cable:                  # [m] the polyline on the seabed, at least 2 points: along +x through the paper's (0, "
+    "10),\n"
     "      - {x_m: -200.0, y_m: 10.0}    # from behind the start to 20 km ahead (hours of flight: soak runs)\n"
     "      - {x_m: 20000.0, y_m: 10.0}\n";
 

@@ -58,9 +58,9 @@ TargetParams sonar_on_30_deg_cable() {
 }
 
 struct Flown {
-  double final_offset_m;       // true perpendicular distance from the cable, starboard positive
-  double rms_reported_error_m; // cross_track over the last 200 ticks
-  double direction_rad;        // guidance's estimate at the end
+  double final_offset_m;        // true perpendicular distance from the cable, starboard positive
+  double rms_reported_error_m;  // cross_track over the last 200 ticks
+  double direction_rad;         // guidance's estimate at the end
   Mode final_mode;
 };
 
@@ -146,8 +146,7 @@ TEST(CableLineEstimate, FollowsABendWithinTheFilterLag) {
   feed_line(e, 200, 0.75);  // to s = 149.25 at 30 deg
   const double bx = 149.25 * std::cos(kCableDir), by = 149.25 * std::sin(kCableDir);
   const double after = kCableDir - deg2rad(60.0);  // a 60 deg bend to port
-  for (int i = 1; i <= 100; ++i)
-    e.add_echo(bx + 0.75 * i * std::cos(after), by + 0.75 * i * std::sin(after));
+  for (int i = 1; i <= 100; ++i) e.add_echo(bx + 0.75 * i * std::cos(after), by + 0.75 * i * std::sin(after));
   // 75 m past the bend: the baseline is all on the new leg and the filter has settled.
   EXPECT_NEAR(e.direction(), after, deg2rad(0.1));
 }
@@ -272,7 +271,8 @@ TEST(EchoLostWatch, WarnsThenAbortsAtTheRightTicks) {
   EXPECT_NE(warn.text.find("since tick 9"), std::string::npos) << warn.text;
   EXPECT_NE(warn.text.find("(109.0, 10.0)"), std::string::npos) << warn.text;  // where the last echo was
   EXPECT_NE(warn.text.find("(50.0, 60.0)"), std::string::npos) << warn.text;   // where the vehicle is
-  for (std::uint64_t k = 21; k < 70; ++k) EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone) << k;
+  for (std::uint64_t k = 21; k < 70; ++k)
+    EXPECT_EQ(w.update(k, contact(k, false), 0, 0).kind, Verdict::Kind::kNone) << k;
   const Verdict abort = w.update(70, contact(70, false), 50, 60);
   ASSERT_EQ(abort.kind, Verdict::Kind::kAbort);
   EXPECT_NE(abort.text.find("30.5 s"), std::string::npos) << abort.text;
@@ -323,7 +323,7 @@ TEST(EchoLostWatch, TenPercentMissedPingsNeverTriggerTheDefaults) {
 
 TEST(GuidanceLogic, VerdictFromTheMissionsKeys) {
   MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
-  m.guidance.echo_lost_warn_s = 2.0;  // more than 4 ticks
+  m.guidance.echo_lost_warn_s = 2.0;   // more than 4 ticks
   m.guidance.echo_lost_abort_s = 4.0;  // more than 8 ticks
   GuidanceLogic g(m);
   msg::VehicleState s;

@@ -1,11 +1,11 @@
 // Strict configuration: every kind of bad value is an error naming the file, the key path and why.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
-#include <functional>
-#include <unistd.h>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <string>
 

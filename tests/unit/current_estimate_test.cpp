@@ -170,7 +170,7 @@ TEST(CurrentInGuidance, ACurrentAcrossFasterThanTheVehicleIsSaidAndTheHeadingHel
 
 TEST(CurrentInGuidance, AgainstTheLegFasterThanTheVehicleIsUnreachableToo) {
   EXPECT_TRUE(fly_leg(leg_north(), -1.6, 0.0, 400).unreachable_seen);
-  EXPECT_FALSE(fly_leg(leg_north(), -1.3, 0.0, 400).unreachable_seen);  // 0.2 m/s made good
+  EXPECT_FALSE(fly_leg(leg_north(), -1.3, 0.0, 400).unreachable_seen);    // 0.2 m/s made good
   EXPECT_TRUE(fly_leg(leg_north(0.3), -1.3, 0.0, 400).unreachable_seen);  // under the 0.3 asked
 }
 

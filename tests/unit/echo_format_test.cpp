@@ -96,7 +96,8 @@ TEST(EchoFormat, CountersAsListAndText) {
   c.final_figures(true);
   const auto f = echo::fields(c);
   EXPECT_EQ(json_field(f, "final_figures"), "true");
-  EXPECT_EQ(json_field(f, "counters"), "[{\"name\":\"failsafe\",\"value\":0},{\"name\":\"stale_command\",\"value\":4}]");
+  EXPECT_EQ(json_field(f, "counters"),
+            "[{\"name\":\"failsafe\",\"value\":0},{\"name\":\"stale_command\",\"value\":4}]");
   EXPECT_NE(echo::to_text("auv/counters", f).find("counters={failsafe=0, stale_command=4}"), std::string::npos);
 }
 
@@ -133,7 +134,7 @@ TEST(EchoMatch, PartitionsWithWildcards) {
   EXPECT_TRUE(echo::partitions_match({"vehicle_1"}, {"vehicle_*"}));
   EXPECT_TRUE(echo::partitions_match({"vehicle_*"}, {"vehicle_12"}));
   EXPECT_FALSE(echo::partitions_match({"vehicle_1"}, {"vehicle_2"}));
-  EXPECT_TRUE(echo::partitions_match({}, {}));            // both in the default partition
+  EXPECT_TRUE(echo::partitions_match({}, {}));  // both in the default partition
   EXPECT_FALSE(echo::partitions_match({}, {"vehicle_1"}));
   EXPECT_FALSE(echo::partitions_match({"vehicle_*"}, {"vehicle_?"}));  // two patterns never match
   EXPECT_TRUE(echo::partitions_match({"a", "vehicle_2"}, {"vehicle_2"}));
@@ -162,7 +163,13 @@ TEST(EchoMatch, EachRuleBroken) {
   auto bw = w;
   bw.qos.reliable = false;
   EXPECT_NE(echo::mismatch(bw, r).find("reliability"), std::string::npos);
-  EXPECT_EQ(echo::mismatch(w, [&] { auto b = r; b.qos.reliable = false; return b; }()), "");  // reliable to best effort: fine
+  EXPECT_EQ(echo::mismatch(w,
+                           [&] {
+                             auto b = r;
+                             b.qos.reliable = false;
+                             return b;
+                           }()),
+            "");  // reliable to best effort: fine
   auto vw = w;
   vw.qos.durability = echo::Durability::kVolatile;
   EXPECT_NE(echo::mismatch(vw, r).find("durability: writer volatile < reader transient_local"), std::string::npos);
@@ -183,14 +190,17 @@ TEST(EchoMatch, EachRuleBroken) {
 TEST(EchoMatch, ListingNamesMatchesAndMismatches) {
   std::vector<echo::Endpoint> eps = {endpoint(true, "plant"), endpoint(false, "gui"), endpoint(false, "other")};
   eps[2].qos.partitions = {"vehicle_2"};
-  const std::map<std::string, echo::ParticipantInfo> who = {
-      {"plant", {"auv_plant", "auv program=auv_plant vehicle=1"}}, {"gui", {"auv_guidance", ""}}, {"other", {"auv_mpc", ""}}};
+  const std::map<std::string, echo::ParticipantInfo> who = {{"plant", {"auv_plant", "auv program=auv_plant vehicle=1"}},
+                                                            {"gui", {"auv_guidance", ""}},
+                                                            {"other", {"auv_mpc", ""}}};
   const std::string text = echo::list_text(eps, who, "");
   EXPECT_NE(text.find("auv/state  [auv::msg::VehicleState]"), std::string::npos) << text;
-  EXPECT_NE(text.find("writer auv_plant  reliable transient_local deadline 0.75 s liveliness automatic 1 s partitions vehicle_1\n"
-                      "      matches: auv_guidance\n"
-                      "      does not match: auv_mpc (partitions vehicle_1 vs vehicle_2)"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "writer auv_plant  reliable transient_local deadline 0.75 s liveliness automatic 1 s partitions vehicle_1\n"
+          "      matches: auv_guidance\n"
+          "      does not match: auv_mpc (partitions vehicle_1 vs vehicle_2)"),
+      std::string::npos)
       << text;
   // Filtered to vehicle 2's partition: only the endpoint in it is listed.
   const std::string only2 = echo::list_text(eps, who, "vehicle_2");
@@ -198,5 +208,6 @@ TEST(EchoMatch, ListingNamesMatchesAndMismatches) {
   EXPECT_NE(only2.find("reader auv_mpc"), std::string::npos) << only2;
   const std::string json = echo::list_json(eps, who, "");
   EXPECT_NE(json.find("\"kind\":\"writer\",\"participant\":\"auv_plant\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"matches\":[\"auv_guidance\"],\"mismatches\":[{\"participant\":\"auv_mpc\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"matches\":[\"auv_guidance\"],\"mismatches\":[{\"participant\":\"auv_mpc\""), std::string::npos)
+      << json;
 }

@@ -19,5 +19,6 @@ TEST(EchoRequest, ACountNotReachedIsSaidWithWhatEndedTheWait) {
   EXPECT_FALSE(shortfall(0, 0, "auv/state", false, 0));  // no count asked for
   EXPECT_FALSE(shortfall(5, 5, "auv/state", false, 2));
   EXPECT_EQ(shortfall(3, 5, "auv/state", false, 2).value_or(""), "3 of 5 samples of auv/state in 2 s");
-  EXPECT_EQ(shortfall(0, 1, "auv/event", true, 0).value_or(""), "0 of 1 samples of auv/event in the time before the stop");
+  EXPECT_EQ(shortfall(0, 1, "auv/event", true, 0).value_or(""),
+            "0 of 1 samples of auv/event in the time before the stop");
 }

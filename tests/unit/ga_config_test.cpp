@@ -27,7 +27,8 @@ std::string with_ga_section(const std::string& ga) {
   // The section ends at the first line that is not indented below it (or at the end).
   std::size_t end = text.find('\n', at + 1) + 1;
   while (end < text.size() && text.compare(end, 4, "    ") == 0) end = std::min(text.find('\n', end), text.size()) + 1;
-  return auv::test::absolute_references(text.substr(0, at) + "\n  ga:\n" + ga + (end < text.size() ? text.substr(end) : ""));
+  return auv::test::absolute_references(text.substr(0, at) + "\n  ga:\n" + ga +
+                                        (end < text.size() ? text.substr(end) : ""));
 }
 
 class GaVariant : public auv::test::TempFile {
@@ -104,8 +105,9 @@ TEST(GaConfig, MisusedKeysAreNamed) {
   expect_error(kTable1 + "    selection: roulette\n    fitness: inverse\n", "mpc.ga.encoding", "missing");
   expect_error(kTable1 + "    encoding: binary\n    gray_code: false\n    selection: roulette\n    fitness: inverse\n",
                "mpc.ga.bits_per_gene", "missing");
-  expect_error(kTable1 + "    encoding: binary\n    bits_per_gene: 31\n    gray_code: false\n"
-                         "    selection: roulette\n    fitness: inverse\n",
+  expect_error(kTable1 +
+                   "    encoding: binary\n    bits_per_gene: 31\n    gray_code: false\n"
+                   "    selection: roulette\n    fitness: inverse\n",
                "mpc.ga.bits_per_gene", "out of range");
   expect_error(kTable1 + "    encoding: real\n    bits_per_gene: 12\n    selection: tournament\n",
                "mpc.ga.bits_per_gene", "binary only");

@@ -24,8 +24,8 @@ TEST(IdentifyReport, PathsAreMadeRelativeToTheDirectoryRunIn) {
 }
 
 TEST(IdentifyReport, TheCommandLineIsPortableAndQuoted) {
-  const char* argv[] = {"/a/repo/build/auv_identify", "cable_tracking", "--out=/a/repo/m.yaml", "--out",
-                        "my model.yaml", "it's"};
+  const char* argv[] = {
+      "/a/repo/build/auv_identify", "cable_tracking", "--out=/a/repo/m.yaml", "--out", "my model.yaml", "it's"};
   EXPECT_EQ(command_line(6, argv, "/a/repo"),
             "build/auv_identify cable_tracking --out=m.yaml --out 'my model.yaml' 'it'\\''s'");
 }
@@ -53,7 +53,8 @@ TEST(IdentifyReport, TheModelFileLoadsAndTheReportNamesTheMission) {
   std::remove(file.c_str());
   EXPECT_EQ(loaded.produced_by, "auv_identify cable_tracking --out m.yaml");
   EXPECT_NEAR(loaded.d, id.model.d, 1e-6 * std::abs(id.model.d));
-  EXPECT_NE(model_file_text(mission, id, true).find("# produced_by was run in the repository root.\n"), std::string::npos);
+  EXPECT_NE(model_file_text(mission, id, true).find("# produced_by was run in the repository root.\n"),
+            std::string::npos);
   EXPECT_NE(model_file_text(mission, id, false).find("relative to the directory it was run in"), std::string::npos);
   const std::string report = report_text(mission, id);
   EXPECT_EQ(report.rfind("auv_identify: mission " + mission.name + ", vehicle ", 0), 0u) << report;

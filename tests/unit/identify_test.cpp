@@ -76,10 +76,8 @@ void expect_recovers(const YawModelParams& truth, const YawModelParams& fit, dou
   const double g[6] = {fit.a, fit.b, fit.c, fit.d, fit.e, fit.f};
   for (int i = 0; i < 6; ++i) {
     const char name = static_cast<char>('a' + i);
-    if (t[i] != 0)
-      EXPECT_NEAR(g[i], t[i], rel * std::abs(t[i])) << name;
-    else
-      EXPECT_NEAR(g[i], 0.0, abs_zero) << name;
+    if (t[i] != 0) EXPECT_NEAR(g[i], t[i], rel * std::abs(t[i])) << name;
+    else EXPECT_NEAR(g[i], 0.0, abs_zero) << name;
   }
 }
 
@@ -253,8 +251,7 @@ TEST(FitKnownModel, RefusesUninformativeOrInconsistentData) {
   EXPECT_THROW(fit_yaw_model(nan, Structure::kYawRate), std::invalid_argument);
   // r[k+1] = -0.5 r[k] + u[k]: a negative discrete pole has no continuous ZOH counterpart.
   YawRecord negative = rec;
-  for (std::size_t k = 0; k + 1 < negative.r.size(); ++k)
-    negative.r[k + 1] = -0.5 * negative.r[k] + negative.u[k];
+  for (std::size_t k = 0; k + 1 < negative.r.size(); ++k) negative.r[k + 1] = -0.5 * negative.r[k] + negative.u[k];
   EXPECT_THROW(fit_yaw_model(negative, Structure::kYawRate), std::runtime_error);
 }
 
@@ -321,8 +318,8 @@ TEST(FitPlant, PredictsTheMpcHorizonBetterThanTheNomotoModel) {
   const MissionConfig m = cable_tracking();
   const ExperimentSpec spec;
   const YawFit fit = fit_yaw_model(run_experiment(m, spec).record, kDefaultStructure);
-  const PlantRecord fresh = record_open_loop(
-      m, prbs(spec.samples, spec.amplitude_rad, spec.min_hold_samples, spec.seed + 1), 0);
+  const PlantRecord fresh =
+      record_open_loop(m, prbs(spec.samples, spec.amplitude_rad, spec.min_hold_samples, spec.seed + 1), 0);
   const int hp = m.mpc.prediction_horizon;
   const PredictionError id = prediction_error(fit.discrete, fresh.record, hp);
   const PredictionError nom = prediction_error(mpc::discretise_zoh(nomoto_yaw_model(m.vehicle), kT), fresh.record, hp);

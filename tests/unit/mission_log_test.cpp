@@ -90,9 +90,9 @@ TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
   m.goal.hold_s = 10.0;  // 20 ticks at T = 0.5 s
   Metrics held(m), late(m), lost(m);
   for (std::uint64_t k = 0; k < 100; ++k) {
-    held.add(tick(k, 0, 1, k < 80 ? 5.0 : 0.9), {});   // within 1 m for the last 20 ticks
-    late.add(tick(k, 0, 1, k < 81 ? 5.0 : 0.9), {});   // only for the last 19
-    lost.add(tick(k, 0, k == 90 ? 3 : 1, 0.1), {});    // the target lost (hold mode) at tick 90
+    held.add(tick(k, 0, 1, k < 80 ? 5.0 : 0.9), {});  // within 1 m for the last 20 ticks
+    late.add(tick(k, 0, 1, k < 81 ? 5.0 : 0.9), {});  // only for the last 19
+    lost.add(tick(k, 0, k == 90 ? 3 : 1, 0.1), {});   // the target lost (hold mode) at tick 90
   }
   const MissionOutcome a = held.judge_end();
   EXPECT_EQ(a.outcome, Outcome::kGoalReached) << a.reason;
@@ -205,6 +205,6 @@ TEST(Metrics, AnyNameGivesValidJson) {
   ASSERT_NO_THROW(parsed = Json::parse(j)) << j;
   EXPECT_EQ(parsed["mission"], "a\"b\\c\x01d\xef\xbf\xbd");
   EXPECT_EQ(parsed["reason"], "why \xef\xbf\xbd\n");
-  EXPECT_EQ(parsed.begin().key(), "mission");  // the keys in the order they are written
+  EXPECT_EQ(parsed.begin().key(), "mission");          // the keys in the order they are written
   EXPECT_TRUE(parsed["rudder_deg"]["std"].is_null());  // one tick: no standard deviation, null
 }

@@ -9,10 +9,10 @@ using namespace auv::monitor;
 
 TEST(PublishCadence, AChangeAfterTheUpdatePeriodAndEverySecondAnyway) {
   PublishCadence c(0.25, 7, 100.0);
-  EXPECT_FALSE(c.due(7, 100.5));   // nothing new, under a second
-  EXPECT_FALSE(c.due(8, 100.2));   // new, but within the update period
+  EXPECT_FALSE(c.due(7, 100.5));  // nothing new, under a second
+  EXPECT_FALSE(c.due(8, 100.2));  // new, but within the update period
   EXPECT_TRUE(c.due(8, 100.25));
-  EXPECT_TRUE(c.due(7, 101.0));    // a second: the silence of a vehicle shows
+  EXPECT_TRUE(c.due(7, 101.0));  // a second: the silence of a vehicle shows
   c.published(8, 101.0);
   EXPECT_FALSE(c.due(8, 101.5));
   EXPECT_TRUE(c.due(9, 101.3));

@@ -177,7 +177,7 @@ TEST(MonitorView, LongTracksAreThinnedNotCut) {
   for (int k = 0; k < 10000; ++k) t.add(k, 0);
   EXPECT_LT(t.points().size(), 100u);
   EXPECT_GT(t.points().size(), 25u);
-  EXPECT_EQ(t.points().front().first, 0.0);       // the start is kept
+  EXPECT_EQ(t.points().front().first, 0.0);                                           // the start is kept
   EXPECT_GT(t.points().back().first, 10000 - 2.0 * static_cast<double>(t.stride()));  // and the recent end
 }
 

@@ -5,17 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <utility>
 #include <vector>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "auv/common/angles.hpp"
 #include "auv/common/config_reader.hpp"
+#include "auv/common/lateral_model.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/random.hpp"
 #include "ga_operators.hpp"
 #include "ga_optimizer.hpp"
-#include "auv/common/lateral_model.hpp"
 #include "mpc_controller.hpp"
 #include "mpc_problem.hpp"
 #include "yaw_model.hpp"
@@ -121,7 +121,10 @@ TEST(MpcCost, IsTheSumOfPredictedErrorsAndMoves) {
   double psi = 0.1, r = 0.02, j = 0, prev = 0.05;
   for (int i = 0; i < 5; ++i) {
     const double ui = u[std::min(i, 2)];
-    if (i < 3) { j += 0.5 * (ui - prev) * (ui - prev); prev = ui; }
+    if (i < 3) {
+      j += 0.5 * (ui - prev) * (ui - prev);
+      prev = ui;
+    }
     const double np = p.model.Ad(0, 0) * psi + p.model.Ad(0, 1) * r + p.model.Bd(0) * ui;
     r = p.model.Ad(1, 0) * psi + p.model.Ad(1, 1) * r + p.model.Bd(1) * ui;
     psi = np;
@@ -155,8 +158,9 @@ std::vector<std::pair<std::string, GaParams>> variants() {
           p.fitness = fit;
           std::string name = enc == GaEncoding::kReal ? "real" : gray ? "binary-gray" : "binary";
           if (sel == GaSelection::kTournament) name += " tournament";
-          else name += std::string(sel == GaSelection::kSus ? " sus" : " roulette") +
-                       (fit == GaFitness::kInverse ? " inverse" : " window");
+          else
+            name += std::string(sel == GaSelection::kSus ? " sus" : " roulette") +
+                    (fit == GaFitness::kInverse ? " inverse" : " window");
           out.emplace_back(name, p);
         }
     }
@@ -191,7 +195,7 @@ TEST(GeneticAlgorithm, ImprovesTheCostOverTheGenerations) {
       const MpcProblem p = problem(deg2rad(20), 0.01, 0.0, deg2rad(-5));
       const GaResult r = ga.solve(p, seed);
       ASSERT_EQ(r.best_cost_per_generation.size(), 11u) << name;  // initial population + 10 generations
-      EXPECT_EQ(r.evaluations, 1100) << name;                    // what check_ga_budget counts on
+      EXPECT_EQ(r.evaluations, 1100) << name;                     // what check_ga_budget counts on
       for (std::size_t g = 1; g < r.best_cost_per_generation.size(); ++g)
         EXPECT_LE(r.best_cost_per_generation[g], r.best_cost_per_generation[g - 1]) << name;  // elitism
       EXPECT_DOUBLE_EQ(r.cost, cost(p, r.u.data())) << name;

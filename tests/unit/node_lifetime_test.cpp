@@ -17,7 +17,7 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr int kDomain = 231;  // no integration test uses it (they use 60..199)
-constexpr int kRounds = 8;  // each a fresh participant: the old code crashed in the first rounds
+constexpr int kRounds = 8;    // each a fresh participant: the old code crashed in the first rounds
 
 auv::dds::DdsOptions options() {
   auv::dds::DdsOptions o;
@@ -60,14 +60,15 @@ TEST(NodeLifetime, NoHandlerRunsAfterTheStepperIsGone) {
     auto captured = std::make_unique<Captured>(&destroyed);
     Captured* c = captured.get();
     {
-      auto stepper = std::make_unique<auv::ListenerStepper>(std::vector<auv::dds::ReaderBase*>{&reader}, [&destroyed, &calls_after_destruction, c] {
-        if (destroyed.load()) {
-          ++calls_after_destruction;
-          return;
-        }
-        ++c->calls;
-        std::this_thread::sleep_for(20us);  // widen the window in which teardown meets a call
-      });
+      auto stepper = std::make_unique<auv::ListenerStepper>(
+          std::vector<auv::dds::ReaderBase*>{&reader}, [&destroyed, &calls_after_destruction, c] {
+            if (destroyed.load()) {
+              ++calls_after_destruction;
+              return;
+            }
+            ++c->calls;
+            std::this_thread::sleep_for(20us);  // widen the window in which teardown meets a call
+          });
       const auto until = std::chrono::steady_clock::now() + 5s;
       while (c->calls < 20 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(1ms);
       if (c->calls >= 20) ++rounds_with_data;

@@ -6,12 +6,12 @@
 // its cross-flow sum (11 points over 1.1 L): Y -463.555 in pure sway, N -1018.752 in pure yaw.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
-#include <unistd.h>
 
 #include "auv/common/angles.hpp"
 #include "auv/common/config_reader.hpp"
@@ -228,7 +228,7 @@ struct TurningCircle {
   double steady_r_radps = 0;
   double steady_u_mps = 0;
   double steady_phi_rad = 0;
-  double steady_diameter_m = 0;    // 2 u / |r| in the steady turn
+  double steady_diameter_m = 0;  // 2 u / |r| in the steady turn
 };
 
 // Full rudder from straight flight at 1.5 m/s heading +x, flown 400 s.
@@ -273,14 +273,15 @@ TEST(NpsAuvPlant, TurningCircleAtFullRudder) {
   const TurningCircle port = turning_circle(deg2rad(25));
   const TurningCircle starboard = turning_circle(deg2rad(-25));
   const TurningCircle linear = turning_circle(deg2rad(25), PlantModel::kLinear);
-  std::printf("turning circle, 25 deg rudder at 1.5 m/s: tactical diameter %.1f m, advance %.1f m, steady "
-              "turn rate %.2f deg/s, steady speed %.3f m/s (%.0f %% loss), steady diameter %.1f m, heel %.2f deg; "
-              "starboard: tactical diameter %.1f m, r %.2f deg/s, u %.3f m/s; linear plant: tactical diameter "
-              "%.1f m, r %.2f deg/s\n",
-              port.tactical_diameter_m, port.advance_m, rad2deg(port.steady_r_radps), port.steady_u_mps,
-              100 * (1 - port.steady_u_mps / 1.5), port.steady_diameter_m, rad2deg(port.steady_phi_rad),
-              starboard.tactical_diameter_m, rad2deg(starboard.steady_r_radps), starboard.steady_u_mps,
-              linear.tactical_diameter_m, rad2deg(linear.steady_r_radps));
+  std::printf(
+      "turning circle, 25 deg rudder at 1.5 m/s: tactical diameter %.1f m, advance %.1f m, steady "
+      "turn rate %.2f deg/s, steady speed %.3f m/s (%.0f %% loss), steady diameter %.1f m, heel %.2f deg; "
+      "starboard: tactical diameter %.1f m, r %.2f deg/s, u %.3f m/s; linear plant: tactical diameter "
+      "%.1f m, r %.2f deg/s\n",
+      port.tactical_diameter_m, port.advance_m, rad2deg(port.steady_r_radps), port.steady_u_mps,
+      100 * (1 - port.steady_u_mps / 1.5), port.steady_diameter_m, rad2deg(port.steady_phi_rad),
+      starboard.tactical_diameter_m, rad2deg(starboard.steady_r_radps), starboard.steady_u_mps,
+      linear.tactical_diameter_m, rad2deg(linear.steady_r_radps));
   // Bounds around the measured figures (docs/architecture.md: 26.1 m, 20.4 m, -4.01 deg/s,
   // 0.891 m/s): a sign or scaling error in a term moves them out. Positive rudder turns to port:
   // the yaw rate negative.

@@ -2,9 +2,9 @@
 // them, the generated example flies, and every shipped mission loads to the values it always had.
 #include <gtest/gtest.h>
 
+#include <dirent.h>
 #include <algorithm>
 #include <cmath>
-#include <dirent.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -42,17 +42,22 @@ TEST(ParamDeclarations, DefaultsParseAndLieInTheirRange) {
     EXPECT_FALSE(d.meaning.empty()) << d.key << " says nothing about what it means";
     if (d.default_yaml.empty()) continue;
     switch (d.type) {
-      case ParamType::kNumber: EXPECT_TRUE(within(d, auv::params::default_number(d))) << d.key; break;
+      case ParamType::kNumber:
+        EXPECT_TRUE(within(d, auv::params::default_number(d))) << d.key;
+        break;
       case ParamType::kInteger: {
         const auto v = auv::params::default_integer(d);
         EXPECT_TRUE(v >= d.int_min && v <= d.int_max) << d.key;
         break;
       }
-      case ParamType::kBool: auv::params::default_boolean(d); break;
+      case ParamType::kBool:
+        auv::params::default_boolean(d);
+        break;
       case ParamType::kEnum:
         EXPECT_NE(std::find(d.choices.begin(), d.choices.end(), d.default_yaml), d.choices.end()) << d.key;
         break;
-      default: ADD_FAILURE() << d.key << ": a default for a " << auv::params::to_string(d.type);
+      default:
+        ADD_FAILURE() << d.key << ": a default for a " << auv::params::to_string(d.type);
     }
   }
 }
@@ -65,12 +70,14 @@ TEST(ParamDeclarations, ConditionsNameDeclaredKeysAndTheirValues) {
       ASSERT_NE(other, nullptr) << d.key << " applies when " << c.key << ", which is not declared";
       for (const std::string& v : c.values) {
         if (other->type == ParamType::kEnum)
-          EXPECT_NE(std::find(other->choices.begin(), other->choices.end(), v), other->choices.end()) << d.key << ": " << v;
-        else
-          EXPECT_TRUE(other->type == ParamType::kBool && (v == "true" || v == "false")) << d.key << ": " << v;
+          EXPECT_NE(std::find(other->choices.begin(), other->choices.end(), v), other->choices.end())
+              << d.key << ": " << v;
+        else EXPECT_TRUE(other->type == ParamType::kBool && (v == "true" || v == "false")) << d.key << ": " << v;
       }
     }
-    if (d.type == ParamType::kList) EXPECT_FALSE(table.children(d.key).empty()) << d.key << " declares no entry keys";
+    if (d.type == ParamType::kList) {
+      EXPECT_FALSE(table.children(d.key).empty()) << d.key << " declares no entry keys";
+    }
   }
 }
 
@@ -104,7 +111,8 @@ TEST(ParamDeclarations, SchemaClosesEveryMap) {
   EXPECT_EQ(schema["properties"]["mpc"]["properties"]["ga"]["additionalProperties"], false);
   EXPECT_EQ(schema["properties"]["guidance"]["properties"]["waypoints"]["items"]["additionalProperties"], false);
   EXPECT_EQ(schema["properties"]["mpc"]["properties"]["prediction_horizon"]["maximum"], 100);
-  EXPECT_EQ(schema["properties"]["plant"]["properties"]["target"]["properties"]["miss_probability"]["exclusiveMaximum"], 1.0);
+  EXPECT_EQ(schema["properties"]["plant"]["properties"]["target"]["properties"]["miss_probability"]["exclusiveMaximum"],
+            1.0);
   EXPECT_EQ(schema["properties"]["guidance"]["properties"]["law"]["enum"].size(), 3u);
 }
 
@@ -121,7 +129,8 @@ TEST(ParamReader, ExclusiveBoundAndBoundFromAnotherKey) {
 
 TEST(ParamReader, UnknownKeyInAnyMapIsNamed) {
   const std::string wp = auv::test::mission_text("waypoints");
-  const auto e = error_of(auv::test::replaced(wp, "  prediction_horizon: 15", "  horizonn: 10\n  prediction_horizon: 15"));
+  const auto e =
+      error_of(auv::test::replaced(wp, "  prediction_horizon: 15", "  horizonn: 10\n  prediction_horizon: 15"));
   EXPECT_EQ(e.key_path(), "mpc.horizonn");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos);
 }

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "auv/common/angles.hpp"
-#include "auv/common/mission_config.hpp"
 #include "auv/common/lateral_model.hpp"
+#include "auv/common/mission_config.hpp"
 #include "plant_core.hpp"
 #include "plant_logic.hpp"
 

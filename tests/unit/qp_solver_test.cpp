@@ -27,9 +27,8 @@ MpcProblem random_problem(Random& rng, int hp = 5, int hc = 3) {
     m.e = rng.uniform(-0.01, 0.01);
   }
   const DiscreteYawModel d = discretise_zoh(m, 0.5);
-  return make_problem(d, hp, hc, rng.uniform(0.1, 5), rng.uniform(0.01, 2), deg2rad(25),
-                      rng.uniform(-kPi, kPi), rng.uniform(-0.1, 0.1), rng.uniform(-kPi, kPi),
-                      rng.uniform(-deg2rad(25), deg2rad(25)));
+  return make_problem(d, hp, hc, rng.uniform(0.1, 5), rng.uniform(0.01, 2), deg2rad(25), rng.uniform(-kPi, kPi),
+                      rng.uniform(-0.1, 0.1), rng.uniform(-kPi, kPi), rng.uniform(-deg2rad(25), deg2rad(25)));
 }
 
 // Whether the moves keep the slew limit of the problem (any, when it has none).
@@ -58,7 +57,10 @@ double brute_force(const MpcProblem& p, std::vector<double>& best_u) {
         u[k] = std::clamp(v, -p.u_max, p.u_max);
       }
       const double c = within_slew(p, u) ? cost(p, u.data()) : 1e300;  // infeasible points do not count
-      if (c < best) { best = c; best_u = u; }
+      if (c < best) {
+        best = c;
+        best_u = u;
+      }
       int k = 0;
       while (k < n && ++idx[k] == steps) idx[k++] = 0;
       if (k == n) break;

@@ -24,8 +24,8 @@ const std::string kRepo = AUV_SOURCE_DIR;
 
 mpc::MpcProblem problem() {
   const MissionConfig m = load_mission(kRepo + "/config/missions/waypoints.yaml");
-  mpc::MpcProblem p = mpc::make_problem(mpc::discretise_zoh(m.mpc.model, 0.5), 15, 3, 1.0, 0.5, deg2rad(25.0),
-                                        0.1, 0.01, 0.0, deg2rad(2.0));
+  mpc::MpcProblem p = mpc::make_problem(mpc::discretise_zoh(m.mpc.model, 0.5), 15, 3, 1.0, 0.5, deg2rad(25.0), 0.1,
+                                        0.01, 0.0, deg2rad(2.0));
   p.du_max = deg2rad(10.0);
   return p;
 }
@@ -46,7 +46,8 @@ TEST(ReferencePreview, TheExactOptimumTurnsEarlyForATurnAhead) {
   flat.psi0 = flat.psi_ref;  // on the reference
   turn.psi0 = turn.psi_ref;
   turn.ref_preview.assign(15, 0.0);
-  for (int i = 8; i < 15; ++i) turn.ref_preview[static_cast<std::size_t>(i)] = deg2rad(-40.0);  // a turn to port in 4.5 s
+  for (int i = 8; i < 15; ++i)
+    turn.ref_preview[static_cast<std::size_t>(i)] = deg2rad(-40.0);  // a turn to port in 4.5 s
   const mpc::QpResult q = mpc::solve_exact(turn);
   EXPECT_NEAR(q.cost, mpc::cost(turn, q.u.data()), 1e-9);  // the QP's cost is the problem's
   // A turn to port is a positive rudder (the vehicle's convention); none without the preview.
@@ -66,19 +67,20 @@ TEST(ReferencePreview, GuidanceForeseesTheTurnAtTheCircleAndNothingOnTheLastLeg)
   guidance::Guidance g(p, 1000, 0.5);
   guidance::GuidanceInput in;
   in.seq = 0, in.psi = 0, in.u = 1.5;
-  g.step(in);  // on waypoint 0: accepted
+  g.step(in);               // on waypoint 0: accepted
   in.seq = 1, in.x = 80.5;  // 9.5 m from the circle of waypoint 1 at 1.5 m/s: 12.7 ticks
   const guidance::GuidanceOutput out = g.step(in);
   ASSERT_EQ(out.preview.size(), 15u);
   for (std::size_t j = 0; j < 12; ++j) EXPECT_DOUBLE_EQ(out.preview[j], out.psi_ref) << j;  // k+1 .. k+12
-  for (std::size_t j = 12; j < 15; ++j) EXPECT_NEAR(out.preview[j], kPi / 2, 1e-12) << j;  // the next leg's course
+  for (std::size_t j = 12; j < 15; ++j) EXPECT_NEAR(out.preview[j], kPi / 2, 1e-12) << j;   // the next leg's course
   in.seq = 2, in.x = 95, in.y = 0;  // waypoint 1 accepted: the last leg
   EXPECT_TRUE(g.step(in).preview.empty());
 }
 
 TEST(ReferencePreview, OnlyForWaypointLegsByLosAndAtMost32Ticks) {
   const auto error_of = [](const std::string& mission, const std::string& from, const std::string& to) {
-    const auv::test::TempFile f(auv::test::absolute_references(auv::test::replaced(auv::test::mission_text(mission), from, to)));
+    const auv::test::TempFile f(
+        auv::test::absolute_references(auv::test::replaced(auv::test::mission_text(mission), from, to)));
     try {
       load_mission(f.path());
     } catch (const ConfigError& e) {

@@ -149,8 +149,8 @@ TEST(CableSonar, NoEchoBeyondTheSonarRange) {
 
 TEST(CableSonar, NoEchoBeyondTheCablesEnd) {
   CableSonar sonar(sonar_params());
-  EXPECT_TRUE(sonar.ping(0, 110, 75, 110, 75).valid);   // closest s = 175, echo at s = 195
-  EXPECT_FALSE(sonar.ping(1, 110, 85, 110, 85).valid);  // the echo would be at s = 205
+  EXPECT_TRUE(sonar.ping(0, 110, 75, 110, 75).valid);     // closest s = 175, echo at s = 195
+  EXPECT_FALSE(sonar.ping(1, 110, 85, 110, 85).valid);    // the echo would be at s = 205
   EXPECT_FALSE(sonar.ping(2, 100, 250, 100, 250).valid);  // past the end altogether
 }
 

@@ -41,8 +41,7 @@ TEST(SpeedSchedule, TheDefaultMissionsScheduleFiveIdentifiedModels) {
   for (std::size_t i = 0; i < m.mpc.schedule.size(); ++i)
     EXPECT_DOUBLE_EQ(m.mpc.schedule[i].speed_mps, 1.0 + 0.25 * static_cast<double>(i));
   // Identified, each at its own speed: faster is more rudder authority (|f| grows about as U^2).
-  for (std::size_t i = 1; i < m.mpc.schedule.size(); ++i)
-    EXPECT_LT(m.mpc.schedule[i].f, m.mpc.schedule[i - 1].f);
+  for (std::size_t i = 1; i < m.mpc.schedule.size(); ++i) EXPECT_LT(m.mpc.schedule[i].f, m.mpc.schedule[i - 1].f);
   EXPECT_DOUBLE_EQ(scheduled_model(m.mpc.schedule, 1.5).d, m.mpc.model.d);
   EXPECT_TRUE(load_mission(kRepo + "/config/missions/waypoints_paper.yaml").mpc.schedule.empty());
 }
@@ -53,11 +52,14 @@ TEST(SpeedSchedule, TheControllerAnswersWithTheModelOfTheMeasuredSpeed) {
   MpcParams fixed_slow = p;
   fixed_slow.schedule.clear();
   fixed_slow.model = p.schedule.front();  // the 1.0 m/s model, no schedule
-  MpcController scheduled(p, 0.5), slow(fixed_slow, 0.5), nominal([&] {
-    MpcParams n = p;
-    n.schedule.clear();
-    return n;
-  }(), 0.5);
+  MpcController scheduled(p, 0.5), slow(fixed_slow, 0.5),
+      nominal(
+          [&] {
+            MpcParams n = p;
+            n.schedule.clear();
+            return n;
+          }(),
+          0.5);
   MpcInput in;
   in.psi = 0.0;
   in.psi_ref = deg2rad(20.0);

@@ -80,9 +80,9 @@ TEST(TickAssembler, AMissingSampleIsFlaggedAfterTheGrace) {
 
 TEST(TickAssembler, ATickWithAStateIsWrittenNotSkippedWhenLaterTicksRunAhead) {
   TickAssembler a(params());
-  feed_tick(a, 0, 0.0, false, false);                              // rudder lost with its writer
+  feed_tick(a, 0, 0.0, false, false);  // rudder lost with its writer
   for (std::uint64_t k = 1; k <= 51; ++k) feed_tick(a, k, 0.001 * static_cast<double>(k));
-  const auto rows = a.take_final_rows(0.06);                       // long before the grace
+  const auto rows = a.take_final_rows(0.06);  // long before the grace
   ASSERT_GE(rows.size(), 1u);
   EXPECT_EQ(rows[0].record.state.seq(), 0u);
   EXPECT_EQ(rows[0].record.missing, kMissingRudder);

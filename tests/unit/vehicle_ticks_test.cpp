@@ -226,8 +226,9 @@ TEST(AnswerWait, SaysEachReportPeriodAndStallsAtTheTimeout) {
 // tick just flown (normal: the MPC answering a re-sent state).
 class PlantTake : public ::testing::Test {
  protected:
-  PlantTake() : mission_(load_mission(std::string(AUV_SOURCE_DIR) + "/config/missions/cable_tracking_paper.yaml")),
-                plant_(mission_, 0.75) {}
+  PlantTake()
+      : mission_(load_mission(std::string(AUV_SOURCE_DIR) + "/config/missions/cable_tracking_paper.yaml")),
+        plant_(mission_, 0.75) {}
   msg::RudderCommand command(std::uint64_t seq, double delta = 0.01) const {
     msg::RudderCommand c;
     c.vehicle_id(mission_.vehicle_id);

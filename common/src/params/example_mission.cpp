@@ -8,7 +8,9 @@ namespace auv::params {
 namespace {
 
 // The value a key has in the example: its example value, else its default.
-std::string example_value(const ParamDecl& d) { return d.example.empty() || d.example == "-" ? d.default_yaml : d.example; }
+std::string example_value(const ParamDecl& d) {
+  return d.example.empty() || d.example == "-" ? d.default_yaml : d.example;
+}
 
 // Whether a key applies to the example's own choices (e.g. not x0_m when the target is a cable).
 bool applies(const ParamTable& table, const ParamDecl& d) {
@@ -44,7 +46,8 @@ std::string annotation(const ParamDecl& d, bool applicable) {
     out += " (" + values + ")";
   }
   if (!d.required) {
-    if (!d.default_yaml.empty() && d.default_yaml != example_value(d)) out += " (optional, default " + d.default_yaml + ")";
+    if (!d.default_yaml.empty() && d.default_yaml != example_value(d))
+      out += " (optional, default " + d.default_yaml + ")";
     else if (!d.absent_means.empty()) out += " (optional; absent: " + d.absent_means + ")";
     else out += " (optional)";
   }
@@ -70,7 +73,8 @@ void write_comment_lines(std::ostringstream& out, int indent, const std::string&
   if (line.size() > lead.size()) out << line << "\n";
 }
 
-void write_line(std::ostringstream& out, int indent, bool commented, const std::string& code, const std::string& comment) {
+void write_line(std::ostringstream& out, int indent, bool commented, const std::string& code,
+                const std::string& comment) {
   std::string line = std::string(indent, ' ') + (commented ? "# " : "") + code;
   if (commented && comment.empty() && line.size() > kColumns) {  // a note of its own: wrapped
     write_comment_lines(out, indent, code);
@@ -103,8 +107,8 @@ void write_entries(std::ostringstream& out, const ParamTable& table, const std::
       write_line(out, indent, commented, name + ":", annotation(*d, applicable));
       std::string each;
       for (const ParamDecl* item : table.children(d->key))
-        each += (each.empty() ? "" : "; ") + leaf_name(item->key) + (item->unit.empty() ? "" : " [" + item->unit + "]") +
-                ": " + item->meaning;
+        each += (each.empty() ? "" : "; ") + leaf_name(item->key) +
+                (item->unit.empty() ? "" : " [" + item->unit + "]") + ": " + item->meaning;
       write_line(out, indent + 2, true, "each entry: " + each, "");
       for (const std::string& item : d->example_items) write_line(out, indent + 2, commented, "- " + item, "");
     } else {

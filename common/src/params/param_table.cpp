@@ -12,14 +12,22 @@ namespace auv::params {
 
 const char* to_string(ParamType t) {
   switch (t) {
-    case ParamType::kNumber: return "number";
-    case ParamType::kInteger: return "integer";
-    case ParamType::kBool: return "bool";
-    case ParamType::kText: return "text";
-    case ParamType::kEnum: return "enum";
-    case ParamType::kPath: return "path";
-    case ParamType::kMap: return "map";
-    case ParamType::kList: return "list";
+    case ParamType::kNumber:
+      return "number";
+    case ParamType::kInteger:
+      return "integer";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kText:
+      return "text";
+    case ParamType::kEnum:
+      return "enum";
+    case ParamType::kPath:
+      return "path";
+    case ParamType::kMap:
+      return "map";
+    case ParamType::kList:
+      return "list";
   }
   return "?";
 }
@@ -80,8 +88,8 @@ std::vector<const ParamDecl*> ParamTable::children(const std::string& key) const
 const ParamTable& mission_params() {
   static const ParamTable table = [] {
     std::vector<ParamDecl> all;
-    for (auto section : {mission_section_params, plant_section_params, goal_section_params,
-                         guidance_section_params, mpc_section_params}) {
+    for (auto section : {mission_section_params, plant_section_params, goal_section_params, guidance_section_params,
+                         mpc_section_params}) {
       std::vector<ParamDecl> part = section();
       all.insert(all.end(), part.begin(), part.end());
     }
@@ -133,7 +141,8 @@ const ParamDecl& ParamReader::declaration(const std::string& key, ParamType expe
   const ParamDecl* d = context_->table->find(at);
   if (!d) throw std::logic_error("the loader reads " + at + ", which no declaration names");
   if (d->type != expected)
-    throw std::logic_error("the loader reads " + at + " as " + to_string(expected) + ", declared " + to_string(d->type));
+    throw std::logic_error("the loader reads " + at + " as " + to_string(expected) + ", declared " +
+                           to_string(d->type));
   if (!has(key) && !d->required && d->default_yaml.empty() && expected != ParamType::kMap &&
       expected != ParamType::kList && expected != ParamType::kPath)
     throw std::logic_error("the loader reads the absent " + at + ", declared without a default (test has() first)");
@@ -154,7 +163,8 @@ double ParamReader::number(const std::string& key) const {
   if (d.max_exclusive && v >= d.max) {
     char bounds[64];
     std::snprintf(bounds, sizeof bounds, "[%g, %g)", min, d.max);
-    fail(key, "value " + section_.text(key) + " is out of range " + bounds + (d.max_reason.empty() ? "" : ": " + d.max_reason));
+    fail(key, "value " + section_.text(key) + " is out of range " + bounds +
+                  (d.max_reason.empty() ? "" : ": " + d.max_reason));
   }
   context_->numbers_read[d.key] = v;
   return v;
@@ -162,7 +172,8 @@ double ParamReader::number(const std::string& key) const {
 
 double ParamReader::radians(const std::string& key) const {
   const ParamDecl& d = declaration(key, ParamType::kNumber);
-  if (d.unit != "deg" && d.unit != "deg/s") throw std::logic_error(d.key + " is read in degrees, declared in " + d.unit);
+  if (d.unit != "deg" && d.unit != "deg/s")
+    throw std::logic_error(d.key + " is read in degrees, declared in " + d.unit);
   return deg2rad(number(key));
 }
 
@@ -212,8 +223,7 @@ std::vector<ParamReader> ParamReader::sections(const std::string& key) const {
   const ParamDecl& d = declaration(key, ParamType::kList);
   std::vector<ParamReader> out;
   for (const ConfigSection& s : section_.sections(key)) out.push_back(ParamReader(s, context_));
-  if (out.size() < d.min_items)
-    fail(key, d.too_few_items + ", has " + std::to_string(out.size()));
+  if (out.size() < d.min_items) fail(key, d.too_few_items + ", has " + std::to_string(out.size()));
   return out;
 }
 

@@ -59,8 +59,7 @@ class CommandLine {
  public:
   // Prints and exits on --help, --example, --interface, --version (0) and on a bad command line
   // (kExitUsage).
-  CommandLine(const ProgramInfo& info, int argc, char** argv, std::size_t min_positional,
-              std::size_t max_positional);
+  CommandLine(const ProgramInfo& info, int argc, char** argv, std::size_t min_positional, std::size_t max_positional);
   const std::vector<std::string>& positional() const { return positional_; }
   bool flag(const std::string& name) const { return values_.count(name) > 0; }
   std::optional<std::string> value(const std::string& name) const;

@@ -59,8 +59,7 @@ class ConfigSection {
   // Optional values: absent means the default; present but wrong is still an error.
   bool has(const std::string& key) const;
   double number_or(const std::string& key, double fallback, double min, double max) const;
-  std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min,
-                          std::int64_t max) const;
+  std::int64_t integer_or(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string choice_or(const std::string& key, const std::string& fallback,
                         const std::vector<std::string>& allowed) const;

@@ -251,8 +251,7 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
   }
 
  private:
-  eprosima::fastdds::dds::Topic* topic_for(const std::string& name,
-                                           eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic_for(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
@@ -277,16 +276,15 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
 template <typename Msg>
 class Writer : private eprosima::fastdds::dds::DataWriterListener {
  public:
-  explicit Writer(Participant& p, const std::string& profile = TopicTraits<Msg>::kWriterProfile)
-      : participant_(p) {
+  explicit Writer(Participant& p, const std::string& profile = TopicTraits<Msg>::kWriterProfile) : participant_(p) {
     eprosima::fastdds::dds::DataWriterQos qos;
     if (p.publisher()->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
       p.apply_deadline(qos.deadline());
       writer_ = p.publisher()->create_datawriter(p.topic<Msg>(), qos, this);
     }
     if (!writer_)
-      throw DdsError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName +
-                     " from QoS profile '" + profile + "' (is it in the QoS file?)");
+      throw DdsError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName + " from QoS profile '" +
+                     profile + "' (is it in the QoS file?)");
   }
   ~Writer() override { participant_.publisher()->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
@@ -386,8 +384,7 @@ class ReaderBase {
 template <typename Msg>
 class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderListener {
  public:
-  Reader(Participant& p, Signal& signal,
-         const std::string& profile = TopicTraits<Msg>::kReaderProfile)
+  Reader(Participant& p, Signal& signal, const std::string& profile = TopicTraits<Msg>::kReaderProfile)
       : participant_(p), signal_(signal) {
     eprosima::fastdds::dds::DataReaderQos qos;
     if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
@@ -395,8 +392,8 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
       reader_ = p.subscriber()->create_datareader(p.reader_topic<Msg>(), qos, this);
     }
     if (!reader_)
-      throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName +
-                     " from QoS profile '" + profile + "' (is it in the QoS file?)");
+      throw DdsError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName + " from QoS profile '" +
+                     profile + "' (is it in the QoS file?)");
   }
   ~Reader() override {
     detach();
@@ -470,9 +467,8 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     if (s.alive_count_change > 0) matched_.set_alive(s.last_publication_handle, true);
     signal_.notify();
   }
-  void on_requested_deadline_missed(
-      eprosima::fastdds::dds::DataReader*,
-      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
     deadline_misses_ = s.total_count;
     signal_.notify();
   }

@@ -43,7 +43,8 @@ inline const std::array<Rule, 13>& rules() {
        "the current keeps the leg unreachable for guidance.current.unreachable_abort_s",
        "the mission ends (aborted, exit 4); that tick is not answered", "nothing: the flight is over"},
       {1, "joined_mid_flight", "auv_guidance", "a restarted guidance joins a waypoint mission past tick 0",
-       "the mission ends (aborted, exit 4): the waypoints reached died with the process", "nothing: the flight is over"},
+       "the mission ends (aborted, exit 4): the waypoints reached died with the process",
+       "nothing: the flight is over"},
       {2, "link_lost", "auv_bridge", "no valid sentence from the vehicle for link.silence_timeout_s",
        "auv/state flagged STATUS_FAILSAFE_RUDDER | STATUS_LINK_LOST; the tick's demand neutral",
        "the next valid sentence (link_restored)"},
@@ -59,8 +60,7 @@ inline const std::array<Rule, 13>& rules() {
        "a neutral command flagged failsafe; the vehicle side takes it as no answer and waits on for the real "
        "one (realtime: until the tick's deadline, then missed applies)",
        "the tick's reference (its real answer)"},
-      {6, "implausible", "auv_bridge",
-       "a vehicle state not reachable from the last one taken (link.plausibility)",
+      {6, "implausible", "auv_bridge", "a vehicle state not reachable from the last one taken (link.plausibility)",
        "published once flagged STATUS_IMPLAUSIBLE, not taken as the tick's state; guidance and the MPC reject it",
        "the next plausible state"},
       {6, "echo_lost (warning)", "auv_guidance", "no valid sonar echo for guidance.echo_lost_warn_s",
@@ -75,8 +75,8 @@ inline const std::array<Rule, 13>& rules() {
 inline std::string markdown_table() {
   std::string t = "| precedence | code | detected by | cause | action | cleared by |\n|---|---|---|---|---|---|\n";
   for (const Rule& r : rules())
-    t += "| " + std::to_string(r.precedence) + " | `" + r.code + "` | " + r.detects + " | " + r.cause + " | " + r.action +
-         " | " + r.clears + " |\n";
+    t += "| " + std::to_string(r.precedence) + " | `" + r.code + "` | " + r.detects + " | " + r.cause + " | " +
+         r.action + " | " + r.clears + " |\n";
   return t;
 }
 

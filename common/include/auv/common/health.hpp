@@ -34,7 +34,9 @@ class Health {
   // mission ends with outcome aborted.
   void abort(std::uint64_t seq, const std::string& code, const std::string& text);
   // A note of a process's logic, said as a warning or an abort.
-  void say(const Note& note) { note.abort() ? abort(note.seq, note.code, note.text) : warn(note.seq, note.code, note.text); }
+  void say(const Note& note) {
+    note.abort() ? abort(note.seq, note.code, note.text) : warn(note.seq, note.code, note.text);
+  }
   void say(const Notes& notes) {
     for (const Note& n : notes) say(n);
   }

@@ -15,12 +15,12 @@ using Matrix5 = Eigen::Matrix<double, 5, 5>;
 enum StateIndex { kV = 0, kR = 1, kPsi = 2, kP = 3, kPhi = 4 };
 
 struct LateralModel {
-  Matrix5 E, F;                        // paper Eq. 17
+  Matrix5 E, F;                                         // paper Eq. 17
   Eigen::Matrix<double, 5, Eigen::Dynamic> G_surfaces;  // one column per steering surface (canard)
-  Eigen::VectorXd surfaces_per_command;  // how the one command drives each surface: all alike
-  Vector5 G;                           // G_surfaces * surfaces_per_command: the command's column
-  Matrix5 A;                           // E^-1 F
-  Vector5 B;                           // E^-1 G
+  Eigen::VectorXd surfaces_per_command;                 // how the one command drives each surface: all alike
+  Vector5 G;                                            // G_surfaces * surfaces_per_command: the command's column
+  Matrix5 A;                                            // E^-1 F
+  Vector5 B;                                            // E^-1 G
 };
 
 // Dimensional E, F, G at surge speed U [m/s] (vehicle-models.md section 2a gives the scaling).

@@ -52,7 +52,8 @@ class LoopNode {
   void finish(std::uint64_t seq, const Counters& counters, const std::string& what, W&... writers) {
     health_.publish_counters(seq, counters, Health::Counting::kFinal);
     if (!dds::flush_writers(std::chrono::seconds(2), writers...))
-      std::cerr << program_ << ": a reader of " << what << " had not acknowledged the last samples within 2 s" << std::endl;
+      std::cerr << program_ << ": a reader of " << what << " had not acknowledged the last samples within 2 s"
+                << std::endl;
     health_.flush(std::chrono::seconds(1));
   }
 
@@ -101,7 +102,8 @@ inline std::chrono::steady_clock::time_point wake_at(double event_s, std::chrono
   const auto now = std::chrono::steady_clock::now();
   const double in_s = event_s - monotonic_s();
   if (!(in_s < 1e-3 * static_cast<double>(cap.count()))) return now + cap;  // also +inf, NaN
-  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(std::max(0.0, in_s)));
+  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                   std::chrono::duration<double>(std::max(0.0, in_s)));
 }
 
 }  // namespace auv

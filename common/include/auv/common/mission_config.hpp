@@ -19,30 +19,30 @@ struct VehicleParams {
   double rho_kgpm3 = 0;
   double g_mps2 = 0;
   double weight_n = 0;
-  double zg_m = 0;      // centre of gravity below the centre of buoyancy (origin)
+  double zg_m = 0;  // centre of gravity below the centre of buoyancy (origin)
   double ix_kgm2 = 0;
   double iz_kgm2 = 0;
-  double ixz_kgm2 = 0;  // product of inertia
-  double speed_mps = 0; // surge speed through the water: held (linear plant), equilibrium (nonlinear)
+  double ixz_kgm2 = 0;   // product of inertia
+  double speed_mps = 0;  // surge speed through the water: held (linear plant), equilibrium (nonlinear)
   struct Prime {
     double yvdot, yrdot, ypdot, nvdot, nrdot, npdot, kvdot, krdot, kpdot;
     double yv, yr, yp, nv, nr, np, kv, kr, kp;
     double ydr, ndr, kdr;  // per rad of the steering command (all surfaces together)
   } prime{};
-  int steering_surfaces = 1;          // surfaces driven by the one command (the bow canards)
-  double rudder_limit_rad = 0;        // mechanical travel, each side
-  double rudder_rate_limit_radps = 0; // slew rate of the actuator
+  int steering_surfaces = 1;           // surfaces driven by the one command (the bow canards)
+  double rudder_limit_rad = 0;         // mechanical travel, each side
+  double rudder_rate_limit_radps = 0;  // slew rate of the actuator
   // What the nonlinear plant (services/plant/nps_auv_dynamics.hpp) needs beyond prime: vehicle file
   // section nonlinear, optional (absent: the vehicle can fly the linear plant only).
   struct Nonlinear {
     double xudot, xvv, xrr, xvr, xvp, xpp, xpr;  // prime surge derivatives
-    double xrdr, xvdr, xdrdr;                     // prime surge, with the steering command
-    double kpn;                // prime roll damping of the propeller (times its epsilon)
-    double ixy_kgm2, iyz_kgm2; // the other products of inertia (ixz_kgm2 above)
-    double cdy, hx_m;          // cross-flow drag: coefficient, average section height
-    double cd0;                // propulsion: Xprop' = cd0 (|eta| eta - 1)
-    double advance_m_per_rad;  // eta = advance n / u, n the shaft speed [rad/s]
-    double thrust_ct;          // thrust constant of the propeller's epsilon
+    double xrdr, xvdr, xdrdr;                    // prime surge, with the steering command
+    double kpn;                                  // prime roll damping of the propeller (times its epsilon)
+    double ixy_kgm2, iyz_kgm2;                   // the other products of inertia (ixz_kgm2 above)
+    double cdy, hx_m;                            // cross-flow drag: coefficient, average section height
+    double cd0;                                  // propulsion: Xprop' = cd0 (|eta| eta - 1)
+    double advance_m_per_rad;                    // eta = advance n / u, n the shaft speed [rad/s]
+    double thrust_ct;                            // thrust constant of the propeller's epsilon
   };
   std::optional<Nonlinear> nonlinear;
 };
@@ -82,9 +82,9 @@ struct TargetParams {
   // the vehicle, so it stays tied to where the vehicle is along the cable.
   std::vector<CablePoint> cable;  // at least 2 points, no zero-length segment
   double lookahead_m = 0;
-  double echo_noise_m = 0;        // standard deviation of the echo position, on x and on y
-  double miss_probability = 0;    // of a ping that returns no echo, in [0, 1)
-  std::uint64_t seed = 0;         // the sonar's own random streams (one per tick)
+  double echo_noise_m = 0;      // standard deviation of the echo position, on x and on y
+  double miss_probability = 0;  // of a ping that returns no echo, in [0, 1)
+  std::uint64_t seed = 0;       // the sonar's own random streams (one per tick)
 };
 
 // Sea current, constant and irrotational, in the earth frame.
@@ -96,7 +96,7 @@ struct CurrentParams {
 struct NoiseParams {
   bool enabled = false;
   std::uint64_t seed = 0;
-  double position_m = 0;   // standard deviations of the measurement noise
+  double position_m = 0;  // standard deviations of the measurement noise
   double heading_rad = 0;
   double yaw_rate_radps = 0;
   // The position error's correlation time [s]: 0 white (a fresh error every sample); above, a
@@ -135,18 +135,18 @@ struct GuidanceParams {
   std::vector<Waypoint> waypoints;
   double acceptance_radius_m = 0;  // circle of acceptance
   Steering steering = Steering::kPursuit;
-  double lookahead_m = 20;         // LOS / ILOS lookahead distance Delta
-  double ilos_kappa = 1;           // ILOS integral gain
+  double lookahead_m = 20;  // LOS / ILOS lookahead distance Delta
+  double ilos_kappa = 1;    // ILOS integral gain
   // Waypoints: the current as guidance estimates it (services/guidance/current_estimate.hpp),
   // from the track over the ground and the speed through the water. Absent (the paper): none.
   struct CurrentWatch {
     bool enabled = false;
-    double filter_s = 30;                 // the estimate's time constant
-    bool compensate = true;               // fly the heading that makes good the steering's course
-    double min_speed_made_good_mps = 0.1; // a leg made good slower than this is unreachable
-    double unreachable_abort_s = 60;      // unreachable for longer: the mission is aborted
+    double filter_s = 30;                  // the estimate's time constant
+    bool compensate = true;                // fly the heading that makes good the steering's course
+    double min_speed_made_good_mps = 0.1;  // a leg made good slower than this is unreachable
+    double unreachable_abort_s = 60;       // unreachable for longer: the mission is aborted
   } current;
-  double speed_through_water_mps = 0;     // the vehicle's (its speed_mps)
+  double speed_through_water_mps = 0;  // the vehicle's (its speed_mps)
   // Waypoints steered by LOS / ILOS: how many ticks ahead to preview the reference (the MPC's
   // prediction horizon when mpc.reference_preview; 0: none).
   int preview_ticks = 0;
@@ -154,8 +154,8 @@ struct GuidanceParams {
   // perpendicular to the cable's direction, which guidance estimates from its echoes
   // (services/guidance/cable_line_estimate.hpp).
   TargetKind target_kind = TargetKind::kFleeingPoint;
-  double cable_direction_baseline_m = 15;   // a direction comes from echoes at least this far apart
-  double cable_direction_filter_gain = 0.1; // first-order filter of that direction, per valid echo
+  double cable_direction_baseline_m = 15;    // a direction comes from echoes at least this far apart
+  double cable_direction_filter_gain = 0.1;  // first-order filter of that direction, per valid echo
   // No valid contact for longer than this: a warning (echo_lost), then an abort of the mission.
   double echo_lost_warn_s = 5;
   double echo_lost_abort_s = 30;
@@ -179,8 +179,8 @@ enum class GaFitness { kInverse, kWindow };
 struct GaParams {
   int population = 100;
   int generations = 10;
-  double mutation_probability = 0.05;   // binary: per bit; real: per gene (reset uniformly)
-  double crossover_probability = 0.1;   // per pair: single-point crossover on the string
+  double mutation_probability = 0.05;  // binary: per bit; real: per gene (reset uniformly)
+  double crossover_probability = 0.1;  // per pair: single-point crossover on the string
   int elites = 1;
   std::uint64_t seed = 1;
   GaEncoding encoding = GaEncoding::kBinary;
@@ -241,7 +241,7 @@ struct GoalParams {
   // half cycles of at least these peak-to-peak swings, for min_periods periods of at most
   // max_period_s. Seen anywhere: an event; within the last hold_s: the goal is not reached.
   double limit_cycle_rudder_swing_rad = 0.1745329251994330;  // 10 deg
-  double limit_cycle_heading_swing_rad = 0.0698131700798;     // 4 deg
+  double limit_cycle_heading_swing_rad = 0.0698131700798;    // 4 deg
   int limit_cycle_periods = 3;
   double limit_cycle_max_period_s = 60.0;
 };

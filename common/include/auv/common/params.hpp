@@ -48,9 +48,9 @@ struct ParamDecl {
   // (e.g. a time of at least one sample period). `min` stays the bound that holds whatever it is.
   std::string min_of;
   double min_factor = 1;
-  std::vector<std::string> choices;  // kEnum
-  std::string unit;                  // "m", "deg", "s", "" when none
-  std::string meaning;               // one line
+  std::vector<std::string> choices;     // kEnum
+  std::string unit;                     // "m", "deg", "s", "" when none
+  std::string meaning;                  // one line
   std::vector<Condition> applies_when;  // all must hold; empty: always
   // --example: the value written (default_yaml when empty), or for a list its entries in flow style.
   std::string example;
@@ -63,29 +63,65 @@ struct ParamDecl {
   std::string absent_means;
 
   // The builder the declaration files use: number("mpc.q").range(0, 1e6).unit("1/rad^2").means("...").
-  ParamDecl& range(double lo, double hi) { min = lo, max = hi; return *this; }
+  ParamDecl& range(double lo, double hi) {
+    min = lo, max = hi;
+    return *this;
+  }
   // An exclusive upper bound, and why the bound itself is not allowed (said with the error).
-  ParamDecl& below(double hi, const std::string& why) { max = hi, max_exclusive = true, max_reason = why; return *this; }
-  ParamDecl& irange(std::int64_t lo, std::int64_t hi) { int_min = lo, int_max = hi; return *this; }
-  ParamDecl& at_least(const std::string& other_key, double factor = 1) { min_of = other_key, min_factor = factor; return *this; }
-  ParamDecl& optional(const std::string& fallback_yaml) { required = false, default_yaml = fallback_yaml; return *this; }
+  ParamDecl& below(double hi, const std::string& why) {
+    max = hi, max_exclusive = true, max_reason = why;
+    return *this;
+  }
+  ParamDecl& irange(std::int64_t lo, std::int64_t hi) {
+    int_min = lo, int_max = hi;
+    return *this;
+  }
+  ParamDecl& at_least(const std::string& other_key, double factor = 1) {
+    min_of = other_key, min_factor = factor;
+    return *this;
+  }
+  ParamDecl& optional(const std::string& fallback_yaml) {
+    required = false, default_yaml = fallback_yaml;
+    return *this;
+  }
   // Optional without a value standing in for it: absent switches something off (said by `what`).
-  ParamDecl& optional_none(const std::string& what) { required = false, absent_means = what; return *this; }
+  ParamDecl& optional_none(const std::string& what) {
+    required = false, absent_means = what;
+    return *this;
+  }
   // Required in its map, but the whole map absent gives it this value (e.g. offset_free.enabled).
-  ParamDecl& or_when_map_absent(const std::string& fallback_yaml) { default_yaml = fallback_yaml; return *this; }
+  ParamDecl& or_when_map_absent(const std::string& fallback_yaml) {
+    default_yaml = fallback_yaml;
+    return *this;
+  }
   ParamDecl& at_least_items(std::size_t n, const std::string& message) {
     min_items = n, too_few_items = message;
     return *this;
   }
-  ParamDecl& in(const std::string& u) { unit = u; return *this; }
-  ParamDecl& means(const std::string& m) { meaning = m; return *this; }
+  ParamDecl& in(const std::string& u) {
+    unit = u;
+    return *this;
+  }
+  ParamDecl& means(const std::string& m) {
+    meaning = m;
+    return *this;
+  }
   ParamDecl& when(const std::string& other_key, std::vector<std::string> values) {
     applies_when.push_back({other_key, std::move(values)});
     return *this;
   }
-  ParamDecl& eg(const std::string& value_yaml) { example = value_yaml; return *this; }
-  ParamDecl& eg_items(std::vector<std::string> items) { example_items = std::move(items); return *this; }
-  ParamDecl& titled(const std::string& t) { section_title = t; return *this; }
+  ParamDecl& eg(const std::string& value_yaml) {
+    example = value_yaml;
+    return *this;
+  }
+  ParamDecl& eg_items(std::vector<std::string> items) {
+    example_items = std::move(items);
+    return *this;
+  }
+  ParamDecl& titled(const std::string& t) {
+    section_title = t;
+    return *this;
+  }
 };
 
 ParamDecl number(const std::string& key);

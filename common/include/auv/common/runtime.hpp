@@ -28,7 +28,7 @@ class PeriodicClock {
   std::int64_t sleep_until_tick(std::uint64_t k);
   std::int64_t tick_time_ns(std::uint64_t k) const { return start_ns_ + static_cast<std::int64_t>(k) * period_ns_; }
   std::int64_t period_ns() const { return period_ns_; }
-  std::uint64_t overruns() const { return overruns_; }         // ticks woken more than a period late
+  std::uint64_t overruns() const { return overruns_; }  // ticks woken more than a period late
   std::int64_t max_lateness_ns() const { return max_lateness_ns_; }
 
  private:
