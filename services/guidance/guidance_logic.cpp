@@ -178,8 +178,7 @@ GuidanceAnswering::GuidanceAnswering(const MissionConfig& mission, double deadli
 void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
   if (ended_) return;
   if (const std::string why = logic_.why_rejected(s); !why.empty()) {
-    notes.push_back(warning_note(s.seq(), "rejected_state",
-                                 "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    notes.push_back(rejected_note(s.seq(), "rejected_state", "a state sample", why));
     return;
   }
   last_state_s_ = now_s;
@@ -213,8 +212,7 @@ void GuidanceAnswering::take_state(const msg::VehicleState& s, double now_s, Not
 void GuidanceAnswering::take_contact(const msg::TargetContact& c, Notes& notes) {
   if (ended_) return;
   if (const std::string why = logic_.why_rejected(c); !why.empty()) {
-    notes.push_back(warning_note(c.seq(), "rejected_target",
-                                 "rejected a target sample of tick " + std::to_string(c.seq()) + ": " + why));
+    notes.push_back(rejected_note(c.seq(), "rejected_target", "a target sample", why));
     return;
   }
   contact_ = c;

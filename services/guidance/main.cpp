@@ -43,10 +43,7 @@ int main(int argc, char** argv) {
       while (auto c = contacts.take()) guidance.take_contact(c->msg, notes);
       const auv::guidance::GuidanceStep step = guidance.answer(auv::monotonic_s());
       if (step.ref) ref_writer.write(*step.ref);
-      node.health().say(notes);
-      node.health().say(step.notes);
-      node.health().publish_counters(step.seq, counters());
-      if (step.due != auv::CountersDue::kPeriodic) node.health().publish_counters(step.seq, counters(), step.due);
+      node.report(notes, step.notes, step.seq, counters(), step.due);
       if (step.abort) {  // the mission ends here, as auv_sim ends it
         exit_code = auv::kExitAborted;
         auv::request_stop();

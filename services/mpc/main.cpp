@@ -49,10 +49,7 @@ int main(int argc, char** argv) {
       while (auto r = refs.take()) mpc.take_ref(r->msg, notes);
       const auv::mpc::MpcStep step = mpc.answer(auv::monotonic_s());
       if (step.command) rudder_writer.write(*step.command);
-      node.health().say(notes);
-      node.health().say(step.notes);
-      node.health().publish_counters(step.seq, counters());
-      if (step.due != auv::CountersDue::kPeriodic) node.health().publish_counters(step.seq, counters(), step.due);
+      node.report(notes, step.notes, step.seq, counters(), step.due);
     });
     stepper.run_until_stopped(node.signal(), 50ms);
     node.finish(mpc.tick(), counters(), "auv/rudder", rudder_writer);

@@ -83,8 +83,7 @@ MpcAnswering::MpcAnswering(const MissionConfig& mission, double deadline_s, doub
 
 void MpcAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& notes) {
   if (const std::string why = logic_.why_rejected(s); !why.empty()) {
-    notes.push_back(warning_note(s.seq(), "rejected_state",
-                                 "rejected a state sample of tick " + std::to_string(s.seq()) + ": " + why));
+    notes.push_back(rejected_note(s.seq(), "rejected_state", "a state sample", why));
     return;
   }
   last_state_s_ = now_s;
@@ -102,8 +101,7 @@ void MpcAnswering::take_state(const msg::VehicleState& s, double now_s, Notes& n
 
 void MpcAnswering::take_ref(const msg::HeadingReference& r, Notes& notes) {
   if (const std::string why = logic_.why_rejected(r); !why.empty()) {
-    notes.push_back(warning_note(r.seq(), "rejected_ref",
-                                 "rejected a heading reference of tick " + std::to_string(r.seq()) + ": " + why));
+    notes.push_back(rejected_note(r.seq(), "rejected_ref", "a heading reference", why));
     return;
   }
   ref_ = r;

@@ -98,7 +98,10 @@ int main(int argc, char** argv) {
       }
       // An early end keeps every tick that has a state, as it is. Then the processes' final
       // figures, the recorder's own too, before the last metrics.json.
-      if (!assembler.complete()) write_rows(assembler.take_remaining_rows());
+      if (!assembler.complete()) {
+        if (assembler.failure().empty()) intake.drain_flight(assembler, health, signal, 250ms);
+        write_rows(assembler.take_remaining_rows());
+      }
       const std::uint64_t last_seq = last ? last->state.seq() : 0;
       health.publish_counters(last_seq, counters(), auv::Health::Counting::kFinal);
       intake.wait_for_final_counters(log, health, ending, signal, last_seq);

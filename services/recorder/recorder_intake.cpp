@@ -43,6 +43,15 @@ void SampleIntake::take_flight(TickAssembler& assembler, Health& health, double 
       assembler.on_rudder(m->msg, now_ns, dds::writer_id(m->writer));
 }
 
+void SampleIntake::drain_flight(TickAssembler& assembler, Health& health, dds::Signal& signal,
+                                std::chrono::milliseconds grace) {
+  const auto until = std::chrono::steady_clock::now() + grace;
+  while (std::chrono::steady_clock::now() < until) {
+    signal.wait_until(until);
+    take_flight(assembler, health, monotonic_s(), monotonic_ns());
+  }
+}
+
 void SampleIntake::take_reports(MissionLog& log, Health& health, MissionEnding& ending) {
   while (auto s = counters_.take_sample())
     if (s->msg.vehicle_id() == vehicle_id_ && processes_.admits(s->writer, health, s->msg.seq(), "counters"))

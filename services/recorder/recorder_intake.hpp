@@ -23,6 +23,10 @@ class SampleIntake {
   SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id);
   // The flight's samples that arrived, into the assembler (now: when they were taken).
   void take_flight(TickAssembler& assembler, Health& health, double now_s, std::int64_t now_ns);
+  // An early end (an abort said by one process) can overtake the samples another wrote just before
+  // it: guidance aborts on tick k's state while the plant's contact of tick k is still on its way.
+  // Takes the flight's samples for grace longer, so the rows kept are whole where they can be.
+  void drain_flight(TickAssembler& assembler, Health& health, dds::Signal& signal, std::chrono::milliseconds grace);
   // The processes' counters and events, while the mission flies and after (the final ones), into
   // the log; an abort event ends the mission, when it is still in progress.
   void take_reports(MissionLog& log, Health& health, MissionEnding& ending);

@@ -30,6 +30,11 @@ class StateWentBack {
   std::uint64_t count_ = 0;
 };
 
+// A sample a rule cannot use, said: "rejected a state sample of tick 12: psi is NaN".
+inline Note rejected_note(std::uint64_t seq, std::string code, const std::string& what, const std::string& why) {
+  return warning_note(seq, std::move(code), "rejected " + what + " of tick " + std::to_string(seq) + ": " + why);
+}
+
 // When a step's counters go out besides the periodic ones (Health::Counting): at once (the mission
 // may be ending), or as the flight's final figures.
 enum class CountersDue { kPeriodic, kNow, kFinal };

@@ -45,6 +45,14 @@ class LoopNode {
     health_.flush(std::chrono::seconds(2));
     return kExitAborted;
   }
+  // After a step of an answering process (guidance, the MPC): what it took and what it decided
+  // said, its counters published (periodically, and at once when due says so).
+  void report(const Notes& taken, const Notes& decided, std::uint64_t seq, const Counters& counters, CountersDue due) {
+    health_.say(taken);
+    health_.say(decided);
+    health_.publish_counters(seq, counters);
+    if (due != CountersDue::kPeriodic) health_.publish_counters(seq, counters, due);
+  }
   // The end of a run: the final counters, then every reader of the writers (what: their topics,
   // for the line when one lags) acknowledges what was written, then the events and counters.
   // Bounded: a reader of a process that is gone stays matched until its participant lease expires.
