@@ -28,11 +28,11 @@ auv::msg::MissionEvent event(const auv::MissionConfig& mission, const auv::msg::
   return e;
 }
 
-// Flies one mission with the logic objects of the distributed processes, through the same tick
-// protocol (VehicleTicks) and answering rules (GuidanceAnswering, MpcAnswering), exactly as they
-// run in lockstep: every answer comes at once, on a simulated clock of one sample period a tick.
 }  // namespace
 
+// The logic objects of the distributed processes, through the same tick protocol (VehicleTicks) and
+// answering rules (GuidanceAnswering, MpcAnswering), exactly as they run in lockstep: every answer
+// comes at once, on a simulated clock of one sample period a tick.
 Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet) {
   const double deadline_s = auv::failsafe::deadline_s(mission.sample_period_s);
   auv::plant::PlantLogic plant(mission, deadline_s);
@@ -53,7 +53,6 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
   };
   const auto unused_names = [](std::uint64_t) { return std::string("auv_mpc"); };
   auv::recorder::TickRecord t;  // the tick in hand as the recorder assembles it
-  bool in_hand = false;         // a command answers the tick in hand
   auv::plant::TickActions a = ticks.start(0.0);
   for (;;) {
     const double now = static_cast<double>(ticks.tick()) * mission.sample_period_s;
@@ -103,8 +102,7 @@ Flight fly(const auv::MissionConfig& mission, const std::string& out, bool quiet
     auv::mpc::MpcStep m = mpc.answer(now);
     say(notes, t.state, "auv_mpc");
     say(m.notes, t.state, "auv_mpc");
-    in_hand = m.command && plant.take(*m.command, 1, unused_names).verdict == auv::plant::CommandVerdict::kAccepted;
-    if (!in_hand) {
+    if (!m.command || plant.take(*m.command, 1, unused_names).verdict != auv::plant::CommandVerdict::kAccepted) {
       f.outcome = {auv::recorder::Outcome::kAborted,
                    "auv_sim: tick " + std::to_string(plant.seq()) + " was not answered"};
       break;
