@@ -14,8 +14,6 @@ constexpr auto kLogInterval = 2s;
 // one per datagram), at the cost of at most this much latency on a sentence (T is 500 ms).
 constexpr auto kCoalesce = 1ms;
 
-double now_s() { return 1e-9 * static_cast<double>(monotonic_ns()); }
-
 }  // namespace
 
 void SentenceQueue::push(Sentence s, std::string line, double time_s) {
@@ -103,7 +101,7 @@ void LinkPump::log_drop(const Received& r, std::chrono::steady_clock::time_point
 // Takes one read's lines: valid sentences queued, the rest counted (and logged, rate-limited).
 // Returns whether a sentence was queued.
 bool LinkPump::absorb(const ReadResult& r) {
-  const double t = now_s();
+  const double t = monotonic_s();
   const auto now = std::chrono::steady_clock::now();
   bool queued = false;
   bytes_ += r.bytes.size();

@@ -17,12 +17,6 @@
 #include "monitor_logic.hpp"
 #include "monitor_server.hpp"
 
-namespace {
-
-double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
-
-}  // namespace
-
 int main(int argc, char** argv) {
   namespace mon = auv::monitor;
   const auv::ProgramInfo info = auv::monitor_info();
@@ -50,7 +44,7 @@ int main(int argc, char** argv) {
     auv::dds::Signal signal;
     mon::FleetReaders readers(participant, signal);
     mon::MonitorServer server;
-    server.publish(view.snapshot_json(seconds_now()));
+    server.publish(view.snapshot_json(auv::monotonic_s()));
     const int bound = server.bind(bind, port);
     if (bound <= 0) {
       std::cerr << "auv_monitor: cannot listen on " << bind << ":" << port << " (in use? choose another with --port)"
@@ -62,14 +56,14 @@ int main(int argc, char** argv) {
                 setup.vehicle ? ("vehicle " + std::to_string(*setup.vehicle)).c_str() : "every vehicle");
     std::fflush(stdout);
 
-    mon::PublishCadence cadence(1e-3 * static_cast<double>(update_ms), view.version(), seconds_now());
+    mon::PublishCadence cadence(1e-3 * static_cast<double>(update_ms), view.version(), auv::monotonic_s());
     while (!auv::stop_requested()) {
       signal.wait_until(std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
-      const double now = seconds_now();
+      const double now = auv::monotonic_s();
       readers.take(view, setup, now);
-      if (cadence.due(view.version(), seconds_now())) {
+      if (cadence.due(view.version(), auv::monotonic_s())) {
         server.publish(view.snapshot_json(now));
-        cadence.published(view.version(), seconds_now());
+        cadence.published(view.version(), auv::monotonic_s());
       }
     }
     return auv::kExitOk;

@@ -98,9 +98,9 @@ int main(int argc, char** argv) {
         target_writer.write(plant.contact());
       }
       if (new_tick) node.health().publish_counters(plant.seq(), counters());
-      for (const auv::Note& n : a.notes)
+      for (const auv::Note& n : a.notes)  // in order: a warning before the abort it leads to is said too
         if (n.abort()) return node.abort(n);
-      node.health().say(a.notes);
+        else node.health().say(n);
       return 0;
     };
     act(ticks.start(auv::monotonic_s()));

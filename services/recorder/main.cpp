@@ -27,8 +27,6 @@ namespace {
 namespace rec = auv::recorder;
 using namespace std::chrono_literals;
 
-double seconds_now() { return 1e-9 * static_cast<double>(auv::monotonic_ns()); }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,7 +54,7 @@ int main(int argc, char** argv) {
     auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
     rec::TickAssembler assembler(
         rec::assembler_params(mission, std::chrono::duration<double>(setup.startup_timeout).count()));
-    rec::Periodic metrics_due(1.0, seconds_now()), progress_due(0.2, seconds_now() - 1.0);
+    rec::Periodic metrics_due(1.0, auv::monotonic_s()), progress_due(0.2, auv::monotonic_s() - 1.0);
     std::optional<rec::TickRecord> last;
     auto write_rows = [&](const std::vector<rec::Row>& rows) {
       for (const rec::Row& r : rows) {
@@ -74,7 +72,7 @@ int main(int argc, char** argv) {
         }
         signal.wait_until(std::chrono::steady_clock::now() + rec::kFallbackPeriod);
         const std::int64_t now_ns = auv::monotonic_ns();
-        const double now_s = seconds_now();
+        const double now_s = auv::monotonic_s();
         intake.take_flight(assembler, health, now_s, now_ns);
         intake.take_reports(log, health, ending);
 
@@ -88,7 +86,7 @@ int main(int argc, char** argv) {
         assembler.check_stall(now_s);
         ending.after_step(assembler, log.metrics());
 
-        const double now = seconds_now();
+        const double now = auv::monotonic_s();
         if (progress && last && progress_due.due(now, assembler.complete()))
           std::fputs(rec::progress_line(mission, *last).c_str(), stderr);
         if (metrics_due.due(now)) {
