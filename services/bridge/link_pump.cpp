@@ -135,6 +135,18 @@ bool LinkPump::absorb(const ReadResult& r) {
                 << std::flush;
     }
   }
+  const std::uint64_t kernel_drops = transport_.kernel_drops();
+  if (kernel_drops > kernel_drops_logged_) {
+    auto& last = last_logged_[kParseErrorCount + 1];
+    if (last.time_since_epoch().count() == 0 || now - last >= kLogInterval) {
+      last = now;
+      kernel_drops_logged_ = kernel_drops;
+      std::cerr << (program_ +
+                    ": the kernel dropped datagrams of the link before they were read (receive buffer full: " +
+                    std::to_string(kernel_drops) + " so far)\n")
+                << std::flush;
+    }
+  }
   return queued;
 }
 
@@ -164,6 +176,7 @@ Counters LinkPump::counters() const {
              {"link_sentences", sentences()},
              {"link_duplicates", duplicates()},
              {"link_overflowed", overflowed()},
+             {"link_kernel_dropped", transport_.kernel_drops()},
              {"dropped_lines", d.total()}};
   for (std::size_t i = 0; i < kParseErrorCount; ++i)
     c.emplace_back(std::string("dropped_") + to_string(static_cast<ParseError>(i)), d.by_class[i]);
@@ -173,7 +186,8 @@ Counters LinkPump::counters() const {
 std::string LinkPump::summary() const {
   const auto n = [](std::uint64_t v) { return std::to_string(v); };
   return program_ + ": link input: " + n(datagrams()) + " datagrams, " + n(bytes()) + " bytes, " + n(sentences()) +
-         " sentences, " + n(duplicates()) + " duplicates, " + n(overflowed()) + " overflowed, " + n(tags_unchecked()) +
+         " sentences, " + n(duplicates()) + " duplicates, " + n(overflowed()) + " overflowed, " +
+         n(transport_.kernel_drops()) + " dropped by the kernel (receive buffer full), " + n(tags_unchecked()) +
          " tags unchecked, " + n(log_lines_suppressed()) + " drop log lines suppressed\n";
 }
 

@@ -91,8 +91,9 @@ class LinkPump {
   ErrorCounts dropped_;
   std::string error_;
   // Per class: when a drop of it was last logged. One line per class every 2 s at most.
-  std::array<std::chrono::steady_clock::time_point, kParseErrorCount + 1> last_logged_{};  // + tags unchecked
-  std::uint64_t tags_logged_ = 0;
+  // + tags unchecked, + kernel drops
+  std::array<std::chrono::steady_clock::time_point, kParseErrorCount + 2> last_logged_{};
+  std::uint64_t tags_logged_ = 0, kernel_drops_logged_ = 0;
   std::atomic<std::uint64_t> datagrams_{0}, bytes_{0}, sentences_{0}, tags_unchecked_{0}, suppressed_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: starts once everything it uses exists

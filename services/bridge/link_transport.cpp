@@ -59,7 +59,7 @@ speed_t speed_of(int baud) {
 
 }  // namespace
 
-UdpTransport::UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer)
+UdpTransport::UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer, int receive_buffer)
     : description_("udp " + text(local) + " <-> " + text(peer)) {
   const sockaddr_in l = to_sockaddr(local), p = to_sockaddr(peer);
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -78,12 +78,15 @@ UdpTransport::UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer)
   }
   // A deep receive buffer: the kernel caps it at net.core.rmem_max (SO_RCVBUFFORCE passes the cap
   // where the process may, CAP_NET_ADMIN); what it granted is in the description.
-  int want = kReceiveBuffer;
+  int want = receive_buffer;
   if (setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &want, sizeof want) != 0)
     setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &want, sizeof want);
   socklen_t len = sizeof receive_buffer_;
   getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer_, &len);
   description_ += ", receive buffer " + std::to_string(receive_buffer_ / 1024) + " KiB";
+  // Each datagram then carries the socket's count of datagrams dropped so far (Linux 2.6.33+).
+  const int on = 1;
+  if (setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) description_ += ", kernel drops not counted";
   buffers_.resize(kBatch * 65536);
 }
 
@@ -104,11 +107,18 @@ ReadResult UdpTransport::receive(std::chrono::milliseconds timeout) {
   if (w == 0) return r;
   mmsghdr msgs[kBatch];
   iovec iov[kBatch];
+  // Room for one SO_RXQ_OVFL control message per datagram, aligned as cmsghdr needs.
+  union Control {
+    char bytes[CMSG_SPACE(sizeof(std::uint32_t))];
+    cmsghdr align;
+  } control[kBatch];
   for (std::size_t i = 0; i < kBatch; ++i) {
     iov[i] = {buffers_.data() + i * 65536, 65536};
     msgs[i] = {};
     msgs[i].msg_hdr.msg_iov = &iov[i];
     msgs[i].msg_hdr.msg_iovlen = 1;
+    msgs[i].msg_hdr.msg_control = control[i].bytes;
+    msgs[i].msg_hdr.msg_controllen = sizeof control[i].bytes;
   }
   const int n = w < 0 ? -1 : recvmmsg(fd_, msgs, kBatch, MSG_DONTWAIT, nullptr);
   if (n < 0) {
@@ -124,6 +134,12 @@ ReadResult UdpTransport::receive(std::chrono::milliseconds timeout) {
   for (int i = 0; i < n; ++i) {
     r.bytes.append(buffers_.data() + static_cast<std::size_t>(i) * 65536, msgs[i].msg_len);
     r.datagram_sizes.push_back(msgs[i].msg_len);
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msgs[i].msg_hdr); c != nullptr; c = CMSG_NXTHDR(&msgs[i].msg_hdr, c)) {
+      if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SO_RXQ_OVFL) continue;
+      std::uint32_t dropped = 0;  // the kernel's counter wraps at 2^32; a flight does not get there
+      std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+      if (dropped > kernel_drops_) kernel_drops_ = dropped;
+    }
   }
   return r;
 }

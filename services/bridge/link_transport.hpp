@@ -2,7 +2,9 @@
 // datagrams, a serial tty). The bridge and the emulator hold a Transport and do not know which.
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -55,25 +57,32 @@ class Transport {
   // Waits at most timeout for bytes.
   virtual ReadResult receive(std::chrono::milliseconds timeout) = 0;
   virtual std::string describe() const = 0;
+  // Datagrams the kernel dropped before this side could read them (a full receive buffer), as far
+  // as the transport can tell (UDP: known when the next datagram after the drops is read); 0 where
+  // it cannot.
+  virtual std::uint64_t kernel_drops() const { return 0; }
 };
 
 // UDP on IPv4: binds the local endpoint, sends to (and accepts datagrams only from) the peer.
 // Reads every datagram waiting, up to kBatch, in one call (recvmmsg), into a receive buffer of
 // kReceiveBuffer bytes asked of the kernel, so a burst of junk does not overflow the socket before
-// the valid datagrams behind it are read.
+// the valid datagrams behind it are read. The kernel's count of datagrams it dropped on a full
+// buffer comes with each datagram (SO_RXQ_OVFL): a datagram lost there is counted, not unknown.
 class UdpTransport final : public Transport {
  public:
   static constexpr std::size_t kBatch = 32;
   static constexpr int kReceiveBuffer = 4 << 20;
-  UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer);
+  UdpTransport(const UdpEndpoint& local, const UdpEndpoint& peer, int receive_buffer = kReceiveBuffer);
   ~UdpTransport() override;
   bool send(std::string_view bytes, std::string& error) override;
   ReadResult receive(std::chrono::milliseconds timeout) override;
   std::string describe() const override { return description_; }
   int receive_buffer_bytes() const { return receive_buffer_; }  // as the kernel granted it
+  std::uint64_t kernel_drops() const override { return kernel_drops_; }
 
  private:
   int fd_ = -1;
+  std::atomic<std::uint64_t> kernel_drops_{0};  // the latest SO_RXQ_OVFL count: drops since the socket opened
   int receive_buffer_ = 0;
   std::string description_;
   std::vector<char> buffers_;  // kBatch datagrams of up to 64 KiB

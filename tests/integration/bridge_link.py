@@ -72,6 +72,7 @@ def summary(text):
     link = re.search(r"link input: (\d+) datagrams, (\d+) bytes, (\d+) sentences, (\d+) duplicates, (\d+) overflowed", text)
     counts.update(datagrams=int(link.group(1)), sentences=int(link.group(3)), duplicates=int(link.group(4)),
                   overflowed=int(link.group(5)))
+    counts["kernel_dropped"] = int(re.search(r"(\d+) dropped by the kernel", text).group(1))
     return counts
 
 
@@ -79,7 +80,8 @@ def summary(text):
 METRICS_NAMES = {"future_seq": "future_seq", "past_seq": "past_seq", "repeated_seq": "repeated_seq",
                  "implausible": "implausible", "link_lost": "link_lost", "ticks_answered": "ticks_answered",
                  "unauthenticated": "dropped_unauthenticated", "bad_tag": "dropped_bad_tag",
-                 "dropped_total": "dropped_lines", "overflowed": "link_overflowed"}
+                 "dropped_total": "dropped_lines", "overflowed": "link_overflowed",
+                 "kernel_dropped": "link_kernel_dropped"}
 
 
 def assert_metrics_show(test, out, counts):

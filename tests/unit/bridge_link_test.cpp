@@ -123,6 +123,30 @@ TEST(UdpTransport, ReadsEveryWaitingDatagramInOneCallKeepingTheirBoundaries) {
   EXPECT_EQ(got, "$D0\r\n|$D1\r\n|$D2\r\n|$D3\r\n|$D4\r\n|");
 }
 
+// A datagram the kernel dropped on a full receive buffer is counted, not unknown: with a tiny buffer
+// and nobody reading, every datagram of a burst is either read or in kernel_drops(). The kernel's
+// count rides on the datagrams queued after the drops, so it is known once the next one is read.
+TEST(UdpTransport, CountsTheDatagramsTheKernelDroppedOnAFullBuffer) {
+  const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
+  UdpTransport bridge(a, b, 4096), vehicle(b, a);
+  std::string err;
+  const int burst = 500;
+  for (int i = 0; i < burst; ++i) ASSERT_TRUE(vehicle.send("$JUNK," + std::to_string(i) + "\r\n", err)) << err;
+  const auto read_all = [&] {
+    std::size_t n = 0;
+    for (ReadResult r = receive_within(bridge, 2000ms); r.status == ReadResult::Status::kData; r = bridge.receive(50ms))
+      n += r.datagram_sizes.size();
+    return n;
+  };
+  const std::size_t read = read_all();
+  EXPECT_GT(read, 0u);
+  EXPECT_LT(read, static_cast<std::size_t>(burst)) << "a 4 KiB buffer holds far fewer datagrams";
+  ASSERT_TRUE(vehicle.send("$AFTER\r\n", err)) << err;
+  EXPECT_EQ(read_all(), 1u);
+  EXPECT_EQ(read + bridge.kernel_drops(), static_cast<std::size_t>(burst));
+  EXPECT_EQ(vehicle.kernel_drops(), 0u);
+}
+
 TEST(SentenceQueue, DropsLinesAlreadyWaitingAndTheOldestWhenFull) {
   SentenceQueue q(3);
   const NavSentence n{};
