@@ -50,7 +50,9 @@ class SampleIntake {
 
 // Between notifications, drain anyway this often: the first sample of a run sometimes comes with no
 // listener notification (seen as tick 0 taken at the next periodic drain), and this bounds that.
-constexpr auto kFallbackPeriod = std::chrono::milliseconds(10);
+// Not shorter: each wake-up costs CPU (at 10 ms the recorder woke 100 times a second, most of a
+// realtime vehicle's CPU per tick), and a row waits a second for its samples anyway (grace_s).
+constexpr auto kFallbackPeriod = std::chrono::milliseconds(100);
 
 // --preflight: before a launch, is this vehicle already served on the domain (another launch of
 // it)? 0 when not, 5 (said on stderr) when it is.
