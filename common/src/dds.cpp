@@ -274,4 +274,42 @@ eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name,
   return t;
 }
 
+LivelinessKeeper::LivelinessKeeper(eprosima::fastdds::dds::DataWriter* writer, std::chrono::nanoseconds lease)
+    : writer_(writer),
+      idle_(std::chrono::duration_cast<std::chrono::nanoseconds>(lease * kIdleShare)),
+      last_(std::chrono::steady_clock::now()),
+      thread_([this] { run(); }) {}
+
+LivelinessKeeper::~LivelinessKeeper() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void LivelinessKeeper::wrote() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_ = std::chrono::steady_clock::now();
+}
+
+// Sleeps until the writer has been idle for idle_ since its last sample or assertion, then asserts;
+// a sample written meanwhile moves the wake-up on.
+void LivelinessKeeper::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    const auto due = last_ + idle_;
+    if (std::chrono::steady_clock::now() < due) {
+      cv_.wait_until(lock, due);
+      continue;
+    }
+    last_ = std::chrono::steady_clock::now();
+    lock.unlock();
+    writer_->assert_liveliness();
+    ++assertions_;
+    lock.lock();
+  }
+}
+
 }  // namespace auv::dds

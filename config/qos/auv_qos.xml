@@ -29,9 +29,13 @@
     (the recorder on a loaded machine, a lockstep burst) is repaired instead of losing samples: a
     keep-last-1 writer cannot resend a sample once the next one is written;
   - transient local, so a process that starts late or restarts gets the current value at once;
-  - liveliness 1 s on state and rudder (asserted every 250 ms): a reader learns within a second that
-    the writer's process is gone (a killed process stays matched until its 5 s participant lease
-    expires), and the plant's and the MPC's reports say so.
+  - liveliness 1 s on state and rudder: a reader learns within a second that the writer's process is
+    gone (a killed process stays matched until its 5 s participant lease expires), and the plant's
+    and the MPC's reports say so. Kind MANUAL_BY_TOPIC, asserted by the samples themselves and, when
+    a writer has written nothing for 0.55 s, by the node (dds::LivelinessKeeper): AUTOMATIC
+    liveliness asserted every 250 ms sent a message to every peer participant 4 times a second,
+    17 of a realtime vehicle's 68 loopback packets per tick (scripts/bench_fleet.sh). The readers
+    ask for AUTOMATIC, the least, so a writer of any kind matches them.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -202,7 +206,7 @@
     <!-- auv/state: VehicleState, plant (or bridge) to guidance, MPC and recorder. -->
     <data_writer profile_name="state_writer">
       <qos>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
@@ -278,7 +282,7 @@
     <!-- auv/rudder: RudderCommand, MPC to plant (or bridge) and recorder. -->
     <data_writer profile_name="rudder_writer">
       <qos>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>

@@ -23,10 +23,12 @@
 #include <condition_variable>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "auv_msgs/auv_msgsPubSubTypes.h"
@@ -273,6 +275,34 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
 };
 
+// A writer's liveliness (QoS kind MANUAL_BY_TOPIC) asserted by its own samples, and by this keeper
+// only when it has written none for a while: a 2 Hz writer then costs no liveliness traffic at all,
+// where AUTOMATIC liveliness sends a message to every peer participant each announcement period
+// whatever the writer does. An idle writer (a process waiting, after its flight) asserts every
+// kIdleShare of its lease, so a live process keeps its writers alive and a killed one is known
+// within the lease, as with AUTOMATIC. One thread per such writer, woken about once per write.
+class LivelinessKeeper {
+ public:
+  static constexpr double kIdleShare = 0.55;
+  LivelinessKeeper(eprosima::fastdds::dds::DataWriter* writer, std::chrono::nanoseconds lease);
+  ~LivelinessKeeper();
+  LivelinessKeeper(const LivelinessKeeper&) = delete;
+  LivelinessKeeper& operator=(const LivelinessKeeper&) = delete;
+  void wrote();                                             // a sample went out: that asserted liveliness
+  std::uint64_t assertions() const { return assertions_; }  // how often the keeper had to assert
+
+ private:
+  void run();
+  eprosima::fastdds::dds::DataWriter* writer_;
+  std::chrono::nanoseconds idle_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::chrono::steady_clock::time_point last_;
+  bool stop_ = false;
+  std::atomic<std::uint64_t> assertions_{0};
+  std::thread thread_;  // last: starts once everything it uses exists
+};
+
 template <typename Msg>
 class Writer : private eprosima::fastdds::dds::DataWriterListener {
  public:
@@ -285,12 +315,26 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
     if (!writer_)
       throw DdsError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName + " from QoS profile '" +
                      profile + "' (is it in the QoS file?)");
+    const auto& l = qos.liveliness();
+    if (l.kind == eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+        !(l.lease_duration == eprosima::fastrtps::c_TimeInfinite))
+      keeper_ = std::make_unique<LivelinessKeeper>(
+          writer_, std::chrono::seconds(l.lease_duration.seconds) + std::chrono::nanoseconds(l.lease_duration.nanosec));
   }
-  ~Writer() override { participant_.publisher()->delete_datawriter(writer_); }
+  ~Writer() override {
+    keeper_.reset();  // before the writer it asserts for
+    participant_.publisher()->delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  bool write(const Msg& m) { return writer_->write(const_cast<Msg*>(&m)); }
+  bool write(const Msg& m) {
+    const bool ok = writer_->write(const_cast<Msg*>(&m));
+    if (ok && keeper_) keeper_->wrote();
+    return ok;
+  }
+  // How often an idle writer had to assert its liveliness (0 without a LivelinessKeeper).
+  std::uint64_t liveliness_assertions() const { return keeper_ ? keeper_->assertions() : 0; }
   int matched() const { return matched_.count(); }
   // Waits until at least n readers are matched on this writer's side (only then does a reliable
   // write reach them all), or until the timeout. Returns whether they are.
@@ -328,6 +372,7 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
   }
   Participant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::unique_ptr<LivelinessKeeper> keeper_;
   MatchedEndpoints matched_;
   std::atomic<std::uint32_t> deadline_misses_{0};
   std::mutex match_mutex_;
