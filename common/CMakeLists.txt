@@ -5,6 +5,7 @@ add_library(auv_common STATIC
   src/lateral_model.cpp
   src/cli.cpp
   src/runtime.cpp
+  src/mcap_writer.cpp  # the MCAP file format (std::ostream only): auv_recorder's mission.mcap
   # The mission file's parameters, declared once per section; the loader, --example, the docs and
   # the JSON Schema are made from them.
   src/params/param_table.cpp
