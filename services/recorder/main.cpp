@@ -1,7 +1,8 @@
 // auv_recorder: subscribes to every topic of one vehicle and writes its mission log. The rules
 // (which samples make a row, when it is final, what is a discontinuity or a stall) are the
 // TickAssembler's, how the mission ended (its goal reached, its ticks run out, or aborted, with the
-// reason) MissionEnding's; this node moves samples in (SampleIntake) and rows, events and metrics out.
+// reason) MissionEnding's; this node moves samples in (SampleIntake) and rows, events, metrics and
+// every sample as it came (mission.mcap) out.
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include "auv/common/node.hpp"
 #include "auv/common/runtime.hpp"
 #include "mission_log.hpp"
+#include "mission_mcap.hpp"
 #include "recorder_info.hpp"
 #include "recorder_intake.hpp"
 #include "recorder_logic.hpp"
@@ -47,10 +49,11 @@ int main(int argc, char** argv) {
   try {
     rec::keep_mission_file(mission, *out);
     rec::MissionLog log(mission, *out);
+    rec::MissionRecording recording(*out + "/mission.mcap");  // finished by its destructor on any early end
     log.write_metrics(ending.outcome(), 0);
     auv::dds::Participant participant(setup.dds, "auv_recorder");
     auv::dds::Signal signal;
-    rec::SampleIntake intake(participant, signal, mission.vehicle_id);
+    rec::SampleIntake intake(participant, signal, mission.vehicle_id, recording);
     auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
     rec::TickAssembler assembler(
         rec::assembler_params(mission, std::chrono::duration<double>(setup.startup_timeout).count()));
@@ -91,6 +94,7 @@ int main(int argc, char** argv) {
           std::fputs(rec::progress_line(mission, *last).c_str(), stderr);
         if (metrics_due.due(now)) {
           log.write_metrics(ending.outcome(), assembler.skipped());
+          recording.flush();
           health.publish_counters(assembler.last_seq().value_or(0), counters());
         }
       }
@@ -104,6 +108,7 @@ int main(int argc, char** argv) {
       health.publish_counters(last_seq, counters(), auv::Health::Counting::kFinal);
       intake.wait_for_final_counters(log, health, ending, signal, last_seq);
       log.write_metrics(ending.outcome(), assembler.skipped());
+      recording.finish();
     } catch (const auv::StorageError& e) {
       // The disk is full (or failing): what is on it is whole, and the person running the mission
       // must hear why it ends. metrics.json keeps its last complete version.

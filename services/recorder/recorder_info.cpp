@@ -15,10 +15,12 @@ auv::ProgramInfo auv::recorder_info() {
       "MISSION is a name in config/missions/ or a path to a mission file. Writes DIR/log.csv (one\n"
       "row per tick, every field, SI units), DIR/timing.csv (wall-clock receive and solve times),\n"
       "DIR/events.csv (what the processes reported on auv/event), DIR/metrics.json (rewritten every\n"
-      "second and at the end, atomically) and DIR/mission.yaml (the mission flown). Rows are written\n"
-      "whole and at once: a killed run keeps every tick it had; on a full disk the files end with their\n"
-      "last whole row, metrics.json keeps its last complete version, and the recorder ends the mission\n"
-      "naming the file and the error.\n"
+      "second and at the end, atomically), DIR/mission.yaml (the mission flown) and DIR/mission.mcap\n"
+      "(every sample of the flight as it came, CDR bytes with the IDL as omgidl schemas, indexed; for\n"
+      "Foxglove or Lichtblick). Rows are written whole and at once: a killed run keeps every tick it had\n"
+      "(mission.mcap: every chunk written, once a second, but no index); on a full disk the files end\n"
+      "with their last whole row or chunk, metrics.json keeps its last complete version, and the\n"
+      "recorder ends the mission naming the file and the error.\n"
       "A row is written once its tick is final: the next tick's state is in, or it is the last; a tick\n"
       "still missing samples (or holding a failsafe command) 1 s after the next state is written as it\n"
       "is, the samples that never came NaN and flagged in the column missing (1 contact, 2 reference,\n"
@@ -44,7 +46,8 @@ auv::ProgramInfo auv::recorder_info() {
       "  reads  auv/event        auv::msg::MissionEvent     profile event_reader\n"
       "  reads  auv/counters     auv::msg::ProcessCounters  profile counters_reader\n"
       "  writes auv/event, auv/counters (its own: storage faults, limit cycles seen, ticks written)\n"
-      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml\n" +
+      "  writes DIR/log.csv, DIR/timing.csv, DIR/events.csv, DIR/metrics.json, DIR/mission.yaml,\n"
+      "         DIR/mission.mcap (every sample read, as it came)\n" +
       std::string(auv::announced_writers_text());
   p.example =
       std::string("# auv_recorder reads the whole mission file (for the metrics):\n") + auv::example_mission_yaml();

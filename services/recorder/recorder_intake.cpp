@@ -15,10 +15,27 @@ using namespace std::chrono_literals;
 
 namespace {
 const char* const kFlightProfile = "recorder_reader";
+
+std::int64_t system_clock_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+template <typename Msg>
+std::uint16_t channel_of(MissionRecording& recording) {
+  return recording.add_topic(dds::TopicTraits<Msg>::kName, dds::type_name<Msg>());
+}
 }  // namespace
 
-SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id)
+SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id,
+                           MissionRecording& recording)
     : vehicle_id_(vehicle_id),
+      recording_(recording),
+      state_channel_(channel_of<msg::VehicleState>(recording)),
+      target_channel_(channel_of<msg::TargetContact>(recording)),
+      ref_channel_(channel_of<msg::HeadingReference>(recording)),
+      rudder_channel_(channel_of<msg::RudderCommand>(recording)),
+      event_channel_(channel_of<msg::MissionEvent>(recording)),
+      counters_channel_(channel_of<msg::ProcessCounters>(recording)),
       states_(participant, signal, kFlightProfile),
       targets_(participant, signal, kFlightProfile),
       refs_(participant, signal, kFlightProfile),
@@ -30,17 +47,35 @@ SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, s
       mpc_(participant, {"auv_mpc"}, vehicle_id),
       processes_(participant, AnnouncedWriters::loop_processes(), vehicle_id) {}
 
+// mission.mcap: log time = when DDS received the sample, publish time = its source timestamp, both
+// on Fast DDS's clock (the system clock); the bytes are those of the wire (dds::wire_payload).
+template <typename Msg>
+void SampleIntake::record(std::uint16_t channel, const typename dds::Reader<Msg>::Sample& s) {
+  const std::int64_t received = s.reception_timestamp_ns > 0 ? s.reception_timestamp_ns : system_clock_ns();
+  recording_.write(channel, s.writer_sequence, received, s.source_timestamp_ns, dds::wire_payload(s.msg));
+}
+
 void SampleIntake::take_flight(TickAssembler& assembler, Health& health, double now_s, std::int64_t now_ns) {
-  while (auto m = states_.take_sample())
-    if (vehicle_side_.admits(m->writer, health, m->msg.seq(), "a state"))
-      assembler.on_state(m->msg, dds::writer_id(m->writer), now_s, now_ns);
-  while (auto m = targets_.take_sample())
-    if (vehicle_side_.admits(m->writer, health, m->msg.seq(), "a target contact")) assembler.on_contact(m->msg);
-  while (auto m = refs_.take_sample())
-    if (guidance_.admits(m->writer, health, m->msg.seq(), "a heading reference")) assembler.on_ref(m->msg);
-  while (auto m = rudders_.take_sample())
-    if (mpc_.admits(m->writer, health, m->msg.seq(), "a rudder command"))
-      assembler.on_rudder(m->msg, now_ns, dds::writer_id(m->writer));
+  while (auto m = states_.take_sample()) {
+    if (!vehicle_side_.admits(m->writer, health, m->msg.seq(), "a state")) continue;
+    record<msg::VehicleState>(state_channel_, *m);
+    assembler.on_state(m->msg, dds::writer_id(m->writer), now_s, now_ns);
+  }
+  while (auto m = targets_.take_sample()) {
+    if (!vehicle_side_.admits(m->writer, health, m->msg.seq(), "a target contact")) continue;
+    record<msg::TargetContact>(target_channel_, *m);
+    assembler.on_contact(m->msg);
+  }
+  while (auto m = refs_.take_sample()) {
+    if (!guidance_.admits(m->writer, health, m->msg.seq(), "a heading reference")) continue;
+    record<msg::HeadingReference>(ref_channel_, *m);
+    assembler.on_ref(m->msg);
+  }
+  while (auto m = rudders_.take_sample()) {
+    if (!mpc_.admits(m->writer, health, m->msg.seq(), "a rudder command")) continue;
+    record<msg::RudderCommand>(rudder_channel_, *m);
+    assembler.on_rudder(m->msg, now_ns, dds::writer_id(m->writer));
+  }
 }
 
 void SampleIntake::drain_flight(TickAssembler& assembler, Health& health, dds::Signal& signal,
@@ -53,13 +88,16 @@ void SampleIntake::drain_flight(TickAssembler& assembler, Health& health, dds::S
 }
 
 void SampleIntake::take_reports(MissionLog& log, Health& health, MissionEnding& ending) {
-  while (auto s = counters_.take_sample())
-    if (s->msg.vehicle_id() == vehicle_id_ && processes_.admits(s->writer, health, s->msg.seq(), "counters"))
-      log.set_process_counters(s->msg);
+  while (auto s = counters_.take_sample()) {
+    if (s->msg.vehicle_id() != vehicle_id_ || !processes_.admits(s->writer, health, s->msg.seq(), "counters")) continue;
+    record<msg::ProcessCounters>(counters_channel_, *s);
+    log.set_process_counters(s->msg);
+  }
   while (auto s = events_.take_sample()) {
     const msg::MissionEvent* m = &s->msg;
     if (m->vehicle_id() != vehicle_id_) continue;
     if (!processes_.admits(s->writer, health, m->seq(), "an event (" + m->code().to_string() + ")")) continue;
+    record<msg::MissionEvent>(event_channel_, *s);
     log.write_event(*m);
     ending.on_event(*m);
   }

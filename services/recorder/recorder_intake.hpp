@@ -13,6 +13,7 @@
 #include "auv/common/node.hpp"
 #include "auv/common/vehicle_side.hpp"
 #include "mission_log.hpp"
+#include "mission_mcap.hpp"
 #include "recorder_logic.hpp"
 #include "tick_assembler.hpp"
 
@@ -20,7 +21,9 @@ namespace auv::recorder {
 
 class SampleIntake {
  public:
-  SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id);
+  // Every sample admitted as the flight's also goes to recording, as it came (mission.mcap).
+  SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id,
+               MissionRecording& recording);
   // The flight's samples that arrived, into the assembler (now: when they were taken).
   void take_flight(TickAssembler& assembler, Health& health, double now_s, std::int64_t now_ns);
   // An early end (an abort said by one process) can overtake the samples another wrote just before
@@ -38,7 +41,12 @@ class SampleIntake {
   std::uint64_t rejected() const;
 
  private:
+  template <typename Msg>
+  void record(std::uint16_t channel, const typename dds::Reader<Msg>::Sample& s);
   std::uint32_t vehicle_id_;
+  MissionRecording& recording_;
+  // The channel of each topic in mission.mcap.
+  std::uint16_t state_channel_, target_channel_, ref_channel_, rudder_channel_, event_channel_, counters_channel_;
   dds::Reader<msg::VehicleState> states_;
   dds::Reader<msg::TargetContact> targets_;
   dds::Reader<msg::HeadingReference> refs_;

@@ -58,7 +58,7 @@ class FullDisk(unittest.TestCase):
         last = self.flown.stderr.strip().splitlines()[-1]
         self.assertIn("outcome aborted", last)
         self.assertIn("No space left on device", last)
-        self.assertRegex(last, r"/(log|timing|events)\.csv|metrics\.json")
+        self.assertRegex(last, r"/(log|timing|events)\.csv|metrics\.json|mission\.mcap")
 
     def test_log_csv_ends_with_its_last_whole_row(self):
         with open(os.path.join(self.kept, "log.csv"), newline="") as f:

@@ -136,6 +136,27 @@ struct TopicTraits<auv::msg::ProcessCounters> {
   static constexpr const char* kReaderProfile = "counters_reader";
 };
 
+// The registered type name of a topic's type (auv::msg::VehicleState).
+template <typename Msg>
+std::string type_name() {
+  return typename TopicTraits<Msg>::PubSubType().getName();
+}
+
+// The serialized payload of m as a Fast DDS writer of its topic puts it on the wire: the generated
+// PubSubType's serialize(), the very function the DataWriter calls, so XCDR1 with its 4-byte
+// encapsulation header (CDR_LE). A reader gets no access to the received bytes of a non-plain type
+// in Fast DDS 2.9 (no loans), and Fast CDR is deterministic, so serializing the taken sample again
+// gives the bytes a Fast DDS writer sent; another vendor's writer may differ only in padding.
+template <typename Msg>
+std::vector<std::uint8_t> wire_payload(const Msg& m) {
+  typename TopicTraits<Msg>::PubSubType type;
+  void* data = const_cast<Msg*>(&m);  // serialize() only reads it
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
+  if (!type.serialize(data, &payload))
+    throw DdsError(std::string("cannot serialize a sample of ") + TopicTraits<Msg>::kName);
+  return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
+}
+
 // Wakes a node's loop when any of its readers has data or a status change (deadline missed...).
 class Signal {
  public:
@@ -412,10 +433,14 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     }
     return std::nullopt;
   }
-  // The same, with the writer it came from.
+  // The same, with the writer it came from, when it was written and received (Fast DDS's clock: the
+  // system clock, ns since the Unix epoch) and the writer's sequence number of the sample.
   struct Sample {
     Msg msg;
     eprosima::fastdds::dds::InstanceHandle_t writer;
+    std::int64_t source_timestamp_ns = 0;
+    std::int64_t reception_timestamp_ns = 0;
+    std::uint64_t writer_sequence = 0;
   };
   std::optional<Sample> take_sample() {
     Sample s;
@@ -423,6 +448,9 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     while (reader_->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
         s.writer = info.publication_handle;
+        s.source_timestamp_ns = info.source_timestamp.to_ns();
+        s.reception_timestamp_ns = info.reception_timestamp.to_ns();
+        s.writer_sequence = info.sample_identity.sequence_number().to64long();
         return s;
       }
     }
