@@ -11,6 +11,10 @@ function(auv_integration_test name script domain)
 endfunction()
 
 auv_integration_test(CableTrackingLockstep test_cable_tracking.py 60)
+# mission.mcap read as a viewer reads it (@mcap/core's indexed reader, @foxglove/omgidl-serialization),
+# against log.csv; a stopped recorder's file indexed, a killed one's recovered (npm packages installed
+# once into the build tree; skipped, saying why, without node and npm).
+auv_integration_test(McapRecording test_mcap_recording.py 113 SKIP_RETURN_CODE 77)
 
 # Faults of issue 8: each observation of a silent failure, now a truthful outcome (label fault).
 function(auv_fault_test name script domain)
