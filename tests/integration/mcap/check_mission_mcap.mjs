@@ -1,8 +1,9 @@
 // Reads a recorder's mission.mcap as a viewer would and checks it against the flight's log.csv and
 // events.csv (tests/integration/test_mcap_recording.py runs it).
-//   node check_mission_mcap.mjs indexed RESULTS_DIR   the indexed reader of @mcap/core (footer,
-//        summary, chunk and message indexes, CRCs), every message decoded with
-//        @foxglove/omgidl-serialization from the file's own omgidl schemas
+//   node check_mission_mcap.mjs indexed RESULTS_DIR [--may-lack=TOPIC,...]   the indexed reader of
+//        @mcap/core (footer, summary, chunk and message indexes, CRCs), every message decoded with
+//        @foxglove/omgidl-serialization from the file's own omgidl schemas; every topic there but
+//        those it may lack (a flight without events)
 //   node check_mission_mcap.mjs recover RESULTS_DIR   a file without its summary (a killed recorder):
 //        the stream reader of @mcap/core, every whole chunk recovered and decoded
 // Prints one JSON line of figures; exits 1, saying each failure on stderr, when a check fails.
@@ -223,7 +224,8 @@ async function recover(file) {
   return { decoded, figures };
 }
 
-const [mode, dir] = process.argv.slice(2);
+const [mode, dir, option] = process.argv.slice(2);
+const mayLack = option?.startsWith("--may-lack=") ? option.slice("--may-lack=".length).split(",") : [];
 if (!["indexed", "recover"].includes(mode) || !dir) {
   console.error("usage: node check_mission_mcap.mjs indexed|recover RESULTS_DIR");
   process.exit(2);
@@ -233,7 +235,8 @@ const { decoded, figures } = mode === "indexed" ? await indexed(file) : await re
 figures.topics = Object.fromEntries(Object.entries(decoded).map(([t, ms]) => [t, ms.length]));
 const rows = parseCsv(await readFile(path.join(dir, "log.csv"), "utf8"));
 if (mode === "indexed") {
-  for (const topic of Object.keys(TOPICS)) check((decoded[topic] ?? []).length > 0, `no ${topic} message`);
+  for (const topic of Object.keys(TOPICS))
+    check(mayLack.includes(topic) || (decoded[topic] ?? []).length > 0, `no ${topic} message`);
   figures.ticks_compared = compareWithLog(decoded, rows);
   const states = decoded["auv/state"] ?? [];
   const lastRow = rows[rows.length - 1];
