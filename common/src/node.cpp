@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <utility>
 
 #include "auv/common/config_reader.hpp"
 #include "auv/common/failsafe.hpp"
@@ -18,8 +19,12 @@ std::vector<CliOption> node_cli_options() {
 }
 
 NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
+  return setup_node(cli, program, load_mission_or_exit(cli, program));
+}
+
+NodeSetup setup_node(const CommandLine& cli, const std::string& program, MissionConfig mission) {
   NodeSetup s;
-  s.mission = load_mission_or_exit(cli, program);
+  s.mission = std::move(mission);
   const char* env_domain = std::getenv("AUV_DOMAIN_ID");
   long default_domain = 0;
   if (env_domain && *env_domain) {

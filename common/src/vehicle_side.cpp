@@ -34,7 +34,7 @@ std::string host_name() {
 }  // namespace
 
 std::string announce(const std::string& program, std::uint32_t vehicle_id) {
-  const bool vehicle_side = program == "auv_plant" || program == "auv_bridge";
+  const bool vehicle_side = program == "auv_plant" || program == "auv_bridge" || program == "auv_replay";
   std::ostringstream o;
   o << "auv program=" << program << " vehicle=" << vehicle_id << " host=" << host_name() << " pid=" << getpid()
     << " started_ns=" << process_started_ns() << " side=" << (vehicle_side ? "vehicle" : "control");
@@ -145,7 +145,7 @@ std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHan
 }
 
 std::string VehicleSideGuard::earlier_vehicle_side() const {
-  return earlier_peer(participant_, vehicle_id_, {"auv_plant", "auv_bridge"});
+  return earlier_peer(participant_, vehicle_id_, AnnouncedWriters::vehicle_sides());
 }
 
 bool VehicleSideGuard::refuse(const std::string& program) const {

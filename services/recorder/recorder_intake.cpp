@@ -98,7 +98,7 @@ int preflight(const NodeSetup& setup) {
     const auto until = Clock::now() + 1s;
     while (served.empty() && Clock::now() < until && !stop_requested()) {
       signal.wait_until(Clock::now() + 100ms);
-      for (const char* program : {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc"}) {
+      for (const char* program : {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc"}) {
         const std::string who = earlier_peer(participant, mission.vehicle_id, {program});
         if (!who.empty()) served += (served.empty() ? "" : ", ") + who;
       }

@@ -14,6 +14,7 @@ constexpr int kExitConfigError = 2;  // the configuration rejected, before any D
 constexpr int kExitTickLimit = 3;    // flown to the end without reaching the goal (tick limit, goal missed)
 constexpr int kExitAborted = 4;      // aborted the mission (the reason on auv/event and in metrics.json)
 constexpr int kExitRefused = 5;      // refused to start: another process serves this vehicle already
+constexpr int kExitDifferent = 6;    // compared and found different (auv_replay: not the recorded answers)
 
 struct ExitCodeMeaning {
   int code;
@@ -22,13 +23,14 @@ struct ExitCodeMeaning {
 };
 
 // Every code above once (kExitConfigError is kExitUsage), in increasing order.
-constexpr std::array<ExitCodeMeaning, 6> kExitCodes{{
+constexpr std::array<ExitCodeMeaning, 7> kExitCodes{{
     {kExitOk, "Ok", "ok: stopped, done or the mission's goal reached"},
     {kExitFailure, "Failure", "failure"},
     {kExitUsage, "Usage", "bad command line or configuration"},
     {kExitTickLimit, "TickLimit", "flown to the end without reaching the goal (tick limit, goal missed)"},
     {kExitAborted, "Aborted", "aborted the mission"},
     {kExitRefused, "Refused", "refused to start: another process serves this vehicle"},
+    {kExitDifferent, "Different", "compared and found different"},
 }};
 
 // The meaning of a code in the table; nullptr for a code that is not in it.

@@ -33,6 +33,8 @@ std::vector<CliOption> node_cli_options();
 
 // Exits with a message on a bad command line or configuration.
 NodeSetup setup_node(const CommandLine& cli, const std::string& program);
+// The same for a mission the program found itself (auv_replay: the one a results folder recorded).
+NodeSetup setup_node(const CommandLine& cli, const std::string& program, MissionConfig mission);
 
 // The start gate of a writer: waits until n readers are matched on its side (only then does a
 // reliable write reach them all), the start-up timeout expires, or a stop is requested.

@@ -26,7 +26,7 @@ struct Announcement {
   std::string host;
   long pid = 0;
   std::int64_t started_ns = 0;  // CLOCK_REALTIME at start: comparable between hosts
-  bool vehicle_side = false;    // auv_plant or auv_bridge
+  bool vehicle_side = false;    // auv_plant, auv_bridge or auv_replay
 };
 std::string announce(const std::string& program, std::uint32_t vehicle_id);
 std::optional<Announcement> parse_announcement(const std::string& user_data);
@@ -72,8 +72,8 @@ class VehicleSideLinks {
 };
 
 // The writers whose samples of a topic count: those of a participant that announces itself as
-// one of the programs that write the topic for this vehicle (auv/state and auv/target: auv_plant or
-// auv_bridge; auv/heading_ref: auv_guidance; auv/rudder: auv_mpc; auv/event and auv/counters: any
+// one of the programs that write the topic for this vehicle (auv/state and auv/target: auv_plant,
+// auv_bridge or auv_replay; auv/heading_ref: auv_guidance; auv/rudder: auv_mpc; auv/event and auv/counters: any
 // of the loop's processes), and this process itself. Another writer in the vehicle's partition (a
 // tool, a second vendor's process, someone's script) is none of them however well-formed its
 // samples are: they are dropped, counted, and said. Without DDS-Security an announcement is a claim
@@ -88,9 +88,10 @@ class AnnouncedWriters {
  public:
   AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id)
       : participant_(participant), programs_(std::move(programs)), vehicle_id_(vehicle_id) {}
-  static std::vector<std::string> vehicle_sides() { return {"auv_plant", "auv_bridge"}; }
+  // auv_replay plays a recorded vehicle side back (its states and contacts, tick by tick).
+  static std::vector<std::string> vehicle_sides() { return {"auv_plant", "auv_bridge", "auv_replay"}; }
   static std::vector<std::string> loop_processes() {
-    return {"auv_plant", "auv_bridge", "auv_guidance", "auv_mpc", "auv_recorder"};
+    return {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc", "auv_recorder"};
   }
   // Whether a sample of this writer counts. A writer whose participant discovery has not (yet)
   // described does not count: its next sample is asked again.
