@@ -6,7 +6,7 @@ add_subdirectory(recorder)
 add_subdirectory(sim)
 # Tools and processes added folder by folder (AUV_EXCLUDE_SERVICES: folders a build tree leaves out).
 set(AUV_EXCLUDE_SERVICES "" CACHE STRING "service folders to leave out of this build tree")
-foreach(dir identify loop_analysis bridge vehicle_emulator echo monitor params)
+foreach(dir identify loop_analysis bridge vehicle_emulator echo monitor params replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST AUV_EXCLUDE_SERVICES)
     add_subdirectory(${dir})
   endif()

@@ -34,7 +34,7 @@ set_tests_properties(ParamsDocsCurrent MissionSchema PROPERTIES LABELS unit TIME
 # Every program's --help, --interface, --example and --version (tests/unit/program_cli_test.py).
 set(auv_cli_programs "")
 foreach(t auv_bridge auv_echo auv_guidance auv_identify auv_loop_analysis auv_monitor auv_mpc auv_params auv_plant
-          auv_recorder auv_sim auv_vehicle_emulator)
+          auv_recorder auv_replay auv_sim auv_vehicle_emulator)
   if(TARGET ${t})
     list(APPEND auv_cli_programs $<TARGET_FILE:${t}>)
   endif()
