@@ -11,6 +11,9 @@ Tracking":
   rudder.png       commanded and actual rudder against the limits (Figs 10, 12, 14)
   offset.png       cable missions: the offset error once the bias is on
   cross_track.png  waypoint missions: the cross-track error, waypoint acceptances marked
+  compare.png      with --compare OTHER: the heading reference and the rudder command of DIR and
+                   of OTHER on one time axis, and their differences (an auv_replay against the
+                   flight it replayed: scripts/plot_mission.py DIR/replay --compare DIR)
 
 It must work on what a killed run leaves behind, so a malformed last row is skipped with a
 warning and a missing metrics.json only costs the annotations that need it.
@@ -545,12 +548,45 @@ def plot_cross_track(m, path):
 # Driver
 
 
-def plot_folder(folder, out_dir, title, mission_file=None):
-    """Write every figure the folder's data supports into out_dir."""
+def plot_compare(m, other, other_name, path):
+    """The heading reference and the rudder command of two flights of the same ticks (a replay and
+    the flight it replayed), and this one minus the other."""
+    n = min(len(m.t), len(other.t))
+    t = m.t[:n]
+    series = (("psi_ref_rad", "heading reference ψ_ref [deg]", True),
+              ("delta_cmd_rad", "rudder command δ [deg]", False))
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(9, 9),
+                             gridspec_kw={"height_ratios": [2, 1, 2, 1]})
+    for k, (column, label, angle) in enumerate(series):
+        a, b = m.log[column][:n], other.log[column][:n]
+        ax, dax = axes[2 * k], axes[2 * k + 1]
+        ax.plot(t, [math.degrees(v) for v in b], color=C_ACTUAL, lw=1.6, label=f"{other_name}")
+        ax.plot(t, [math.degrees(v) for v in a], color=C_CMD, lw=1.0, ls="--", label=f"{m.name}")
+        ax.set_ylabel(label)
+        ax.legend(loc="best", fontsize=8)
+        ax.grid(True, alpha=0.3)
+        diff = [math.degrees(wrap_pi(x - y) if angle else x - y) for x, y in zip(a, b)]
+        dax.plot(t, diff, color=C_VEHICLE, lw=1.0)
+        dax.axhline(0.0, color="black", lw=0.6)
+        dax.set_ylabel("difference [deg]")
+        dax.grid(True, alpha=0.3)
+    axes[0].set_title(f"{m.name} against {other_name}: heading reference and rudder command", fontsize=10)
+    axes[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    save(fig, path)
+
+
+def load_folder(folder, title=None, mission_file=None):
     if not os.path.isdir(folder):
         raise InputError(f"{folder}: no such results folder")
     log = read_log(os.path.join(folder, "log.csv"))
-    m = Mission(folder, log, read_metrics(os.path.join(folder, "metrics.json")), title, mission_file)
+    return Mission(folder, log, read_metrics(os.path.join(folder, "metrics.json")), title, mission_file)
+
+
+def plot_folder(folder, out_dir, title, mission_file=None, compare=None):
+    """Write every figure the folder's data supports into out_dir (and compare.png against the
+    results folder compare, when given)."""
+    m = load_folder(folder, title, mission_file)
     os.makedirs(out_dir, exist_ok=True)
     plot_trajectory(m, os.path.join(out_dir, "trajectory.png"))
     plot_heading(m, os.path.join(out_dir, "heading.png"))
@@ -559,6 +595,10 @@ def plot_folder(folder, out_dir, title, mission_file=None):
         plot_offset(m, os.path.join(out_dir, "offset.png"))
     if any(m.waypoint_rows):
         plot_cross_track(m, os.path.join(out_dir, "cross_track.png"))
+    if compare:
+        other = load_folder(compare)
+        plot_compare(m, other, os.path.basename(os.path.normpath(compare)) or compare,
+                     os.path.join(out_dir, "compare.png"))
 
 
 def output_dirs(folders, out_dir):
@@ -595,6 +635,9 @@ def parse_args(argv):
                                                 "mission name from metrics.json")
     p.add_argument("--mission", metavar="FILE",
                    help="the mission file flown, for a seabed cable's polyline (default: DIR/mission.yaml)")
+    p.add_argument("--compare", metavar="OTHER",
+                   help="also write compare.png: DIR's heading reference and rudder command against "
+                        "those of the results folder OTHER (e.g. an auv_replay against its recording)")
     return p.parse_args(argv)
 
 
@@ -603,7 +646,7 @@ def main(argv=None):
     rc = 0
     for folder, out in zip(args.dirs, output_dirs(args.dirs, args.out_dir)):
         try:
-            plot_folder(folder, out, args.title, args.mission)
+            plot_folder(folder, out, args.title, args.mission, args.compare)
         except InputError as e:
             print(f"{PROG}: error: {e}", file=sys.stderr)
             rc = max(rc, 2)

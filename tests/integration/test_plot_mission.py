@@ -211,6 +211,19 @@ class PlotMissionTest(unittest.TestCase):
         self.assert_png(os.path.join(out, "run_b", "cross_track.png"))
         self.assertEqual(len(result.stdout.strip().splitlines()), 8, result.stdout)
 
+    def test_compare_adds_a_figure_of_both_flights(self):
+        # A replay against its recording (auv_replay): the same ticks, other commands.
+        a, b = os.path.join(self.tmp, "replay"), os.path.join(self.tmp, "recorded")
+        write_folder(a, cable_rows(120, failsafe_at=(60,)), cable_metrics(120))
+        write_folder(b, cable_rows(120), cable_metrics(120))
+        result = run_script(a, "--compare", b)
+        self.assert_wrote_exactly(result, a, ["trajectory.png", "heading.png", "rudder.png",
+                                              "offset.png", "compare.png"])
+        self.assertFalse(any(n.endswith(".png") for n in os.listdir(b)))
+        missing = run_script(a, "--compare", os.path.join(self.tmp, "nowhere"))
+        self.assertEqual(missing.returncode, 2, missing.stderr)
+        self.assertIn("nowhere: no such results folder", missing.stderr)
+
     def test_folder_without_log_exits_2_with_one_error_line(self):
         d = os.path.join(self.tmp, "no_log")
         os.makedirs(d)
