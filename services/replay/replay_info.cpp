@@ -59,11 +59,11 @@ auv::ProgramInfo auv::replay_info() {
       "#   cp config/missions/cable_tracking_paper.yaml /tmp/q2.yaml   # then set mpc.q: 2.0, and the\n"
       "#   # vehicle and model paths absolute (they are relative to the file)\n"
       "#   build/services/replay/auv_replay results/paper --mission /tmp/q2.yaml --out results/q2\n"
-      "#     -> different: the first divergent tick is 0 (cost, ...); exit code 6\n"
+      "#     -> different: the first divergent tick is 0 (cost, optimal_cost); exit code 6\n"
       "#   scripts/plot_mission.py results/q2 --compare results/paper\n"
       "# With guidance and the MPC started by hand (each in its terminal, same domain):\n"
-      "#   build/services/guidance/auv_guidance results/paper/mission.yaml --without-recorder\n"
-      "#   build/services/mpc/auv_mpc results/paper/mission.yaml --without-recorder\n"
+      "#   build/services/guidance/auv_guidance cable_tracking_paper --without-recorder\n"
+      "#   build/services/mpc/auv_mpc cable_tracking_paper --without-recorder\n"
       "#   build/services/replay/auv_replay results/paper --join\n"
       "# The mission it replays with is a mission file as every program reads it:\n" +
       std::string(auv::example_mission_yaml());
