@@ -3,7 +3,8 @@
 back over Fast DDS into a live auv_guidance and auv_mpc. With the same mission every answer is the
 recorded one (exit 0, "identical (300 ticks)", the replayed log.csv byte for byte the recorded
 one); with another MPC weight it names the first divergent tick (exit 6) and writes the replayed
-flight in the same columns; guidance and the MPC started by hand are joined (--join); a bad
+flight in the same columns; a flight guidance aborted is replayed to the same abort; guidance
+and the MPC started by hand are joined (--join); a bad
 results folder or a mission that does not fit is named, exit 2, before anything starts."""
 import os
 import shutil
@@ -12,6 +13,9 @@ import sys
 import unittest
 
 import missions as m
+
+sys.path.insert(0, os.path.join(m.ROOT, "scripts", "lib"))
+import variants  # noqa: E402
 
 EXIT_DIFFERENT = 6  # common/include/auv/common/exit_codes.hpp kExitDifferent
 EXIT_USAGE = 2
@@ -85,6 +89,29 @@ class Replay(unittest.TestCase):
         self.assertNotEqual([r["delta_cmd_rad"] for r in rows], [r["delta_cmd_rad"] for r in self.rows])
         with open(os.path.join(out, "mission.yaml")) as f:
             self.assertIn("q: 2.0", f.read())
+
+    def test_a_flight_guidance_aborted_replays_to_the_same_abort(self):
+        # The waypoints in a 2 m/s current across the first leg (as test_unreachable_waypoint.py):
+        # guidance ends the mission at tick 181 without answering it. Live, it ends it at the same
+        # tick: the replay logs that tick without answers, as the recorder did.
+        mission = variants.write_mission(
+            os.path.join(m.ROOT, "config", "missions", "waypoints.yaml"), os.path.join(self.dir, "across.yaml"),
+            {"mission.name": "across", "plant.current": {"speed_mps": 2.0, "direction_deg": 0.0}})
+        recorded = os.path.join(self.dir, "across")
+        os.makedirs(recorded)
+        sim = subprocess.run([m.binary("auv_sim"), mission, "--out", recorded, "--quiet"], capture_output=True,
+                             text=True, timeout=60)
+        self.assertEqual(sim.returncode, m.EXIT_ABORTED, sim.stderr)
+        last = m.read_log(recorded)[-1]
+        self.assertEqual(last["missing"], "6")  # no reference, no command: the abort's tick
+        r = replay(recorded)
+        self.assertEqual(r.returncode, 0, self.explain(r))
+        self.assertIn(f"identical ({int(last['seq']) + 1} ticks)", r.stdout)
+        self.assertIn(f"auv_guidance ended the mission at tick {last['seq']}", r.stderr)
+        self.assertEqual(read_bytes(os.path.join(recorded, "replay", "log.csv")),
+                         read_bytes(os.path.join(recorded, "log.csv")))
+        codes = [e["code"] for e in m.read_events(os.path.join(recorded, "replay"))]
+        self.assertIn("waypoint_unreachable", codes)
 
     def test_joins_guidance_and_mpc_started_by_hand(self):
         out = os.path.join(self.dir, "join")
