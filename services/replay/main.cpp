@@ -143,8 +143,9 @@ int main(int argc, char** argv) {
     if (!cli.flag("quiet")) std::cerr << "\n";
     const bool same = replay.comparison().identical();
     std::cout << "auv_replay: " << replay.comparison().report() << "\n";
+    if (!failure && auv::stop_requested() && !ticks.done() && !ended) failure = "interrupted (SIGINT or SIGTERM)";
     if (failure) std::cerr << "auv_replay: the replay could not go on: " << *failure << "\n";
-    if (failure || (auv::stop_requested() && !ticks.done() && !ended)) return auv::kExitFailure;
+    if (failure) return auv::kExitFailure;
     std::cout << "auv_replay: replayed flight in " << out
               << (same ? "" : " (plot: scripts/plot_mission.py " + out + " --compare " + results + ")") << "\n";
     return same ? auv::kExitOk : auv::kExitDifferent;

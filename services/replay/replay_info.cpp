@@ -78,10 +78,11 @@ auv::ProgramInfo auv::replay_info() {
   const auto node = auv::node_cli_options();
   for (const auto& o : node)
     if (o.name != "without-recorder") p.options.push_back(o);
-  p.exit_codes = {{auv::kExitOk, "identical: every live answer is the recorded one"},
-                  {auv::kExitFailure, "a failure: guidance or the MPC did not start or stopped answering (stall)"},
-                  {auv::kExitUsage, "bad command line, results folder or mission (the file and the reason)"},
-                  {auv::kExitRefused, "refused to start: a vehicle side or a flight of this vehicle is on the bus"},
-                  {auv::kExitDifferent, "different: the first divergent tick and the largest differences printed"}};
+  p.exit_codes = {
+      {auv::kExitOk, "identical: every live answer is the recorded one"},
+      {auv::kExitFailure, "failure: guidance or the MPC did not start or stopped answering (stall); interrupted"},
+      {auv::kExitUsage, "bad command line, results folder or mission (the file and the reason)"},
+      {auv::kExitRefused, "refused to start: a vehicle side or a flight of this vehicle is on the bus"},
+      {auv::kExitDifferent, "different: the first divergent tick and the largest differences printed"}};
   return p;
 }
