@@ -4,6 +4,7 @@ add_library(auv_common STATIC
   src/mission_config.cpp
   src/lateral_model.cpp
   src/cli.cpp
+  src/config_dir.cpp
   src/runtime.cpp
   # The mission file's parameters, declared once per section; the loader, --example, the docs and
   # the JSON Schema are made from them.
@@ -15,7 +16,6 @@ add_library(auv_common STATIC
   src/params/mpc_params.cpp
   src/params/example_mission.cpp)
 target_include_directories(auv_common PUBLIC include)
-target_compile_definitions(auv_common PUBLIC AUV_SOURCE_DIR="${AUV_SOURCE_DIR}")
 target_link_libraries(auv_common PUBLIC yaml-cpp Eigen3::Eigen Threads::Threads)
 
 # auv_dds: participant / reader / writer helpers over the generated topic types.

@@ -9,7 +9,8 @@ foreach(src ${unit_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ${core_libs} auv_dds GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE AUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_definitions(${name} PRIVATE AUV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             AUV_SOURCE_DIR="${AUV_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endforeach()
 

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/config_dir.hpp"
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
 #include "auv/common/params.hpp"
@@ -240,9 +241,15 @@ std::string resolve_mission_path(const CommandLine& cli, const std::string& arg)
   const bool looks_like_path =
       arg.find('/') != std::string::npos || (arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml");
   if (!looks_like_path) {
-    const std::string p = std::string(AUV_SOURCE_DIR) + "/config/missions/" + arg + ".yaml";
+    std::string dir;
+    try {
+      dir = config_dir() + "/missions";
+    } catch (const ConfigDirError& e) {
+      cli.usage_error("no mission named '" + arg + "': " + e.what());
+    }
+    const std::string p = dir + "/" + arg + ".yaml";
     if (stat(p.c_str(), &st) == 0) return p;
-    cli.usage_error("no mission named '" + arg + "' in config/missions/");
+    cli.usage_error("no mission named '" + arg + "' in config/missions/ (" + dir + ")");
   }
   cli.usage_error("mission file not found: " + arg);
 }

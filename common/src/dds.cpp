@@ -11,16 +11,20 @@
 #include <fastdds/dds/topic/IContentFilter.hpp>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 
-#ifndef AUV_SOURCE_DIR
-#error "AUV_SOURCE_DIR must be defined by the build"
-#endif
+#include "auv/common/config_dir.hpp"
 
 namespace auv::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-std::string default_qos_file() { return std::string(AUV_SOURCE_DIR) + "/config/qos/auv_qos.xml"; }
+std::string default_qos_file() {
+  try {
+    return config_dir() + "/qos/auv_qos.xml";
+  } catch (const ConfigDirError& e) {
+    throw DdsError(std::string("no default QoS profiles (give --qos FILE): ") + e.what());
+  }
+}
 
 namespace {
 

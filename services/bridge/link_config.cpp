@@ -11,6 +11,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "auv/common/config_dir.hpp"
 #include "auv/common/config_reader.hpp"
 #include "vehicle_protocol.hpp"
 
@@ -42,9 +43,15 @@ std::string resolve_link_path(const std::string& arg) {
   struct stat st {};
   if (stat(arg.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return arg;
   if (arg.find('/') == std::string::npos && arg.find(".yaml") == std::string::npos) {
-    const std::string p = std::string(AUV_SOURCE_DIR) + "/config/bridge/" + arg + ".yaml";
+    std::string dir;
+    try {
+      dir = config_dir() + "/bridge";
+    } catch (const ConfigDirError& e) {
+      throw ConfigError(arg, "", std::string("no link file named '") + arg + "': " + e.what());
+    }
+    const std::string p = dir + "/" + arg + ".yaml";
     if (stat(p.c_str(), &st) == 0) return p;
-    throw ConfigError(arg, "", "no link file named '" + arg + "' in config/bridge/");
+    throw ConfigError(arg, "", "no link file named '" + arg + "' in config/bridge/ (" + dir + ")");
   }
   throw ConfigError(arg, "", "link file not found");
 }

@@ -14,6 +14,7 @@
 
 #include "auv/common/angles.hpp"
 #include "auv/common/cli.hpp"
+#include "auv/common/config_dir.hpp"
 #include "auv/common/config_reader.hpp"
 #include "auv/common/mission_config.hpp"
 #include "experiment.hpp"
@@ -26,6 +27,17 @@ namespace {
 
 // The defaults, and why: services/identify/experiment.hpp (ExperimentSpec).
 const auv::identify::ExperimentSpec kDefaults{};
+
+// The folder that holds config/: the repository root for a program of the build tree (its config
+// folder is a link to the source's), PREFIX/share/auv installed; "" when there is none.
+std::string config_parent() {
+  try {
+    const std::string dir = auv::config_dir();
+    return dir.substr(0, dir.find_last_of('/'));
+  } catch (const auv::ConfigDirError&) {
+    return "";
+  }
+}
 
 // A number option in (low, high] (low excluded when open), or the usage error what says.
 double number_option(const auv::CommandLine& cli, const std::string& name, double fallback, double low, bool open,
@@ -77,7 +89,7 @@ int main(int argc, char** argv) {
     const id::Identification run =
         id::run_identification(mission, spec, amplitude_deg, structure, id::command_line(argc, argv, cwd));
     std::ofstream file(*out_path);
-    file << id::model_file_text(mission, run, cwd == AUV_SOURCE_DIR);
+    file << id::model_file_text(mission, run, !cwd.empty() && cwd == config_parent());
     file.close();
     if (!file) {
       std::cerr << "auv_identify: cannot write " << *out_path << "\n";
