@@ -14,6 +14,11 @@ option(AUV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No path of this machine in a program: __FILE__ and the debug information name the sources relative
+# to the source tree (./common/src/...) and the build tree (build/...), so an installed binary does
+# not carry where it was built (ctest InstallPrefixRun checks). The build tree is named first: GCC
+# takes the last matching map, and the build tree usually lies inside the source tree.
+add_compile_options(-ffile-prefix-map=${CMAKE_BINARY_DIR}=build -ffile-prefix-map=${CMAKE_SOURCE_DIR}=.)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh's second pass, in build-asan/): every
 # program and test, our code and the generated types; an undefined behaviour stops the process.
@@ -32,8 +37,12 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # every JSON the programs write (Debian nlohmann-json3-dev)
 
-# Tools and scripts find the repository's config/ through this path (the build tree is not installed).
+# The tests (and the build's own generators) read the repository's files through this path. The
+# programs never see it: they find config/ beside their install prefix (common/src/config_dir.cpp),
+# and the build tree mirrors that layout with build/share/auv/config, a link to the source's config/.
 set(AUV_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/auv)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/share/auv/config SYMBOLIC)
 
 add_subdirectory(idl)
 add_subdirectory(common)
@@ -62,6 +71,9 @@ endif()
 if(AUV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# cmake --install, and cpack -G DEB: the programs, config/, the launcher, the systemd units.
+include(cmake/install.cmake)
 
 if(AUV_BUILD_TESTS)
   enable_testing()
