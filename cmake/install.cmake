@@ -46,7 +46,7 @@ endforeach()
 # cpack -G DEB (in the build tree): auv-pipeline-tracker_<version>_<arch>.deb, installing into /usr.
 # Depends: the shared libraries' packages, from dpkg-shlibdeps on the programs (libfastrtps2.9,
 # libfastcdr1, libyaml-cpp0.7, libssl3, libcpp-httplib0.11, libc6, libstdc++6...), and what the
-# launcher runs: python3 (its helpers) and python3-matplotlib (its plots). python3-munkres keeps apt
+# launcher runs: python3 (its helpers), python3-yaml and python3-matplotlib (its plots). python3-munkres keeps apt
 # from choosing python3-scipy (with g++ and the Boost headers) for matplotlib's fonttools.
 set(CPACK_PACKAGE_NAME auv-pipeline-tracker)
 set(CPACK_PACKAGE_VENDOR "AUV pipeline tracker")
@@ -58,7 +58,7 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-munkres")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-yaml, python3-matplotlib, python3-munkres")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fastdds-tools, socat")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "systemd")
 set(CPACK_GENERATOR DEB)
