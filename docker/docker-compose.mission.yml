@@ -26,7 +26,7 @@ services:
   recorder:
     <<: *node
     # The recorder, then the plots into the same folder; the recorder's exit code is the mission's.
-    command: ["sh", "-c", "build/services/recorder/auv_recorder \"$$0\" --out /results --startup-timeout 60; rc=$$?; python3 scripts/plot_mission.py /results || rc=1; exit $$rc", "${AUV_MISSION:-cable_tracking}"]
+    command: ["sh", "-c", "auv_recorder \"$$0\" --out /results --startup-timeout 60; rc=$$?; python3 share/auv/scripts/plot_mission.py /results || rc=1; exit $$rc", "${AUV_MISSION:-cable_tracking}"]
     environment:
       AUV_DOMAIN_ID: "0"
       AUV_PARTICIPANT_PROFILE: auv_participant_network
@@ -35,13 +35,13 @@ services:
     volumes: ["${AUV_RESULTS_DIR:-../results/compose}:/results"]
   guidance:
     <<: *node
-    command: ["build/services/guidance/auv_guidance", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
+    command: ["auv_guidance", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
   mpc:
     <<: *node
-    command: ["build/services/mpc/auv_mpc", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
+    command: ["auv_mpc", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
   plant:
     <<: *node
-    command: ["build/services/plant/auv_plant", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
+    command: ["auv_plant", "${AUV_MISSION:-cable_tracking}", "--startup-timeout", "60"]
 
 networks:
   auv:

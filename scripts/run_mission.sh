@@ -2,19 +2,26 @@
 # Flies a mission with the real processes: auv_recorder, auv_guidance, auv_mpc and auv_plant, each
 # its own DDS participant, talking over Fast DDS (shared memory / UDP 127.0.0.1 by default).
 # Installs what is missing and builds first. Shows progress, stops every process it started at the
-# end or on Ctrl-C, writes the plots, exits non-zero if any process failed.
+# end or on Ctrl-C, writes the plots, exits non-zero if any process failed. Installed (cmake --install,
+# the .deb: PREFIX/bin/auv_run_mission, a link to PREFIX/share/auv/scripts/run_mission.sh) it flies
+# the programs of PREFIX/bin with the missions of PREFIX/share/auv/config, and builds nothing.
 set -euo pipefail
 # The whole script is one block, read before it runs: a mission that flies for minutes is not
 # broken by an edit of this file meanwhile.
 {
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+root=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")/.." && pwd)
+# A source tree (root/CMakeLists.txt: the programs in the build tree), or installed: root is
+# PREFIX/share/auv and the programs are in PREFIX/bin. A site configuration: AUV_CONFIG_DIR.
+installed=0 prefix_bin=""
+if [ ! -f "$root/CMakeLists.txt" ]; then installed=1; prefix_bin=$(cd "$root/../../bin" 2>/dev/null && pwd || true); fi
+config=${AUV_CONFIG_DIR:-$root/config}
 
 usage() {
   cat <<USAGE
-Usage: scripts/run_mission.sh [MISSION] [options]
+Usage: scripts/run_mission.sh [MISSION] [options]      (installed: auv_run_mission [MISSION] [options])
 
 MISSION       a name in config/missions/ (default: cable_tracking) or a mission file path
-              shipped: cable_tracking, cable_tracking_paper$(ls "$root/config/missions" | sed -n 's/\.yaml$//p' | grep -v -x -e cable_tracking -e cable_tracking_paper | sed 's/^/, /' | tr -d '\n')
+              shipped: cable_tracking, cable_tracking_paper$(ls "$config/missions" | sed -n 's/\.yaml$//p' | grep -v -x -e cable_tracking -e cable_tracking_paper | sed 's/^/, /' | tr -d '\n')
 --clock MODE  lockstep (default: as fast as the machine allows, deterministic) or realtime (2 Hz wall clock)
 --plant P     plant (default: the simulated vehicle) or bridge (hardware in the loop: auv_bridge, here
               with auv_vehicle_emulator playing the vehicle at the far end of the link)
@@ -28,7 +35,8 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
               DDS partition vehicle_N and hear no other vehicle. Refused (exit 5) when another launch
               already serves that vehicle on the domain.
 --start X,Y,PSI_DEG  start position [m, m] and heading [deg] (default: the mission's plant.initial)
---out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it)
+--out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it;
+              results/ is the repository's, installed the current directory's)
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
 --timeout S   give up after S seconds (default: 600, or the mission time + 60 s in realtime)
@@ -41,8 +49,8 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
               127.0.0.1 only), and stops the server at the end
 --discovery-server-port P  its UDP port (default 11811)
 --no-plots    do not write the PNG plots
---no-build    use the binaries as they are (with --build-dir)
---build-dir D build tree (default: build/)
+--no-build    use the binaries as they are (with --build-dir; installed: always)
+--build-dir D build tree (default: build/; not used installed)
 -h, --help    this text
 
 Results: DIR/log.csv (one row per tick), DIR/timing.csv, DIR/metrics.json, DIR/mission.yaml,
@@ -98,23 +106,31 @@ if [ $discovery_server -eq 1 ] && ! command -v fast-discovery-server >/dev/null;
 fi
 
 if [ -f "$mission" ]; then mission_file=$(cd "$(dirname "$mission")" && pwd)/$(basename "$mission")
-elif [ -f "$root/config/missions/$mission.yaml" ]; then mission_file=$root/config/missions/$mission.yaml
-else echo "run_mission: no mission '$mission' (not a file, not in config/missions/)" >&2; exit 2; fi
+elif [ -f "$config/missions/$mission.yaml" ]; then mission_file=$config/missions/$mission.yaml
+else echo "run_mission: no mission '$mission' (not a file, not in $config/missions/)" >&2; exit 2; fi
 name=$(basename "$mission_file" .yaml)
 
-[ "$build" -eq 1 ] && "$root/scripts/build.sh" "$build_dir"
+[ "$build" -eq 1 ] && [ $installed -eq 0 ] && "$root/scripts/build.sh" "$build_dir"
 bin=$build_dir/services
+# A program by its build-tree path (recorder/auv_recorder): there, or installed in PREFIX/bin.
+prog() { if [ $installed -eq 1 ]; then echo "$prefix_bin/${1##*/}"; else echo "$bin/$1"; fi; }
 needed=(recorder/auv_recorder guidance/auv_guidance mpc/auv_mpc plant/auv_plant)
 [ "$plant" = bridge ] && needed+=(bridge/auv_bridge vehicle_emulator/auv_vehicle_emulator)
 [ $monitor -eq 1 ] && needed+=(monitor/auv_monitor)
 for b in "${needed[@]}"; do
-  [ -x "$bin/$b" ] || { echo "run_mission: $bin/$b is missing (build first, or drop --no-build)" >&2; exit 1; }
+  if [ $installed -eq 1 ]; then
+    [ -x "$(prog "$b")" ] || { echo "run_mission: $(prog "$b") is missing (is the installation complete? $root/../../bin)" >&2; exit 1; }
+  else
+    [ -x "$bin/$b" ] || { echo "run_mission: $bin/$b is missing (build first, or drop --no-build)" >&2; exit 1; }
+  fi
 done
 
 if [ -z "$out" ]; then
-  out=$root/results/$name-$(date +%Y%m%d-%H%M%S)
-  mkdir -p "$root/results"
-  ln -sfn "$(basename "$out")" "$root/results/latest"
+  results=$root/results
+  [ $installed -eq 1 ] && results=$PWD/results
+  out=$results/$name-$(date +%Y%m%d-%H%M%S)
+  mkdir -p "$results"
+  ln -sfn "$(basename "$out")" "$results/latest"
 fi
 mkdir -p "$out/logs"
 
@@ -207,7 +223,7 @@ if [ $discovery_server -eq 1 ]; then
   echo "run_mission: discovery through the Fast DDS Discovery Server on 127.0.0.1:$ds_port (pid $ds_pid)" >&2
 fi
 # One set of processes per vehicle: refuse before starting any when this vehicle is already served.
-set +e; "$bin/recorder/auv_recorder" "${common[@]}" --preflight; rc=$?; set -e
+set +e; "$(prog recorder/auv_recorder)" "${common[@]}" --preflight; rc=$?; set -e
 if [ $rc -ne 0 ]; then
   [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
   exit $rc
@@ -216,7 +232,7 @@ if [ $monitor -eq 1 ]; then
   monitor_args=(--mission "$mission_file" --port "$monitor_port")
   [ -n "$qos" ] && monitor_args+=(--qos "$qos")
   [ -n "$vehicle" ] && monitor_args+=(--vehicle "$vehicle")
-  start auv_monitor "$bin/monitor/auv_monitor" "${monitor_args[@]}"
+  start auv_monitor "$(prog monitor/auv_monitor)" "${monitor_args[@]}"
   monitor_pid=${pids[-1]} url=""
   for _ in $(seq 1 100); do  # bounded: its first line is the URL, once it listens
     url=$(sed -n 's|^auv_monitor: \(http://[^ ]*\).*|\1|p' "$out/logs/auv_monitor.log" 2>/dev/null | head -1 || true)
@@ -232,10 +248,10 @@ if [ $monitor -eq 1 ]; then
   echo "run_mission: live view at $url" >&2
 fi
 # The recorder's progress line goes to the terminal as well as to its log.
-start auv_recorder --echo "$bin/recorder/auv_recorder" "${common[@]}" --out "$out" --progress
+start auv_recorder --echo "$(prog recorder/auv_recorder)" "${common[@]}" --out "$out" --progress
 recorder=${pids[-1]}
-start auv_guidance "$bin/guidance/auv_guidance" "${common[@]}"
-start auv_mpc "$bin/mpc/auv_mpc" "${common[@]}"
+start auv_guidance "$(prog guidance/auv_guidance)" "${common[@]}"
+start auv_mpc "$(prog mpc/auv_mpc)" "${common[@]}"
 plant_args=("${common[@]}")
 [ -n "$clock" ] && plant_args+=(--clock "$clock")
 [ -n "$start_at" ] && [ "$plant" = plant ] && plant_args+=(--start "$start_at")
@@ -258,10 +274,10 @@ if [ "$plant" = bridge ]; then
     emu_args+=(--device "$out/vehicle.tty")
     bridge_args+=(--device "$out/bridge.tty")
   fi
-  start auv_vehicle_emulator "$bin/vehicle_emulator/auv_vehicle_emulator" "${emu_args[@]}"
-  start auv_bridge "$bin/bridge/auv_bridge" "${bridge_args[@]}"
+  start auv_vehicle_emulator "$(prog vehicle_emulator/auv_vehicle_emulator)" "${emu_args[@]}"
+  start auv_bridge "$(prog bridge/auv_bridge)" "${bridge_args[@]}"
 else
-  start auv_plant "$bin/plant/auv_plant" "${plant_args[@]}"
+  start auv_plant "$(prog plant/auv_plant)" "${plant_args[@]}"
 fi
 
 # Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
