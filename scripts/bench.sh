@@ -39,6 +39,6 @@ while [ $# -gt 0 ]; do
 done
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 224 ] || { echo "bench: --domain expects 0..224, got '$domain'" >&2; exit 2; }
 
-[ "$build" -eq 1 ] && "$root/scripts/build.sh" "$build_dir"
+[ "$build" -eq 1 ] && "$root/scripts/build.sh" --tests "$build_dir"
 exec /usr/bin/python3 "$root/bench/system_bench.py" --build-dir "$build_dir" --out "$out" \
   --domain "$domain" --command "$cmdline" "${quick[@]}"

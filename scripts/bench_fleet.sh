@@ -12,5 +12,5 @@ for a in "$@"; do
     *) args+=("$a") ;;
   esac
 done
-[ "$build" -eq 1 ] && "$root/scripts/build.sh" "$root/build"
+[ "$build" -eq 1 ] && "$root/scripts/build.sh" --tests "$root/build"
 exec /usr/bin/python3 "$root/bench/fleet_bench.py" --build-dir "$root/build" ${args[@]+"${args[@]}"}

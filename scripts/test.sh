@@ -15,13 +15,13 @@ build=${AUV_BUILD_DIR:-$root/build}
 asan_build=${AUV_ASAN_BUILD_DIR:-$root/build-asan}
 
 plain_pass() {
-  "$root/scripts/build.sh" "$build"
+  "$root/scripts/build.sh" --tests "$build"
   (cd "$build" && ctest --output-on-failure --timeout 900 -j"$(nproc)" "$@")
 }
 
 # The sanitizers' settings and why: tests/sanitizers/README.md.
 sanitizer_pass() {
-  "$root/scripts/build.sh" "$asan_build" -DAUV_SANITIZE=ON -DAUV_BUILD_BENCHMARKS=OFF
+  "$root/scripts/build.sh" --tests "$asan_build" -DAUV_SANITIZE=ON -DAUV_BUILD_BENCHMARKS=OFF
   export ASAN_OPTIONS="new_delete_type_mismatch=0:detect_leaks=1"
   export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
