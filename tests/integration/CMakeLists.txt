@@ -89,3 +89,11 @@ auv_integration_test(HostilePeerCyclone test_hostile_peer.py 104 SKIP_RETURN_COD
 # four processes each in another, no multicast route anywhere; without the server nobody is found,
 # with it the mission flies bit-identical to auv_sim (needs root; skipped, saying why, without).
 auv_integration_test(DiscoveryServerNetns test_discovery_server_netns.py 103 SKIP_RETURN_CODE 77)
+# Install and package (issue 19): cmake --install into a temporary prefix, the installed programs and
+# launcher flown from / (no source path in any installed file); the systemd units verified; the .deb
+# built by cpack, installed with apt-get in a fresh debian:12 container and flown there (label
+# package; skipped, saying why, where the Docker engine of ../shared/tools/docker-engine cannot start).
+auv_integration_test(InstallPrefixRun test_install_prefix.py 102)
+auv_integration_test(SystemdUnits test_systemd_units.py 103 SKIP_RETURN_CODE 77)
+auv_integration_test(PackageDeb test_package_deb.py 104 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 1800)
+set_tests_properties(PackageDeb PROPERTIES LABELS "integration;docker;package")
