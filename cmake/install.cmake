@@ -54,6 +54,9 @@ set(CPACK_PACKAGE_CONTACT "AUV pipeline tracker maintainers <auv@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "AUV cable/pipeline tracking: pure-pursuit guidance and GA-optimised MPC over Fast DDS")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# Installed with DESTDIR=<staging> and CMAKE_INSTALL_PREFIX=/usr, so the units' ExecStart says /usr/bin
+# (without it CPack installs with the staging folder as the prefix, and the units would name it).
+set(CPACK_SET_DESTDIR ON)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

@@ -85,6 +85,9 @@ class PackageDeb(unittest.TestCase):
         unpacked = os.path.join(self.tmp, "unpacked")
         subprocess.run(["dpkg-deb", "-x", self.deb, unpacked], check=True, timeout=120)
         self.assertEqual(install_tree.files_naming(unpacked, install_tree.machine_paths()), [])
+        # The units name the package's prefix, not a staging folder.
+        with open(os.path.join(unpacked, "usr", "lib", "systemd", "system", "auv-plant@.service")) as f:
+            self.assertRegex(f.read(), r"(?m)^ExecStart=/usr/bin/auv_plant ")
 
     def test_3_installs_and_flies_in_a_fresh_container(self):
         if self.tool is None:
