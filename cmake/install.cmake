@@ -57,6 +57,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # Installed with DESTDIR=<staging> and CMAKE_INSTALL_PREFIX=/usr, so the units' ExecStart says /usr/bin
 # (without it CPack installs with the staging folder as the prefix, and the units would name it).
 set(CPACK_SET_DESTDIR ON)
+set(CPACK_INSTALL_PREFIX /usr)  # the prefix CPack installs with under CPACK_SET_DESTDIR
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
