@@ -7,7 +7,7 @@
 set -euo pipefail
 case "${1:-}" in
   -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
-    echo "Labels: unit, integration, fault, fuzz, bench, timing (wall-clock or CPU bounds: not in the sanitizer pass). Environment: AUV_BUILD_DIR (default build/), AUV_ASAN_BUILD_DIR (default build-asan/)."
+    echo "Labels: unit, integration, fault, fuzz, bench, timing (wall-clock or CPU bounds: not in the sanitizer pass), docker, package (the .deb in a container: not in the sanitizer pass). Environment: AUV_BUILD_DIR (default build/), AUV_ASAN_BUILD_DIR (default build-asan/)."
     exit 0 ;;
 esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,7 +25,7 @@ sanitizer_pass() {
   export ASAN_OPTIONS="new_delete_type_mismatch=0:detect_leaks=1"
   export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  (cd "$asan_build" && ctest --output-on-failure --timeout 900 -j"$(nproc)" -LE "bench|fuzz|timing" "$@")
+  (cd "$asan_build" && ctest --output-on-failure --timeout 900 -j"$(nproc)" -LE "bench|fuzz|timing|package" "$@")
 }
 
 if [ "${1:-}" = --sanitize ]; then

@@ -35,6 +35,15 @@ def files_naming(tree, needles):
     return found
 
 
+def sanitized_build():
+    """True for a build tree of AUV_SANITIZE=ON (scripts/test.sh's second pass)."""
+    try:
+        with open(os.path.join(m.Context.build_dir, "CMakeCache.txt")) as f:
+            return any(line.strip() == "AUV_SANITIZE:BOOL=ON" for line in f)
+    except OSError:
+        return False
+
+
 def env_without_site_config():
     env = dict(os.environ)
     env.pop("AUV_CONFIG_DIR", None)

@@ -70,6 +70,9 @@ class InstallPrefixRun(unittest.TestCase):
             self.assertIn("ExecStart=" + self.bin("auv_plant") + " ", f.read())
 
     def test_no_installed_file_names_the_source_or_build_tree(self):
+        if install_tree.sanitized_build():
+            self.skipTest("a sanitizer build (AUV_SANITIZE) is not for installing: AddressSanitizer keeps each "
+                          "source file's absolute path in the program, whatever -ffile-prefix-map says")
         self.assertEqual(self.installed.returncode, 0)
         found = install_tree.files_naming(self.prefix, install_tree.machine_paths())
         self.assertEqual(found, [], "installed files that name this machine's source or build tree")
