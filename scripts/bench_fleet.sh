@@ -14,7 +14,7 @@ for a in "$@"; do
     *) args+=("$a") ;;
   esac
 done
-[ "$build" -eq 1 ] && "$root/scripts/build.sh" "$root/build"
+[ "$build" -eq 1 ] && "$root/scripts/build.sh" --tests "$root/build"
 bench=(/usr/bin/python3 "$root/bench/fleet_bench.py" --build-dir "$root/build" ${args[@]+"${args[@]}"})
 if [ "$private" -eq 1 ]; then
   # The namespace's loopback starts down; the bench and every process it starts live in it and end with it.

@@ -8,7 +8,7 @@
 set -euo pipefail
 case "${1:-}" in
   -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
-    echo "Labels: unit, integration, fault, fuzz, bench, timing (wall-clock or CPU bounds: not in the sanitizer pass). Environment: AUV_BUILD_DIR (default build/), AUV_ASAN_BUILD_DIR (default build-asan/)."
+    echo "Labels: unit, integration, fault, fuzz, bench, timing (wall-clock or CPU bounds: not in the sanitizer pass), docker, package (the .deb in a container: not in the sanitizer pass). Environment: AUV_BUILD_DIR (default build/), AUV_ASAN_BUILD_DIR (default build-asan/)."
     exit 0 ;;
 esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,17 +17,17 @@ asan_build=${AUV_ASAN_BUILD_DIR:-$root/build-asan}
 
 # Each pass keeps ctest's output in a log beside its build tree, so the summary can name what failed.
 plain_pass() {
-  "$root/scripts/build.sh" "$build" || return $?
+  "$root/scripts/build.sh" --tests "$build" || return $?
   run_ctest "$build" "$@"
 }
 
 # The sanitizers' settings and why: tests/sanitizers/README.md.
 sanitizer_pass() {
-  "$root/scripts/build.sh" "$asan_build" -DAUV_SANITIZE=ON -DAUV_BUILD_BENCHMARKS=OFF || return $?
+  "$root/scripts/build.sh" --tests "$asan_build" -DAUV_SANITIZE=ON -DAUV_BUILD_BENCHMARKS=OFF || return $?
   export ASAN_OPTIONS="new_delete_type_mismatch=0:detect_leaks=1"
   export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  run_ctest "$asan_build" -LE "bench|fuzz|timing" "$@"
+  run_ctest "$asan_build" -LE "bench|fuzz|timing|package" "$@"
 }
 
 run_ctest() {

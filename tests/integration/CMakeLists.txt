@@ -97,3 +97,12 @@ auv_integration_test(DiscoveryServerNetns test_discovery_server_netns.py 103 SKI
 # with the same mission (exit 0), the first divergent tick named with another mpc.q (exit 6), guidance
 # and the MPC joined when started by hand, a bad results folder or a misfit mission named (exit 2).
 auv_integration_test(Replay test_replay.py 111)
+
+# Install and package: cmake --install into a temporary prefix, the installed programs and
+# launcher flown from / (no source path in any installed file); the systemd units verified; the .deb
+# built by cpack, installed with apt-get in a fresh debian:12 container and flown there (label
+# package; skipped, saying why, where the Docker engine of ../shared/tools/docker-engine cannot start).
+auv_integration_test(InstallPrefixRun test_install_prefix.py 102)
+auv_integration_test(SystemdUnits test_systemd_units.py 103 SKIP_RETURN_CODE 77)
+auv_integration_test(PackageDeb test_package_deb.py 104 SKIP_RETURN_CODE 77 TIMEOUT 1800)
+set_tests_properties(PackageDeb PROPERTIES LABELS "integration;docker;package")
