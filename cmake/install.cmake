@@ -8,7 +8,7 @@
 include(GNUInstallDirs)
 
 set(AUV_INSTALLED_PROGRAMS auv_bridge auv_echo auv_guidance auv_identify auv_loop_analysis auv_monitor auv_mpc
-                           auv_params auv_plant auv_recorder auv_sim auv_vehicle_emulator)
+                           auv_params auv_plant auv_recorder auv_replay auv_sim auv_vehicle_emulator)
 foreach(t ${AUV_INSTALLED_PROGRAMS})
   if(TARGET ${t})
     install(TARGETS ${t} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

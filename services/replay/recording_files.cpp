@@ -1,5 +1,7 @@
 #include "recording_files.hpp"
 
+#include "auv/common/config_dir.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -41,12 +43,12 @@ std::string directory_of(const std::string& path) {
 }
 
 // A relative file name of the mission (a scalar at node[key]) that does not resolve beside the
-// file but does in the repository's config/missions/: made absolute. True when it changed.
+// file but does in the shipped config/missions/ (config_dir()): made absolute. True when it changed.
 bool resolve(YAML::Node node, const std::string& key, const std::string& dir) {
   if (!node.IsMap() || !node[key] || !node[key].IsScalar()) return false;
   const std::string p = node[key].as<std::string>();
   if (p.empty() || p.front() == '/' || readable(dir + "/" + p)) return false;
-  const std::string shipped = std::string(AUV_SOURCE_DIR) + "/config/missions/" + p;
+  const std::string shipped = config_dir() + "/missions/" + p;
   if (!readable(shipped)) return false;  // the loader names it
   node[key] = shipped;
   return true;
