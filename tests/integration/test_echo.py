@@ -104,7 +104,7 @@ class EchoDuringAMission(unittest.TestCase):
         self.assertEqual(self.listing_text.returncode, 0, self.listing_text.stderr)
         self.assertIn("auv/state  [auv::msg::VehicleState]", self.listing_text.stdout)
         self.assertRegex(self.listing_text.stdout, r"writer auv_plant  reliable transient_local deadline 0\.75 s "
-                                                   r"liveliness automatic 1 s partitions vehicle_1\n      matches: ")
+                                                   r"liveliness manual_by_topic 1 s partitions vehicle_1\n      matches: ")
 
     def test_states_are_the_logged_rows(self):
         self.assertEqual(self.states.returncode, 0, self.states.stderr)
