@@ -197,7 +197,15 @@ std::vector<Row> TickAssembler::take_final_rows(double now_s) {
     last_written_ = *p.state;
     complete_ = rows.back().record.ref.mission_complete() && !(rows.back().record.missing & kMissingRef);
   };
-  if (!next_ && !pending_.empty()) next_ = pending_.begin()->first;  // joined late: start where data starts
+  // The log starts at the vehicle's first state (joined late: where the states start). Not at the
+  // first sample of any topic: the MPC's vehicle-missing failsafe names the tick after the last
+  // state it saw, and can arrive before the plant's repeated first state.
+  if (!next_)
+    for (const auto& [seq, p] : pending_)
+      if (p.state) {
+        next_ = seq;
+        break;
+      }
   while (next_ && !complete_ && failure_.empty()) {
     auto it = pending_.find(*next_);
     // A tick is final once the vehicle side has moved on (the next state is in) or it is the last:

@@ -126,6 +126,26 @@ TEST(TickAssembler, TheLastWrittenTickResentUnchangedIsNotAFlightStartingOver) {
   EXPECT_NE(a.failure().find("went back from tick 4 to tick 4"), std::string::npos) << a.failure();
 }
 
+
+TEST(TickAssembler, ASampleOfALaterTickBeforeTheFirstStateDoesNotStartTheLogThere) {
+  // Under packet loss at the start (FaultLossNetns): the MPC, with no state since tick 0, sends its
+  // vehicle-missing failsafe for tick 1 while the plant still repeats tick 0. The log starts at the
+  // vehicle's first state, not at the first sample of any topic: tick 0 is the flight's start.
+  TickAssembler a(params());
+  msg::RudderCommand failsafe;
+  failsafe.vehicle_id(1);
+  failsafe.seq(1);
+  failsafe.failsafe(true);
+  a.on_rudder(failsafe, 0);
+  EXPECT_TRUE(a.take_final_rows(0.0).empty());
+  feed_tick(a, 0, 0.1);
+  EXPECT_EQ(a.failure(), "");
+  feed_tick(a, 1, 0.2);
+  const auto rows = a.take_final_rows(0.2);
+  EXPECT_EQ(a.failure(), "");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].record.state.seq(), 0u);
+}
 TEST(TickAssembler, ANewSourceIsFlaggedOnceAndTwoSourcesEndTheLog) {
   TickAssembler a(params());
   for (std::uint64_t k = 0; k < 3; ++k) feed_tick(a, k, 0.0);
