@@ -111,14 +111,34 @@ Metrics::Metrics(const MissionConfig& mission)
       rudder_osc_(oscillation(mission.goal.limit_cycle_rudder_swing_rad, mission.goal)),
       heading_osc_(oscillation(mission.goal.limit_cycle_heading_swing_rad, mission.goal)) {}
 
+void Metrics::watch_hold(const TickRecord& t) {
+  const double tolerance = mission_.goal.offset_tolerance_m;
+  const double moved = have_hold_position_ ? std::hypot(t.state.x() - hold_x_, t.state.y() - hold_y_) : INFINITY;
+  bool held;
+  if (t.missing & kMissingRef) {
+    // No guidance answer reached the recorder (lost under packet loss): the tick says nothing about
+    // the offset. It keeps the hold only when the vehicle could not have left the tolerance: the
+    // last known |offset error| plus the distance moved since is still within it.
+    hold_bound_m_ += moved;
+    held = held_ticks_ > 0 && std::isfinite(hold_bound_m_) && hold_bound_m_ <= tolerance;
+    if (held) ++bridged_in_hold_;
+  } else {
+    hold_bound_m_ = std::abs(t.ref.cross_track_error());
+    held = t.ref.mode() == msg::MODE_PURSUIT_BIASED && hold_bound_m_ <= tolerance;
+  }
+  held_ticks_ = held ? held_ticks_ + 1 : 0;
+  if (!held) bridged_in_hold_ = 0;
+  have_hold_position_ = std::isfinite(t.state.x()) && std::isfinite(t.state.y());
+  hold_x_ = t.state.x();
+  hold_y_ = t.state.y();
+}
+
 void Metrics::add(const TickRecord& t, const TickTiming& timing) {
   ++ticks_;
   last_stamp_ = t.state.stamp();
   last_seq_ = t.state.seq();
   watch_calm(t);
-  const bool held = t.ref.mode() == msg::MODE_PURSUIT_BIASED && !(t.missing & kMissingRef) &&
-                    std::abs(t.ref.cross_track_error()) <= mission_.goal.offset_tolerance_m;
-  held_ticks_ = held ? held_ticks_ + 1 : 0;
+  watch_hold(t);
   if (t.missing) ++rows_with_missing_;
   if (t.discontinuity) {
     ++discontinuities_;
@@ -276,6 +296,15 @@ std::vector<std::string> Metrics::counters_not_final(std::uint64_t last_seq, boo
   return pending;
 }
 
+// "; 1 tick without a reference, within the tolerance by the distance moved", or "" for none.
+std::string Metrics::bridged_text() const {
+  if (bridged_in_hold_ == 0) return "";
+  char text[160];
+  std::snprintf(text, sizeof text, "; %llu tick%s without a reference, within the tolerance by the distance moved",
+                static_cast<unsigned long long>(bridged_in_hold_), bridged_in_hold_ == 1 ? "" : "s");
+  return text;
+}
+
 MissionOutcome Metrics::judge_end() const {
   MissionOutcome o;
   char text[320];
@@ -305,11 +334,13 @@ MissionOutcome Metrics::judge_end() const {
     std::snprintf(text, sizeof text, "the offset error stayed within %g m over the last %g s (final %.2f m)",
                   mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error);
     o.outcome = Outcome::kGoalReached;
+    o.reason = text + bridged_text();
+    return o;
   } else if (held_ticks_ >= need && need <= ticks_) {
     std::snprintf(text, sizeof text,
-                  "the offset error stayed within %g m over the last %g s (final %.2f m), but the vehicle was not "
-                  "calm when the mission's %llu ticks ran out: ",
-                  mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error,
+                  "the offset error stayed within %g m over the last %g s (final %.2f m%s), but the vehicle was "
+                  "not calm when the mission's %llu ticks ran out: ",
+                  mission_.goal.offset_tolerance_m, mission_.goal.hold_s, final_error, bridged_text().c_str(),
                   static_cast<unsigned long long>(mission_.ticks));
     o.outcome = Outcome::kTickLimit;
     o.reason = text + unrest;
@@ -427,7 +458,8 @@ std::string Metrics::json(const MissionOutcome& outcome, std::uint64_t skipped_t
                            {"bias_m", num(mission_.guidance.bias_m)},
                            {"goal_tolerance", num(mission_.goal.offset_tolerance_m)},
                            {"goal_hold_s", num(mission_.goal.hold_s)},
-                           {"held_s", num(static_cast<double>(held_ticks_) * mission_.sample_period_s)}};
+                           {"held_s", num(static_cast<double>(held_ticks_) * mission_.sample_period_s)},
+                           {"held_ticks_without_reference", bridged_in_hold_}};
   o["mpc_solve_us"] = {
       {"p50", num(sum.solve_us_p50)},
       {"p99", num(percentile(solve_us_, 99))},

@@ -3,6 +3,7 @@
 // and the metrics summary (metrics.json). Used by auv_recorder and auv_sim alike.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -132,6 +133,12 @@ class Metrics {
   double last_stamp_ = 0;
   std::uint64_t last_seq_ = 0;
   std::uint64_t held_ticks_ = 0;  // cable: trailing ticks biased with |offset error| within the goal's tolerance
+  // Of those, ticks without a reference, kept by the bound: last |offset error| + distance moved.
+  std::uint64_t bridged_in_hold_ = 0;
+  double hold_bound_m_ = INFINITY, hold_x_ = 0, hold_y_ = 0;
+  bool have_hold_position_ = false;
+  void watch_hold(const TickRecord& t);
+  std::string bridged_text() const;
   std::uint64_t last_waypoint_seq_ = 0;
   // The calm vehicle of the goal and the limit-cycle watch (GoalParams).
   void watch_calm(const TickRecord& t);

@@ -105,6 +105,40 @@ TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
   EXPECT_EQ(Json::parse(j)["completed"], false);
 }
 
+
+TEST(Outcome, ATickWithoutAReferenceKeepsTheHoldOnlyIfTheVehicleCouldNotHaveLeftTheTolerance) {
+  // Under packet loss a tick can end with no guidance answer at the recorder (FaultLossNetns: tick
+  // 58 of 100, the vehicle 0.16 m off before and 0.09 m after). The tick says nothing about the
+  // offset; it keeps the hold only if the last known |offset error| plus the distance the vehicle
+  // moved since stays within the tolerance. The vehicle moves 0.75 m per tick here.
+  MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  m.goal.offset_tolerance_m = 1.0;
+  m.goal.hold_s = 25.0;  // 50 ticks
+  auto fly = [&](double xte, std::vector<std::uint64_t> without_ref) {
+    Metrics metrics(m);
+    for (std::uint64_t k = 0; k < 100; ++k) {
+      TickRecord t = tick(k, 0, 1, xte);
+      t.state.x(0.75 * static_cast<double>(k));
+      if (std::find(without_ref.begin(), without_ref.end(), k) != without_ref.end()) {
+        t.missing = kMissingRef;
+        t.ref.mode(3);
+        t.ref.cross_track_error(std::nan(""));
+      }
+      metrics.add(t, {});
+    }
+    return metrics.judge_end();
+  };
+  const MissionOutcome bridged = fly(0.1, {58});  // 0.1 + 0.75 <= 1: it cannot have left
+  EXPECT_EQ(bridged.outcome, Outcome::kGoalReached) << bridged.reason;
+  EXPECT_NE(bridged.reason.find("1 tick without a reference"), std::string::npos) << bridged.reason;
+  const MissionOutcome far = fly(0.5, {58});  // 0.5 + 0.75 > 1: it may have
+  EXPECT_EQ(far.outcome, Outcome::kTickLimit) << far.reason;
+  const MissionOutcome two = fly(0.1, {58, 59});  // 0.1 + 1.5 > 1
+  EXPECT_EQ(two.outcome, Outcome::kTickLimit) << two.reason;
+  const MissionOutcome last = fly(0.1, {99});  // the last tick without one: the same rule
+  EXPECT_EQ(last.outcome, Outcome::kGoalReached) << last.reason;
+  EXPECT_EQ(fly(0.1, {}).reason.find("without a reference"), std::string::npos);
+}
 TEST(Outcome, WaypointGoalIsEveryWaypoint) {
   const MissionConfig m = load_mission(kRepo + "/config/missions/waypoints.yaml");
   const auto total = static_cast<std::uint32_t>(m.guidance.waypoints.size());
