@@ -105,7 +105,6 @@ TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
   EXPECT_EQ(Json::parse(j)["completed"], false);
 }
 
-
 TEST(Outcome, ATickWithoutAReferenceKeepsTheHoldOnlyIfTheVehicleCouldNotHaveLeftTheTolerance) {
   // Under packet loss a tick can end with no guidance answer at the recorder (FaultLossNetns: tick
   // 58 of 100, the vehicle 0.16 m off before and 0.09 m after). The tick says nothing about the

@@ -126,7 +126,6 @@ TEST(TickAssembler, TheLastWrittenTickResentUnchangedIsNotAFlightStartingOver) {
   EXPECT_NE(a.failure().find("went back from tick 4 to tick 4"), std::string::npos) << a.failure();
 }
 
-
 TEST(TickAssembler, ASampleOfALaterTickBeforeTheFirstStateDoesNotStartTheLogThere) {
   // Under packet loss at the start (FaultLossNetns): the MPC, with no state since tick 0, sends its
   // vehicle-missing failsafe for tick 1 while the plant still repeats tick 0. The log starts at the
