@@ -25,6 +25,8 @@ configure=()
 if [ ! -f "$build/CMakeCache.txt" ]; then
   echo "build: configuring $build$([ $tests -eq 0 ] && echo ' (the programs only: scripts/test.sh adds the tests)')" >&2
   [ $tests -eq 0 ] && configure=(-DAUV_BUILD_TESTS=OFF -DAUV_BUILD_BENCHMARKS=OFF)
+  # Ninja where it is (bootstrap installs it); a tree configured for make before stays make.
+  command -v ninja >/dev/null && configure+=(-G Ninja)
   configure=(-S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo ${configure[@]+"${configure[@]}"})
 elif [ $tests -eq 1 ] && grep -q '^AUV_BUILD_TESTS:BOOL=OFF' "$build/CMakeCache.txt"; then
   echo "build: adding the tests and benchmarks to $build" >&2
