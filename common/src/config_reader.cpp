@@ -1,8 +1,10 @@
 #include "auv/common/config_reader.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -75,18 +77,103 @@ void check_no_duplicate_keys(const std::string& file, const YAML::Node& node, co
 }
 }  // namespace
 
+namespace {
+constexpr std::size_t kMaxFileBytes = 4u << 20;  // a mission is a few kB
+constexpr std::size_t kMaxNodes = 100000;        // as expanded
+constexpr int kMaxDepth = 32;                    // the missions nest 4 deep
+constexpr std::size_t kMaxTextBytes = 4096;      // a name, a path
+
+std::string read_file_text(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ConfigError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw ConfigError(path, "", std::string("cannot read the file: ") + std::strerror(err));
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxFileBytes) {
+      ::close(fd);
+      throw ConfigError(path, "", "larger than 4 MiB: not a configuration file");
+    }
+  }
+  ::close(fd);
+  return text;
+}
+
+// The offset of the first byte that is not valid UTF-8 (or a NUL), or npos.
+std::size_t invalid_text_at(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t len = c == 0                     ? 0
+                            : c < 0x80                 ? 1
+                            : (c >= 0xC2 && c <= 0xDF) ? 2
+                            : (c & 0xF0) == 0xE0       ? 3
+                            : (c >= 0xF0 && c <= 0xF4) ? 4
+                                                       : 0;
+    if (len == 0 || i + len > s.size()) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+std::string line_of(const std::string& text, std::size_t offset) {
+  return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+// Walks the document as the readers will, aliases expanded, and stops at the limits.
+void check_expansion(const std::string& file, const YAML::Node& n, int depth, std::size_t& nodes) {
+  if (++nodes > kMaxNodes)
+    throw ConfigError(file, "",
+                      "expands to more than " + std::to_string(kMaxNodes) +
+                          " nodes, aliases counted each time they are used (an alias bomb, or not a configuration)");
+  if (depth > kMaxDepth) throw ConfigError(file, "", "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (n.IsMap())
+    for (const auto& kv : n) {
+      check_expansion(file, kv.first, depth + 1, nodes);
+      check_expansion(file, kv.second, depth + 1, nodes);
+    }
+  else if (n.IsSequence())
+    for (const auto& e : n) check_expansion(file, e, depth + 1, nodes);
+}
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path) {
+  if (const std::string why = unreadable_file_reason(path); !why.empty()) throw ConfigError(path, "", why);
+  const std::string text = read_file_text(path);
+  if (const std::size_t at = invalid_text_at(text); at != std::string::npos)
+    throw ConfigError(path, "",
+                      std::string(text[at] == 0 ? "a NUL byte" : "not valid UTF-8") + " on line " + line_of(text, at) +
+                          ": not a text file");
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+  if (docs.size() > 1)
+    throw ConfigError(path, "",
+                      "holds " + std::to_string(docs.size()) +
+                          " YAML documents ('---'): a configuration is one, and the others would be ignored");
+  YAML::Node doc = docs.empty() ? YAML::Node() : docs.front();
+  std::size_t nodes = 0;
+  check_expansion(path, doc, 0, nodes);
+  return doc;
+}
+
 ConfigFile::ConfigFile(const std::string& file_path)
     : file_(file_path), read_(std::make_shared<std::set<std::string>>()) {
   const auto slash = file_path.find_last_of('/');
   dir_ = slash == std::string::npos ? "." : file_path.substr(0, slash);
-  if (const std::string why = unreadable_file_reason(file_path); !why.empty()) throw ConfigError(file_path, "", why);
-  std::ifstream in(file_path);
-  if (!in) throw ConfigError(file_path, "", "cannot open the file");
-  try {
-    doc_ = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file_path, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  doc_ = load_yaml_file(file_path);
   if (!doc_.IsMap()) throw ConfigError(file_path, "", "the top level must be a map of keys");
   check_no_duplicate_keys(file_path, doc_, "");
 }
@@ -166,7 +253,14 @@ bool ConfigSection::boolean(const std::string& key) const {
 std::string ConfigSection::text(const std::string& key) const {
   const YAML::Node n = value(key);
   if (!n.IsScalar()) fail(key, "expected a text, got " + describe(n));
-  return n.Scalar();
+  const std::string& s = n.Scalar();
+  if (s.size() > kMaxTextBytes) fail(key, "longer than " + std::to_string(kMaxTextBytes) + " bytes");
+  // An escape ("\0", "\n") can put one in: a NUL would end a path early and read another file.
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      fail(key, "holds a control character (code " + std::to_string(static_cast<unsigned char>(c)) + ")");
+  if (invalid_text_at(s) != std::string::npos) fail(key, "not valid UTF-8");
+  return s;
 }
 
 std::string ConfigSection::choice(const std::string& key, const std::vector<std::string>& allowed) const {

@@ -57,12 +57,7 @@ bool resolve(YAML::Node node, const std::string& key, const std::string& dir) {
 }  // namespace
 
 std::string loadable_mission_file(const std::string& mission_file, const std::string& scratch_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(mission_file);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(mission_file, "", std::string("not valid YAML: ") + e.what());
-  }
+  YAML::Node root = load_yaml_file(mission_file);
   const std::string dir = directory_of(mission_file);
   bool changed = resolve(root, "vehicle", dir);
   if (root.IsMap() && root["mpc"]) {
@@ -98,9 +93,9 @@ Recording read_recording(const std::string& dir, const std::string& scratch_dir)
   if (readable(metrics_file)) {
     YAML::Node m;
     try {
-      m = YAML::LoadFile(metrics_file);  // JSON is YAML
-    } catch (const YAML::Exception& e) {
-      throw RecordingError(metrics_file, 0, std::string("not valid JSON: ") + e.what());
+      m = load_yaml_file(metrics_file);  // JSON is YAML
+    } catch (const ConfigError& e) {
+      throw RecordingError(metrics_file, 0, "not valid JSON: " + e.reason());
     }
     try {
       if (m["sample_period_s"] &&

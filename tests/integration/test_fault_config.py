@@ -4,7 +4,8 @@ are rejected before any DDS entity exists, with exit code 2 and a message naming
 and the reason: a directory as a model path, a duplicate key (both lines named), a GA budget that
 cannot fit in a sample period, a yaw model without control authority (f = 0) or unstable, and a
 vehicle whose Eq. 17 model is unstable (a damping coefficient of the wrong sign; the eigenvalue
-named). Each through auv_sim and through the launcher (all four processes)."""
+named), an alias bomb, a second YAML document, a NUL in a path. Each through auv_sim and through
+the launcher (all four processes)."""
 import os
 import re
 import shutil
@@ -96,6 +97,23 @@ class BadConfigurationIsRejected(unittest.TestCase):
         vehicle = self.file("unstable_vehicle.yaml", text.replace("  nr: -1.6e-2", "  nr: 1.6e-2"))
         mission = self.variant("unstable_vehicle_mission", [("vehicle: ../vehicles/nps_auv.yaml", "vehicle: " + vehicle)])
         self.assert_rejected(mission, r"unstable_vehicle\.yaml", r"unstable", r"eigenvalue [-+0-9.]+")
+
+    def test_an_alias_bomb_is_refused_at_once(self):
+        # 600 bytes that expand to 10^10 nodes: every process used to hang on it.
+        lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+        lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 10)]
+        self.assert_rejected(self.file("bomb.yaml", "\n".join(lines) + "\n"), r"bomb\.yaml", r"alias")
+
+    def test_a_second_yaml_document_is_refused(self):
+        mission = self.variant("two_docs", [])
+        with open(mission, "a") as f:
+            f.write("---\nmission: {ticks: 5}\n")
+        self.assert_rejected(mission, r"two_docs\.yaml", r"2 YAML documents")
+
+    def test_a_nul_in_a_path_is_refused(self):
+        mission = self.variant("nul_path", [("vehicle: ../vehicles/nps_auv.yaml",
+                                             'vehicle: "../vehicles/nps_auv.yaml\\0.bak"')])
+        self.assert_rejected(mission, r"vehicle", r"control character")
 
 
 class DivergenceAborts(unittest.TestCase):

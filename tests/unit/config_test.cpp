@@ -241,3 +241,87 @@ TEST(ModelChecks, YawModelMustBeStableAndSteerable) {
   auv::load_yaw_model(kRepo + "/config/models/nps_auv_u1_5.yaml");
   auv::load_vehicle(kRepo + "/config/vehicles/nps_auv.yaml");
 }
+
+// Every YAML file is read within limits: one document, a bounded size, depth and expansion (aliases
+// counted each time they are used), text values without control characters. Each case used to
+// hang, abort or silently read something else.
+namespace {
+std::string alias_bomb(int levels) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= levels; ++i) {
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) text += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    text += "]\n";
+  }
+  return text;
+}
+auv::ConfigError load_error(const std::string& path) {
+  try {
+    auv::load_mission(path);
+  } catch (const auv::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << path << " loaded";
+  return auv::ConfigError("", "", "");
+}
+}  // namespace
+
+TEST(YamlLimits, AnAliasBombIsRefusedNotExpanded) {
+  auv::test::TempFile bomb(alias_bomb(9));  // 10^10 nodes expanded, about 600 bytes
+  const auv::ConfigError e = load_error(bomb.path());
+  EXPECT_NE(e.reason().find("more than"), std::string::npos) << e.what();
+  EXPECT_NE(e.reason().find("alias"), std::string::npos) << e.what();
+}
+
+TEST(YamlLimits, DeepNestingIsRefused) {
+  auv::test::TempFile deep("mission: " + std::string(40, '[') + std::string(40, ']') + "\n");
+  const auv::ConfigError e = load_error(deep.path());
+  EXPECT_NE(e.reason().find("nested deeper than"), std::string::npos) << e.what();
+  // yaml-cpp's own guard refuses far deeper ones while it parses (its message: "bad file").
+  auv::test::TempFile deeper("mission: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  EXPECT_NE(load_error(deeper.path()).reason().find("not valid YAML"), std::string::npos);
+}
+
+TEST(YamlLimits, ASecondDocumentIsRefused) {
+  MissionVariant two("", "");
+  {
+    std::ofstream out(two.path(), std::ios::app);
+    out << "---\nmission: {ticks: 5}\n";
+  }
+  const auv::ConfigError e = load_error(two.path());
+  EXPECT_NE(e.reason().find("2 YAML documents"), std::string::npos) << e.what();
+}
+
+TEST(YamlLimits, AFileWhoseReadFailsIsNamedWithTheCause) {
+  // /proc/self/mem is a regular file whose read at offset 0 fails (EIO): it used to abort (134).
+  const auv::ConfigError e = load_error("/proc/self/mem");
+  EXPECT_EQ(e.file(), "/proc/self/mem");
+  EXPECT_NE(e.reason().find("cannot read"), std::string::npos) << e.what();
+}
+
+TEST(YamlLimits, AnOversizedFileIsRefused) {
+  auv::test::TempFile big("# " + std::string(5 << 20, 'x') + "\nmission: {}\n");
+  const auv::ConfigError e = load_error(big.path());
+  EXPECT_NE(e.reason().find("larger than"), std::string::npos) << e.what();
+}
+
+TEST(YamlLimits, ControlCharactersInTextsAndPathsAreRefused) {
+  // "\0" in a double-quoted path used to end the path there: another file was read.
+  MissionVariant nul("vehicle: ../vehicles/nps_auv.yaml", "vehicle: \"../vehicles/nps_auv.yaml\\0.bak\"");
+  const auv::ConfigError a = expect_error(nul);
+  EXPECT_EQ(a.key_path(), "vehicle");
+  EXPECT_NE(a.reason().find("control character"), std::string::npos) << a.what();
+  MissionVariant newline("  name: cable_tracking", "  name: \"cable\\ntracking\"");
+  EXPECT_EQ(expect_error(newline).key_path(), "mission.name");
+  MissionVariant bad_utf8("  name: cable_tracking",
+                          "  name: cable\xff"
+                          "tracking");  // a raw byte
+  EXPECT_NE(expect_error(bad_utf8).reason().find("UTF-8"), std::string::npos);
+}
+
+TEST(YamlLimits, ATextLongerThanTheLimitIsRefused) {
+  MissionVariant long_name("  name: cable_tracking", "  name: " + std::string(100000, 'n'));
+  const auv::ConfigError e = expect_error(long_name);
+  EXPECT_EQ(e.key_path(), "mission.name");
+  EXPECT_NE(e.reason().find("longer than"), std::string::npos) << e.what();
+}

@@ -30,6 +30,12 @@ class ConfigError : public std::runtime_error {
 // permission), or "" when it can.
 std::string unreadable_file_reason(const std::string& path);
 
+// The one YAML document of a file, read within limits (ConfigError naming the file and the cause):
+// at most 4 MiB, valid UTF-8 without NUL, one document, nested at most 32 deep, at most 100,000
+// nodes as expanded (an alias counts every time it is used: a 700-byte alias bomb expands to
+// billions). Every YAML file the programs read goes through it.
+YAML::Node load_yaml_file(const std::string& path);
+
 // kExitConfigError: the exit code of every program when its configuration is rejected.
 
 // One YAML file opened for strict reading. Keep the ConfigFile alive while its sections are read;
