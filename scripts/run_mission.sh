@@ -223,7 +223,18 @@ if [ $discovery_server -eq 1 ]; then
   echo "run_mission: discovery through the Fast DDS Discovery Server on 127.0.0.1:$ds_port (pid $ds_pid)" >&2
 fi
 # One set of processes per vehicle: refuse before starting any when this vehicle is already served.
-set +e; "$(prog recorder/auv_recorder)" "${common[@]}" --preflight; rc=$?; set -e
+# The timeout counts from here: the preflight reads the mission too, and must not hang the launch.
+deadline=$((SECONDS + timeout))
+"$(prog recorder/auv_recorder)" "${common[@]}" --preflight &
+preflight_pid=$!
+while kill -0 "$preflight_pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.05; done
+if kill -0 "$preflight_pid" 2>/dev/null; then
+  kill -KILL "$preflight_pid" 2>/dev/null || true
+  wait "$preflight_pid" 2>/dev/null || true
+  echo "run_mission: $name: the launcher's timeout of $timeout s expired in the preflight (auv_recorder --preflight: the mission read, the vehicle looked for on DDS); nothing was started" >&2
+  exit 1
+fi
+set +e; wait "$preflight_pid"; rc=$?; set -e
 if [ $rc -ne 0 ]; then
   [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
   exit $rc
@@ -283,7 +294,6 @@ fi
 # Wait until one process ends (the recorder, at mission end) or the timeout. Polling with short
 # sleeps rather than a long-lived timer process: nothing of ours outlives a killed launcher.
 status=0 finished="" rc=0 cause="" fallback=""
-deadline=$((SECONDS + timeout))
 ended() {  # ended PID: true when it has exited; its code in rc
   kill -0 "$1" 2>/dev/null && return 1
   set +e; wait "$1"; rc=$?; set -e
