@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
                                    [&loop] { return loop.text(); });
     const auto counters = [&] {
       auv::Counters c = plant.counters(ticks.missed());
-      c.insert(c.end(), {{"rudder_deadline_misses", rudder.reader().deadline_misses()},
+      c.insert(c.end(), {{"periods_skipped", ticks.periods_skipped()},
+                         {"rudder_deadline_misses", rudder.reader().deadline_misses()},
                          {"commands_not_from_mpc", rudder.rejected()},
                          {"refs_not_from_guidance", refs.rejected()}});
       return c;

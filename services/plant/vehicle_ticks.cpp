@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace auv::plant {
 
@@ -82,9 +83,24 @@ TickActions VehicleTicks::start(double now_s) {
 TickActions VehicleTicks::publish(double now_s) {
   phase_ = Phase::kWaiting;
   wait_.begin(now_s);
-  if (rules_.realtime) max_lateness_s_ = std::max(max_lateness_s_, now_s - due_s(tick_));
   TickActions a;
   a.publish = true;
+  if (!rules_.realtime) return a;
+  const double late_s = now_s - due_s(tick_);
+  max_lateness_s_ = std::max(max_lateness_s_, late_s);
+  if (late_s >= rules_.period_s) {
+    // Fallen behind (the process was stopped or starved): flying the ticks due meanwhile at once
+    // would be a burst no vehicle flies. The schedule slides by the whole periods missed instead.
+    const auto skipped = static_cast<std::uint64_t>(std::floor(late_s / rules_.period_s));
+    *mission_start_s_ += static_cast<double>(skipped) * rules_.period_s;
+    periods_skipped_ += skipped;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "tick %llu went out %.1f s behind the mission clock (the process was stopped or starved): "
+                  "%llu periods skipped, the schedule slid; no burst of ticks",
+                  static_cast<unsigned long long>(tick_), late_s, static_cast<unsigned long long>(skipped));
+    a.notes.push_back(warning_note(tick_, "behind", text));
+  }
   return a;
 }
 

@@ -9,7 +9,8 @@
 //              until it is answered (every path of the loop is then open) or the start-up timeout
 //              ends the mission. The plant then starts tick 0 afresh on the mission clock (a
 //              repeated tick is answered the same); the emulator flies the handshake's answer.
-//   publish    the tick's state goes out (realtime: when its time k*T on the mission clock comes).
+//   publish    the tick's state goes out (realtime: when its time k*T on the mission clock comes;
+//              a whole period or more late, the schedule slides by the periods missed: no burst).
 //   wait       for the tick's answer. lockstep: as long as it takes up to the stall timeout, the
 //              state re-sent every resend period, each report period a line saying what waits.
 //              realtime: until margin before the next tick is due; then the tick flies without an
@@ -113,6 +114,8 @@ class VehicleTicks {
   std::uint64_t tick() const { return tick_; }  // the tick in hand (flown: how many ticks flew)
   std::uint64_t missed() const { return missed_; }
   double max_lateness_s() const { return max_lateness_s_; }  // realtime: latest publication after its time
+  // realtime: whole periods the schedule slid because the process fell behind (stopped, starved).
+  std::uint64_t periods_skipped() const { return periods_skipped_; }
   std::optional<double> mission_start_s() const { return mission_start_s_; }
 
  private:
@@ -134,6 +137,7 @@ class VehicleTicks {
   AnswerWait wait_;
   std::uint64_t missed_ = 0;
   double max_lateness_s_ = 0;
+  std::uint64_t periods_skipped_ = 0;
 };
 
 }  // namespace auv::plant

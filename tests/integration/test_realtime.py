@@ -3,7 +3,9 @@
 Ticks must be T = 0.5 s apart, tick by tick and over the whole run (absolute deadlines do not drift)."""
 import os
 import shutil
+import signal
 import sys
+import time
 import unittest
 
 import missions as m
@@ -57,6 +59,54 @@ class RealtimeClock(unittest.TestCase):
     def test_no_failsafe_in_realtime(self):
         # At 2 Hz every rudder command arrives well within its deadline.
         self.assertEqual(m.read_metrics(self.out)["failsafe_ticks"], 0)
+
+
+class RealtimeAfterAPause(unittest.TestCase):
+    """The plant stopped 2 s (SIGSTOP: a starved machine) in a realtime flight: on resume it does
+    not fly the ticks due meanwhile in a burst (it flew 10 in one millisecond): the schedule slides
+    by the periods missed, said as a warning `behind` and counted (`periods_skipped`)."""
+    TICKS = 30
+    PAUSE_S = 2.0
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_realtime_pause_")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {cls.TICKS} "),
+                                                                ("  clock: lockstep ", "  clock: realtime ")],
+                                    name="pause30")
+        cls.flight = m.Flight(cls.dir, mission)
+        try:
+            procs = cls.flight.start_all()
+            rows = m.wait_for(lambda: cls.flight.rows() >= 6, 60, what="six ticks written")
+            assert rows, "the flight did not reach tick 6 within 60 s"
+            os.kill(procs["auv_plant"].pid, signal.SIGSTOP)
+            time.sleep(cls.PAUSE_S)
+            os.kill(procs["auv_plant"].pid, signal.SIGCONT)
+            cls.recorder_rc = procs["auv_recorder"].wait(timeout=cls.TICKS * 0.5 + 60)
+        finally:
+            cls.flight.stop_all()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_every_tick_is_flown(self):
+        self.assertEqual(self.recorder_rc, m.EXIT_TICK_LIMIT)
+        self.assertEqual(len(m.read_log(self.flight.out)), self.TICKS)
+
+    def test_no_burst_of_ticks_after_the_pause(self):
+        received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.flight.out)][FIRST_TIMED_TICK:]
+        close = [k for k, (a, b) in enumerate(zip(received, received[1:]), start=FIRST_TIMED_TICK)
+                 if b - a < PERIOD_NS // 2]
+        self.assertLessEqual(len(close), 1, f"ticks less than half a period apart after: {close}")
+
+    def test_the_slide_is_said_and_counted(self):
+        behind = [e for e in m.read_events(self.flight.out) if e["code"] == "behind"]
+        self.assertEqual(len(behind), 1, behind)
+        self.assertEqual(behind[0]["source"], "auv_plant")
+        skipped = m.read_metrics(self.flight.out)["processes"]["auv_plant"]["periods_skipped"]
+        self.assertGreaterEqual(skipped, 3)
+        self.assertLessEqual(skipped, 4)
 
 
 if __name__ == "__main__":

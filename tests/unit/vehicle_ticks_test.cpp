@@ -187,6 +187,32 @@ TEST(VehicleTicks, AnAnswerResetsTheRealtimeStallClock) {
   EXPECT_GT(t.missed(), 10u);
 }
 
+TEST(VehicleTicks, RealtimeFallenBehindSkipsTheMissedPeriodsInsteadOfBursting) {
+  // The process stopped 3 s (SIGSTOP, a starved machine): the ticks due meanwhile are not flown in
+  // a burst on resume (they were: 10 ticks in one millisecond). The schedule slides by the whole
+  // periods missed, said once, counted.
+  VehicleTicks paced = started(realtime(100));
+  paced.answered(10.1);  // tick 0 flown; tick 1 due at 10.5
+  const TickActions resumed = paced.on_time(13.3);
+  EXPECT_TRUE(resumed.publish);  // tick 1, 2.8 s late: 5 periods skipped, due now at 13.0
+  ASSERT_TRUE(has_note(resumed, "behind"));
+  EXPECT_NE(resumed.notes.back().text.find("5 periods"), std::string::npos) << resumed.notes.back().text;
+  EXPECT_EQ(paced.periods_skipped(), 5u);
+  EXPECT_NEAR(paced.max_lateness_s(), 2.8, 1e-9);  // the real lateness, before the slide
+  const TickActions next = paced.answered(13.35);
+  EXPECT_TRUE(next.fly);
+  EXPECT_FALSE(next.publish);  // tick 2 at 13.5, not at once
+  EXPECT_DOUBLE_EQ(paced.next_event_s(), 13.5);
+
+  VehicleTicks waiting = started(realtime(100));  // stopped while it waited for tick 0's answer
+  const TickActions late = waiting.on_time(13.3);
+  EXPECT_TRUE(late.fly_missing);  // tick 0: its deadline passed, once
+  EXPECT_TRUE(late.publish);      // tick 1 now, the schedule slid
+  EXPECT_TRUE(has_note(late, "missed") && has_note(late, "behind"));
+  EXPECT_FALSE(waiting.on_time(13.31).fly_missing);  // no burst of missed ticks
+  EXPECT_EQ(waiting.missed(), 1u);
+}
+
 TEST(VehicleTicks, TheFlightEndsAfterTheTickGuidanceMarkedComplete) {
   VehicleTicks t = started(lockstep(100));
   t.answered(10.1);  // tick 0 flown
