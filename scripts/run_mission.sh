@@ -36,7 +36,9 @@ MISSION       a name in config/missions/ (default: cable_tracking) or a mission 
               already serves that vehicle on the domain.
 --start X,Y,PSI_DEG  start position [m, m] and heading [deg] (default: the mission's plant.initial)
 --out DIR     results folder (default: results/<mission>-<date>-<time>; results/latest points to it;
-              results/ is the repository's, installed the current directory's)
+              results/ is the repository's, installed the current directory's). Refused (exit 2) when
+              it holds an earlier run's results (metrics.json), unless --replace
+--replace     remove an earlier run's results (and plots, logs/) from --out first
 --domain N    DDS domain id (default: \$AUV_DOMAIN_ID, else 0)
 --qos FILE    Fast DDS XML profiles (default: config/qos/auv_qos.xml, host-local)
 --timeout S   give up after S seconds (default: 600, or the mission time + 60 s in realtime)
@@ -64,7 +66,7 @@ launcher's timeout expired, 2 bad arguments or configuration, 130 interrupted.
 USAGE
 }
 
-mission=cable_tracking clock="" out="" domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
+mission=cable_tracking clock="" out="" replace=0 domain=${AUV_DOMAIN_ID:-0} qos="" timeout="" plots=1 build=1
 plant=plant link=udp link_key="" vehicle_args=() socat_pid="" vehicle="" start_at=""
 monitor=0 monitor_port=8765 discovery_server=0 ds_port=11811 ds_pid=""
 build_dir=$root/build
@@ -77,6 +79,7 @@ while [ $# -gt 0 ]; do
     --link-key) link_key=${2:?--link-key needs a key file}; shift ;;
     --vehicle-arg) vehicle_args+=("${2?--vehicle-arg needs an argument}"); shift ;;
     --out) out=${2:?--out needs a folder}; shift ;;
+    --replace) replace=1 ;;
     --vehicle) vehicle=${2:?--vehicle needs a number}; shift ;;
     --start) start_at=${2:?--start needs X,Y,PSI_DEG}; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift ;;
@@ -129,10 +132,29 @@ if [ -z "$out" ]; then
   results=$root/results
   [ $installed -eq 1 ] && results=$PWD/results
   out=$results/$name-$(date +%Y%m%d-%H%M%S)
+  n=2; base=$out
+  while [ -e "$out" ]; do out=$base-$n; n=$((n + 1)); done  # two launches in one second
   mkdir -p "$results"
   ln -sfn "$(basename "$out")" "$results/latest"
 fi
-mkdir -p "$out/logs"
+# A folder never shows an earlier run's results as this one's: refused, or emptied with --replace.
+if [ -e "$out/metrics.json" ]; then
+  if [ $replace -eq 0 ]; then
+    echo "run_mission: $out holds the results of an earlier run (metrics.json): give another --out, or --replace to remove them first" >&2
+    exit 2
+  fi
+  rm -rf "$out/logs"
+  rm -f "$out"/metrics.json "$out"/metrics.json.tmp "$out"/log.csv "$out"/timing.csv "$out"/events.csv \
+        "$out"/mission.mcap "$out"/mission.yaml "$out"/.metrics.reserve "$out"/*.png
+fi
+if ! made=$(mkdir -p "$out/logs" 2>&1); then
+  echo "run_mission: cannot create the results folder $out: ${made#mkdir: }" >&2
+  exit 2
+fi
+if [ ! -w "$out" ] || [ ! -w "$out/logs" ]; then
+  echo "run_mission: cannot write into the results folder $out (no permission, or a read-only file system)" >&2
+  exit 2
+fi
 
 if [ -z "$timeout" ]; then
   timeout=600

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 
 namespace auv {
 namespace {
@@ -101,6 +102,47 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     ::unlink(tmp.c_str());
     throw StorageError(why);
   }
+}
+
+std::string prepare_results_folder(const std::string& dir, bool replace) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create the results folder " + dir + ": " + ec.message();
+  if (!fs::is_directory(dir, ec)) return "the results folder " + dir + " is not a folder";
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return "cannot write into the results folder " + dir + ": " + std::strerror(errno);
+  if (fs::exists(dir + "/metrics.json", ec) && !replace)
+    return dir +
+           " holds the results of an earlier run (metrics.json): give another folder, or --replace to "
+           "remove them first";
+  if (!replace) return "";
+  for (const char* name : {"metrics.json", "metrics.json.tmp", "log.csv", "timing.csv", "events.csv", "mission.mcap",
+                           "mission.yaml", ".metrics.reserve"})
+    fs::remove(dir + "/" + name, ec);
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".png") fs::remove(entry.path(), ec);
+  if (fs::exists(dir + "/metrics.json", ec)) return "cannot remove the earlier run's " + dir + "/metrics.json";
+  return "";
+}
+
+SpaceReserve::SpaceReserve(std::string path, std::size_t bytes) : path_(std::move(path)) {
+  const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw StorageError(system_error_text("create", path_));
+  held_ = true;
+  const std::string zeros(bytes, '\0');  // written, not sparse: the blocks are really taken
+  const bool written = write_all(fd, zeros.data(), zeros.size());
+  const std::string why = written ? "" : system_error_text("write", path_);
+  ::close(fd);
+  if (!written) {
+    release();
+    throw StorageError(why);
+  }
+}
+
+void SpaceReserve::release() {
+  if (held_) ::unlink(path_.c_str());
+  held_ = false;
 }
 
 RecordFile::RecordFile(std::string path) : path_(std::move(path)) {

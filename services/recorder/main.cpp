@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
   if (cli.flag("preflight")) return rec::preflight(setup);
   const auto out = cli.value("out");
   if (!out) cli.usage_error("--out DIR is required");
-  if (mkdir(out->c_str(), 0755) != 0 && errno != EEXIST) {
-    std::cerr << "auv_recorder: cannot create " << *out << ": " << std::strerror(errno) << "\n";
-    return auv::kExitFailure;
+  if (const std::string why = auv::prepare_results_folder(*out, cli.flag("replace")); !why.empty()) {
+    std::cerr << "auv_recorder: " << why << "\n";
+    return auv::kExitUsage;
   }
   const bool progress = cli.flag("progress");
   auv::install_stop_handlers();
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
       const std::uint64_t last_seq = last ? last->state.seq() : 0;
       health.publish_counters(last_seq, counters(), auv::Health::Counting::kFinal);
       intake.wait_for_final_counters(log, health, ending, signal, last_seq);
-      log.write_metrics(ending.outcome(), assembler.skipped());
+      log.write_final_metrics(ending.outcome(), assembler.skipped());
       recording.finish();
     } catch (const auv::StorageError& e) {
       // The disk is full (or failing): what is on it is whole, and the person running the mission
@@ -116,6 +116,14 @@ int main(int argc, char** argv) {
                               (last ? std::to_string(last->state.seq()) : std::string("none")) + ")";
       std::cerr << "\nauv_recorder: " << why << std::endl;
       health.abort(assembler.last_seq().value_or(0), "storage", why);
+      try {
+        rec::MissionOutcome aborted;
+        aborted.outcome = rec::Outcome::kAborted;
+        aborted.reason = "auv_recorder: " + why;
+        log.write_final_metrics(aborted, assembler.skipped());
+      } catch (const auv::StorageError& again) {
+        std::cerr << "auv_recorder: the last metrics.json could not be written either: " << again.what() << std::endl;
+      }
       health.flush(1s);
       return rec::kExitAborted;
     }

@@ -510,6 +510,7 @@ const char* MissionLog::events_header() { return "seq,stamp_s,source,severity,co
 
 MissionLog::MissionLog(const MissionConfig& mission, const std::string& out_dir)
     : dir_(out_dir),
+      reserve_(out_dir + "/.metrics.reserve", 64 * 1024),  // metrics.json is a few kB
       log_(out_dir + "/log.csv"),
       timing_(out_dir + "/timing.csv"),
       events_(out_dir + "/events.csv"),
@@ -570,6 +571,16 @@ void MissionLog::write_event(const msg::MissionEvent& e) {
 
 void MissionLog::write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks) {
   write_file_atomically(dir_ + "/metrics.json", metrics_.json(outcome, skipped_ticks));
+}
+
+void MissionLog::write_final_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks) {
+  try {
+    write_metrics(outcome, skipped_ticks);
+  } catch (const StorageError&) {
+    reserve_.release();
+    write_metrics(outcome, skipped_ticks);  // a StorageError again: the disk is failing, not full
+  }
+  reserve_.release();
 }
 
 }  // namespace auv::recorder

@@ -187,8 +187,11 @@ class MissionLog {
   void write_event(const msg::MissionEvent& e);
   void set_process_counters(const msg::ProcessCounters& c) { metrics_.set_process_counters(c); }
   std::vector<Metrics::Note> take_limit_cycle_notes() { return metrics_.take_limit_cycle_notes(); }
-  // Writes metrics.json atomically (called periodically and at the end).
+  // Writes metrics.json atomically (called periodically).
   void write_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks);
+  // The last metrics.json: on a full disk with the reserve taken at the start given back, so a run
+  // whose disk filled up still ends with its final outcome, not the last periodic in_progress.
+  void write_final_metrics(const MissionOutcome& outcome, std::uint64_t skipped_ticks);
   const Metrics& metrics() const { return metrics_; }
   const std::string& dir() const { return dir_; }
 
@@ -197,6 +200,7 @@ class MissionLog {
 
  private:
   std::string dir_;
+  SpaceReserve reserve_;  // first: taken before the other files grow
   RecordFile log_, timing_, events_;
   Metrics metrics_;
 };

@@ -53,14 +53,17 @@ auv::ProgramInfo auv::recorder_info() {
       std::string("# auv_recorder reads the whole mission file (for the metrics):\n") + auv::example_mission_yaml();
   p.options = auv::dds_cli_options();
   p.options.push_back({"startup-timeout", "S", "seconds the other processes may take to start (default 30)"});
-  p.options.insert(p.options.begin(), {{"out", "DIR", "results folder (created if missing)"},
+  p.options.insert(p.options.begin(), {{"out", "DIR",
+                                        "results folder (created if missing; refused when it holds an "
+                                        "earlier run's results, unless --replace)"},
+                                       {"replace", "", "remove an earlier run's results from --out first"},
                                        {"progress", "", "show a progress line on stderr"},
                                        {"preflight", "",
                                         "only check that no process serves this vehicle on the domain "
                                         "yet (exit 0; 5 naming them when some do), then exit"}});
   p.exit_codes = {{auv::kExitOk, "goal reached (--preflight: no process serves this vehicle yet)"},
                   {auv::kExitFailure, ""},
-                  {auv::kExitUsage, ""},
+                  {auv::kExitUsage, "a bad command line or mission; --out not writable or used"},
                   {auv::kExitTickLimit, "tick limit or goal missed"},
                   {auv::kExitAborted, "aborted"},
                   {auv::kExitRefused, "--preflight: processes serve this vehicle already (it names them)"}};

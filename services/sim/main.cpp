@@ -31,12 +31,11 @@ int main(int argc, char** argv) {
   mission.mpc.ga.seed =
       static_cast<std::uint64_t>(cli.integer_or("seed", static_cast<long>(mission.mpc.ga.seed), 0, 2147483647));
   const std::string out = cli.value_or("out", "results/sim-" + mission.name);
-  std::error_code made;
-  std::filesystem::create_directories(out, made);  // with its parents, as a user would expect
-  if (made || !std::filesystem::is_directory(out)) {
-    std::cerr << "auv_sim: cannot create the results folder " << out << ": "
-              << (made ? made.message() : std::string("not a directory")) << "\n";
-    return auv::kExitFailure;
+  // auv_sim's folder is a scratch one, flown again and again: an earlier run's files are removed
+  // first (never left to pass for this run's), not refused as auv_recorder does.
+  if (const std::string why = auv::prepare_results_folder(out, true); !why.empty()) {
+    std::cerr << "auv_sim: " << why << "\n";
+    return auv::kExitUsage;
   }
   const bool quiet = cli.flag("quiet");
   try {

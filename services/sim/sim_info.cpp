@@ -32,12 +32,13 @@ auv::ProgramInfo auv::sim_info() {
       "        waypoint_unreachable), DIR/metrics.json, DIR/mission.yaml (the mission file, not in a\n"
       "        sweep)\n";
   p.example = std::string("# auv_sim reads the whole mission file:\n") + auv::example_mission_yaml();
-  p.options = {{"out", "DIR", "results folder (default results/sim-<mission>)"},
-               {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
-               {"sweep", "KEY=VALUES", "fly once per value of seed, current or direction and print a table"},
-               {"quiet", "", "no progress line"},
-               auv::vehicle_cli_option(),
-               auv::start_cli_option()};
+  p.options = {
+      {"out", "DIR", "results folder (default results/sim-<mission>); an earlier run's files in it are removed first"},
+      {"seed", "N", "GA seed (overrides mpc.ga.seed)"},
+      {"sweep", "KEY=VALUES", "fly once per value of seed, current or direction and print a table"},
+      {"quiet", "", "no progress line"},
+      auv::vehicle_cli_option(),
+      auv::start_cli_option()};
   p.exit_codes = {{auv::kExitOk, "goal reached (a sweep: every run)"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage, ""},

@@ -74,6 +74,18 @@ class FullDisk(unittest.TestCase):
             json.load(f)
         self.assertFalse(os.path.exists(os.path.join(self.kept, "metrics.json.tmp")))
 
+    def test_metrics_json_is_final_not_in_progress(self):
+        # It used to keep its last periodic version: in_progress, the ticks of a second before. The
+        # recorder keeps a reserve of space from the start and gives it back for the last one.
+        with open(os.path.join(self.kept, "metrics.json")) as f:
+            metrics = json.load(f)
+        with open(os.path.join(self.kept, "log.csv"), newline="") as f:
+            rows = len(f.read().splitlines()) - 1
+        self.assertEqual(metrics["outcome"], "aborted")
+        self.assertIn("No space left on device", metrics["reason"])
+        self.assertEqual(metrics["ticks"], rows)
+        self.assertFalse(os.path.exists(os.path.join(self.kept, ".metrics.reserve")))
+
 
 if __name__ == "__main__":
     m.main(sys.argv)

@@ -121,6 +121,37 @@ class Launcher(unittest.TestCase):
         self.assertEqual(flown.returncode, 2)
         self.assertIn("no_such_mission", flown.stderr)
 
+    def test_a_folder_with_an_earlier_run_is_refused_unless_replace(self):
+        # A failed run into a used folder left the earlier run's goal_reached in place.
+        os.makedirs(self.out)
+        earlier = '{"outcome": "goal_reached", "completed": true}'
+        with open(os.path.join(self.out, "metrics.json"), "w") as f:
+            f.write(earlier)
+        refused = m.run_mission("cable_tracking_paper", self.out, timeout=60)
+        self.assertEqual(refused.returncode, 2, refused.stderr[-2000:])
+        self.assertIn("holds the results of an earlier run", refused.stderr)
+        with open(os.path.join(self.out, "metrics.json")) as f:
+            self.assertEqual(f.read(), earlier)  # untouched
+        recorder = subprocess.run([m.binary("auv_recorder"), "cable_tracking_paper", "--out", self.out],
+                                  capture_output=True, text=True, timeout=30)
+        self.assertEqual(recorder.returncode, 2, recorder.stderr)
+        self.assertIn("--replace", recorder.stderr)
+        with open(os.path.join(self.out, "stale.png"), "w") as f:
+            f.write("an earlier plot")
+        replaced = m.run_mission("cable_tracking_paper", self.out, "--replace", timeout=120)
+        self.assertEqual(replaced.returncode, m.EXIT_TICK_LIMIT, replaced.stderr[-2000:])
+        self.assertEqual(m.read_metrics(self.out)["outcome"], "tick_limit")
+        self.assertFalse(os.path.exists(os.path.join(self.out, "stale.png")))
+
+    def test_an_unwritable_results_folder_is_exit_code_2_saying_why(self):
+        blocker = os.path.join(self.dir, "a_file")
+        with open(blocker, "w") as f:
+            f.write("")
+        flown = m.run_mission("cable_tracking_paper", os.path.join(blocker, "out"), timeout=60)
+        self.assertEqual(flown.returncode, 2, flown.stderr[-2000:])
+        self.assertIn("cannot create the results folder", flown.stderr)
+        self.assertIn("Not a directory", flown.stderr)
+
 
 if __name__ == "__main__":
     unittest.main(argv=m.parse_args(sys.argv))

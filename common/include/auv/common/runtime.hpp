@@ -48,6 +48,28 @@ class StorageError : public std::runtime_error {
 // says why.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+// Makes dir (with its parents) the results folder of a new run: "" when it is ready, else why not
+// (exit 2): it cannot be created, is not writable, or holds an earlier run's results (metrics.json)
+// and replace is false. With replace the earlier run's files (results and plots) are removed first,
+// so nothing of it can pass for this run's.
+std::string prepare_results_folder(const std::string& dir, bool replace);
+
+// Space taken on the results disk at the start and given back when it is needed: for the last
+// metrics.json of a run whose disk filled up (written atomically, so it needs room for a new copy).
+// A hidden file of `bytes` zeros; release() (or the destructor) removes it.
+class SpaceReserve {
+ public:
+  SpaceReserve(std::string path, std::size_t bytes);  // throws StorageError
+  ~SpaceReserve() { release(); }
+  SpaceReserve(const SpaceReserve&) = delete;
+  SpaceReserve& operator=(const SpaceReserve&) = delete;
+  void release();
+
+ private:
+  std::string path_;
+  bool held_ = false;
+};
+
 // A file written in whole records (CSV rows): each append reaches the kernel at once (a killed
 // run keeps every row written), and one that cannot be written whole (disk full) is cut back, so
 // the file always ends with the last whole record; StorageError then names the file and the reason.
