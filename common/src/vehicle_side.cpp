@@ -102,17 +102,27 @@ bool refuse_second_instance(const dds::Participant& participant, const std::stri
 bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
   const std::string prefix = dds::participant_of(writer);
   if (prefix == participant_.prefix()) return true;  // this process's own samples
-  if (std::find(admitted_.begin(), admitted_.end(), prefix) != admitted_.end()) return true;
+  if (admitted_.count(prefix)) return true;
   const auto peers = participant_.peers();
   const auto it = peers.find(prefix);
   const auto a = it == peers.end() ? std::nullopt : parse_announcement(it->second.user_data);
   if (a && a->vehicle_id == vehicle_id_ &&
       std::find(programs_.begin(), programs_.end(), a->program) != programs_.end()) {
-    admitted_.push_back(prefix);
+    admitted_.emplace(prefix, a->program);
     return true;
   }
   ++rejected_;
   return false;
+}
+
+std::string AnnouncedWriters::program_of(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
+  if (from_self(writer)) return self_program_;
+  const auto it = admitted_.find(dds::participant_of(writer));
+  return it == admitted_.end() ? "" : it->second;
+}
+
+bool AnnouncedWriters::from_self(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
+  return dds::participant_of(writer) == participant_.prefix();
 }
 
 bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,

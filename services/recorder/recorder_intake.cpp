@@ -45,7 +45,7 @@ SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, s
       vehicle_side_(participant, AnnouncedWriters::vehicle_sides(), vehicle_id),
       guidance_(participant, {"auv_guidance"}, vehicle_id),
       mpc_(participant, {"auv_mpc"}, vehicle_id),
-      processes_(participant, AnnouncedWriters::loop_processes(), vehicle_id) {}
+      processes_(participant, AnnouncedWriters::loop_processes(), vehicle_id, "auv_recorder") {}
 
 // mission.mcap: log time = when DDS received the sample, publish time = its source timestamp, both
 // on Fast DDS's clock (the system clock); the bytes are those of the wire (dds::wire_payload).
@@ -88,15 +88,27 @@ void SampleIntake::drain_flight(TickAssembler& assembler, Health& health, dds::S
 }
 
 void SampleIntake::take_reports(MissionLog& log, Health& health, MissionEnding& ending) {
+  // A process speaks for itself only (report_refused); what is refused is said and counted.
+  const auto speaks_for_itself = [&](const auto& sample, const std::string& what) {
+    const std::string why = report_refused(sample.msg.source().to_string(), processes_.program_of(sample.writer),
+                                           processes_.from_self(sample.writer));
+    if (why.empty()) return true;
+    ++refused_reports_;
+    health.warn(sample.msg.seq(), "report_refused",
+                "dropped " + what + " of tick " + std::to_string(sample.msg.seq()) + ": " + why);
+    return false;
+  };
   while (auto s = counters_.take_sample()) {
     if (s->msg.vehicle_id() != vehicle_id_ || !processes_.admits(s->writer, health, s->msg.seq(), "counters")) continue;
+    if (!speaks_for_itself(*s, "counters")) continue;
     record<msg::ProcessCounters>(counters_channel_, *s);
     log.set_process_counters(s->msg);
   }
   while (auto s = events_.take_sample()) {
     const msg::MissionEvent* m = &s->msg;
     if (m->vehicle_id() != vehicle_id_) continue;
-    if (!processes_.admits(s->writer, health, m->seq(), "an event (" + m->code().to_string() + ")")) continue;
+    const std::string what = "an event (" + m->code().to_string().substr(0, 64) + ")";
+    if (!processes_.admits(s->writer, health, m->seq(), what) || !speaks_for_itself(*s, what)) continue;
     record<msg::MissionEvent>(event_channel_, *s);
     log.write_event(*m);
     ending.on_event(*m);
@@ -119,7 +131,7 @@ void SampleIntake::wait_for_final_counters(MissionLog& log, Health& health, Miss
 }
 
 std::uint64_t SampleIntake::rejected() const {
-  return vehicle_side_.rejected() + guidance_.rejected() + mpc_.rejected() + processes_.rejected();
+  return vehicle_side_.rejected() + guidance_.rejected() + mpc_.rejected() + processes_.rejected() + refused_reports_;
 }
 
 int preflight(const NodeSetup& setup) {

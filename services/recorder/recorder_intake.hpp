@@ -54,6 +54,7 @@ class SampleIntake {
   dds::Reader<msg::MissionEvent> events_;
   dds::Reader<msg::ProcessCounters> counters_;
   AnnouncedWriters vehicle_side_, guidance_, mpc_, processes_;
+  std::uint64_t refused_reports_ = 0;  // events and counters naming another source than their writer
 };
 
 // Between notifications, drain anyway this often: the first sample of a run sometimes comes with no

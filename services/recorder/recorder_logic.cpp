@@ -52,4 +52,14 @@ Counters recorder_counters(const Metrics& metrics, const TickAssembler& assemble
           {"samples_not_from_this_vehicle", not_from_this_vehicle}};
 }
 
+std::string report_refused(const std::string& source, const std::string& writer_program, bool from_self) {
+  const std::string shown = source.substr(0, 64);  // a hostile peer's text, bounded
+  if (from_self) return source == "auv_recorder" ? "" : "it names " + shown + " but comes from this recorder";
+  if (source == "auv_recorder")
+    return "it comes from another recorder of this vehicle: a recorder speaks for its own mission only";
+  if (source != writer_program)
+    return "it names " + shown + " as its source, but its writer announced itself as " + writer_program;
+  return "";
+}
+
 }  // namespace auv::recorder

@@ -54,6 +54,12 @@ class Periodic {
 // the last row written, rewritten in place on stderr.
 std::string progress_line(const MissionConfig& mission, const TickRecord& last);
 
+// Who may say what on auv/event and auv/counters: a process speaks for itself only. A report is
+// taken when its source is the program its writer's participant announced (writer_program); one
+// with source auv_recorder only from this recorder (from_self): another recorder of the vehicle
+// never ends this one's mission. "" when taken, else why not (for the warning).
+std::string report_refused(const std::string& source, const std::string& writer_program, bool from_self);
+
 // The recorder's figures on auv/counters; not_from_this_vehicle: samples its readers dropped.
 Counters recorder_counters(const Metrics& metrics, const TickAssembler& assembler, std::uint64_t not_from_this_vehicle);
 

@@ -138,3 +138,16 @@ TEST(RecorderCounters, InTheOrderPublished) {
   EXPECT_EQ(c[0].first, "ticks_written");
   EXPECT_EQ(c[4], (std::pair<std::string, std::uint64_t>{"samples_not_from_this_vehicle", 3}));
 }
+
+TEST(ReportSource, AProcessSpeaksForItselfOnly) {
+  // A participant announcing auv_plant sent an event "from auv_mpc"; a second, legitimate recorder
+  // with a full disk aborted the first recorder's mission; forged counters replaced the plant's.
+  EXPECT_EQ(report_refused("auv_plant", "auv_plant", false), "");
+  EXPECT_EQ(report_refused("auv_recorder", "auv_recorder", true), "");  // this recorder's own
+  const std::string claimed = report_refused("auv_mpc", "auv_plant", false);
+  EXPECT_NE(claimed.find("names auv_mpc"), std::string::npos) << claimed;
+  EXPECT_NE(claimed.find("auv_plant"), std::string::npos) << claimed;
+  const std::string other = report_refused("auv_recorder", "auv_recorder", false);
+  EXPECT_NE(other.find("another recorder"), std::string::npos) << other;
+  EXPECT_NE(report_refused("auv_plant", "auv_recorder", true), "");  // this recorder never speaks for the plant
+}

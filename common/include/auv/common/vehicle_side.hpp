@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -86,8 +87,12 @@ inline const char* announced_writers_text() {
 
 class AnnouncedWriters {
  public:
-  AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id)
-      : participant_(participant), programs_(std::move(programs)), vehicle_id_(vehicle_id) {}
+  AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id,
+                   std::string self_program = "")
+      : participant_(participant),
+        programs_(std::move(programs)),
+        vehicle_id_(vehicle_id),
+        self_program_(std::move(self_program)) {}
   // auv_replay plays a recorded vehicle side back (its states and contacts, tick by tick).
   static std::vector<std::string> vehicle_sides() { return {"auv_plant", "auv_bridge", "auv_replay"}; }
   static std::vector<std::string> loop_processes() {
@@ -101,6 +106,10 @@ class AnnouncedWriters {
   bool admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,
               const std::string& what);
   std::uint64_t rejected() const { return rejected_; }
+  // The program an admitted writer's participant announced ("" when not admitted; self_program for
+  // this process's own samples).
+  std::string program_of(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
+  bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
   // Who the writer is, for the warning: its participant's name and announcement.
   std::string describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
 
@@ -108,7 +117,8 @@ class AnnouncedWriters {
   const dds::Participant& participant_;
   std::vector<std::string> programs_;
   std::uint32_t vehicle_id_;
-  std::vector<std::string> admitted_;  // participant prefixes found to be the program for the vehicle
+  std::string self_program_;
+  std::map<std::string, std::string> admitted_;  // participant prefix -> the program it announced
   std::uint64_t rejected_ = 0;
 };
 
