@@ -244,19 +244,29 @@ if [ $discovery_server -eq 1 ]; then
   export AUV_PARTICIPANT_PROFILE=auv_participant_discovery_server_local AUV_DISCOVERY_SERVER=127.0.0.1:$ds_port
   echo "run_mission: discovery through the Fast DDS Discovery Server on 127.0.0.1:$ds_port (pid $ds_pid)" >&2
 fi
-# One set of processes per vehicle: refuse before starting any when this vehicle is already served.
-# The timeout counts from here: the preflight reads the mission too, and must not hang the launch.
+# The checks before any process of the mission starts. The timeout counts from here: they read the
+# mission too, and must not hang the launch. run_bounded WHAT COMMAND...: its exit code in rc.
 deadline=$((SECONDS + timeout))
-"$(prog recorder/auv_recorder)" "${common[@]}" --preflight &
-preflight_pid=$!
-while kill -0 "$preflight_pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.05; done
-if kill -0 "$preflight_pid" 2>/dev/null; then
-  kill -KILL "$preflight_pid" 2>/dev/null || true
-  wait "$preflight_pid" 2>/dev/null || true
-  echo "run_mission: $name: the launcher's timeout of $timeout s expired in the preflight (auv_recorder --preflight: the mission read, the vehicle looked for on DDS); nothing was started" >&2
-  exit 1
-fi
-set +e; wait "$preflight_pid"; rc=$?; set -e
+run_bounded() {
+  local what=$1 pid
+  shift
+  "$@" &
+  pid=$!
+  while kill -0 "$pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.05; done
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -KILL "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    echo "run_mission: $name: the launcher's timeout of $timeout s expired in $what; nothing was started" >&2
+    exit 1
+  fi
+  set +e; wait "$pid"; rc=$?; set -e
+}
+# The MPC's check (the mission, and that its GA fits the sample period), with no DDS entity yet.
+run_bounded "the MPC's check (auv_mpc --check)" "$(prog mpc/auv_mpc)" "${common[@]}" --check
+[ $rc -ne 0 ] && exit $rc
+# One set of processes per vehicle: refuse before starting any when this vehicle is already served.
+run_bounded "the preflight (auv_recorder --preflight: the vehicle looked for on DDS)" \
+  "$(prog recorder/auv_recorder)" "${common[@]}" --preflight
 if [ $rc -ne 0 ]; then
   [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
   exit $rc

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     std::cerr << info.name << ": configuration error: " << e.what() << std::endl;
     return auv::kExitConfigError;
   }
+  if (cli.flag("check")) return auv::kExitOk;  // the launcher's check, before any process is on DDS
   auv::install_stop_handlers();
   const auv::MissionConfig& mission = setup.mission;
   try {

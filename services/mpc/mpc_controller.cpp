@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include <cmath>
 
@@ -92,16 +93,23 @@ MpcOutput MpcController::step(const MpcInput& in) {
   return out;
 }
 
+namespace {
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 void check_ga_budget(const MissionConfig& mission) {
   const MpcParams& p = mission.mpc;
   if (p.solver != SolverKind::kGa) return;
   MpcProblem prob = make_problem(discretise_zoh(p.model, mission.sample_period_s), p.prediction_horizon,
                                  p.control_horizon, p.q, p.r, p.rudder_limit_rad, 0.3, 0.0, 0.0, 0.0);
   prob.du_max = p.rudder_rate_limit_radps * mission.sample_period_s;
-  // One generation of the configured GA at its population, repeated until the clock can tell (1 ms);
-  // the fastest of five such trials, so that the process being preempted during one (a loaded
-  // machine: one trial measured 2 ms per evaluation instead of about 0.05 us) does not reject a
-  // budget that fits.
+  // One generation of the configured GA at its population, repeated until the clock can tell (1 ms
+  // of this thread's CPU time: time the process spends preempted on a loaded machine is not the
+  // GA's cost, and wall time swung 5x with load); the fastest of five such trials.
   GaParams probe = p.ga;
   probe.generations = 1;
   const GaOptimizer ga(probe);
@@ -109,13 +117,13 @@ void check_ga_budget(const MissionConfig& mission) {
   std::uint64_t stream = 0;
   for (int trial = 0; trial < 5; ++trial) {
     long long evaluations = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = std::chrono::duration<double>::zero();
-    while (elapsed.count() < 0.001) {
+    const double t0 = thread_cpu_s();
+    double elapsed = 0;
+    while (elapsed < 0.001) {
       evaluations += ga.solve(prob, stream++).evaluations;
-      elapsed = std::chrono::steady_clock::now() - t0;
+      elapsed = thread_cpu_s() - t0;
     }
-    per_evaluation_s = std::min(per_evaluation_s, elapsed.count() / static_cast<double>(evaluations));
+    per_evaluation_s = std::min(per_evaluation_s, elapsed / static_cast<double>(evaluations));
   }
   const double per_tick = static_cast<double>(p.ga.population) * (static_cast<double>(p.ga.generations) + 1.0);
   const double step_s = per_tick * per_evaluation_s;

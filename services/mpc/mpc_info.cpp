@@ -33,7 +33,9 @@ auv::ProgramInfo auv::mpc_info() {
       std::string(auv::announced_writers_text());
   p.example = std::string("# auv_mpc reads the sections mission, vehicle and mpc:\n") + auv::example_mission_yaml();
   p.options = auv::node_cli_options();
-  p.exit_codes = {{auv::kExitOk, "stopped"},
+  p.options.push_back(
+      {"check", "", "only check the mission and that the GA fits the sample period (no DDS), then exit"});
+  p.exit_codes = {{auv::kExitOk, "stopped (--check: the mission and its GA budget are sound)"},
                   {auv::kExitFailure, ""},
                   {auv::kExitUsage,
                    "bad command line or configuration (also a GA budget that does not fit "

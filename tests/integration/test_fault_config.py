@@ -72,6 +72,8 @@ class BadConfigurationIsRejected(unittest.TestCase):
         mission = self.variant("budget", [("population: 100", "population: 100000"),
                                           ("generations: 10", "generations: 100000")])
         self.assert_rejected(mission, r"mpc\.ga", r"sample period", r"evaluation")
+        # The launcher asks the MPC (auv_mpc --check) before any process is on DDS: none was started.
+        self.assertEqual(os.listdir(os.path.join(self.dir, "run", "logs")), [])
 
     def yaw_model(self, name, replacements):
         with open(os.path.join(m.ROOT, "config", "models", "nps_auv_u1_5.yaml")) as f:
