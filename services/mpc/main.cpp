@@ -38,8 +38,9 @@ int main(int argc, char** argv) {
     auv::mpc::MpcAnswering mpc(mission, states.reader().deadline_s(), auv::monotonic_s());
     const auto counters = [&] {
       auv::Counters c = mpc.counters();
-      c.insert(c.end(),
-               {{"samples_not_from_vehicle_side", states.rejected()}, {"refs_not_from_guidance", refs.rejected()}});
+      c.insert(c.end(), {{"samples_not_from_vehicle_side", states.rejected()},
+                         {"refs_not_from_guidance", refs.rejected()},
+                         {"samples_overflowed", states.reader().overflowed() + refs.reader().overflowed()}});
       return c;
     };
     // One step: take what arrived, answer what can be answered; the main loop's period is the

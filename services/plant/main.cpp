@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
       c.insert(c.end(), {{"periods_skipped", ticks.periods_skipped()},
                          {"rudder_deadline_misses", rudder.reader().deadline_misses()},
                          {"commands_not_from_mpc", rudder.rejected()},
+                         {"samples_overflowed", rudder.reader().overflowed() + refs.reader().overflowed()},
                          {"refs_not_from_guidance", refs.rejected()}});
       return c;
     };

@@ -21,6 +21,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -455,6 +456,7 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     eprosima::fastdds::dds::DataReaderQos qos;
     if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
       p.apply_deadline(qos.deadline());
+      per_writer_ = static_cast<std::size_t>(std::max(1, qos.history().depth));
       reader_ = p.subscriber()->create_datareader(p.reader_topic<Msg>(), qos, this);
     }
     if (!reader_)
@@ -471,12 +473,9 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
 
   // The next unread sample, oldest first; nullopt when there is none.
   std::optional<Msg> take() {
-    Msg m;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return m;
-    }
-    return std::nullopt;
+    auto s = take_sample();
+    if (!s) return std::nullopt;
+    return std::move(s->msg);
   }
   // The same, with the writer it came from, when it was written and received (Fast DDS's clock: the
   // system clock, ns since the Unix epoch) and the writer's sequence number of the sample.
@@ -488,18 +487,21 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
     std::uint64_t writer_sequence = 0;
   };
   std::optional<Sample> take_sample() {
-    Sample s;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) {
-        s.writer = info.publication_handle;
-        s.source_timestamp_ns = info.source_timestamp.to_ns();
-        s.reception_timestamp_ns = info.reception_timestamp.to_ns();
-        s.writer_sequence = info.sample_identity.sequence_number().to64long();
-        return s;
-      }
-    }
-    return std::nullopt;
+    // Only the listener takes from DDS (drain_into_inbox): it may run with Fast DDS's reader lock
+    // held, so taking from DDS here, under inbox_mutex_, would invert the order (a deadlock seen in
+    // realtime flights).
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    if (inbox_.empty()) return std::nullopt;
+    Sample s = std::move(inbox_.front());
+    inbox_.pop_front();
+    const auto it = queued_.find(writer_id(s.writer));
+    if (it != queued_.end() && --it->second == 0) queued_.erase(it);
+    return s;
+  }
+  // Samples a writer's newer ones pushed out of its own queue (a flood, or a reader far behind).
+  std::uint64_t overflowed() const {
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    return overflowed_;
   }
   int matched() const { return matched_.count(); }
   std::uint32_t deadline_misses() const { return deadline_misses_.load(); }
@@ -526,8 +528,40 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
 
  private:
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    {
+      std::lock_guard<std::mutex> lock(inbox_mutex_);
+      drain_into_inbox();
+    }
     if (run_handler()) return;
     signal_.notify();
+  }
+  // Every sample goes from DDS into the inbox as it arrives (in the listener thread), kept per
+  // writer up to the profile's history depth: a writer that floods the reader pushes out only its
+  // own oldest samples, never another writer's, as the one KEEP_LAST history per instance (the
+  // vehicle) did. Called with inbox_mutex_ held.
+  void drain_into_inbox() {
+    Sample s;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      s.writer = info.publication_handle;
+      s.source_timestamp_ns = info.source_timestamp.to_ns();
+      s.reception_timestamp_ns = info.reception_timestamp.to_ns();
+      s.writer_sequence = info.sample_identity.sequence_number().to64long();
+      const std::uint64_t id = writer_id(s.writer);
+      std::size_t& queued = queued_[id];
+      if (queued < per_writer_) {
+        ++queued;
+      } else {
+        for (auto it = inbox_.begin(); it != inbox_.end(); ++it)
+          if (writer_id(it->writer) == id) {
+            inbox_.erase(it);
+            break;
+          }
+        ++overflowed_;
+      }
+      inbox_.push_back(s);
+    }
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
@@ -548,6 +582,11 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   Participant& participant_;
   Signal& signal_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  mutable std::mutex inbox_mutex_;
+  std::deque<Sample> inbox_;                     // arrival order
+  std::map<std::uint64_t, std::size_t> queued_;  // writer_id -> its samples in the inbox
+  std::size_t per_writer_ = 8;
+  std::uint64_t overflowed_ = 0;
   MatchedEndpoints matched_;
   std::atomic<std::uint32_t> deadline_misses_{0};
 };
