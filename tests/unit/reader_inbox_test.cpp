@@ -63,3 +63,24 @@ TEST(ReaderInbox, AFloodingWriterCannotPushAnotherWritersSampleOut) {
   EXPECT_GT(reader.overflowed(), 0u);  // the flood's own oldest samples gave way, counted
   EXPECT_LE(forged_taken, 8u);         // at most the reader's depth of each writer
 }
+
+TEST(ReaderInbox, AHistoryDeliveredWhileTheReaderIsCreatedIsKept) {
+  // A transient-local writer's history can reach the listener before create_datareader returns
+  // (within it, for a writer of the same participant): the listener must take from the reader
+  // Fast DDS hands it, not from one the Reader has not stored yet.
+  auv::dds::Participant node(options(), "inbox_history");
+  auv::dds::Writer<auv::msg::MissionEvent> events(node);
+  auv::msg::MissionEvent e;
+  e.vehicle_id(1);
+  e.seq(3);
+  ASSERT_TRUE(events.write(e));
+  for (int k = 0; k < 20; ++k) {
+    auv::dds::Signal signal;
+    auv::dds::Reader<auv::msg::MissionEvent> reader(node, signal);
+    std::optional<auv::msg::MissionEvent> got;
+    for (const auto until = Clock::now() + 5s; !got && Clock::now() < until; std::this_thread::sleep_for(5ms))
+      got = reader.take();
+    ASSERT_TRUE(got) << "reader " << k << " did not get the writer's history";
+    EXPECT_EQ(got->seq(), 3u);
+  }
+}

@@ -466,6 +466,8 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   ~Reader() override {
     detach();
     reader_->set_listener(nullptr);
+    // A listener call that began before set_listener(nullptr) may still be taking from the reader.
+    while (in_listener_.load() > 0) std::this_thread::yield();
     participant_.subscriber()->delete_datareader(reader_);
   }
   Reader(const Reader&) = delete;
@@ -527,22 +529,26 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   }
 
  private:
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+  // The DataReader as Fast DDS passes it, not reader_: a matched writer's history can arrive
+  // before create_datareader has returned (reader_ still null: the recorder crashed at tick 0 under
+  // ASan, five recorders on the domain).
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    ++in_listener_;
     {
       std::lock_guard<std::mutex> lock(inbox_mutex_);
-      drain_into_inbox();
+      drain_into_inbox(reader);
     }
-    if (run_handler()) return;
-    signal_.notify();
+    if (!run_handler()) signal_.notify();
+    --in_listener_;
   }
   // Every sample goes from DDS into the inbox as it arrives (in the listener thread), kept per
   // writer up to the profile's history depth: a writer that floods the reader pushes out only its
   // own oldest samples, never another writer's, as the one KEEP_LAST history per instance (the
   // vehicle) did. Called with inbox_mutex_ held.
-  void drain_into_inbox() {
+  void drain_into_inbox(eprosima::fastdds::dds::DataReader* reader) {
     Sample s;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&s.msg, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       s.writer = info.publication_handle;
       s.source_timestamp_ns = info.source_timestamp.to_ns();
@@ -582,6 +588,7 @@ class Reader : public ReaderBase, private eprosima::fastdds::dds::DataReaderList
   Participant& participant_;
   Signal& signal_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<int> in_listener_{0};  // on_data_available calls in progress
   mutable std::mutex inbox_mutex_;
   std::deque<Sample> inbox_;                     // arrival order
   std::map<std::uint64_t, std::size_t> queued_;  // writer_id -> its samples in the inbox
