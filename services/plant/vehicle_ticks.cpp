@@ -90,9 +90,10 @@ TickActions VehicleTicks::publish(double now_s) {
   max_lateness_s_ = std::max(max_lateness_s_, late_s);
   if (late_s >= rules_.period_s) {
     // Fallen behind (the process was stopped or starved): flying the ticks due meanwhile at once
-    // would be a burst no vehicle flies. The schedule slides by the whole periods missed instead.
+    // would be a burst no vehicle flies. The schedule slides to now instead (this tick goes out now,
+    // the next one a period later); the whole periods missed are counted.
     const auto skipped = static_cast<std::uint64_t>(std::floor(late_s / rules_.period_s));
-    *mission_start_s_ += static_cast<double>(skipped) * rules_.period_s;
+    *mission_start_s_ += late_s;
     periods_skipped_ += skipped;
     char text[200];
     std::snprintf(text, sizeof text,

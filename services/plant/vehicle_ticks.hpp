@@ -10,7 +10,7 @@
 //              ends the mission. The plant then starts tick 0 afresh on the mission clock (a
 //              repeated tick is answered the same); the emulator flies the handshake's answer.
 //   publish    the tick's state goes out (realtime: when its time k*T on the mission clock comes;
-//              a whole period or more late, the schedule slides by the periods missed: no burst).
+//              a whole period or more late, the schedule slides to now: no burst, periods counted).
 //   wait       for the tick's answer. lockstep: as long as it takes up to the stall timeout, the
 //              state re-sent every resend period, each report period a line saying what waits.
 //              realtime: until margin before the next tick is due; then the tick flies without an

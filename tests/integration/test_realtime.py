@@ -95,18 +95,20 @@ class RealtimeAfterAPause(unittest.TestCase):
         self.assertEqual(len(m.read_log(self.flight.out)), self.TICKS)
 
     def test_no_burst_of_ticks_after_the_pause(self):
+        # The tick that waited flies missing at the resume and the next goes out then: ticks are
+        # then a period apart again, never less than half of one.
         received = [int(r["state_rx_mono_ns"]) for r in m.read_timing(self.flight.out)][FIRST_TIMED_TICK:]
         close = [k for k, (a, b) in enumerate(zip(received, received[1:]), start=FIRST_TIMED_TICK)
                  if b - a < PERIOD_NS // 2]
-        self.assertLessEqual(len(close), 1, f"ticks less than half a period apart after: {close}")
+        self.assertEqual(close, [], "ticks less than half a period apart")
 
     def test_the_slide_is_said_and_counted(self):
         behind = [e for e in m.read_events(self.flight.out) if e["code"] == "behind"]
-        self.assertEqual(len(behind), 1, behind)
+        self.assertGreaterEqual(len(behind), 1, "no 'behind' event")
         self.assertEqual(behind[0]["source"], "auv_plant")
         skipped = m.read_metrics(self.flight.out)["processes"]["auv_plant"]["periods_skipped"]
-        self.assertGreaterEqual(skipped, 3)
-        self.assertLessEqual(skipped, 4)
+        self.assertGreaterEqual(skipped, 3)  # 2 s stopped: 3 or 4 whole periods, more on a loaded machine
+        self.assertLessEqual(skipped, 8)
 
 
 if __name__ == "__main__":

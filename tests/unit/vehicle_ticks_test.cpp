@@ -189,20 +189,20 @@ TEST(VehicleTicks, AnAnswerResetsTheRealtimeStallClock) {
 
 TEST(VehicleTicks, RealtimeFallenBehindSkipsTheMissedPeriodsInsteadOfBursting) {
   // The process stopped 3 s (SIGSTOP, a starved machine): the ticks due meanwhile are not flown in
-  // a burst on resume (they were: 10 ticks in one millisecond). The schedule slides by the whole
-  // periods missed, said once, counted.
+  // a burst on resume (they were: 10 ticks in one millisecond). The schedule slides to the resume
+  // (the next tick a whole period later), said once, the periods missed counted.
   VehicleTicks paced = started(realtime(100));
   paced.answered(10.1);  // tick 0 flown; tick 1 due at 10.5
   const TickActions resumed = paced.on_time(13.3);
-  EXPECT_TRUE(resumed.publish);  // tick 1, 2.8 s late: 5 periods skipped, due now at 13.0
+  EXPECT_TRUE(resumed.publish);  // tick 1, 2.8 s late: 5 periods skipped, the schedule now from 13.3
   ASSERT_TRUE(has_note(resumed, "behind"));
   EXPECT_NE(resumed.notes.back().text.find("5 periods"), std::string::npos) << resumed.notes.back().text;
   EXPECT_EQ(paced.periods_skipped(), 5u);
   EXPECT_NEAR(paced.max_lateness_s(), 2.8, 1e-9);  // the real lateness, before the slide
   const TickActions next = paced.answered(13.35);
   EXPECT_TRUE(next.fly);
-  EXPECT_FALSE(next.publish);  // tick 2 at 13.5, not at once
-  EXPECT_DOUBLE_EQ(paced.next_event_s(), 13.5);
+  EXPECT_FALSE(next.publish);  // tick 2 a period after tick 1, not at once
+  EXPECT_DOUBLE_EQ(paced.next_event_s(), 13.8);
 
   VehicleTicks waiting = started(realtime(100));  // stopped while it waited for tick 0's answer
   const TickActions late = waiting.on_time(13.3);
