@@ -8,6 +8,9 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+
+#include <stdlib.h>
 
 #include "auv/common/angles.hpp"
 #include "mission_log.hpp"
@@ -64,16 +67,25 @@ TickRecord tick(std::uint64_t seq, double period_s = 0.5) {
 
 // log.csv of these ticks as the recorder writes it (MissionLog), read back as text.
 std::string log_text(const std::vector<TickRecord>& ticks) {
-  const std::string dir = ::testing::TempDir() + "/replay_test_log";
-  std::filesystem::create_directories(dir);
+  // A folder of this process's own: ctest runs each test as its own process, in parallel, and two
+  // of them writing one log.csv spliced their rows (CI: a torn line at :4 where :3 was written).
+  char name[] = "/tmp/auv_replay_test_XXXXXX";
+  const char* made = ::mkdtemp(name);
+  if (made == nullptr) throw std::runtime_error("mkdtemp failed");
+  const std::string dir = made;
+  std::string text;
   {
     recorder::MissionLog log(paper_mission(), dir);
     for (const TickRecord& t : ticks) log.write(t, {});
   }
-  std::ifstream in(dir + "/log.csv");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  {
+    std::ifstream in(dir + "/log.csv");
+    std::ostringstream read;
+    read << in.rdbuf();
+    text = read.str();
+  }
+  std::filesystem::remove_all(dir);
+  return text;
 }
 
 std::string error_of(const std::string& text) {
