@@ -50,22 +50,27 @@ class RestartsInLockstep(unittest.TestCase):
             procs[name] = f.start(name)
         cls.recorder_rc = procs["auv_recorder"].wait(timeout=120)
         cls.plant_output = f.output(procs["auv_plant"])
+        cls.recorder_output = f.output(procs["auv_recorder"])
 
     @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_every_restart_rejoined_and_the_goal_was_reached(self):
+        # What the recorder said, in every failure's message: a CI failure must say which rule.
+        said = f"restarts (process, rows then): {self.restarted}\nauv_recorder said:\n" + self.recorder_output[-3000:]
         self.assertEqual(len(self.restarted), 2 * RESTARTS)
-        self.assertEqual(self.recorder_rc, m.EXIT_GOAL_REACHED)
+        self.assertEqual(self.recorder_rc, m.EXIT_GOAL_REACHED, said)
         metrics = m.read_metrics(self.flight.out)
-        self.assertEqual(metrics["outcome"], "goal_reached", metrics["reason"])
-        self.assertEqual(metrics["ticks"], TICKS)
+        self.assertEqual(metrics["outcome"], "goal_reached", metrics["reason"] + "\n" + said)
+        self.assertEqual(metrics["ticks"], TICKS, said)
         rows = m.read_log(self.flight.out)
         self.assertEqual([int(r["seq"]) for r in rows], list(range(TICKS)))
         # A killed writer's last sample may have reached the plant and not yet the recorder: that
         # row says so (missing), at most one per kill.
-        self.assertLessEqual(metrics["ticks_missing_samples"], 2 * RESTARTS)
+        missing = [(r["seq"], r["missing"]) for r in rows if r["missing"] != "0"]
+        self.assertLessEqual(metrics["ticks_missing_samples"], 2 * RESTARTS,
+                             f"rows missing samples (seq, flags): {missing}\n{said}")
 
     def test_no_rejection_is_mislabelled(self):
         self.assertNotIn("NaN, inf or beyond 90 deg", self.plant_output)
