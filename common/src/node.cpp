@@ -53,6 +53,13 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program, Mission
       cli.usage_error(std::string("AUV_ISOLATION must be partition or filter, got '") + iso + "'");
     }
   }
+  if (const char* expected = std::getenv("AUV_EXPECTED_PEERS"); expected && *expected) {
+    try {
+      s.expected_peers = parse_expected_peers(expected);
+    } catch (const std::invalid_argument& e) {
+      cli.usage_error(std::string("AUV_EXPECTED_PEERS (the launcher's PROGRAM=PID list): ") + e.what());
+    }
+  }
   s.with_recorder = !cli.flag("without-recorder");
   s.startup_timeout = std::chrono::milliseconds(1000 * cli.integer_or("startup-timeout", 30, 1, 3600));
   return s;

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "auv/common/node.hpp"
@@ -99,20 +100,60 @@ bool refuse_second_instance(const dds::Participant& participant, const std::stri
   return true;
 }
 
+namespace {
+// A claim of a process on this host whose pid is gone: a killed process discovery still lists.
+bool gone(const Announcement& a) {
+  return a.host == host_name() && a.pid > 0 && kill(static_cast<pid_t>(a.pid), 0) != 0 && errno == ESRCH;
+}
+
+std::string describe_claim(const std::string& prefix, const dds::PeerInfo& peer, const Announcement& a) {
+  std::ostringstream o;
+  o << "participant \"" << peer.name.substr(0, 64) << "\" (" << prefix << ", pid " << a.pid << " on "
+    << a.host.substr(0, 64) << ")";
+  return o.str();
+}
+}  // namespace
+
 bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
   const std::string prefix = dds::participant_of(writer);
   if (prefix == participant_.prefix()) return true;  // this process's own samples
   if (admitted_.count(prefix)) return true;
+  why_not_.clear();
   const auto peers = participant_.peers();
   const auto it = peers.find(prefix);
   const auto a = it == peers.end() ? std::nullopt : parse_announcement(it->second.user_data);
   if (a && a->vehicle_id == vehicle_id_ &&
       std::find(programs_.begin(), programs_.end(), a->program) != programs_.end()) {
-    admitted_.emplace(prefix, a->program);
-    return true;
+    why_not_ = claim_refused(*a, peers);
+    if (why_not_.empty()) {
+      admitted_.emplace(prefix, a->program);
+      return true;
+    }
   }
   ++rejected_;
   return false;
+}
+
+std::string AnnouncedWriters::claim_refused(const Announcement& a, const std::map<std::string, dds::PeerInfo>& peers) {
+  if (gone(a)) return "its pid " + std::to_string(a.pid) + " on this host is no process: a claim that cannot be true";
+  if (const auto wanted = expected_.find(a.program);
+      wanted != expected_.end() && (a.host != host_name() || a.pid != wanted->second))
+    return "not the " + a.program + " the launcher started (pid " + std::to_string(wanted->second) + ")";
+  // Several recorders of one vehicle are no conflict (each records; none speaks for another's
+  // mission: recorder_logic's report_refused).
+  if (a.program == "auv_recorder") return "";
+  for (auto held = admitted_.begin(); held != admitted_.end(); ++held) {
+    if (held->second != a.program) continue;
+    const auto holder = peers.find(held->first);
+    const auto h = holder == peers.end() ? std::nullopt : parse_announcement(holder->second.user_data);
+    if (!h || gone(*h)) {  // left, or killed: the new one takes over (a restart)
+      admitted_.erase(held);
+      return "";
+    }
+    return a.program + " is already " + describe_claim(held->first, holder->second, *h) +
+           ": a second live claim is a copy";
+  }
+  return "";
 }
 
 std::string AnnouncedWriters::program_of(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
@@ -128,6 +169,11 @@ bool AnnouncedWriters::from_self(const eprosima::fastdds::dds::InstanceHandle_t&
 bool AnnouncedWriters::admits(const eprosima::fastdds::dds::InstanceHandle_t& writer, Health& health, std::uint64_t seq,
                               const std::string& what) {
   if (admits(writer)) return true;
+  if (!why_not_.empty()) {
+    health.warn(seq, "claim_conflict",
+                "dropped " + what + " of tick " + std::to_string(seq) + " from " + who(writer) + ": " + why_not_);
+    return false;
+  }
   health.warn(seq, "unannounced_writer",
               "dropped " + what + " of tick " + std::to_string(seq) + " from " + describe(writer));
   return false;
@@ -141,7 +187,7 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 }
 }  // namespace
 
-std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
+std::string AnnouncedWriters::who(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
   const std::string prefix = dds::participant_of(writer);
   const auto peers = participant_.peers();
   const auto it = peers.find(prefix);
@@ -150,20 +196,69 @@ std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHan
   const std::string name =
       it->second.name.empty() ? "an unnamed participant" : "participant \"" + it->second.name + "\"";
   return name + " (" + prefix + "), " +
-         (user_data.empty() ? std::string("announcing nothing") : "announcing \"" + user_data + "\"") +
-         ": not this vehicle's " + join(programs_, " or ");
+         (user_data.empty() ? std::string("announcing nothing") : "announcing \"" + user_data + "\"");
+}
+
+std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {
+  const std::string w = who(writer);
+  if (w.find(", not yet discovered") != std::string::npos) return w;
+  return w + ": not this vehicle's " + join(programs_, " or ");
 }
 
 std::string VehicleSideGuard::earlier_vehicle_side() const {
   return earlier_peer(participant_, vehicle_id_, AnnouncedWriters::vehicle_sides());
 }
 
-bool VehicleSideGuard::refuse(const std::string& program) const {
+bool VehicleSideGuard::refuse(const std::string& program, const ExpectedPeers& expected) const {
   const std::string other = earlier_vehicle_side();
-  if (other.empty()) return false;
-  std::cerr << program << ": refusing to start: vehicle " << vehicle_id_ << " is already flown by " << other
-            << "; one vehicle has one source of state" << std::endl;
+  if (!other.empty()) {
+    std::cerr << program << ": refusing to start: vehicle " << vehicle_id_ << " is already flown by " << other
+              << "; one vehicle has one source of state" << std::endl;
+    return true;
+  }
+  const std::string conflict = claim_conflict(participant_, vehicle_id_, {"auv_guidance", "auv_mpc"}, expected);
+  if (conflict.empty()) return false;
+  std::cerr << program << ": refusing to start, nothing was flown: " << conflict << std::endl;
   return true;
+}
+
+ExpectedPeers parse_expected_peers(const std::string& text) {
+  ExpectedPeers expected;
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word) {
+    const auto eq = word.find('=');
+    const std::string program = eq == std::string::npos ? word : word.substr(0, eq);
+    const std::string pid = eq == std::string::npos ? "" : word.substr(eq + 1);
+    const bool digits = !pid.empty() && pid.size() <= 9 && pid.find_first_not_of("0123456789") == std::string::npos;
+    if (program.empty() || !digits || std::stol(pid) <= 0)
+      throw std::invalid_argument("'" + word.substr(0, 64) + "' is not PROGRAM=PID");
+    if (!expected.emplace(program, std::stol(pid)).second) throw std::invalid_argument(program + " is named twice");
+  }
+  return expected;
+}
+
+std::string claim_conflict(const dds::Participant& participant, std::uint32_t vehicle_id,
+                           const std::vector<std::string>& programs, const ExpectedPeers& expected) {
+  const auto peers = participant.peers();
+  for (const std::string& program : programs) {
+    std::vector<std::string> claimants;
+    const auto wanted = expected.find(program);
+    for (const auto& [prefix, peer] : peers) {
+      const auto a = parse_announcement(peer.user_data);
+      if (!a || a->vehicle_id != vehicle_id || a->program != program || gone(*a)) continue;
+      const std::string who = describe_claim(prefix, peer, *a);
+      if (wanted != expected.end() && (a->host != host_name() || a->pid != wanted->second))
+        return program + " of vehicle " + std::to_string(vehicle_id) + " is claimed by " + who + ", which is not the " +
+               program + " the launcher started (pid " + std::to_string(wanted->second) + " on " + host_name() + ")";
+      claimants.push_back(who);
+    }
+    if (claimants.size() > 1)
+      return program + " of vehicle " + std::to_string(vehicle_id) + " is claimed by " +
+             std::to_string(claimants.size()) + " live participants (" + join(claimants, ", ") +
+             "); one vehicle has one " + program + ", so all but one are copies";
+  }
+  return "";
 }
 
 std::vector<std::string> VehicleSideLinks::state_readers() const {

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     std::string gate_warning;
     const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (guard.refuse(info.name)) return auv::kExitRefused;
+    if (guard.refuse(info.name, setup.expected_peers)) return auv::kExitRefused;
     if (!gate.empty()) return node.abort(auv::abort_note(0, "startup", gate));
     if (!gate_warning.empty()) node.health().warn(0, "startup", gate_warning);
     std::cerr << "auv_bridge: " << mission.name << " (" << mission.ticks << " ticks, " << auv::to_string(mission.clock)

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     std::string gate_warning;
     const std::string gate = loop.start_gate(state_writer, target_writer, setup.startup_timeout, &gate_warning);
     if (auv::stop_requested()) return auv::kExitOk;
-    if (auv::VehicleSideGuard(node.participant(), mission.vehicle_id).refuse(info.name)) return auv::kExitRefused;
+    if (auv::VehicleSideGuard(node.participant(), mission.vehicle_id).refuse(info.name, setup.expected_peers))
+      return auv::kExitRefused;
     if (!gate.empty()) return node.abort(auv::abort_note(0, "startup", gate));
     if (!gate_warning.empty()) node.health().warn(0, "startup", gate_warning);
 

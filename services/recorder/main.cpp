@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     log.write_metrics(ending.outcome(), 0);
     auv::dds::Participant participant(setup.dds, "auv_recorder");
     auv::dds::Signal signal;
-    rec::SampleIntake intake(participant, signal, mission.vehicle_id, recording);
+    rec::SampleIntake intake(participant, signal, mission.vehicle_id, recording, setup.expected_peers);
     auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
     rec::TickAssembler assembler(
         rec::assembler_params(mission, std::chrono::duration<double>(setup.startup_timeout).count()));

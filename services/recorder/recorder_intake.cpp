@@ -27,7 +27,7 @@ std::uint16_t channel_of(MissionRecording& recording) {
 }  // namespace
 
 SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id,
-                           MissionRecording& recording)
+                           MissionRecording& recording, const ExpectedPeers& expected)
     : vehicle_id_(vehicle_id),
       recording_(recording),
       state_channel_(channel_of<msg::VehicleState>(recording)),
@@ -43,9 +43,9 @@ SampleIntake::SampleIntake(dds::Participant& participant, dds::Signal& signal, s
       events_(participant, signal),
       counters_(participant, signal),
       vehicle_side_(participant, AnnouncedWriters::vehicle_sides(), vehicle_id),
-      guidance_(participant, {"auv_guidance"}, vehicle_id),
-      mpc_(participant, {"auv_mpc"}, vehicle_id),
-      processes_(participant, AnnouncedWriters::loop_processes(), vehicle_id, "auv_recorder") {}
+      guidance_(participant, {"auv_guidance"}, vehicle_id, "", expected),
+      mpc_(participant, {"auv_mpc"}, vehicle_id, "", expected),
+      processes_(participant, AnnouncedWriters::loop_processes(), vehicle_id, "auv_recorder", expected) {}
 
 // mission.mcap: log time = when DDS received the sample, publish time = its source timestamp, both
 // on Fast DDS's clock (the system clock); the bytes are those of the wire (dds::wire_payload).

@@ -22,8 +22,9 @@ namespace auv::recorder {
 class SampleIntake {
  public:
   // Every sample admitted as the flight's also goes to recording, as it came (mission.mcap).
+  // expected: the guidance and MPC the launcher started (AUV_EXPECTED_PEERS); only they count.
   SampleIntake(dds::Participant& participant, dds::Signal& signal, std::uint32_t vehicle_id,
-               MissionRecording& recording);
+               MissionRecording& recording, const ExpectedPeers& expected = {});
   // The flight's samples that arrived, into the assembler (now: when they were taken).
   void take_flight(TickAssembler& assembler, Health& health, double now_s, std::int64_t now_ns);
   // An early end (an abort said by one process) can overtake the samples another wrote just before

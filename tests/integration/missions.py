@@ -15,7 +15,7 @@ LAUNCHER = os.path.join(ROOT, "scripts", "run_mission.sh")
 
 
 # Exit codes of the launcher, auv_sim and auv_recorder for how a mission ended.
-EXIT_GOAL_REACHED, EXIT_TICK_LIMIT, EXIT_ABORTED = 0, 3, 4
+EXIT_GOAL_REACHED, EXIT_TICK_LIMIT, EXIT_ABORTED, EXIT_REFUSED = 0, 3, 4, 5
 
 
 def assert_flown_to_its_tick_limit(test, metrics, ticks):

@@ -9,6 +9,7 @@ forged samples it dropped. Skipped, saying why, without Cyclone DDS."""
 import os
 import re
 import shutil
+import socket
 import subprocess
 import sys
 import unittest
@@ -119,6 +120,64 @@ class HostilePeerIsIgnored(unittest.TestCase):
                               ("auv_recorder", "samples_not_from_this_vehicle")]:
             self.assertGreater(processes[name][counter], 0, f"{name}.{counter}: {processes[name]}")
 
+
+@unittest.skipIf(cyclone.UNAVAILABLE, cyclone.UNAVAILABLE)
+class CopiedAnnouncementUnderTheLauncher(unittest.TestCase):
+    """The forger announces itself as this vehicle's auv_mpc (a copy of its announcement, started
+    'later' so the real MPC does not defer to it) before the launcher starts a realtime mission.
+    The launcher tells the recorder and the plant the pids of the guidance and MPC it started:
+    neither takes a forged command as the MPC's (before, the first claimant was admitted: the
+    recorder took the forger for the MPC and dropped the real one's samples). The plant refuses to
+    fly when it has heard the claim by its start gate (exit 5, nothing flown); when discovery brings
+    the forger later (Cyclone answers a new participant after a few hundred ms), the flight goes on
+    with the real MPC's commands and every forged one is dropped and said (claim_conflict)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_copied_claim_")
+        cls.forger = None
+        try:
+            exe = cyclone.build(cls.dir, "cyclone_forger")
+            copied = (f"auv program=auv_mpc vehicle=1 host={socket.gethostname()} pid={os.getpid()} "
+                      f"started_ns={4 * 10**18} side=control")
+            cls.forger_log = os.path.join(cls.dir, "forger.log")
+            with open(os.path.join(cls.dir, "forger.out"), "w") as out, open(cls.forger_log, "w") as err:
+                cls.forger = subprocess.Popen([exe, str(m.Context.domain), "vehicle_1", "1", "120", copied],
+                                              stdout=out, stderr=err, env=cyclone.environment())
+            assert m.wait_for(lambda: "forging vehicle 1" in m.tail(cls.forger_log, 5), timeout=30), \
+                m.tail(cls.forger_log, 10)
+            mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("  ticks: 300 ", "  ticks: 24 ")],
+                                        name="copied_claim")
+            cls.out = os.path.join(cls.dir, "out")
+            cls.flown = m.run_mission(mission, cls.out, "--clock", "realtime", timeout=120)
+        except Exception:
+            cls.tearDownClass()
+            raise
+
+    @classmethod
+    def tearDownClass(cls):
+        m.stop_processes([cls.forger] if cls.forger else [])
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_no_forged_command_counts_and_the_claim_is_named(self):
+        said = (self.flown.stdout + self.flown.stderr)[-3000:]
+        with open(os.path.join(self.out, "logs", "auv_plant.log")) as f:
+            plant = f.read()
+        if self.flown.returncode == m.EXIT_REFUSED:
+            self.assertIn("refusing to start, nothing was flown: auv_mpc of vehicle 1 is claimed by", plant)
+            self.assertIn(f"pid {os.getpid()} on", plant)  # the forger's claim, named
+            self.assertEqual(m.rows_in(os.path.join(self.out, "log.csv")), 0)
+            return
+        self.assertEqual(self.flown.returncode, m.EXIT_TICK_LIMIT, said)
+        self.assertGreater(len(open(os.path.join(self.dir, "forger.out")).read().split()), 5, "the forger forged")
+        plant_counters = m.read_metrics(self.out)["processes"]["auv_plant"]
+        self.assertGreater(plant_counters["commands_not_from_mpc"], 0, plant_counters)
+        self.assertEqual(plant_counters["commanding_writer_changes"], 0, plant_counters)
+        conflicts = [(e["source"], e["text"]) for e in m.read_events(self.out) if e["code"] == "claim_conflict"]
+        for source in ("auv_plant", "auv_recorder"):
+            named = [t for s, t in conflicts if s == source]
+            self.assertTrue(named, f"{source} said no claim_conflict: {conflicts}")
+            self.assertIn("not the auv_mpc the launcher started", named[0])
 
 if __name__ == "__main__":
     m.main(sys.argv)

@@ -7,7 +7,9 @@
  * range: only who wrote them gives them away. Runs for TIMEOUT_S seconds (or until stopped), so
  * that a process that matches it late still gets its forgeries (transient local); prints each tick
  * it heard and forged, as it goes.
- *   cyclone_forger DOMAIN PARTITION VEHICLE TIMEOUT_S                (CYCLONEDDS_URI: the config) */
+ * With USER_DATA it announces that text in discovery instead of nothing: a copy of a project
+ * process's announcement ("auv program=auv_mpc vehicle=1 host=... pid=..."), a claim to be it.
+ *   cyclone_forger DOMAIN PARTITION VEHICLE TIMEOUT_S [USER_DATA]    (CYCLONEDDS_URI: the config) */
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,8 +97,8 @@ static int forge(const struct Writers* w, const auv_msg_VehicleState* real) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    fprintf(stderr, "usage: %s DOMAIN PARTITION VEHICLE TIMEOUT_S\n", argv[0]);
+  if (argc != 5 && argc != 6) {
+    fprintf(stderr, "usage: %s DOMAIN PARTITION VEHICLE TIMEOUT_S [USER_DATA]\n", argv[0]);
     return 2;
   }
   const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1], NULL, 10);
@@ -104,7 +106,10 @@ int main(int argc, char** argv) {
   const uint32_t vehicle = (uint32_t)strtoul(argv[3], NULL, 10);
   const dds_time_t until = dds_time() + DDS_SECS(strtol(argv[4], NULL, 10));
 
-  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
+  dds_qos_t* participant_qos = dds_create_qos();
+  if (argc == 6) dds_qset_userdata(participant_qos, argv[5], strlen(argv[5]));
+  const dds_entity_t participant = dds_create_participant(domain, participant_qos, NULL);
+  dds_delete_qos(participant_qos);
   if (participant < 0) {
     fprintf(stderr, "dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;

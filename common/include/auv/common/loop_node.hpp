@@ -83,7 +83,7 @@ class AdmittedReader {
   AdmittedReader(LoopNode& node, std::vector<std::string> programs, std::function<std::string(const Msg&)> what)
       : health_(node.health()),
         reader_(node.participant(), node.signal()),
-        admitted_(node.participant(), std::move(programs), node.mission().vehicle_id),
+        admitted_(node.participant(), std::move(programs), node.mission().vehicle_id, "", node.setup().expected_peers),
         what_(std::move(what)) {}
   AdmittedReader(LoopNode& node, std::vector<std::string> programs, const char* what)
       : AdmittedReader(node, std::move(programs), [what](const Msg&) { return std::string(what); }) {}

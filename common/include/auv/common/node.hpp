@@ -23,6 +23,9 @@ struct NodeSetup {
   dds::DdsOptions dds;
   bool with_recorder = true;  // count the recorder among the readers each writer waits for
   std::chrono::milliseconds startup_timeout{30000};
+  // The processes the launcher started beside this one (AUV_EXPECTED_PEERS, program -> pid on
+  // this host): the vehicle side refuses to fly when another participant claims one of them.
+  std::map<std::string, long> expected_peers;
 };
 
 // The DDS partition of one vehicle's processes: "vehicle_<id>".

@@ -41,6 +41,22 @@ std::int64_t process_started_ns();
 std::string earlier_peer(const dds::Participant& participant, std::uint32_t vehicle_id,
                          const std::vector<std::string>& programs);
 
+// The processes a launcher started for this vehicle, by program: their pids on this host, from
+// AUV_EXPECTED_PEERS ("auv_guidance=13 auv_mpc=14", exported by run_mission.sh to the recorder
+// and the vehicle side it starts after them). Empty when unset: started by hand, nothing expected.
+using ExpectedPeers = std::map<std::string, long>;
+// Parses that text; throws std::invalid_argument naming what is wrong.
+ExpectedPeers parse_expected_peers(const std::string& text);
+
+// Without DDS-Security an announcement is a claim anyone can copy, so a claim that cannot be the
+// truth is a conflict: a program of this vehicle that two live participants announce (one vehicle
+// has one guidance and one MPC; several recorders may listen), or that a participant announces which is not the
+// process the launcher started for it (another pid or host than expected). Described for a person
+// ("" when there is none). Killed processes on this host (discovery keeps them until their lease
+// expires) do not count.
+std::string claim_conflict(const dds::Participant& participant, std::uint32_t vehicle_id,
+                           const std::vector<std::string>& programs, const ExpectedPeers& expected);
+
 // Every vehicle is served by one set of processes: a second guidance or MPC for a vehicle already
 // served refuses to start (exit 5) before writing anything. Prints why and returns true when this
 // process must refuse.
@@ -87,19 +103,24 @@ inline const char* announced_writers_text() {
 
 class AnnouncedWriters {
  public:
+  // expected: the processes the launcher started (only they count for their programs).
   AnnouncedWriters(const dds::Participant& participant, std::vector<std::string> programs, std::uint32_t vehicle_id,
-                   std::string self_program = "")
+                   std::string self_program = "", ExpectedPeers expected = {})
       : participant_(participant),
         programs_(std::move(programs)),
         vehicle_id_(vehicle_id),
-        self_program_(std::move(self_program)) {}
+        self_program_(std::move(self_program)),
+        expected_(std::move(expected)) {}
   // auv_replay plays a recorded vehicle side back (its states and contacts, tick by tick).
   static std::vector<std::string> vehicle_sides() { return {"auv_plant", "auv_bridge", "auv_replay"}; }
   static std::vector<std::string> loop_processes() {
     return {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc", "auv_recorder"};
   }
   // Whether a sample of this writer counts. A writer whose participant discovery has not (yet)
-  // described does not count: its next sample is asked again.
+  // described does not count: its next sample is asked again. Nor does one whose claim cannot be
+  // true: a process on this host that is gone, another pid than the launcher's, or a second live
+  // participant claiming a program already admitted from another (the first one keeps it until it
+  // is gone: a restarted process takes over from a killed one).
   bool admits(const eprosima::fastdds::dds::InstanceHandle_t& writer);
   // admits(), and when not, says so on health (code unannounced_writer, rate-limited): "dropped
   // <what> of tick <seq> from <describe(writer)>".
@@ -110,7 +131,9 @@ class AnnouncedWriters {
   // this process's own samples).
   std::string program_of(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
   bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
-  // Who the writer is, for the warning: its participant's name and announcement.
+  // Who the writer is, for the warning: its participant's name and announcement (who), and that
+  // it is none of the programs (describe).
+  std::string who(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
   std::string describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const;
 
  private:
@@ -118,8 +141,12 @@ class AnnouncedWriters {
   std::vector<std::string> programs_;
   std::uint32_t vehicle_id_;
   std::string self_program_;
+  ExpectedPeers expected_;
   std::map<std::string, std::string> admitted_;  // participant prefix -> the program it announced
   std::uint64_t rejected_ = 0;
+  std::string why_not_;  // why the last writer refused was not admitted, when its claim was the reason
+  // Why a claim of one of programs_ is not admitted ("" when it is).
+  std::string claim_refused(const Announcement& a, const std::map<std::string, dds::PeerInfo>& peers);
 };
 
 class VehicleSideGuard {
@@ -129,8 +156,9 @@ class VehicleSideGuard {
   // prefix wins), described for a person; "" when there is none. One on this host whose process is
   // gone (killed: discovery keeps it until its lease expires) does not count.
   std::string earlier_vehicle_side() const;
-  // earlier_vehicle_side(), said on stderr by program: true when this process must refuse.
-  bool refuse(const std::string& program) const;
+  // earlier_vehicle_side(), or a claim_conflict() of guidance or the MPC, said on stderr by
+  // program: true when this process must refuse, before it flies anything.
+  bool refuse(const std::string& program, const ExpectedPeers& expected = {}) const;
   // A flight of this vehicle already in progress on the bus: guidance or the MPC hold a tick past 0
   // (their transient local samples), or a vehicle side writes its state. Waits until guidance's
   // writer of auv/heading_ref and the MPC's of auv/rudder are matched (by name; at most timeout),
