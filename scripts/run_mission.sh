@@ -268,7 +268,7 @@ run_bounded "the MPC's check (auv_mpc --check)" "$(prog mpc/auv_mpc)" "${common[
 run_bounded "the preflight (auv_recorder --preflight: the vehicle looked for on DDS)" \
   "$(prog recorder/auv_recorder)" "${common[@]}" --preflight
 if [ $rc -ne 0 ]; then
-  [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown on DDS domain $domain (nothing was started)" >&2
+  [ $rc -eq 5 ] && echo "run_mission: $name: outcome refused: vehicle ${vehicle:-of the mission} is already flown or being launched on DDS domain $domain (nothing was started)" >&2
   exit $rc
 fi
 if [ $monitor -eq 1 ]; then

@@ -313,6 +313,9 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   dds::Reader<msg::HeadingReference> refs(participant_, signal, "recorder_reader");
   dds::Reader<msg::RudderCommand> rudders(participant_, signal, "recorder_reader");
   dds::Reader<msg::VehicleState> states(participant_, signal, "recorder_reader");
+  // The recorder outlives a restart of all the others: its last counters (transient local) say
+  // which tick it has written, unless they are its final figures (that flight is over).
+  dds::Reader<msg::ProcessCounters> counters(participant_, signal);
   // Guidance's and the MPC's writers, by name: another writer of the topics is not them.
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!stop_requested() && std::chrono::steady_clock::now() < until &&
@@ -320,12 +323,17 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
           !has_all(rudders.matched_participants(), {"auv_mpc"})))
     signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   const auto listen_until = std::chrono::steady_clock::now() + window;
-  std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0;
+  std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0, recorded_seq = 0;
   std::string state_writer;
   // Only this vehicle's guidance and MPC hold its flight: another writer's samples say nothing.
   AnnouncedWriters guidance(participant_, {"auv_guidance"}, vehicle_id_), mpc(participant_, {"auv_mpc"}, vehicle_id_),
-      vehicle_side(participant_, AnnouncedWriters::vehicle_sides(), vehicle_id_);
+      vehicle_side(participant_, AnnouncedWriters::vehicle_sides(), vehicle_id_),
+      recorder(participant_, {"auv_recorder"}, vehicle_id_);
   while (!stop_requested()) {
+    while (auto c = counters.take_sample())
+      if (c->msg.vehicle_id() == vehicle_id_ && c->msg.source() == "auv_recorder" && !c->msg.final_figures() &&
+          recorder.admits(c->writer))
+        recorded_seq = std::max<std::uint64_t>(recorded_seq, c->msg.seq());
     while (auto r = refs.take_sample())
       if (r->msg.vehicle_id() == vehicle_id_ && r->msg.seq() > ref_seq && guidance.admits(r->writer))
         ref_seq = r->msg.seq();
@@ -341,12 +349,13 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
     if (now >= listen_until) break;
     signal.wait_until(listen_until);
   }
-  if (ref_seq == 0 && rudder_seq == 0 && state_seq == 0) return "";
+  if (ref_seq == 0 && rudder_seq == 0 && state_seq == 0 && recorded_seq == 0) return "";
   std::ostringstream o;
   o << "a flight of vehicle " << vehicle_id_ << " is in progress:";
   if (state_seq > 0) o << " " << state_writer << " writes its state (tick " << state_seq - 1 << ");";
   if (ref_seq > 0) o << " guidance has answered tick " << ref_seq << ";";
   if (rudder_seq > 0) o << " the MPC has answered tick " << rudder_seq << ";";
+  if (recorded_seq > 0) o << " the recorder has written up to tick " << recorded_seq << ";";
   std::string text = o.str();
   text.pop_back();
   return text;

@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
     auv::AdmittedReader<auv::msg::TargetContact> contacts(node, auv::AnnouncedWriters::vehicle_sides(),
                                                           "a target contact");
     auv::dds::Writer<auv::msg::HeadingReference> ref_writer(node.participant());
-    if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
+    if (!auv::wait_for_readers(ref_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout,
+                               setup.with_recorder ? std::vector<std::string>{"auv_mpc", "auv_recorder"}
+                                                   : std::vector<std::string>{"auv_mpc"}))
       node.health().warn(0, "startup",
                          "not every reader of auv/heading_ref is there after the start-up timeout: " +
                              auv::matched_text(ref_writer.matched_participants(), {"auv_mpc", "auv_recorder"}));

@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
     auv::AdmittedReader<auv::msg::VehicleState> states(node, auv::AnnouncedWriters::vehicle_sides(), "a state");
     auv::AdmittedReader<auv::msg::HeadingReference> refs(node, {"auv_guidance"}, "a heading reference");
     auv::dds::Writer<auv::msg::RudderCommand> rudder_writer(node.participant());
-    if (!auv::wait_for_readers(rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout))
+    if (!auv::wait_for_readers(
+            rudder_writer, setup.with_recorder ? 2 : 1, setup.startup_timeout,
+            setup.with_recorder ? std::vector<std::string>{"auv_recorder"} : std::vector<std::string>{}))
       node.health().warn(0, "startup",
                          "not every reader of auv/rudder is there after the start-up timeout: " +
                              auv::matched_text(rudder_writer.matched_participants(), {"auv_plant", "auv_recorder"}));

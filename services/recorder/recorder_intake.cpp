@@ -142,15 +142,20 @@ int preflight(const NodeSetup& setup) {
     dds.user_data = announce("auv_preflight", mission.vehicle_id);
     dds::Participant participant(dds, "auv_recorder");  // its identity, under DDS-Security
     // Discovery on one host answers in milliseconds, but a loaded machine can take longer: look
-    // for up to 1 s, and stop as soon as the vehicle is seen served.
+    // for up to 1 s, and stop as soon as the vehicle is seen served. Another launch's preflight
+    // that started earlier counts too: of launches at the same instant exactly one goes on (the
+    // earliest; ties: the smaller GUID prefix), the others start nothing.
     dds::Signal signal;
     std::string served;
     const auto until = Clock::now() + 1s;
     while (served.empty() && Clock::now() < until && !stop_requested()) {
       signal.wait_until(Clock::now() + 100ms);
-      for (const char* program : {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc"}) {
+      for (const char* program :
+           {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc", "auv_preflight"}) {
         const std::string who = earlier_peer(participant, mission.vehicle_id, {program});
-        if (!who.empty()) served += (served.empty() ? "" : ", ") + who;
+        if (!who.empty())
+          served +=
+              (served.empty() ? "" : ", ") + (std::string(program) == "auv_preflight" ? "another launch: " + who : who);
       }
     }
     if (served.empty()) return kExitOk;

@@ -37,6 +37,8 @@ set_tests_properties(FaultFullDisk PROPERTIES SKIP_RETURN_CODE 77)
 # 20 % packet loss on every link between four network namespaces, realtime (50 s).
 auv_fault_test(FaultLossNetns test_fault_loss_netns.py 78 SKIP_RETURN_CODE 77)
 auv_integration_test(MissionLauncher test_launcher.py 61)
+# Two launches of one vehicle at the same instant, six times: exactly one flies each time.
+auv_integration_test(SimultaneousLaunches test_simultaneous_launch.py 114)
 auv_integration_test(WaypointMissions test_waypoints.py 65)
 # A killed MPC: failsafe, restart, rejoin (realtime, 20 s).
 auv_integration_test(RestartRejoins test_restart.py 68)

@@ -10,6 +10,7 @@ undisturbed (no failsafe tick, no flag), the MPC sending no failsafe command mea
   with no tick going back and nothing spliced."""
 import os
 import shutil
+import subprocess
 import sys
 import unittest
 
@@ -80,6 +81,54 @@ class PlantRestartIsRefused(unittest.TestCase):
         self.assertGreaterEqual(p["auv_guidance"]["vehicle_missing_events"], 1, p)
         events = m.read_metrics(self.flight.out)["events"]
         self.assertGreaterEqual(events.get("auv_mpc.vehicle_missing", 0), 1, events)
+
+
+class AllButTheRecorderRestarted(unittest.TestCase):
+    """The plant, guidance and the MPC all SIGKILLed and started again, in that order of restart:
+    guidance and the MPC hold no tick of the flight any more, so only the recorder (still writing
+    it) remembers it. The restarted plant asks it too: it refuses to fly from tick 0 (before, it
+    flew again and the recorder aborted on a state going back to tick 0)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_fault_all_restart_")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 60 "),
+                                                                    ("  clock: lockstep ", "  clock: realtime ")],
+                                        name="all_restart")
+        cls.flight = m.Flight(cls.dir, cls.mission)
+        try:
+            procs = cls.flight.start_all()
+            assert m.wait_for(lambda: cls.flight.rows() >= 6, timeout=30), "the mission did not start"
+            for name in ("auv_plant", "auv_guidance", "auv_mpc"):
+                procs[name].kill()
+                procs[name].wait(timeout=10)
+            cls.killed_rows = cls.flight.rows()
+            procs["auv_guidance"] = cls.flight.start("auv_guidance")
+            procs["auv_mpc"] = cls.flight.start("auv_mpc")
+            cls.restarted = cls.flight.start("auv_plant")
+            try:
+                cls.restart_rc = cls.restarted.wait(timeout=40)
+            except subprocess.TimeoutExpired:
+                cls.restart_rc = "still flying after 40 s"
+            cls.restart_output = cls.flight.output(cls.restarted)
+            cls.recorder_rc = procs["auv_recorder"].wait(timeout=40)
+        finally:
+            cls.flight.stop_all()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_the_restarted_plant_refuses_naming_the_recorders_tick(self):
+        self.assertEqual(self.restart_rc, EXIT_REFUSED, self.restart_output)
+        self.assertIn("the recorder has written up to tick", self.restart_output)
+
+    def test_the_log_is_the_one_flight_whole(self):
+        self.assertEqual(self.recorder_rc, m.EXIT_ABORTED)
+        rows = m.read_log(self.flight.out)
+        seqs = [int(r["seq"]) for r in rows]
+        self.assertEqual(seqs, list(range(len(seqs))), "ticks in order, none twice: nothing spliced")
+        self.assertLessEqual(len(rows), self.killed_rows + 2)
 
 
 if __name__ == "__main__":

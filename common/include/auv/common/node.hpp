@@ -2,6 +2,7 @@
 // (exit 2 on a bad file, before any DDS entity exists), and choose the domain and QoS file.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -41,12 +42,24 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program, Mission
 
 // The start gate of a writer: waits until n readers are matched on its side (only then does a
 // reliable write reach them all), the start-up timeout expires, or a stop is requested.
+// named: processes whose readers must be among them, by name: a count alone is also met by
+// another reader of the topic (the plant reads auv/heading_ref too: a restarted guidance answered
+// before the recorder had matched it, and 42 rows lacked their reference).
 template <typename Msg>
-bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds timeout) {
+bool wait_for_readers(dds::Writer<Msg>& writer, int n, std::chrono::milliseconds timeout,
+                      const std::vector<std::string>& named = {}) {
+  const auto all_named = [&] {
+    const auto have = writer.matched_participants();
+    for (const std::string& name : named)
+      if (std::find(have.begin(), have.end(), name) == have.end()) return false;
+    return true;
+  };
   const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!stop_requested() && std::chrono::steady_clock::now() < until)
-    if (writer.wait_for_readers(n, std::chrono::milliseconds(100))) return true;
-  return writer.matched() >= n;
+  while (!stop_requested() && std::chrono::steady_clock::now() < until) {
+    if (writer.wait_for_readers(n, std::chrono::milliseconds(100)) && all_named()) return true;
+    if (writer.matched() >= n) writer.wait_for_readers(writer.matched() + 1, std::chrono::milliseconds(20));
+  }
+  return writer.matched() >= n && all_named();
 }
 
 // Runs an event-driven node's step (take what arrived, answer what can be answered) in the DDS

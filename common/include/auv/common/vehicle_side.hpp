@@ -160,10 +160,11 @@ class VehicleSideGuard {
   // program: true when this process must refuse, before it flies anything.
   bool refuse(const std::string& program, const ExpectedPeers& expected = {}) const;
   // A flight of this vehicle already in progress on the bus: guidance or the MPC hold a tick past 0
-  // (their transient local samples), or a vehicle side writes its state. Waits until guidance's
-  // writer of auv/heading_ref and the MPC's of auv/rudder are matched (by name; at most timeout),
-  // then listens for window (a few of their heartbeat periods), before anything is written. "" when
-  // none; else who holds which tick.
+  // (their transient local samples), a vehicle side writes its state, or the recorder's last
+  // counters name a tick past 0 (guidance and the MPC restarted too: only the recorder remembers). Waits until
+  // guidance's writer of auv/heading_ref and the MPC's of auv/rudder are matched (by name; at most timeout), then
+  // listens for window (a few of their heartbeat periods), before anything is written. "" when none; else who holds
+  // which tick.
   std::string flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window);
 
  private:
