@@ -307,7 +307,8 @@ std::string VehicleSideLinks::start_gate(dds::Writer<msg::VehicleState>& state, 
   return "";
 }
 
-std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window) {
+std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window,
+                                                 bool with_recorder) {
   // Readers of their own, like the recorder's (no deadline, deep history): this is a look, not a loop.
   dds::Signal signal;
   dds::Reader<msg::HeadingReference> refs(participant_, signal, "recorder_reader");
@@ -320,7 +321,8 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!stop_requested() && std::chrono::steady_clock::now() < until &&
          (!has_all(refs.matched_participants(), {"auv_guidance"}) ||
-          !has_all(rudders.matched_participants(), {"auv_mpc"})))
+          !has_all(rudders.matched_participants(), {"auv_mpc"}) ||
+          (with_recorder && !has_all(counters.matched_participants(), {"auv_recorder"}))))
     signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   const auto listen_until = std::chrono::steady_clock::now() + window;
   std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0, recorded_seq = 0;
@@ -362,9 +364,9 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
 }
 
 bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
-                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout) {
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder) {
   VehicleSideGuard guard(participant, vehicle_id);
-  const std::string in_progress = guard.flight_in_progress(timeout, std::chrono::milliseconds(150));
+  const std::string in_progress = guard.flight_in_progress(timeout, std::chrono::milliseconds(150), with_recorder);
   if (guard.refuse(program)) return true;
   if (in_progress.empty()) return false;
   std::cerr << program << ": refusing to start: " << in_progress << std::endl;

@@ -170,8 +170,23 @@ LinkConfig load_link_or_exit(const CommandLine& cli, LinkSide side, const std::s
   return link;
 }
 
+std::string missing_key_problem(const LinkConfig& link) {
+  if (link.transport != TransportKind::kUdp || !link.key_file.empty()) return "";
+  for (const UdpEndpoint* end : {&link.udp_bridge, &link.udp_vehicle})
+    if (end->host.rfind("127.", 0) != 0)
+      return "the UDP link reaches " + end->host +
+             ", off this host's loopback, with no key: anyone on that "
+             "network could send the vehicle demands or the bridge states; give link.auth.key_file in " +
+             link.file + " or --key FILE (scripts/make_link_key.sh makes one)";
+  return "";
+}
+
 std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program) {
   if (auto k = cli.value("key")) link.key_file = *k;
+  if (const std::string problem = missing_key_problem(link); !problem.empty()) {
+    std::cerr << program << ": configuration error: " << problem << "\n";
+    std::exit(kExitConfigError);
+  }
   if (link.key_file.empty()) return std::nullopt;
   try {
     return load_link_key(link.key_file);

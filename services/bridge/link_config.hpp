@@ -64,9 +64,14 @@ LinkKey load_link_key(const std::string& path);
 // why and exits with kExitConfigError; --device on a UDP link is a usage error.
 LinkConfig load_link_or_exit(const CommandLine& cli, LinkSide side, const std::string& program);
 
+// Why this link must carry a key and has none ("" when it is fine): a UDP link with an end off
+// the loopback network (127.0.0.0/8) is open to anyone on that network, who could then steer the
+// vehicle. A serial link is a cable between the two ends: no key is required there.
+std::string missing_key_problem(const LinkConfig& link);
+
 // The key of this program's end: --key FILE (cli) over link.auth.key_file, loaded; none when neither
-// names one. On a key file it cannot use it prints why and exits with kExitConfigError, before any
-// DDS entity or the link exists.
+// names one. On a key file it cannot use, or none where missing_key_problem() says one is needed,
+// it prints why and exits with kExitConfigError, before any DDS entity or the link exists.
 std::optional<LinkKey> load_key_or_exit(const CommandLine& cli, LinkConfig& link, const std::string& program);
 
 // The shipped, annotated link files (config/bridge/udp.yaml, serial.yaml), for --example.

@@ -292,6 +292,18 @@ TEST(LinkConfig, BadValuesNameTheirKey) {
   EXPECT_EQ(config_error(serial), "link.serial.baud");
 }
 
+TEST(LinkConfig, AUdpLinkOffTheLoopbackRequiresAKey) {
+  LinkConfig link = load_link_config(kRepo + "/config/bridge/udp.yaml");
+  EXPECT_EQ(missing_key_problem(link), "");  // the shipped one: 127.0.0.1 at both ends
+  link.udp_vehicle.host = "192.168.1.20";    // the vehicle's computer on a network
+  const std::string problem = missing_key_problem(link);
+  EXPECT_NE(problem.find("reaches 192.168.1.20, off this host's loopback, with no key"), std::string::npos) << problem;
+  link.key_file = "link.key";
+  EXPECT_EQ(missing_key_problem(link), "");
+  LinkConfig serial = load_link_config(kRepo + "/config/bridge/serial.yaml");
+  EXPECT_EQ(missing_key_problem(serial), "");  // a cable between the two ends
+}
+
 TEST(LinkConfig, SequenceWindowAndPlausibilityLimitsAreReadStrictly) {
   const LinkConfig udp = load_link_config(kRepo + "/config/bridge/udp.yaml");
   const PlausibilityLimits defaults;

@@ -165,7 +165,9 @@ class VehicleSideGuard {
   // guidance's writer of auv/heading_ref and the MPC's of auv/rudder are matched (by name; at most timeout), then
   // listens for window (a few of their heartbeat periods), before anything is written. "" when none; else who holds
   // which tick.
-  std::string flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window);
+  // with_recorder: also wait for the recorder's writer of auv/counters (by name).
+  std::string flight_in_progress(std::chrono::milliseconds timeout, std::chrono::milliseconds window,
+                                 bool with_recorder = false);
 
  private:
   dds::Participant& participant_;
@@ -178,6 +180,6 @@ class VehicleSideGuard {
 // would splice two flights into one log, so the mission is aborted (restart_refused) instead.
 // timeout: how long to look for a flight's guidance and MPC (discovered in milliseconds).
 bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
-                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout);
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder = false);
 
 }  // namespace auv
