@@ -103,7 +103,12 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
     ++missed_ticks_;
     a.rudder_missed = true;
   }
+  if (const std::string mismatch = rudder_mismatch_of(n); !mismatch.empty()) {
+    ++rudder_mismatches_;
+    a.rudder_mismatch = mismatch;
+  }
   if (tick_) flown_ = applied_;  // the answer of the tick before is what flew up to this one
+  previous_demand_ = tick_ && n.seq == *tick_ + 1 ? demand_ : std::nullopt;
   tick_ = n.seq;
   nav_ = n;
   reference_ = n;
@@ -116,6 +121,27 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
   resend_at_s_ = now_s + p_.resend_period_s;
   a.state = state_now();
   if (contact_) a.contact = contact_now();
+}
+
+std::string BridgeLogic::rudder_mismatch_of(const link::NavSentence& n) const {
+  // Only from one tick to the next, after a demand was sent, and not when the vehicle's own
+  // watchdog has taken the rudder (then it heads for neutral, no demand). The rudder slews from
+  // where it was toward the demand it holds: the last one, or (until that arrived) the one before.
+  if (!tick_ || n.seq != *tick_ + 1 || !demand_ || (n.status & msg::STATUS_FAILSAFE_RUDDER)) return "";
+  double lo = std::min(nav_.rudder_rad, demand_->delta_rad), hi = std::max(nav_.rudder_rad, demand_->delta_rad);
+  if (previous_demand_) {
+    lo = std::min(lo, previous_demand_->delta_rad);
+    hi = std::max(hi, previous_demand_->delta_rad);
+  }
+  const double tol = deg2rad(kRudderMismatchToleranceDeg);
+  if (n.rudder_rad >= lo - tol && n.rudder_rad <= hi + tol) return "";
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "the vehicle's rudder at tick %llu is %.1f deg, outside the %.1f..%.1f deg its rudder of tick %llu "
+                "and this bridge's demands could give: it flies a demand this bridge did not send",
+                static_cast<unsigned long long>(n.seq), rad2deg(n.rudder_rad), rad2deg(lo), rad2deg(hi),
+                static_cast<unsigned long long>(nav_.seq));
+  return text;
 }
 
 void BridgeLogic::answer(const plant::RudderFailsafe::Decision& d, Actions& a, bool received, std::uint64_t cmd_seq,
@@ -363,6 +389,7 @@ Notes BridgeLogic::notes(const Actions& a) const {
                              "a $PAUVN the vehicle cannot have reached from tick " + tick + " (" +
                                  link::to_string(a.implausible->rule) + ": " + a.implausible->detail +
                                  "): published flagged STATUS_IMPLAUSIBLE, not taken"));
+  if (a.rudder_mismatch) n.push_back(warning_note(k, "rudder_mismatch", *a.rudder_mismatch));
   if (a.unexpected_sentence)
     n.push_back(
         warning_note(k, "unexpected_sentences", "dropped a $PAUVR from the vehicle's side (an echo on the line?)"));
@@ -406,6 +433,7 @@ Counters BridgeLogic::counters() const {
           {"future_seq", future_seq_},
           {"repeated_seq", repeated_seq_},
           {"implausible", implausible_},
+          {"rudder_mismatch", rudder_mismatches_},
           {"repeated_navigation", repeated_nav_},
           {"demand_resends", demand_resends_},
           {"second_writer_commands", second_writer_}};
@@ -421,7 +449,8 @@ std::string BridgeLogic::summary(const std::string& program, std::uint64_t send_
          " unexpected sentences\n" + program + ": sequence: past_seq " + n(past_seq_) + ", future_seq " +
          n(future_seq_) + ", repeated_seq " + n(repeated_seq_) + " (dropped); implausible " + n(implausible_) +
          " (flagged, not taken); " + n(repeated_nav_) + " repeated navigation sentences, " + n(demand_resends_) +
-         " demands re-sent\n";
+         " demands re-sent\n" + program + ": rudder_mismatch " + n(rudder_mismatches_) +
+         " (ticks whose rudder no demand of this bridge could give)\n";
 }
 
 }  // namespace auv::bridge

@@ -40,7 +40,14 @@ struct Actions {
   bool link_lost = false;            // the link just went silent
   bool link_restored = false;        // the vehicle speaks again
   bool second_writer = false;        // a command from a second writer of auv/rudder: not applied
+  // The vehicle's rudder in a new tick's $PAUVN is not one the demands sent could give (between
+  // the last rudder and the last two demands): it flies demands this bridge did not send.
+  std::optional<std::string> rudder_mismatch;
 };
+
+// How far the vehicle's reported rudder may lie outside what the bridge's demands could give: its
+// sensor's noise, not a forger's demand (those are tens of degrees off).
+constexpr double kRudderMismatchToleranceDeg = 0.5;
 
 struct BridgeParams {
   double sample_period_s = 0.5;
@@ -109,6 +116,7 @@ class BridgeLogic {
   std::uint64_t implausible_states() const { return implausible_; }    // $PAUVN flagged STATUS_IMPLAUSIBLE
   std::uint64_t unexpected_sentences() const { return unexpected_; }
   std::uint64_t link_lost_events() const { return link_lost_events_; }
+  std::uint64_t rudder_mismatches() const { return rudder_mismatches_; }  // ticks whose rudder no demand gave
 
   // The vehicle side's liveness, as auv_plant's (VehicleTicks): the vehicle must speak within the
   // start-up timeout of the first call; a lockstep tick waits for its command at most the stall
@@ -149,9 +157,10 @@ class BridgeLogic {
   plant::AppliedCommand flown_;        // what flew over the period before the tick in hand (in its state)
   std::optional<std::uint64_t> tick_;  // seq of the tick in hand (none before the vehicle spoke)
   link::NavSentence nav_{};
-  std::optional<link::ContactSentence> contact_;        // of the tick in hand
-  std::optional<link::ContactSentence> early_contact_;  // of a later tick, came before its nav
-  std::optional<link::DemandSentence> demand_;          // the answer of the tick in hand, once sent
+  std::optional<link::ContactSentence> contact_;         // of the tick in hand
+  std::optional<link::ContactSentence> early_contact_;   // of a later tick, came before its nav
+  std::optional<link::DemandSentence> demand_;           // the answer of the tick in hand, once sent
+  std::optional<link::DemandSentence> previous_demand_;  // the answer of the tick before it
   // The state the next one must be reachable from: the last accepted, none at the start or after
   // a lost link (so a vehicle whose navigation really jumped is taken again after the silence).
   std::optional<link::NavSentence> reference_;
@@ -166,7 +175,9 @@ class BridgeLogic {
   double demand_resent_s_ = -1e300;  // when a repeated $PAUVN last got the demand again
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
                 future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, second_writer_ = 0, demand_resends_ = 0,
-                implausible_ = 0, unexpected_ = 0, link_lost_events_ = 0;
+                implausible_ = 0, unexpected_ = 0, link_lost_events_ = 0, rudder_mismatches_ = 0;
+  // The rudder_mismatch of a new tick n after tick nav_ (the tick in hand), "" when it fits.
+  std::string rudder_mismatch_of(const link::NavSentence& n) const;
 };
 
 // Sentence <-> message, field for field (docs/vehicle-protocol.md).

@@ -47,6 +47,8 @@ const char* to_string(AttackKind k) {
       return "replay";
     case AttackKind::kGlitch:
       return "glitch";
+    case AttackKind::kHijack:
+      return "hijack";
   }
   return "unknown";
 }
@@ -63,16 +65,23 @@ std::vector<Attack> parse_attacks(const std::string& spec) {
     Attack a{AttackKind::kFuture, to_count(item.substr(at + 1), item)};
     bool known = false;
     for (AttackKind k : {AttackKind::kFuture, AttackKind::kPast, AttackKind::kForged, AttackKind::kBadTag,
-                         AttackKind::kReplay, AttackKind::kGlitch})
+                         AttackKind::kReplay, AttackKind::kGlitch, AttackKind::kHijack})
       if (name == to_string(k)) a.kind = k, known = true;
     if (!known)
       throw std::invalid_argument("'" + item + "': no attack '" + name +
-                                  "' (future, past, forged, badtag, replay, glitch)");
+                                  "' (future, past, forged, badtag, replay, glitch, hijack)");
     out.push_back(a);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return out;
+}
+
+double hijacked_demand(const std::vector<Attack>& attacks, std::uint64_t k, double delta_rad) {
+  for (const Attack& a : attacks)
+    if (a.tick == k && a.kind == AttackKind::kHijack)
+      return (delta_rad >= 0 ? -1.0 : 1.0) * kHijackDemandDeg * 3.14159265358979323846 / 180.0;
+  return delta_rad;
 }
 
 FloodSpec parse_flood(const std::string& spec) {
@@ -106,6 +115,8 @@ std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const 
       return sent_k_minus_5 + sent_k;
     case AttackKind::kGlitch:
       return "";  // the emulator shifts its own navigation instead
+    case AttackKind::kHijack:
+      return "";  // the emulator flies the forged demand instead (hijacked_demand)
   }
   return "";
 }

@@ -20,6 +20,8 @@ enum class AttackKind {
   kBadTag,  // the same forgery with a tag made under another key
   kReplay,  // the vehicle's own lines of tick k - 5, and of tick k, sent again byte for byte
   kGlitch,  // the vehicle's own navigation of tick k is 500 m north of the truth (a bad fix), tagged
+  kHijack,  // the vehicle flies a forger's demand for tick k: 25 deg the other way from the bridge's
+            // (a $PAUVR that reached the vehicle first; without a key nothing tells the two apart)
 };
 const char* to_string(AttackKind k);
 
@@ -29,6 +31,9 @@ struct Attack {
 };
 // "future@40,replay@100": throws std::invalid_argument naming the item it cannot read.
 std::vector<Attack> parse_attacks(const std::string& spec);
+constexpr double kHijackDemandDeg = 25.0;
+// The demand the vehicle flies at tick k: the bridge's, or (hijack at k) the forger's.
+double hijacked_demand(const std::vector<Attack>& attacks, std::uint64_t k, double delta_rad);
 
 struct FloodSpec {
   double rate_per_s = 0;   // datagrams per second

@@ -26,6 +26,8 @@ class FaultInjector {
 
   // The vehicle's navigation of tick k as it goes out: 500 m off with a glitch at k.
   link::NavSentence navigation(std::uint64_t k, link::NavSentence nav) const;
+  // The demand the vehicle flies at tick k (a hijack at k: the forger's).
+  double demand(std::uint64_t k, double delta_rad) const { return hijacked_demand(attacks_, k, delta_rad); }
   // After the vehicle's own lines of tick k went out: the attacks of tick k, the flood from its tick.
   void after_tick(std::uint64_t k, const link::NavSentence& true_nav, const std::string& lines,
                   const std::function<void(const std::string&)>& send);

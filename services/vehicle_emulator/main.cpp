@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
           ++unexpected;
           log.warn("unexpected", "dropped a $PAUVN/$PAUVS on the vehicle's side (an echo on the line?)");
         } else if (d->seq == plant.seq() && ticks.awaiting_answer()) {
-          const auv::msg::RudderCommand c = auv::bridge::to_command(*d, mission.vehicle_id);
+          auv::msg::RudderCommand c = auv::bridge::to_command(*d, mission.vehicle_id);
+          c.delta(faults.demand(d->seq, c.delta()));
           if (!plant.accept(c)) continue;
           cmd = c;
           ++demands;

@@ -31,6 +31,7 @@ auv::ProgramInfo auv::vehicle_emulator_info() {
       "           badtag@T   the same forgery, tagged under another key\n"
       "           replay@T   the vehicle's own lines of tick T-5 and of tick T again, byte for byte\n"
       "           glitch@T   the vehicle's own navigation of tick T 500 m north of the truth (a bad fix)\n"
+      "           hijack@T   the vehicle flies a forger's demand for tick T, 25 deg the other way\n"
       "  --flood RATE:SECONDS@TICK  UDP only: RATE junk datagrams/s for SECONDS from TICK, from the\n"
       "           vehicle's socket, among its own sentences; prints what it sent.";
   p.interface =

@@ -73,6 +73,7 @@ def summary(text):
     counts.update(datagrams=int(link.group(1)), sentences=int(link.group(3)), duplicates=int(link.group(4)),
                   overflowed=int(link.group(5)))
     counts["kernel_dropped"] = int(re.search(r"(\d+) dropped by the kernel", text).group(1))
+    counts["rudder_mismatch"] = int(re.search(r"rudder_mismatch (\d+)", text).group(1))
     return counts
 
 
@@ -81,7 +82,7 @@ METRICS_NAMES = {"future_seq": "future_seq", "past_seq": "past_seq", "repeated_s
                  "implausible": "implausible", "link_lost": "link_lost", "ticks_answered": "ticks_answered",
                  "unauthenticated": "dropped_unauthenticated", "bad_tag": "dropped_bad_tag",
                  "dropped_total": "dropped_lines", "overflowed": "link_overflowed",
-                 "kernel_dropped": "link_kernel_dropped"}
+                 "kernel_dropped": "link_kernel_dropped", "rudder_mismatch": "rudder_mismatch"}
 
 
 def assert_metrics_show(test, out, counts):

@@ -76,7 +76,8 @@ class LinkAttacks(unittest.TestCase):
 
     def assert_only(self, counts, **expected):
         """The classes named have exactly these counts; every other attack class is 0."""
-        attack_classes = ("future_seq", "past_seq", "implausible", "unauthenticated", "bad_tag", "link_lost")
+        attack_classes = ("future_seq", "past_seq", "implausible", "unauthenticated", "bad_tag", "link_lost",
+                          "rudder_mismatch")
         for k in attack_classes:
             if k not in expected:
                 self.assertEqual(counts.get(k, 0), 0, "%s: %s" % (k, counts))
@@ -118,6 +119,18 @@ class LinkAttacks(unittest.TestCase):
         self.assert_only(counts, past_seq=2)
         self.assertGreaterEqual(counts["duplicates"] + counts["repeated_nav"] + counts["repeated_seq"], 2, counts)
         self.assert_log_is_the_reference(out)
+
+    def test_a_vehicle_flying_a_forged_demand_is_said(self):
+        # Without a key a forger's $PAUVR can reach the vehicle first; the vehicle flies it at tick
+        # 150 (25 deg the other way). The bridge sees the vehicle's rudder of tick 151 where none of
+        # its demands could have put it, and says so (before, nothing compared the two).
+        out, counts = self.fly("hijack", "hijack@150")
+        self.assertEqual(counts["rudder_mismatch"], 1, counts)
+        events = [e for e in m.read_events(out) if e["code"] == "rudder_mismatch"]
+        self.assertEqual(len(events), 1, events)
+        self.assertEqual(events[0]["source"], "auv_bridge")
+        self.assertEqual(int(events[0]["seq"]), 151, events[0])
+        self.assertIn("it flies a demand this bridge did not send", events[0]["text"])
 
     def test_key_file_others_can_read_is_refused(self):
         readable = os.path.join(self.tmp, "readable.key")

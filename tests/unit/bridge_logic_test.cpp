@@ -3,8 +3,10 @@
 // end of the mission.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "auv/common/angles.hpp"
 #include "auv/common/mission_config.hpp"
 #include "bridge_logic.hpp"
 #include "plant_logic.hpp"
@@ -622,4 +624,43 @@ TEST(BridgeLiveness, AnAnsweredTickEndsTheWaitAndRealtimeHasNone) {
   rt.on_sentence(nav(0), 1.0);
   rt.on_sentence(contact(0), 1.0);
   EXPECT_TRUE(rt.liveness(9.0, "link", links).empty());
+}
+
+TEST(BridgeLogic, AVehicleFlyingADemandThisBridgeDidNotSendIsSaid) {
+  BridgeLogic b(params(false));
+  NavSentence n0 = nav(0);
+  n0.rudder_rad = deg2rad(2.0);
+  b.on_sentence(n0, 10.0);
+  b.on_rudder(rudder(0, deg2rad(6.0)));
+  // Slewing toward the demand (rate-limited: part of the way) or saturated at it: what it sent.
+  NavSentence n1 = nav(1, msg::STATUS_RUDDER_RATE_LIMITED);
+  n1.rudder_rad = deg2rad(4.5);
+  Actions a = b.on_sentence(n1, 10.1);
+  EXPECT_FALSE(a.rudder_mismatch);
+  b.on_rudder(rudder(1, deg2rad(-3.0)));
+  // Heading for the last demand or, until it arrived, the one before: still the bridge's.
+  NavSentence n2 = nav(2);
+  n2.rudder_rad = deg2rad(5.8);
+  EXPECT_FALSE(b.on_sentence(n2, 10.2).rudder_mismatch);
+  b.on_rudder(rudder(2, deg2rad(1.0)));
+  // Hard over the other way: no demand of this bridge goes there (a forger's $PAUVR flew).
+  NavSentence n3 = nav(3, msg::STATUS_RUDDER_RATE_LIMITED);
+  n3.rudder_rad = deg2rad(-4.2);
+  a = b.on_sentence(n3, 10.3);
+  ASSERT_TRUE(a.rudder_mismatch);
+  EXPECT_NE(a.rudder_mismatch->find("rudder at tick 3 is -4.2 deg, outside the -3.0..5.8 deg"), std::string::npos)
+      << *a.rudder_mismatch;
+  EXPECT_NE(a.rudder_mismatch->find("it flies a demand this bridge did not send"), std::string::npos);
+  EXPECT_EQ(b.rudder_mismatches(), 1u);
+  const Notes notes = b.notes(a);
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const Note& x) { return x.code == "rudder_mismatch"; }));
+  // Within the sensor's tolerance, or with the vehicle's watchdog in charge: nothing to say.
+  b.on_rudder(rudder(3, deg2rad(-4.0)));
+  NavSentence n4 = nav(4);
+  n4.rudder_rad = deg2rad(-4.0 - 0.4);
+  EXPECT_FALSE(b.on_sentence(n4, 10.4).rudder_mismatch);
+  b.on_rudder(rudder(4, deg2rad(-4.0)));
+  NavSentence n5 = nav(5, msg::STATUS_FAILSAFE_RUDDER);
+  n5.rudder_rad = deg2rad(8.0);
+  EXPECT_FALSE(b.on_sentence(n5, 10.5).rudder_mismatch);
 }
