@@ -117,9 +117,9 @@ struct Admission {
   std::uint64_t rejected = 0;
 };
 
-Admission take_rudder_commands(auv::dds::Participant& plant, auv::dds::Reader<auv::msg::RudderCommand>& reader,
-                               std::size_t expected_samples, const auv::ExpectedPeers& expected) {
-  auv::AnnouncedWriters mpc(plant, {"auv_mpc"}, 1, "", expected);
+// Takes expected_samples samples (bounded wait) through mpc, the plant's rule for auv/rudder.
+Admission take_rudder_commands(auv::AnnouncedWriters& mpc, auv::dds::Reader<auv::msg::RudderCommand>& reader,
+                               std::size_t expected_samples) {
   Admission result;
   std::size_t taken = 0;
   for (const auto until = std::chrono::steady_clock::now() + 10s;
@@ -157,32 +157,15 @@ TEST(ClaimConflict, OnlyTheFirstLiveClaimantsSamplesAreAdmittedAndACorpsesNever)
     std::this_thread::sleep_for(10ms);
   ASSERT_EQ(reader.matched(), 3);
 
-  ASSERT_TRUE(real_writer.write(command(1)));  // the real MPC answers first
-  ASSERT_TRUE(real_writer.wait_for_acknowledgments(10s));
   auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, 1);
-  for (const auto until = std::chrono::steady_clock::now() + 10s; std::chrono::steady_clock::now() < until;) {
-    if (auto s = reader.take_sample()) {
-      EXPECT_TRUE(mpc.admits(s->writer));
-      break;
-    }
-    std::this_thread::sleep_for(10ms);
-  }
+  ASSERT_TRUE(real_writer.write(command(1)));  // the real MPC answers first
+  EXPECT_EQ(take_rudder_commands(mpc, reader, 1).admitted_seqs, std::vector<std::uint64_t>{1});
   ASSERT_TRUE(copy_writer.write(command(2)));
   ASSERT_TRUE(corpse_writer.write(command(3)));
   ASSERT_TRUE(real_writer.write(command(4)));
-  std::vector<std::uint64_t> admitted;
-  std::size_t taken = 0;
-  for (const auto until = std::chrono::steady_clock::now() + 10s;
-       taken < 3 && std::chrono::steady_clock::now() < until;) {
-    while (auto s = reader.take_sample()) {
-      ++taken;
-      if (mpc.admits(s->writer)) admitted.push_back(s->msg.seq());
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  EXPECT_EQ(taken, 3u);
-  EXPECT_EQ(admitted, std::vector<std::uint64_t>{4});  // the copy's and the corpse's dropped
-  EXPECT_EQ(mpc.rejected(), 2u);
+  const Admission a = take_rudder_commands(mpc, reader, 3);
+  EXPECT_EQ(a.admitted_seqs, std::vector<std::uint64_t>{4});  // the copy's and the corpse's dropped
+  EXPECT_EQ(a.rejected, 2u);
 }
 
 TEST(ClaimConflict, WithTheLaunchersListOnlyItsProcessIsAdmitted) {
@@ -198,7 +181,8 @@ TEST(ClaimConflict, WithTheLaunchersListOnlyItsProcessIsAdmitted) {
     std::this_thread::sleep_for(10ms);
   ASSERT_TRUE(forged_writer.write(command(1)));
   ASSERT_TRUE(forged_writer.wait_for_acknowledgments(10s));
-  const Admission a = take_rudder_commands(*plant, reader, 1, {{"auv_mpc", getpid()}});
+  auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, 1, "", {{"auv_mpc", getpid()}});
+  const Admission a = take_rudder_commands(mpc, reader, 1);
   EXPECT_TRUE(a.admitted_seqs.empty());
   EXPECT_EQ(a.rejected, 1u);
 }
