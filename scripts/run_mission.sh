@@ -290,11 +290,12 @@ if [ $monitor -eq 1 ]; then
   fi
   echo "run_mission: live view at $url" >&2
 fi
+# The MPC takes guidance, and the recorder and the vehicle side take guidance and the MPC, only
+# from the processes started here: another participant claiming to be one of them (a copied
+# announcement) is a conflict, which the vehicle side refuses to fly with (AUV_EXPECTED_PEERS).
 start auv_guidance "$(prog guidance/auv_guidance)" "${common[@]}"
+export AUV_EXPECTED_PEERS="auv_guidance=${pids[-1]}"
 start auv_mpc "$(prog mpc/auv_mpc)" "${common[@]}"
-# The recorder and the vehicle side take guidance and the MPC only from the processes started
-# here: another participant claiming to be one of them (a copied announcement) is a conflict,
-# which the vehicle side refuses to fly with (AUV_EXPECTED_PEERS).
 export AUV_EXPECTED_PEERS="auv_guidance=${pids[-2]} auv_mpc=${pids[-1]}"
 # The recorder's progress line goes to the terminal as well as to its log.
 start auv_recorder --echo "$(prog recorder/auv_recorder)" "${common[@]}" --out "$out" --progress

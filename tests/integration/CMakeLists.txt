@@ -23,6 +23,9 @@ function(auv_fault_test name script domain)
 endfunction()
 auv_fault_test(FaultTickLimit test_fault_outcome.py 70)
 auv_fault_test(FaultBadConfig test_fault_config.py 71)
+# A fuzz corpus: every shipped mission mutated by fixed seeds, loaded by auv_mpc --check (no DDS):
+# exit 0 or 2 naming the file, never a crash, hang or sanitizer report; repeated and unknown keys refused.
+auv_fault_test(FuzzMissions test_fuzz_missions.py 115)
 auv_fault_test(FaultLockstepStall test_fault_stall.py 72)
 auv_fault_test(FaultRestartLockstep test_fault_restart_lockstep.py 75)
 auv_fault_test(FaultPlantRestart test_fault_plant_restart.py 76)
