@@ -20,27 +20,38 @@ using namespace std::chrono_literals;
 
 constexpr int kDomain = 229;  // reader_inbox_test 228, liveliness_test 230, node_lifetime_test 231
 
+// ctest runs these tests as processes of their own, in parallel, on that one domain: each claims a
+// vehicle of its own and keeps its endpoints in a partition of its own, so it hears only itself.
+const std::uint32_t kVehicle = 1000 + static_cast<std::uint32_t>(getpid() % 1000000);
+std::string vehicle_text() { return std::to_string(kVehicle); }
+
 std::string this_host() {
   char name[256] = {};
   gethostname(name, sizeof name - 1);
   return name;
 }
 
-// A participant announcing itself as program of vehicle 1 with this pid on this host.
+// A participant announcing itself as program of this test's vehicle with this pid on this host.
 std::unique_ptr<auv::dds::Participant> claimant(const std::string& name, const std::string& program, long pid,
-                                                std::uint32_t vehicle = 1) {
+                                                std::uint32_t vehicle = kVehicle) {
   auv::dds::DdsOptions o;
   o.domain_id = kDomain;
   o.qos_file = auv::dds::default_qos_file();
+  o.partition = "claim_test_" + std::to_string(getpid());
   o.user_data = "auv program=" + program + " vehicle=" + std::to_string(vehicle) + " host=" + this_host() +
                 " pid=" + std::to_string(pid) + " started_ns=1 side=control";
   return std::make_unique<auv::dds::Participant>(o, name);
 }
 
-// The observer's view once it has discovered n peers (bounded wait).
+// The observer's view once it has discovered n peers of this test's vehicle (bounded wait).
 bool discovered(const auv::dds::Participant& observer, std::size_t n) {
   for (const auto until = std::chrono::steady_clock::now() + 10s; std::chrono::steady_clock::now() < until;) {
-    if (observer.peers().size() >= n) return true;
+    std::size_t ours = 0;
+    for (const auto& [prefix, peer] : observer.peers()) {
+      const auto a = auv::parse_announcement(peer.user_data);
+      if (a && a->vehicle_id == kVehicle) ++ours;
+    }
+    if (ours >= n) return true;
     std::this_thread::sleep_for(10ms);
   }
   return false;
@@ -63,8 +74,9 @@ TEST(ClaimConflict, OneClaimEachIsNoConflict) {
   auto mpc = claimant("claim_mpc", "auv_mpc", getpid());
   auto guidance = claimant("claim_guidance", "auv_guidance", getpid());
   ASSERT_TRUE(discovered(*observer, 2));
-  EXPECT_EQ(auv::claim_conflict(*observer, 1, kPrograms, {}), "");
-  EXPECT_EQ(auv::claim_conflict(*observer, 1, kPrograms, {{"auv_mpc", getpid()}, {"auv_guidance", getpid()}}), "");
+  EXPECT_EQ(auv::claim_conflict(*observer, kVehicle, kPrograms, {}), "");
+  EXPECT_EQ(auv::claim_conflict(*observer, kVehicle, kPrograms, {{"auv_mpc", getpid()}, {"auv_guidance", getpid()}}),
+            "");
 }
 
 TEST(ClaimConflict, TwoLiveParticipantsClaimingOneProgramAreAConflict) {
@@ -72,20 +84,23 @@ TEST(ClaimConflict, TwoLiveParticipantsClaimingOneProgramAreAConflict) {
   auto real = claimant("claim_mpc", "auv_mpc", getpid());
   auto copy = claimant("claim_copy", "auv_mpc", getpid());  // the real one's announcement, copied
   ASSERT_TRUE(discovered(*observer, 2));
-  const std::string conflict = auv::claim_conflict(*observer, 1, kPrograms, {});
-  EXPECT_NE(conflict.find("auv_mpc of vehicle 1 is claimed by 2 live participants"), std::string::npos) << conflict;
+  const std::string conflict = auv::claim_conflict(*observer, kVehicle, kPrograms, {});
+  EXPECT_NE(conflict.find("auv_mpc of vehicle " + vehicle_text() + " is claimed by 2 live participants"),
+            std::string::npos)
+      << conflict;
   EXPECT_NE(conflict.find("claim_copy"), std::string::npos) << conflict;
   EXPECT_NE(conflict.find("claim_mpc"), std::string::npos) << conflict;
   // Another vehicle's processes are not this one's.
-  EXPECT_EQ(auv::claim_conflict(*observer, 2, kPrograms, {}), "");
+  EXPECT_EQ(auv::claim_conflict(*observer, kVehicle + 1, kPrograms, {}), "");
 }
 
 TEST(ClaimConflict, AClaimOfAProcessTheLauncherDidNotStartIsAConflict) {
   auto observer = claimant("claim_plant", "auv_plant", getpid());
   auto forged = claimant("claim_forged", "auv_mpc", 1);  // a live pid, not the launcher's
   ASSERT_TRUE(discovered(*observer, 1));
-  const std::string conflict = auv::claim_conflict(*observer, 1, kPrograms, {{"auv_mpc", getpid()}});
-  EXPECT_NE(conflict.find("auv_mpc of vehicle 1 is claimed by participant \"claim_forged\""), std::string::npos)
+  const std::string conflict = auv::claim_conflict(*observer, kVehicle, kPrograms, {{"auv_mpc", getpid()}});
+  EXPECT_NE(conflict.find("auv_mpc of vehicle " + vehicle_text() + " is claimed by participant \"claim_forged\""),
+            std::string::npos)
       << conflict;
   EXPECT_NE(conflict.find("pid 1 on"), std::string::npos) << conflict;
   EXPECT_NE(conflict.find("not the auv_mpc the launcher started (pid " + std::to_string(getpid())), std::string::npos)
@@ -97,8 +112,8 @@ TEST(ClaimConflict, AKilledProcessThatDiscoveryStillListsIsNoClaim) {
   auto killed = claimant("claim_killed", "auv_guidance", dead_pid());  // a guidance killed, restarted
   auto restarted = claimant("claim_restarted", "auv_guidance", getpid());
   ASSERT_TRUE(discovered(*observer, 2));
-  EXPECT_EQ(auv::claim_conflict(*observer, 1, kPrograms, {}), "");
-  EXPECT_EQ(auv::claim_conflict(*observer, 1, kPrograms, {{"auv_guidance", getpid()}}), "");
+  EXPECT_EQ(auv::claim_conflict(*observer, kVehicle, kPrograms, {}), "");
+  EXPECT_EQ(auv::claim_conflict(*observer, kVehicle, kPrograms, {{"auv_guidance", getpid()}}), "");
 }
 
 TEST(ClaimConflict, TheLaunchersListIsReadStrictly) {
@@ -136,7 +151,7 @@ Admission take_rudder_commands(auv::AnnouncedWriters& mpc, auv::dds::Reader<auv:
 
 auv::msg::RudderCommand command(std::uint64_t seq) {
   auv::msg::RudderCommand u;
-  u.vehicle_id(1);
+  u.vehicle_id(kVehicle);
   u.seq(seq);
   return u;
 }
@@ -157,7 +172,7 @@ TEST(ClaimConflict, OnlyTheFirstLiveClaimantsSamplesAreAdmittedAndACorpsesNever)
     std::this_thread::sleep_for(10ms);
   ASSERT_EQ(reader.matched(), 3);
 
-  auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, 1);
+  auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, kVehicle);
   ASSERT_TRUE(real_writer.write(command(1)));  // the real MPC answers first
   EXPECT_EQ(take_rudder_commands(mpc, reader, 1).admitted_seqs, std::vector<std::uint64_t>{1});
   ASSERT_TRUE(copy_writer.write(command(2)));
@@ -181,7 +196,7 @@ TEST(ClaimConflict, WithTheLaunchersListOnlyItsProcessIsAdmitted) {
     std::this_thread::sleep_for(10ms);
   ASSERT_TRUE(forged_writer.write(command(1)));
   ASSERT_TRUE(forged_writer.wait_for_acknowledgments(10s));
-  auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, 1, "", {{"auv_mpc", getpid()}});
+  auv::AnnouncedWriters mpc(*plant, {"auv_mpc"}, kVehicle, "", {{"auv_mpc", getpid()}});
   const Admission a = take_rudder_commands(mpc, reader, 1);
   EXPECT_TRUE(a.admitted_seqs.empty());
   EXPECT_EQ(a.rejected, 1u);

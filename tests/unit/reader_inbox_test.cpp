@@ -3,6 +3,7 @@
 // history of depth 8 per instance did: more than 7 forged samples per tick cost real commands).
 // Real participants on a DDS domain of this test's own.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -20,6 +21,9 @@ auv::dds::DdsOptions options() {
   auv::dds::DdsOptions o;
   o.domain_id = kDomain;
   o.qos_file = auv::dds::default_qos_file();
+  // ctest runs each test as a process of its own, in parallel: a partition of its own keeps it from
+  // matching the other's writers.
+  o.partition = "inbox_test_" + std::to_string(getpid());
   return o;
 }
 
