@@ -315,14 +315,22 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
   dds::Reader<msg::RudderCommand> rudders(participant_, signal, "recorder_reader");
   dds::Reader<msg::VehicleState> states(participant_, signal, "recorder_reader");
   // The recorder outlives a restart of all the others: its last counters (transient local) say
-  // which tick it has written, unless they are its final figures (that flight is over).
-  dds::Reader<msg::ProcessCounters> counters(participant_, signal);
+  // which tick it has written, unless they are its final figures (that flight is over). A site's
+  // DDS-Security permissions may not let this process read them: then it is said, and not asked.
+  std::optional<dds::Reader<msg::ProcessCounters>> counters;
+  try {
+    counters.emplace(participant_, signal);
+  } catch (const dds::DdsError& e) {
+    std::cerr << "auv: cannot read auv/counters (" << e.what()
+              << "); whether the recorder holds a flight in progress is not asked" << std::endl;
+    with_recorder = false;
+  }
   // Guidance's and the MPC's writers, by name: another writer of the topics is not them.
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!stop_requested() && std::chrono::steady_clock::now() < until &&
          (!has_all(refs.matched_participants(), {"auv_guidance"}) ||
           !has_all(rudders.matched_participants(), {"auv_mpc"}) ||
-          (with_recorder && !has_all(counters.matched_participants(), {"auv_recorder"}))))
+          (with_recorder && !has_all(counters->matched_participants(), {"auv_recorder"}))))
     signal.wait_until(std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
   const auto listen_until = std::chrono::steady_clock::now() + window;
   std::uint64_t ref_seq = 0, rudder_seq = 0, state_seq = 0, recorded_seq = 0;
@@ -332,7 +340,7 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
       vehicle_side(participant_, AnnouncedWriters::vehicle_sides(), vehicle_id_),
       recorder(participant_, {"auv_recorder"}, vehicle_id_);
   while (!stop_requested()) {
-    while (auto c = counters.take_sample())
+    while (auto c = counters ? counters->take_sample() : std::nullopt)
       if (c->msg.vehicle_id() == vehicle_id_ && c->msg.source() == "auv_recorder" && !c->msg.final_figures() &&
           recorder.admits(c->writer))
         recorded_seq = std::max<std::uint64_t>(recorded_seq, c->msg.seq());

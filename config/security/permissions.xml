@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- DDS-Security permissions of the AUV system: each process may publish and subscribe only the
      topics of its interface (least privilege); every process reports on auv/event and auv/counters,
-     which only the recorder reads; every rule is for the vehicle partitions vehicle_* (each vehicle's
+     which the recorder reads (and the plant at start-up: the recorder's last tick written tells
+     a restarted plant that a flight is in progress); every rule is for the vehicle partitions vehicle_* (each vehicle's
      processes publish and subscribe in the partition vehicle_<id>); the vehicle sides (plant, bridge) also read auv/state and
      auv/heading_ref at start-up, to see whether a flight of their vehicle is already in progress. Subjects are the RFC 2253 form of the certificates
      that scripts/make_security.sh issues ("/O=AUV pipeline tracker/CN=<process>").
@@ -15,7 +16,7 @@
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
         <publish><topics><topic>auv/state</topic><topic>auv/target</topic><topic>auv/event</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></publish>
-        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
+        <subscribe><topics><topic>auv/rudder</topic><topic>auv/state</topic><topic>auv/heading_ref</topic><topic>auv/counters</topic></topics><partitions><partition>vehicle_*</partition></partitions></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
