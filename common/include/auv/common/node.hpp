@@ -24,8 +24,9 @@ struct NodeSetup {
   dds::DdsOptions dds;
   bool with_recorder = true;  // count the recorder among the readers each writer waits for
   std::chrono::milliseconds startup_timeout{30000};
-  // The processes the launcher started beside this one (AUV_EXPECTED_PEERS, program -> pid on
-  // this host): the vehicle side refuses to fly when another participant claims one of them.
+  // The processes the launcher started before this one (AUV_EXPECTED_PEERS, program -> pid on
+  // this host): only they count for their programs, and the vehicle side refuses to fly when
+  // another participant claims one of them.
   std::map<std::string, long> expected_peers;
 };
 
