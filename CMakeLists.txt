@@ -14,6 +14,12 @@ option(AUV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# RelWithDebInfo at -g1 (functions and line numbers: backtraces and profiles, no local variables)
+# instead of CMake's -g: about 30 % less compile time per file, the same code. A -D given for the
+# flags is kept; a tree with CMake's default moves to -g1 at its next configure (a full rebuild).
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG" AND NOT AUV_SANITIZE)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "" FORCE)
+endif()
 # No path of this machine in a program: __FILE__ and the debug information name the sources relative
 # to the source tree (./common/src/...) and the build tree (build/...), so an installed binary does
 # not carry where it was built (ctest InstallPrefixRun checks). The build tree is named first: GCC

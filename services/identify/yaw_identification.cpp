@@ -9,7 +9,7 @@
 //  2. Recover the continuous A, B of Eq. 19 EXACTLY: with the command held over each period (a
 //     zero-order hold, which is what the plant's actuator input is), exp([[A B]; [0 0]] T) =
 //     [[Ad Bd]; [0 1]], so [[A B]; [0 0]] = log([[Ad Bd]; [0 1]]) / T (principal matrix logarithm,
-//     Eigen unsupported MatrixFunctions). It is real and unique when no eigenvalue of the augmented
+//     auv/common/matrix_functions.hpp). It is real and unique when no eigenvalue of the augmented
 //     matrix lies on the closed negative real axis (checked). No Euler or Tustin approximation, so
 //     discretise_zoh of the result gives back the fitted (Ad, Bd) and the MPC predicts with exactly
 //     the model that was fitted.
@@ -41,9 +41,9 @@
 #include <stdexcept>
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "auv/common/angles.hpp"
+#include "auv/common/matrix_functions.hpp"
 
 namespace auv::identify {
 
@@ -125,7 +125,7 @@ Eigen::Matrix<double, N, N> real_log(const Eigen::Matrix<double, N, N>& m) {
           " <= 0, so no continuous model has it as its zero-order hold (sample period too long for "
           "the dynamics, or data not informative)");
   }
-  return m.log();
+  return auv::matrix_log<N>(m);
 }
 
 }  // namespace
