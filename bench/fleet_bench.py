@@ -11,10 +11,15 @@ the paper's 300-tick cable mission in lockstep, all at once. For each N:
 - memory: the peak RSS (VmHWM) of each process, largest and median.
 
 Prints a markdown table and writes it to OUT/<date>.md (default results/bench_fleet/).
-usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|both]
+usage: fleet_bench.py --build-dir D [--out DIR] [--domain N] [--sizes 1,3,10] [--isolation partition|filter|domain|both]
+                      [--profile NAME]   (the participant profile of config/qos/auv_qos.xml, e.g.
+                                     auv_participant_vehicle: AUV_PARTICIPANT_PROFILE)
                       [--ticks T]   (T > 300: the same mission flown longer, so that discovery of the
                                      other vehicles is over for most of the flight)
-                      [--clock realtime]   (2 Hz: what a tick costs when the vehicles fly for real)"""
+                      [--clock realtime]   (2 Hz: what a tick costs when the vehicles fly for real)
+                      [--discovery simple|server]   (server: every process a client of one Fast DDS
+                                     Discovery Server on 127.0.0.1, started here; its CPU is shared out
+                                     over the vehicles' figures)"""
 import argparse
 import csv
 import datetime
@@ -30,6 +35,8 @@ NODES = ("auv_recorder", "auv_guidance", "auv_mpc", "auv_plant")
 FOLDER = {"auv_recorder": "recorder", "auv_guidance": "guidance", "auv_mpc": "mpc", "auv_plant": "plant"}
 TICKS = 300  # the paper mission's; --ticks changes it
 CLOCK = "lockstep"  # --clock changes it
+DISCOVERY = "simple"  # --discovery changes it
+PROFILE = ""  # --profile changes it
 CLK = os.sysconf("SC_CLK_TCK")
 
 
@@ -78,9 +85,22 @@ def fly(build, work, domain, n, isolation):
     mission = os.path.join(work, "mission.yaml")
     with open(mission, "w") as f:
         f.write(mission_text)
-    env = dict(os.environ, AUV_DOMAIN_ID=str(domain), AUV_PARENT_PID=str(os.getpid()), AUV_ISOLATION=isolation)
+    # domain: each vehicle on a DDS domain of its own (domain + v - 1), still in its partition.
+    env = dict(os.environ, AUV_DOMAIN_ID=str(domain), AUV_PARENT_PID=str(os.getpid()),
+               AUV_ISOLATION="partition" if isolation == "domain" else isolation)
+    if PROFILE:
+        env["AUV_PARTICIPANT_PROFILE"] = PROFILE
     lo0 = lo_tx_packets()
     procs = {}  # (vehicle, node) -> Popen
+    server = None
+    if DISCOVERY == "server":
+        # One server for the whole fleet, on a port of this run (clear of the domain's DDS ports).
+        port = 11811 + domain % 1000
+        server = subprocess.Popen(["fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p", str(port)],
+                                  stdout=open(os.path.join(work, "discovery_server.log"), "w"), stderr=subprocess.STDOUT)
+        env.update(AUV_PARTICIPANT_PROFILE="auv_participant_discovery_server_local",
+                   AUV_DISCOVERY_SERVER=f"127.0.0.1:{port}")
+    server_cpu0 = None
     t_launch = time.monotonic()
     t_launch_ns = time.clock_gettime_ns(time.CLOCK_MONOTONIC)
     for v in range(1, n + 1):
@@ -90,7 +110,8 @@ def fly(build, work, domain, n, isolation):
             if node == "auv_recorder":
                 args += ["--out", out]
             log = open(os.path.join(work, f"v{v}_{node}.log"), "w")
-            procs[(v, node)] = subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT)
+            venv = dict(env, AUV_DOMAIN_ID=str(domain + v - 1)) if isolation == "domain" else env
+            procs[(v, node)] = subprocess.Popen(args, env=venv, stdout=log, stderr=subprocess.STDOUT)
     # CPU of each vehicle's four processes from its first tick (tick 1 in its log) to its last (its
     # recorder ends: its own figure then comes from wait4, the other three's from /proc).
     first_cpu, spent, peak = {}, {}, {}
@@ -99,6 +120,8 @@ def fly(build, work, domain, n, isolation):
         for v in range(1, n + 1):
             if v not in first_cpu and len(rows(os.path.join(work, f"v{v}", "log.csv"))) >= 2:
                 first_cpu[v] = {k: cpu_s(procs[(v, k)].pid) or 0.0 for k in NODES}
+                if server is not None and server_cpu0 is None:
+                    server_cpu0 = cpu_s(server.pid) or 0.0
             rec = procs[(v, "auv_recorder")]
             if v in first_cpu and v not in spent:
                 pid, status, usage = os.wait4(rec.pid, os.WNOHANG)
@@ -113,6 +136,11 @@ def fly(build, work, domain, n, isolation):
                 peak[key] = max(peak.get(key, 0), h)
         time.sleep(0.05)
     lo1 = lo_tx_packets()
+    # The server's CPU over the flights, shared out over the vehicles' ticks.
+    server_us_per_tick = 0.0
+    if server is not None:
+        server_us_per_tick = ((cpu_s(server.pid) or 0.0) - (server_cpu0 or 0.0)) / (n * (TICKS - 1)) * 1e6
+        procs[(0, "discovery_server")] = server
     for p in procs.values():
         if p.poll() is None:
             p.terminate()
@@ -121,7 +149,7 @@ def fly(build, work, domain, n, isolation):
             p.wait(timeout=15)
         except subprocess.TimeoutExpired:
             p.kill()
-    result = {"n": n, "rates": [], "first_tick_s": [], "complete": 0, "isolation": isolation,
+    result = {"n": n, "rates": [], "first_tick_s": [], "complete": 0, "isolation": isolation, "discovery": DISCOVERY,
               "lo_packets_per_tick_per_vehicle": (lo1 - lo0) / (n * TICKS)}
     for v in range(1, n + 1):
         timing = rows(os.path.join(work, f"v{v}", "timing.csv"))
@@ -130,25 +158,31 @@ def fly(build, work, domain, n, isolation):
             t1, tl = int(timing[1]["state_rx_mono_ns"]), int(timing[TICKS - 1]["state_rx_mono_ns"])
             result["rates"].append((TICKS - 2) / ((tl - t1) * 1e-9))
             result["first_tick_s"].append((int(timing[0]["state_rx_mono_ns"]) - t_launch_ns) * 1e-9)
-    result["cpu_per_tick_per_vehicle_us"] = (statistics.median(spent.values()) / (TICKS - 1) * 1e6) if spent else None
+    result["cpu_per_tick_per_vehicle_us"] = (
+        statistics.median(spent.values()) / (TICKS - 1) * 1e6 + server_us_per_tick) if spent else None
     result["rss_mb_max"] = max(peak.values()) if peak else None
     result["rss_mb_median"] = statistics.median(peak.values()) if peak else None
     return result
 
 
 def main(argv):
-    global TICKS, CLOCK
+    global TICKS, CLOCK, DISCOVERY, PROFILE
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_fleet"))
     ap.add_argument("--domain", type=int, default=100)
     ap.add_argument("--sizes", default="1,3,10")
-    ap.add_argument("--isolation", default="partition", help="partition (the default), filter (content-filtered "
+    ap.add_argument("--profile", default="", help="participant profile (AUV_PARTICIPANT_PROFILE; default: the nodes' own)")
+    ap.add_argument("--isolation", default="partition", help="partition (the default), domain (each vehicle on a DDS "
+                    "domain of its own, from --domain up), filter (content-filtered "
                     "topics on the vehicle_id key), or both: every size with each")
     ap.add_argument("--ticks", type=int, default=TICKS, help="ticks per vehicle (default 300, the paper's)")
     ap.add_argument("--clock", choices=("lockstep", "realtime"), default=CLOCK)
+    ap.add_argument("--discovery", choices=("simple", "server"), default=DISCOVERY,
+                    help="simple (unicast to this host's well-known ports: the default profile, at most 16 "
+                    "vehicles) or server (one Fast DDS Discovery Server for the fleet)")
     a = ap.parse_args(argv)
-    TICKS, CLOCK = a.ticks, a.clock
+    TICKS, CLOCK, DISCOVERY, PROFILE = a.ticks, a.clock, a.discovery, a.profile
     sizes = [int(x) for x in a.sizes.split(",")]
     stamp = datetime.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(a.out, stamp)
@@ -158,14 +192,18 @@ def main(argv):
     for i, (n, iso) in enumerate(runs):
         work = os.path.join(base, f"{iso}_n{n}")
         os.makedirs(work, exist_ok=True)
-        print(f"fleet_bench: {n} vehicles ({4 * n} processes), isolation {iso}, on domain {a.domain + i}", file=sys.stderr)
+        print(f"fleet_bench: {n} vehicles ({4 * n} processes), isolation {iso}, on domain {a.domain + i}"
+              f"{f'..{a.domain + i + n - 1}' if iso == 'domain' and n > 1 else ''}", file=sys.stderr)
         results.append(fly(a.build_dir, work, a.domain + i, n, iso))
     one = results[0]
     med = lambda xs: statistics.median(xs) if xs else float("nan")
     ref_rate, ref_cpu = med(one["rates"]), one["cpu_per_tick_per_vehicle_us"]
     lines = [f"#### Fleet scaling {stamp}", "",
-             f"`scripts/bench_fleet.sh` on {os.cpu_count()} cores: N vehicles on one DDS domain, each in its "
-             f"partition, {TICKS}-tick cable_tracking_paper in {CLOCK}, all at once; ratios against N = {one['n']}.",
+             f"`scripts/bench_fleet.sh` on {os.cpu_count()} cores: N vehicles, each in its partition, on one DDS "
+             f"domain (isolation domain: each on a domain of its own), {TICKS}-tick cable_tracking_paper in {CLOCK}, all at once, discovery {DISCOVERY}"
+             f"{' (the server CPU shared out over the vehicles)' if DISCOVERY == 'server' else ''}"
+             f"{', participant profile ' + PROFILE if PROFILE else ''}; ratios against "
+             f"N = {one['n']}.",
              "",
              "| vehicles (processes) | isolation | flown to the end | ticks/s per vehicle (median) | ratio | fleet ticks/s | "
              "CPU per tick per vehicle [us] | ratio | loopback packets per tick per vehicle | launch to first tick [s] "

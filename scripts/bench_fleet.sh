@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # How the cost of a fleet grows: 1, 3 and 10 vehicles on one DDS domain in lockstep (bench/fleet_bench.py);
 # prints a table and writes it to results/bench_fleet/<date>.md. Installs what is missing and builds first.
-# Usage: scripts/bench_fleet.sh [--sizes 1,3,10] [--isolation partition|filter|both] [--ticks T] [--clock lockstep|realtime] [--domain N] [--out DIR] [--no-build] [--private-net]
+# Usage: scripts/bench_fleet.sh [--sizes 1,3,10] [--isolation partition|filter|both] [--ticks T] [--clock lockstep|realtime] [--domain N] [--out DIR] [--discovery simple|server] [--no-build] [--private-net]
 #   --private-net: in a network namespace of its own (root), so the loopback packets counted are the fleet's only
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

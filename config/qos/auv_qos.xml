@@ -59,6 +59,16 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
+      <!-- One vehicle per DDS domain (auv_participant_vehicle): its four processes and a tool or two.
+           Each participant announces itself to 4 ports, not 64. -->
+      <transport_descriptor>
+        <transport_id>auv_udp_loopback_vehicle</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>4</maxInitialPeersRange>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
       <transport_descriptor>
         <transport_id>auv_udp_any</transport_id>
         <type>UDPv4</type>
@@ -78,6 +88,43 @@
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
           <!-- Discovery by unicast to the well-known ports of this host: nothing goes to multicast. -->
+          <initialPeersList>
+            <locator>
+              <udpv4><address>127.0.0.1</address></udpv4>
+            </locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4><address>127.0.0.1</address></udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Opt-in, this host, one vehicle per DDS domain (a vehicle computer, or a simulated fleet with
+         a domain per vehicle: scripts/bench_fleet.sh - -isolation domain): as auv_participant, but
+         each participant announces itself to the first 4 participant ports of its domain instead of
+         64, every 2 s instead of every 1 s (a killed writer is still known within its 1 s
+         liveliness, a participant within the 5 s lease). What it saves (docs/benchmarks.md): a
+         realtime vehicle's loopback packets per tick fall from 400 to 54 (start-up and each unused
+         port's ICMP answer included), and 32 vehicles, one per domain, fly at once at the CPU per
+         tick of one. Not the CPU per tick itself: it follows wake-ups, not packets. What it costs:
+         participants past the fourth find the first four and are found by them, but not each
+         other, so a domain holds one vehicle's four processes and tools that talk only to them (a
+         monitor, a second recorder, echo); several vehicles on one domain need auv_participant (up
+         to 16) or a discovery server. -->
+    <participant profile_name="auv_participant_vehicle">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>auv_udp_loopback_vehicle</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>2</sec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4><address>127.0.0.1</address></udpv4>

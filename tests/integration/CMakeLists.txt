@@ -57,6 +57,8 @@ auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
 set_tests_properties(BridgeLinkFlood PROPERTIES LABELS "integration;timing")
 # Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch.
 auv_integration_test(Fleet test_fleet.py 80)
+# A fleet with a domain per vehicle on the lean profile auv_participant_vehicle (domains 116..118).
+auv_integration_test(FleetDomainPerVehicle test_fleet_domains.py 116)
 # Coverage-guided fuzzing of the link parser for a bounded time (skips, saying why, without clang).
 add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 20)
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
