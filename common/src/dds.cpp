@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 
 #include "auv/common/config_dir.hpp"
+#include "auv/common/runtime.hpp"
 
 namespace auv::dds {
 
@@ -143,6 +144,9 @@ void Signal::notify() {
   }
   cv_.notify_all();
 }
+
+Signal::Signal() : stop_wake_id_(on_stop_wake([this] { notify(); })) {}
+Signal::~Signal() { forget_stop_wake(stop_wake_id_); }
 
 bool Signal::wait_until(std::chrono::steady_clock::time_point deadline) {
   std::unique_lock<std::mutex> lock(mutex_);

@@ -11,14 +11,69 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
 
 namespace auv {
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
-void on_stop_signal(int) { g_stop = 1; }
+int g_stop_pipe[2] = {-1, -1};  // the handler writes a byte, the waker thread reads it
+
+// The registered wakes. Never destroyed: the waker thread may still run at static destruction.
+struct StopWakes {
+  std::mutex mutex;
+  std::map<int, std::function<void()>> wakes;
+  int next_id = 0;
+};
+StopWakes& stop_wakes() {
+  static StopWakes* wakes = new StopWakes;
+  return *wakes;
+}
+
+void wake_all() {
+  StopWakes& w = stop_wakes();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  for (auto& [id, wake] : w.wakes) wake();
+}
+
+void on_stop_signal(int) {
+  g_stop = 1;
+  const int saved = errno;
+  if (g_stop_pipe[1] >= 0) {
+    const ssize_t ignored = ::write(g_stop_pipe[1], "s", 1);  // async-signal-safe; full pipe: a wake is pending
+    (void)ignored;
+  }
+  errno = saved;
+}
 }  // namespace
 
+int on_stop_wake(std::function<void()> wake) {
+  StopWakes& w = stop_wakes();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  w.wakes[w.next_id] = std::move(wake);
+  return w.next_id++;
+}
+
+void forget_stop_wake(int id) {
+  StopWakes& w = stop_wakes();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  w.wakes.erase(id);
+}
+
 void install_stop_handlers() {
+  if (g_stop_pipe[0] < 0 && ::pipe2(g_stop_pipe, O_CLOEXEC) == 0) {
+    ::fcntl(g_stop_pipe[1], F_SETFL, O_NONBLOCK);
+    std::thread([] {
+      char byte;
+      for (;;) {
+        const ssize_t n = ::read(g_stop_pipe[0], &byte, 1);
+        if (n == 1) wake_all();
+        else if (n < 0 && errno == EINTR) continue;
+        else return;
+      }
+    }).detach();
+  }
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -33,7 +88,10 @@ void install_stop_handlers() {
 }
 
 bool stop_requested() { return g_stop != 0; }
-void request_stop() { g_stop = 1; }
+void request_stop() {
+  g_stop = 1;
+  wake_all();
+}
 
 std::int64_t monotonic_ns() {
   timespec ts{};

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "auv/common/angles.hpp"
 
@@ -216,6 +217,13 @@ void GuidanceAnswering::take_contact(const msg::TargetContact& c, Notes& notes) 
     return;
   }
   contact_ = c;
+}
+
+double GuidanceAnswering::next_event_s() const {
+  if (end_) return 0;  // said by the next answer(), now
+  if (ended_ || !state_ || vehicle_missing_ || state_->seq() + 1 >= mission_.ticks)
+    return std::numeric_limits<double>::infinity();
+  return last_state_s_ + deadline_s_ + 1e-3;  // just past it: answer() acts when more than a deadline passed
 }
 
 GuidanceStep GuidanceAnswering::answer(double now_s) {

@@ -112,6 +112,9 @@ class GuidanceAnswering {
   void take_state(const msg::VehicleState& s, double now_s, Notes& notes);
   void take_contact(const msg::TargetContact& c, Notes& notes);
   GuidanceStep answer(double now_s);
+  // When answer() would next act with no new sample (monotonic seconds; +inf: never): the missing
+  // vehicle's deadline, so the node sleeps until then instead of polling.
+  double next_event_s() const;
   bool ended() const { return ended_; }  // an abort was said: nothing more is answered
   Counters counters() const;
   std::uint64_t tick() const { return answered_ ? answered_->seq() : 0; }  // of the last answer

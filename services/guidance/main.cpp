@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
         auv::request_stop();
       }
     });
-    stepper.run_until_stopped(node.signal(), 100ms);
+    stepper.run_until_stopped(
+        node.signal(), [&] { return guidance.next_event_s(); }, 1000ms);
     node.finish(guidance.tick(), counters(), "auv/heading_ref", ref_writer);
     std::cerr << "auv_guidance: " << guidance.summary() << std::endl;
     return exit_code;

@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
                          {"samples_overflowed", states.reader().overflowed() + refs.reader().overflowed()}});
       return c;
     };
-    // One step: take what arrived, answer what can be answered; the main loop's period is the
-    // failsafe watchdog's (see ListenerStepper).
+    // One step: take what arrived, answer what can be answered; the main loop steps when the
+    // failsafe watchdog is due (see ListenerStepper).
     auv::ListenerStepper stepper({&states.reader(), &refs.reader()}, [&] {
       auv::Notes notes;
       while (auto s = states.take()) mpc.take_state(s->msg, auv::monotonic_s(), notes);
@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
       if (step.command) rudder_writer.write(*step.command);
       node.report(notes, step.notes, step.seq, counters(), step.due);
     });
-    stepper.run_until_stopped(node.signal(), 50ms);
+    stepper.run_until_stopped(
+        node.signal(), [&] { return mpc.next_event_s(); }, 1000ms);
     node.finish(mpc.tick(), counters(), "auv/rudder", rudder_writer);
     std::cerr << "auv_mpc: " << mpc.summary() << std::endl;
     return auv::kExitOk;

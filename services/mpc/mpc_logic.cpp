@@ -156,6 +156,17 @@ MpcStep MpcAnswering::answer(double now_s) {
   return out;
 }
 
+double MpcAnswering::next_event_s() const {
+  double at = std::numeric_limits<double>::infinity();
+  if (!state_) return at;
+  // answer()'s two deadlines, just past them (it acts when strictly more than a deadline passed).
+  constexpr double kPast = 1e-3;
+  if (state_->seq() + 1 < mission_.ticks) at = std::max(last_state_s_, last_missing_failsafe_s_) + deadline_s_ + kPast;
+  const bool answered = answered_ && answered_->seq() == state_->seq() && !answered_->failsafe();
+  if (!answered) at = std::min(at, last_progress_s_ + deadline_s_ + kPast);
+  return at;
+}
+
 Counters MpcAnswering::counters() const {
   return {{"ticks_answered", answered_ && !answered_->failsafe() ? answered_->seq() + 1 : 0},
           {"failsafe_commands", failsafes_},

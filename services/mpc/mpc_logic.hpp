@@ -60,6 +60,9 @@ class MpcAnswering {
   void take_ref(const msg::HeadingReference& r, Notes& notes);
   // After the samples of a step (and on the watchdog's period): what to write.
   MpcStep answer(double now_s);
+  // When answer() would next act with no new sample (monotonic seconds; +inf: never): a watchdog's
+  // deadline, so the node sleeps until then instead of polling.
+  double next_event_s() const;
   Counters counters() const;
   std::uint64_t tick() const { return state_ ? state_->seq() : 0; }  // of the last state taken
   std::string summary() const;  // "stopped after tick 12, 0 failsafe commands, 0 rejected samples"

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     std::cerr << "auv_plant: flying " << mission.name << " (" << mission.ticks << " ticks, "
               << auv::to_string(mission.clock) << " clock, domain " << setup.dds.domain_id << ")" << std::endl;
     while (!auv::stop_requested() && !ticks.done()) {
-      node.signal().wait_until(auv::wake_at(ticks.next_event_s(), 100ms));
+      node.signal().wait_until(auv::wake_at(ticks.next_event_s(), 1000ms));  // a stop notifies it too
       while (auto r = refs.take())
         if (r->msg.vehicle_id() == mission.vehicle_id && r->msg.mission_complete()) ticks.complete_at(r->msg.seq());
       const auto commanding = plant.commanding_writer();
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
     std::cerr << std::endl;
     if (timing_file) write_timing(*timing_file, timing);
     // Stay on the bus until stopped, so readers keep the last state and the run ends cleanly.
-    while (!auv::stop_requested()) node.signal().wait_until(std::chrono::steady_clock::now() + 100ms);
+    while (!auv::stop_requested()) node.signal().wait_until(std::chrono::steady_clock::now() + 1000ms);
     return auv::kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "auv_plant: " << e.what() << std::endl;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "auv/common/mission_config.hpp"
@@ -120,6 +121,40 @@ TEST(MpcAnswering, NoStateForTheDeadlineMidMissionIsTheVehicleMissingSaidOncePer
   EXPECT_FALSE(has(later.notes, "vehicle_missing"));  // said once per gap
 }
 
+// The node sleeps until next_event_s() instead of polling: at it, answer() acts; just before, not.
+TEST(MpcAnswering, SaysWhenItsWatchdogsAreDueSoTheNodeNeedNotPoll) {
+  const MissionConfig m = load_mission(kMissions + "cable_tracking_paper.yaml");
+  Notes notes;
+  {  // the reference is late: the failsafe's deadline
+    mpc::MpcAnswering a(m, kDeadline, 0.0);
+    EXPECT_EQ(a.next_event_s(), std::numeric_limits<double>::infinity());  // no state: nothing to watch
+    a.take_state(state(m, 3), 0.0, notes);
+    a.take_state(state(m, 3), 0.5, notes);  // re-sent: the vehicle side is there
+    const double due = a.next_event_s();
+    EXPECT_GT(due, kDeadline);
+    EXPECT_LT(due, kDeadline + 0.01);
+    EXPECT_FALSE(a.answer(due - 0.002).command);
+    const mpc::MpcStep failsafe = a.answer(due);
+    ASSERT_TRUE(failsafe.command);
+    EXPECT_TRUE(failsafe.command->failsafe());
+    EXPECT_TRUE(has(failsafe.notes, "failsafe"));
+  }
+  {  // answered, then no state: the vehicle's deadline
+    mpc::MpcAnswering a(m, kDeadline, 0.0);
+    a.take_state(state(m, 5), 0.0, notes);
+    a.take_ref(ref(m, 5), notes);
+    ASSERT_TRUE(a.answer(0.0).command);
+    const double due = a.next_event_s();
+    EXPECT_GT(due, kDeadline);
+    EXPECT_LT(due, kDeadline + 0.01);
+    EXPECT_FALSE(a.answer(due - 0.002).command);
+    const mpc::MpcStep gone = a.answer(due);
+    ASSERT_TRUE(gone.command);
+    EXPECT_TRUE(has(gone.notes, "vehicle_missing"));
+    EXPECT_GT(a.next_event_s(), due + 0.5 * kDeadline);  // once per deadline
+  }
+}
+
 TEST(MpcAnswering, AStateBehindTheTickAnsweredIsAnotherFlightAndNotAnswered) {
   const MissionConfig m = load_mission(kMissions + "cable_tracking_paper.yaml");
   mpc::MpcAnswering a(m, kDeadline, 0.0);
@@ -159,6 +194,22 @@ TEST(GuidanceAnswering, APursuitTickIsAnsweredOnlyWithItsContact) {
   ASSERT_TRUE(again.ref);
   EXPECT_EQ(again.ref->psi_ref(), s.ref->psi_ref());
   EXPECT_FALSE(g.answer(0.3).ref);  // nothing new: nothing written
+}
+
+TEST(GuidanceAnswering, SaysWhenTheMissingVehicleIsDueSoTheNodeNeedNotPoll) {
+  const MissionConfig m = load_mission(kMissions + "cable_tracking_paper.yaml");
+  guidance::GuidanceAnswering g(m, kDeadline, 0.0);
+  EXPECT_EQ(g.next_event_s(), std::numeric_limits<double>::infinity());
+  Notes notes;
+  g.take_state(state(m, 5), 1.0, notes);
+  g.take_contact(contact(m, 5), notes);
+  ASSERT_TRUE(g.answer(1.0).ref);
+  const double due = g.next_event_s();
+  EXPECT_GT(due, 1.0 + kDeadline);
+  EXPECT_LT(due, 1.0 + kDeadline + 0.01);
+  EXPECT_FALSE(has(g.answer(due - 0.002).notes, "vehicle_missing"));
+  EXPECT_TRUE(has(g.answer(due).notes, "vehicle_missing"));
+  EXPECT_EQ(g.next_event_s(), std::numeric_limits<double>::infinity());  // said once per gap
 }
 
 TEST(GuidanceAnswering, ARestartedWaypointGuidanceEndsTheMissionItCannotFlyOnHonestly) {

@@ -163,6 +163,12 @@ std::vector<std::uint8_t> wire_payload(const Msg& m) {
 // Wakes a node's loop when any of its readers has data or a status change (deadline missed...).
 class Signal {
  public:
+  // A stop request (SIGINT, SIGTERM, request_stop()) notifies it too: a loop waiting on it need
+  // not wake to poll for one.
+  Signal();
+  ~Signal();
+  Signal(const Signal&) = delete;
+  Signal& operator=(const Signal&) = delete;
   void notify();
   // Returns true when notified since the last wait, false on timeout.
   bool wait_until(std::chrono::steady_clock::time_point deadline);
@@ -171,6 +177,7 @@ class Signal {
   std::mutex mutex_;
   std::condition_variable cv_;
   bool pending_ = false;
+  int stop_wake_id_;
 };
 
 // The remote endpoints matched with one of ours, kept from the matched-status callbacks (Fast DDS

@@ -105,13 +105,4 @@ class AdmittedReader {
   std::function<std::string(const Msg&)> what_;
 };
 
-// Wakes the node at the logic's next event (monotonic seconds), at the latest after cap.
-inline std::chrono::steady_clock::time_point wake_at(double event_s, std::chrono::milliseconds cap) {
-  const auto now = std::chrono::steady_clock::now();
-  const double in_s = event_s - monotonic_s();
-  if (!(in_s < 1e-3 * static_cast<double>(cap.count()))) return now + cap;  // also +inf, NaN
-  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                   std::chrono::duration<double>(std::max(0.0, in_s)));
-}
-
 }  // namespace auv

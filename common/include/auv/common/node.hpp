@@ -89,10 +89,20 @@ class ListenerStepper {
   ListenerStepper(const ListenerStepper&) = delete;
   ListenerStepper& operator=(const ListenerStepper&) = delete;
 
-  // Steps whenever signalled, and at least every period, until a stop is requested.
-  void run_until_stopped(dds::Signal& signal, std::chrono::milliseconds period) {
+  // Steps whenever signalled (a sample, a stop request), when next_event_s() is due (monotonic
+  // seconds: the step's own timers, +inf when none) and at least every cap, until a stop is
+  // requested. A node that says when its timers are due wakes only for them, not to poll: each
+  // wake-up of a realtime vehicle's processes costs tens of us of CPU (docs/benchmarks.md).
+  void run_until_stopped(dds::Signal& signal, const std::function<double()>& next_event_s,
+                         std::chrono::milliseconds cap) {
     while (!stop_requested()) {
-      signal.wait_until(std::chrono::steady_clock::now() + period);
+      double next_s;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);  // the listeners step the same logic
+        next_s = next_event_s();
+      }
+      // A listener's step meanwhile may set a timer this wait does not see: it is seen at the cap.
+      signal.wait_until(wake_at(next_s, cap));
       std::lock_guard<std::mutex> lock(mutex_);
       step_();
     }

@@ -2,22 +2,40 @@
 // and the periodic loop with absolute deadlines.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
 namespace auv {
 
-// Installs SIGINT/SIGTERM handlers that only set a flag; loops poll stop_requested().
+// Installs SIGINT/SIGTERM handlers that set a flag (stop_requested()) and wake every registered
+// stop wake (on_stop_wake), so a loop sleeps until its next event instead of polling for a stop.
 void install_stop_handlers();
 bool stop_requested();
 // Asks the process's own loops to stop, as a SIGTERM would (a node that must end itself).
 void request_stop();
+// Calls wake when a stop is requested (from a thread of the runtime's, never from the signal
+// handler itself). Returns an id for forget_stop_wake, after which wake is not called and no call
+// of it is in progress.
+int on_stop_wake(std::function<void()> wake);
+void forget_stop_wake(int id);
 
 // CLOCK_MONOTONIC in ns: one system-wide clock, comparable between processes of this host.
 std::int64_t monotonic_ns();
 // The same in seconds: the time the *_logic state machines take as an argument.
 inline double monotonic_s() { return 1e-9 * static_cast<double>(monotonic_ns()); }
+
+// When to wake for the logic's next event (monotonic seconds): then, at the latest after cap.
+inline std::chrono::steady_clock::time_point wake_at(double event_s, std::chrono::milliseconds cap) {
+  const auto now = std::chrono::steady_clock::now();
+  const double in_s = event_s - monotonic_s();
+  if (!(in_s < 1e-3 * static_cast<double>(cap.count()))) return now + cap;  // also +inf, NaN
+  return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                   std::chrono::duration<double>(std::max(0.0, in_s)));
+}
 
 // Wakes at start + k * period on CLOCK_MONOTONIC with absolute deadlines, so lateness of one tick
 // never accumulates into the next. Keeps its own timing counters.
