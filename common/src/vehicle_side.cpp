@@ -372,10 +372,11 @@ std::string VehicleSideGuard::flight_in_progress(std::chrono::milliseconds timeo
 }
 
 bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
-                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder) {
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder,
+                             const ExpectedPeers& expected) {
   VehicleSideGuard guard(participant, vehicle_id);
   const std::string in_progress = guard.flight_in_progress(timeout, std::chrono::milliseconds(150), with_recorder);
-  if (guard.refuse(program)) return true;
+  if (guard.refuse(program, expected)) return true;
   if (in_progress.empty()) return false;
   std::cerr << program << ": refusing to start: " << in_progress << std::endl;
   health.abort(0, "restart_refused",

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     auv::LoopNode node(setup, info.name);
     if (auv::restarted_plant_refuses(node.participant(), node.health(), node.program(), mission.vehicle_id,
                                      std::min<std::chrono::milliseconds>(setup.startup_timeout, 2s),
-                                     setup.with_recorder))
+                                     setup.with_recorder, setup.expected_peers))
       return auv::kExitRefused;
     auv::dds::Writer<auv::msg::VehicleState> state_writer(node.participant());
     auv::dds::Writer<auv::msg::TargetContact> target_writer(node.participant());

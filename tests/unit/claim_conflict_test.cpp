@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "auv/common/dds.hpp"
+#include "auv/common/health.hpp"
 #include "auv/common/vehicle_side.hpp"
 
 namespace {
@@ -105,6 +106,18 @@ TEST(ClaimConflict, AClaimOfAProcessTheLauncherDidNotStartIsAConflict) {
   EXPECT_NE(conflict.find("pid 1 on"), std::string::npos) << conflict;
   EXPECT_NE(conflict.find("not the auv_mpc the launcher started (pid " + std::to_string(getpid())), std::string::npos)
       << conflict;
+}
+
+// The plant's first look (before its writers exist) judges claims as its start gate does: with the
+// launcher's pids, a claim of a process it did not start is refused there and then.
+TEST(ClaimConflict, ARestartedPlantsFirstLookKnowsTheLaunchersPids) {
+  auto observer = claimant("claim_plant", "auv_plant", getpid());
+  auto forged = claimant("claim_forged", "auv_mpc", 1);  // a live pid, not the launcher's
+  ASSERT_TRUE(discovered(*observer, 1));
+  auv::Health health(*observer, "auv_plant", kVehicle, 0.5);
+  EXPECT_FALSE(auv::restarted_plant_refuses(*observer, health, "auv_plant", kVehicle, 200ms));  // one claim each
+  EXPECT_TRUE(
+      auv::restarted_plant_refuses(*observer, health, "auv_plant", kVehicle, 200ms, false, {{"auv_mpc", getpid()}}));
 }
 
 TEST(ClaimConflict, AKilledProcessThatDiscoveryStillListsIsNoClaim) {

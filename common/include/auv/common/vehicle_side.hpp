@@ -178,8 +178,11 @@ class VehicleSideGuard {
 // another vehicle side flies the vehicle, or a flight of it is in progress. In the second case its
 // vehicle side is gone (else it was named) with the simulated state: flying again from tick 0
 // would splice two flights into one log, so the mission is aborted (restart_refused) instead.
-// timeout: how long to look for a flight's guidance and MPC (discovered in milliseconds).
+// timeout: how long to look for a flight's guidance and MPC (discovered in milliseconds);
+// expected: the launcher's pids (AUV_EXPECTED_PEERS), so a claim conflict is judged as the start
+// gate judges it.
 bool restarted_plant_refuses(dds::Participant& participant, Health& health, const std::string& program,
-                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder = false);
+                             std::uint32_t vehicle_id, std::chrono::milliseconds timeout, bool with_recorder = false,
+                             const ExpectedPeers& expected = {});
 
 }  // namespace auv
