@@ -121,7 +121,18 @@ TEST(MpcAnswering, NoStateForTheDeadlineMidMissionIsTheVehicleMissingSaidOncePer
   EXPECT_FALSE(has(later.notes, "vehicle_missing"));  // said once per gap
 }
 
-// The node sleeps until next_event_s() instead of polling: at it, answer() acts; just before, not.
+// The node sleeps until next_event_s() instead of polling: at it (just past a deadline of the
+// start), answer() acts; 2 ms before, not. Returns the answer at it.
+namespace {
+mpc::MpcStep answer_when_due(mpc::MpcAnswering& a) {
+  const double due = a.next_event_s();
+  EXPECT_GT(due, kDeadline);
+  EXPECT_LT(due, kDeadline + 0.01);
+  EXPECT_FALSE(a.answer(due - 0.002).command);
+  return a.answer(due);
+}
+}  // namespace
+
 TEST(MpcAnswering, SaysWhenItsWatchdogsAreDueSoTheNodeNeedNotPoll) {
   const MissionConfig m = load_mission(kMissions + "cable_tracking_paper.yaml");
   Notes notes;
@@ -130,11 +141,7 @@ TEST(MpcAnswering, SaysWhenItsWatchdogsAreDueSoTheNodeNeedNotPoll) {
     EXPECT_EQ(a.next_event_s(), std::numeric_limits<double>::infinity());  // no state: nothing to watch
     a.take_state(state(m, 3), 0.0, notes);
     a.take_state(state(m, 3), 0.5, notes);  // re-sent: the vehicle side is there
-    const double due = a.next_event_s();
-    EXPECT_GT(due, kDeadline);
-    EXPECT_LT(due, kDeadline + 0.01);
-    EXPECT_FALSE(a.answer(due - 0.002).command);
-    const mpc::MpcStep failsafe = a.answer(due);
+    const mpc::MpcStep failsafe = answer_when_due(a);
     ASSERT_TRUE(failsafe.command);
     EXPECT_TRUE(failsafe.command->failsafe());
     EXPECT_TRUE(has(failsafe.notes, "failsafe"));
@@ -144,14 +151,10 @@ TEST(MpcAnswering, SaysWhenItsWatchdogsAreDueSoTheNodeNeedNotPoll) {
     a.take_state(state(m, 5), 0.0, notes);
     a.take_ref(ref(m, 5), notes);
     ASSERT_TRUE(a.answer(0.0).command);
-    const double due = a.next_event_s();
-    EXPECT_GT(due, kDeadline);
-    EXPECT_LT(due, kDeadline + 0.01);
-    EXPECT_FALSE(a.answer(due - 0.002).command);
-    const mpc::MpcStep gone = a.answer(due);
+    const mpc::MpcStep gone = answer_when_due(a);
     ASSERT_TRUE(gone.command);
     EXPECT_TRUE(has(gone.notes, "vehicle_missing"));
-    EXPECT_GT(a.next_event_s(), due + 0.5 * kDeadline);  // once per deadline
+    EXPECT_GT(a.next_event_s(), 1.5 * kDeadline);  // once per deadline
   }
 }
 
