@@ -6,6 +6,7 @@ profile's reduced discovery loses one of a vehicle's own four processes (the pla
 its start gate and the log stays empty)."""
 import os
 import re
+import shutil
 import subprocess
 import sys
 import unittest
@@ -16,6 +17,7 @@ import missions as m
 class FleetDomainPerVehicle(unittest.TestCase):
     def test_three_vehicles_three_domains_lean_profile(self):
         out = m.temp_dir("fleet_domains")
+        self.addCleanup(shutil.rmtree, out, ignore_errors=True)
         p = subprocess.run([sys.executable, os.path.join(m.ROOT, "bench", "fleet_bench.py"),
                             "--build-dir", m.Context.build_dir, "--out", out, "--domain", str(m.Context.domain),
                             "--sizes", "3", "--isolation", "domain", "--profile", "auv_participant_vehicle",
@@ -24,7 +26,7 @@ class FleetDomainPerVehicle(unittest.TestCase):
         row = [line for line in p.stdout.splitlines() if line.startswith("| 3 (12) | domain |")]
         self.assertEqual(len(row), 1, p.stdout)
         self.assertIn("| 3/3 |", row[0])
-        # Each vehicle's log has its 60 ticks, and its processes were on its own domain.
+        # Each vehicle's log has its 60 ticks.
         runs = [d for d in os.listdir(out) if os.path.isdir(os.path.join(out, d))]
         self.assertEqual(len(runs), 1, runs)
         for v in (1, 2, 3):
