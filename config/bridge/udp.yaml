@@ -15,8 +15,10 @@ link:
   plausibility:             # a $PAUVN the vehicle cannot reach from the last taken state in the time
                             # between: published flagged STATUS_IMPLAUSIBLE, not taken (NPS AUV limits)
     max_water_speed_mps: 3.0        # |(u, v)|: twice the 1.5 m/s the NPS AUV runs at
-    max_ground_speed_mps: 5.0       # position change over time: 3 m/s through the water + 2 m/s of current
-    max_position_jump_m: 5.0        # on top of that: a navigation fix may move the estimate this much
+    max_current_mps: 2.0            # the position follows the reported (u, v) and heading (dead
+                                    # reckoning) up to this much current
+    max_position_jump_m: 5.0        # on top of that a navigation fix may move the estimate this much,
+    jump_refill_s: 60               # once: the allowance comes back over this long
     max_turn_rate_deg_per_s: 15     # |r| and heading change over time (full rudder turns at 7.2 deg/s)
     max_rudder_rate_deg_per_s: 30   # actual rudder change over time (the canards slew 20 deg/s)
   # auth: {key_file: link.key}  # opt-in: every sentence tagged HMAC-SHA256 under this pre-shared key

@@ -83,6 +83,15 @@ BridgeLogic::SeqClass BridgeLogic::classify(std::uint64_t seq, double now_s) con
   return SeqClass::kAhead;
 }
 
+double BridgeLogic::reference_dt_s(const link::NavSentence& n) const {
+  return reference_ ? static_cast<double>(n.seq - reference_->seq) * p_.sample_period_s : 0.0;
+}
+
+double BridgeLogic::jump_budget_at(const link::NavSentence& n) const {
+  return reference_ ? link::refilled_jump_budget_m(jump_budget_m_, reference_dt_s(n), p_.plausibility)
+                    : p_.plausibility.max_position_jump_m;
+}
+
 // A sentence the sequence rules take: the vehicle is alive.
 void BridgeLogic::hear(double now_s, Actions& a) {
   last_heard_s_ = now_s;
@@ -111,6 +120,10 @@ void BridgeLogic::start_tick(const link::NavSentence& n, double now_s, Actions& 
   previous_demand_ = tick_ && n.seq == *tick_ + 1 ? demand_ : std::nullopt;
   tick_ = n.seq;
   nav_ = n;
+  jump_budget_m_ =
+      reference_
+          ? std::max(0.0, jump_budget_at(n) - link::position_jump_m(*reference_, n, reference_dt_s(n), p_.plausibility))
+          : p_.plausibility.max_position_jump_m;
   reference_ = n;
   flagged_.erase(flagged_.begin(), flagged_.upper_bound(n.seq));
   demand_.reset();
@@ -186,8 +199,8 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
   }
   const auto* n = std::get_if<link::NavSentence>(&s);
   if (n && where == SeqClass::kAhead) {
-    const double dt = reference_ ? static_cast<double>(n->seq - reference_->seq) * p_.sample_period_s : 0.0;
-    a.implausible = link::check_plausibility(reference_ ? &*reference_ : nullptr, *n, dt, p_.plausibility);
+    a.implausible = link::check_plausibility(reference_ ? &*reference_ : nullptr, *n, reference_dt_s(*n),
+                                             p_.plausibility, jump_budget_at(*n));
     if (a.implausible) {
       // Published for what it is, so the log shows it; guidance and the MPC do not use it. The
       // vehicle's real sentence of that tick is still taken. No sign of life: a vehicle that sends

@@ -164,6 +164,11 @@ class BridgeLogic {
   // The state the next one must be reachable from: the last accepted, none at the start or after
   // a lost link (so a vehicle whose navigation really jumped is taken again after the silence).
   std::optional<link::NavSentence> reference_;
+  // What is left of the navigation fix allowance at the reference (plausibility.hpp): spent by
+  // each state taken off its dead-reckoned track, refilled over time, full again without a reference.
+  double jump_budget_m_ = 0;
+  double reference_dt_s(const link::NavSentence& n) const;  // from the reference to n
+  double jump_budget_at(const link::NavSentence& n) const;  // the allowance n may spend
   std::set<std::uint64_t> flagged_;  // seqs published flagged implausible (each once), ahead of the tick
   bool bridge_failsafe_ = false;     // the last decision was the failsafe: flag in the next state
   bool link_lost_ = false;

@@ -79,8 +79,9 @@ LinkConfig load_link_config(const std::string& path) {
     PlausibilityLimits& l = c.plausibility;
     constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
     l.max_water_speed_mps = pl.number_or("max_water_speed_mps", l.max_water_speed_mps, 0.1, 100);
-    l.max_ground_speed_mps = pl.number_or("max_ground_speed_mps", l.max_ground_speed_mps, 0.1, 100);
+    l.max_current_mps = pl.number_or("max_current_mps", l.max_current_mps, 0, 100);
     l.max_position_jump_m = pl.number_or("max_position_jump_m", l.max_position_jump_m, 0, 1e6);
+    l.jump_refill_s = pl.number_or("jump_refill_s", l.jump_refill_s, 0, 1e6);
     l.max_turn_rate_radps =
         kRadPerDeg * pl.number_or("max_turn_rate_deg_per_s", l.max_turn_rate_radps / kRadPerDeg, 0.1, 360);
     l.max_rudder_rate_radps =

@@ -310,7 +310,8 @@ TEST(LinkConfig, SequenceWindowAndPlausibilityLimitsAreReadStrictly) {
   EXPECT_EQ(udp.seq_window_ahead, 3u);
   // The shipped file states the defaults (the NPS AUV's), so both say the same.
   EXPECT_DOUBLE_EQ(udp.plausibility.max_water_speed_mps, defaults.max_water_speed_mps);
-  EXPECT_DOUBLE_EQ(udp.plausibility.max_ground_speed_mps, defaults.max_ground_speed_mps);
+  EXPECT_DOUBLE_EQ(udp.plausibility.max_current_mps, defaults.max_current_mps);
+  EXPECT_DOUBLE_EQ(udp.plausibility.jump_refill_s, defaults.jump_refill_s);
   EXPECT_DOUBLE_EQ(udp.plausibility.max_position_jump_m, defaults.max_position_jump_m);
   EXPECT_DOUBLE_EQ(udp.plausibility.max_turn_rate_radps, defaults.max_turn_rate_radps);
   EXPECT_DOUBLE_EQ(udp.plausibility.max_rudder_rate_radps, defaults.max_rudder_rate_radps);

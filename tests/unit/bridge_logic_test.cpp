@@ -443,6 +443,55 @@ TEST(BridgeLogic, ImplausibleStateIsPublishedFlaggedOnceAndNotTaken) {
   EXPECT_EQ(b.implausible_states(), 2u);
 }
 
+TEST(BridgeLogic, AForgeryDriftingFiveMetresATickGetsOneTickInNotTen) {
+  // Without a key a forger sends each tick's state first, 5 m further east than the last one taken
+  // (the forged one). Judged against the last taken state with a fix allowance each tick, all ten
+  // passed (7.5 m a tick was reachable); judged against the dead-reckoned track with one allowance,
+  // the first spends it and every later one is refused. The vehicle's own states are then refused
+  // too (off the forged reference): the link-silence failsafe takes over, as for any nonsense.
+  BridgeLogic b(params(false));
+  double t = fly_to(b, 5);
+  int forged_taken = 0;
+  double taken_east_m = 200.0;
+  for (std::uint64_t k = 6; k <= 15; ++k, t += 0.01) {
+    NavSentence forged = nav(k);
+    forged.y_m = taken_east_m + 5.0;
+    const Actions a = b.on_sentence(forged, t);
+    if (b.tick() == k) {
+      ++forged_taken;
+      taken_east_m = forged.y_m;
+    } else if (a.implausible) {
+      EXPECT_EQ(a.implausible->rule, link::ImplausibleRule::kPositionJump) << k;
+    }
+    b.on_sentence(nav(k), t + 0.001);  // the vehicle's own: a repeat when the forgery was taken
+    if (b.tick() == k) b.on_rudder(rudder(k, 0.01));
+  }
+  EXPECT_EQ(forged_taken, 1);
+  EXPECT_LE(taken_east_m - 200.0, 5.0);
+}
+
+TEST(BridgeLogic, TheFixAllowanceComesBackOverTime) {
+  // A real navigation fix of 4 m, then another 80 s of states on track, then another 4 m fix: taken.
+  BridgeLogic b(params(false, 300));
+  double t = fly_to(b, 5);
+  NavSentence fix = nav(6);
+  fix.y_m += 4.0 + 1.0;  // 1 m of it the current may explain
+  EXPECT_FALSE(b.on_sentence(fix, t).implausible);
+  b.on_rudder(rudder(6, 0.01));
+  NavSentence again = nav(7);
+  again.y_m = fix.y_m + 5.0;
+  EXPECT_TRUE(b.on_sentence(again, t + 0.01).implausible);  // the allowance is spent
+  for (std::uint64_t k = 7; k <= 166; ++k, t += 0.01) {     // 80 s on track
+    NavSentence n = nav(k);
+    n.y_m = fix.y_m;
+    EXPECT_FALSE(b.on_sentence(n, t).implausible) << k;
+    b.on_rudder(rudder(k, 0.01));
+  }
+  again = nav(167);
+  again.y_m = fix.y_m + 5.0;
+  EXPECT_FALSE(b.on_sentence(again, t).implausible);
+}
+
 TEST(BridgeLogic, ImplausibleStateBeforeTheFirstTickIsCountedNotPublished) {
   // Whoever reads auv/state starts with the first state it sees (the recorder's log does): that must
   // be tick 0, not a flagged forgery of tick 3.
@@ -489,7 +538,9 @@ TEST(BridgeLogic, SkippedTicksWidenWhatIsReachable) {
   b.on_sentence(nav(0), 0.0);
   b.on_rudder(rudder(0, 0.1));
   NavSentence n = nav(3);
-  n.x_m = 1.0 + 12.0;  // 12 m in 1.5 s: beyond one period's 7.5 m, within three periods' 12.5 m
+  // 10 m in 1.5 s, 7.75 m past the 2.25 m its 1.5 m/s covers: beyond one period's 1 m of current
+  // and 5 m of fix, within three periods' 3 m and 5 m.
+  n.x_m = 1.0 + 10.0;
   EXPECT_FALSE(b.on_sentence(n, 0.1).implausible);
   EXPECT_EQ(b.tick(), 3u);
 }

@@ -25,7 +25,8 @@ NavSentence at(double x, double y, double psi_deg = 0.0) {
 }
 
 std::optional<ImplausibleRule> rule(const NavSentence* prev, const NavSentence& next, double dt = kT) {
-  const auto r = check_plausibility(prev, next, dt, PlausibilityLimits{});
+  const PlausibilityLimits l;
+  const auto r = check_plausibility(prev, next, dt, l, l.max_position_jump_m);
   if (r) return r->rule;
   return std::nullopt;
 }
@@ -41,14 +42,45 @@ TEST(Plausibility, TheShippedMissionsMovesPass) {
   next.r_radps = 7.2 * kDeg;
   EXPECT_FALSE(rule(&prev, next));
   EXPECT_FALSE(rule(nullptr, next));
+  EXPECT_EQ(position_jump_m(prev, next, kT, PlausibilityLimits{}), 0.0);  // the current explains it all
 }
 
-TEST(Plausibility, PositionJumpBeyondGroundSpeedAndFixCorrection) {
+TEST(Plausibility, PositionOffTheDeadReckonedTrackBeyondCurrentAndFix) {
+  // Heading north at 1.5 m/s (and 0.05 m/s of sway east): the track runs 0.75 m north, 0.025 m east
+  // in a period; 2 m/s of current may carry it 1 m off that, a fix 5 m more.
   const NavSentence prev = at(0, 0);
-  EXPECT_FALSE(rule(&prev, at(7.4, 0)));  // 5 m/s * 0.5 s + 5 m
-  EXPECT_EQ(rule(&prev, at(7.6, 0)), ImplausibleRule::kPositionJump);
+  EXPECT_FALSE(rule(&prev, at(0.75 + 5.9, 0.025)));
+  EXPECT_EQ(rule(&prev, at(0.75 + 6.1, 0.025)), ImplausibleRule::kPositionJump);
+  EXPECT_FALSE(rule(&prev, at(0.75, 0.025 - 5.9)));  // sideways as well
+  EXPECT_EQ(rule(&prev, at(0.75, 0.025 - 6.1)), ImplausibleRule::kPositionJump);
+  // Backwards against the reported speed: 0.75 m behind where it stood is 1.5 m off the track.
+  EXPECT_NEAR(position_jump_m(prev, at(-0.75, 0.025), kT, PlausibilityLimits{}), 0.5, 1e-12);
   EXPECT_EQ(rule(&prev, at(0, -500)), ImplausibleRule::kPositionJump);
   EXPECT_FALSE(rule(&prev, at(0, -500), 100.0));  // after 100 s (a silence) it can be there
+}
+
+TEST(Plausibility, ATurnIsDeadReckonedAlongItsArc) {
+  // 1.5 m/s, turning from north to east at 15 deg/s for 6 s (skipped ticks): the arc ends about
+  // (5.7, 5.7) m from where it began, not on the straight line of either heading.
+  NavSentence prev = at(0, 0, 0), next = at(0, 0, 90);
+  prev.v_mps = next.v_mps = 0;
+  const double radius = 1.5 / (15 * kDeg);
+  next.x_m = radius;
+  next.y_m = radius;
+  PlausibilityLimits no_current;
+  no_current.max_current_mps = 0.0;
+  EXPECT_LT(position_jump_m(prev, next, 6.0, no_current), 0.01);
+}
+
+TEST(Plausibility, TheFixAllowanceIsSpentAndRefilled) {
+  const PlausibilityLimits l;  // 5 m, back over 60 s
+  const NavSentence prev = at(0, 0);
+  const NavSentence off = at(0.75 + 1.0 + 4.0, 0.025);  // 4 m past what the current explains
+  EXPECT_NEAR(position_jump_m(prev, off, kT, l), 4.0, 1e-9);
+  EXPECT_FALSE(check_plausibility(&prev, off, kT, l, 4.01));
+  EXPECT_EQ(check_plausibility(&prev, off, kT, l, 3.99)->rule, ImplausibleRule::kPositionJump);
+  EXPECT_DOUBLE_EQ(refilled_jump_budget_m(1.0, 30.0, l), 3.5);
+  EXPECT_DOUBLE_EQ(refilled_jump_budget_m(1.0, 600.0, l), 5.0);  // never above the full allowance
 }
 
 TEST(Plausibility, HeadingChangeBeyondTheTurnRateAcrossPlusMinusPi) {
@@ -81,9 +113,9 @@ TEST(Plausibility, RudderFasterThanItsSlew) {
 
 TEST(Plausibility, DetailNamesTheValueAndTheLimit) {
   const NavSentence prev = at(0, 0);
-  const auto r = check_plausibility(&prev, at(0, 500), kT, PlausibilityLimits{});
+  const auto r = check_plausibility(&prev, at(0, 500), kT, PlausibilityLimits{}, 5.0);
   ASSERT_TRUE(r);
   EXPECT_STREQ(to_string(r->rule), "position_jump");
-  EXPECT_NE(r->detail.find("500"), std::string::npos) << r->detail;
-  EXPECT_NE(r->detail.find("7.5"), std::string::npos) << r->detail;
+  EXPECT_NE(r->detail.find("499"), std::string::npos) << r->detail;  // 500 m off the track, 1 m of current
+  EXPECT_NE(r->detail.find("allowance left is 5 m"), std::string::npos) << r->detail;
 }
