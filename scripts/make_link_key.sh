@@ -4,7 +4,7 @@
 # Usage: scripts/make_link_key.sh FILE [--force]      (--force replaces an existing file)
 # Give the file to auv_bridge and the vehicle (or auv_vehicle_emulator) with --key FILE, or name it
 # in the link file (link.auth.key_file). Never commit a key; carry it to the vehicle over a channel
-# you trust. Make a new key per mission: a recording of one run then cannot replay into the next.
+# you trust. One key serves many missions: the handshake makes each run's own session key.
 set -euo pipefail
 usage() { sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; }
 file="" force=0

@@ -2,10 +2,11 @@
 # Three libraries, from pure to I/O: the protocol (no I/O), the bridge tick logic (no I/O, no DDS),
 # the link (config + UDP/serial transports). Then the thin node.
 
-# The sentence protocol: framing, checksum, tag (HMAC-SHA256, OpenSSL), parser, encoder, line
-# assembler, plausibility of a state. No I/O.
+# The sentence protocol: framing, checksum, tag (HMAC-SHA256, OpenSSL), the handshake and its
+# session key, parser, encoder, line assembler, plausibility of a state. No I/O.
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
-add_library(auv_vehicle_protocol STATIC vehicle_protocol.cpp line_assembler.cpp link_auth.cpp plausibility.cpp)
+add_library(auv_vehicle_protocol STATIC vehicle_protocol.cpp line_assembler.cpp link_auth.cpp link_handshake.cpp
+                                        plausibility.cpp)
 target_include_directories(auv_vehicle_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(auv_vehicle_protocol PUBLIC OpenSSL::Crypto)
 

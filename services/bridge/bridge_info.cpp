@@ -31,8 +31,12 @@ auv::ProgramInfo auv::bridge_info() {
       "tick in hand + 1 .. + link.seq_window_ahead; past, future and repeated seqs are counted and\n"
       "dropped. A state the vehicle cannot reach from the previous one (link.plausibility) is published\n"
       "once with STATUS_IMPLAUSIBLE, counted and not taken. With a key (link.auth.key_file or --key)\n"
-      "every sentence carries an HMAC-SHA256 tag. The flight ends once tick ticks - 1 is answered, or\n"
-      "the tick guidance marks the mission complete (the last waypoint). The counts are printed at exit.\n"
+      "every sentence carries an HMAC-SHA256 tag: the vehicle's hello ($PAUVH, its nonce) and the\n"
+      "answer ($PAUVA, with this run's bridge nonce) under the key, the tick sentences under the\n"
+      "session key made of both nonces, so a recording of another run is refused (bad_tag); a hello\n"
+      "of another nonce once the session runs is counted (foreign_hello), not answered. The flight\n"
+      "ends once tick ticks - 1 is answered, or the tick guidance marks the mission complete (the last\n"
+      "waypoint). The counts are printed at exit.\n"
       "Protocol: docs/vehicle-protocol.md. Runs until SIGINT/SIGTERM.";
   p.interface =
       "auv_bridge (the same DDS interface as auv_plant)\n"

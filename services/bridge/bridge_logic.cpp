@@ -36,9 +36,14 @@ Notes BridgeLogic::liveness(double now_s, const std::string& link, const std::fu
   Notes n;
   if (!started_s_) started_s_ = now_s;
   if (!heard_vehicle() && now_s - *started_s_ > p_.startup_timeout_s) {
+    const std::string handshake =
+        hellos_ == 0 ? ""
+                     : " (" + std::to_string(hellos_) +
+                           " hellos heard and answered, but no tick sentence tagged under their session key)";
     n.push_back(abort_note(0, "startup",
                            "start-up: no valid sentence from the vehicle within " +
-                               std::to_string(static_cast<long long>(p_.startup_timeout_s)) + " s over " + link));
+                               std::to_string(static_cast<long long>(p_.startup_timeout_s)) + " s over " + link +
+                               handshake));
     return n;
   }
   if (p_.realtime) return n;
@@ -181,14 +186,15 @@ void BridgeLogic::complete_at(std::uint64_t seq) {
 
 Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
   Actions a;
-  if (std::holds_alternative<link::DemandSentence>(s)) {
-    // Only the bridge sends demands: this is an echo or a confused peer, and no sign of the vehicle.
+  if (!link::is_tick_sentence(s) || std::holds_alternative<link::DemandSentence>(s)) {
+    // Only the bridge sends demands and hello answers: this is an echo or a confused peer, and no
+    // sign of the vehicle. A hello comes here only on a link without a key (no handshake to run).
     ++unexpected_;
     a.unexpected_sentence = true;
     return a;
   }
   if (done_) return a;
-  const std::uint64_t seq = std::visit([](const auto& x) { return x.seq; }, s);
+  const std::uint64_t seq = link::tick_seq(s);
   const SeqClass where = classify(seq, now_s);
   if (where == SeqClass::kPast || where == SeqClass::kFuture) {
     // A replay, a confused or a forged sender: never the tick's data, and no sign of life.
@@ -239,6 +245,43 @@ Actions BridgeLogic::on_sentence(const link::Sentence& s, double now_s) {
     a.repeated_seq = true;
     a.dropped_seq = seq;
   }
+  return a;
+}
+
+Actions BridgeLogic::on_hello(const link::HelloOutcome& h, double now_s) {
+  Actions a;
+  ++hellos_;
+  if (h.kind == link::HelloKind::kForeign) {
+    ++foreign_hellos_;
+    a.foreign_hello = h.vehicle_nonce;
+    constexpr std::size_t kMaxNoncesSaid = 64;  // beyond: counted and logged, no more events
+    if (foreign_said_.size() < kMaxNoncesSaid && foreign_said_.insert(h.vehicle_nonce).second) a.first_foreign = true;
+    return a;
+  }
+  if (!h.answer) return a;
+  // A repeated hello is answered again (its answer was lost), but a replayed one cannot turn into a
+  // flood of answers: one per nonce every min_demand_resend_s.
+  constexpr std::size_t kMaxNoncesTimed = 64;
+  const auto it = answered_at_s_.find(h.vehicle_nonce);
+  if (it != answered_at_s_.end() && now_s - it->second < p_.min_demand_resend_s) return a;
+  if (it == answered_at_s_.end() && answered_at_s_.size() >= kMaxNoncesTimed) answered_at_s_.clear();
+  answered_at_s_[h.vehicle_nonce] = now_s;
+  a.hello_answer = h.answer;
+  ++hello_answers_;
+  return a;
+}
+
+void BridgeLogic::session_started(const link::Nonce& vehicle_nonce, const link::Nonce& bridge_nonce) {
+  session_vehicle_nonce_ = vehicle_nonce;
+  session_bridge_nonce_ = bridge_nonce;
+}
+
+Actions BridgeLogic::on_refused_tags(std::uint64_t bad_tags, double now_s) {
+  Actions a;
+  if (bad_tags <= refused_tags_said_ || now_s - refused_tags_said_s_ < kRefusedTagsNotePeriodS) return a;
+  a.refused_tags = bad_tags - refused_tags_said_;
+  refused_tags_said_ = bad_tags;
+  refused_tags_said_s_ = now_s;
   return a;
 }
 
@@ -405,7 +448,22 @@ Notes BridgeLogic::notes(const Actions& a) const {
   if (a.rudder_mismatch) n.push_back(warning_note(k, "rudder_mismatch", *a.rudder_mismatch));
   if (a.unexpected_sentence)
     n.push_back(
-        warning_note(k, "unexpected_sentences", "dropped a $PAUVR from the vehicle's side (an echo on the line?)"));
+        warning_note(k, "unexpected_sentences",
+                     "dropped a $PAUVR or $PAUVA from the vehicle's side (an echo on the line?), or a $PAUVH on a "
+                     "link without a key"));
+  if (a.foreign_hello) {
+    const std::string session = session_vehicle_nonce_ ? link::nonce_prefix(*session_vehicle_nonce_) : "?";
+    const std::string text = "a hello ($PAUVH) of vehicle nonce " + link::nonce_prefix(*a.foreign_hello) +
+                             " while the session of nonce " + session +
+                             " runs: another run's (a recording?), not answered (foreign_hello)";
+    n.push_back(warning_note(k, a.first_foreign ? "foreign_hello" : "foreign_hellos", text));
+  }
+  if (a.refused_tags > 0)
+    n.push_back(warning_note(k, "bad_tag",
+                             std::to_string(a.refused_tags) + " more sentences refused for their tag (" +
+                                 std::to_string(refused_tags_said_) +
+                                 " in all): tagged under another key, or under another run's session key (a "
+                                 "recording of another mission?) (bad_tag)"));
   if (a.link_lost) {
     char silence[32];
     std::snprintf(silence, sizeof silence, "%g", p_.silence_timeout_s);
@@ -419,7 +477,7 @@ Notes BridgeLogic::notes(const Actions& a) const {
 
 bool BridgeLogic::log_only(const Note& n) {
   return n.code == "past_seq" || n.code == "future_seq" || n.code == "repeated_seq" || n.code == "implausible" ||
-         n.code == "unexpected_sentences";
+         n.code == "unexpected_sentences" || n.code == "foreign_hellos";
 }
 
 std::uint64_t BridgeLogic::count_of(const Note& n) const {
@@ -449,12 +507,24 @@ Counters BridgeLogic::counters() const {
           {"rudder_mismatch", rudder_mismatches_},
           {"repeated_navigation", repeated_nav_},
           {"demand_resends", demand_resends_},
-          {"second_writer_commands", second_writer_}};
+          {"second_writer_commands", second_writer_},
+          {"hellos", hellos_},
+          {"hello_answers", hello_answers_},
+          {"foreign_hellos", foreign_hellos_}};
 }
 
 std::string BridgeLogic::summary(const std::string& program, std::uint64_t send_failures, std::uint64_t dropped,
                                  const std::string& dropped_classes) const {
   const auto n = [](std::uint64_t v) { return std::to_string(v); };
+  const std::string handshake =
+      hellos_ == 0 && !session_vehicle_nonce_
+          ? ""
+          : program + ": handshake: " +
+                (session_vehicle_nonce_ ? "session of vehicle nonce " + link::nonce_prefix(*session_vehicle_nonce_) +
+                                              ", bridge nonce " + link::nonce_prefix(*session_bridge_nonce_)
+                                        : std::string("no session")) +
+                "; " + n(hellos_) + " hellos, " + n(hello_answers_) + " answered, foreign_hello " + n(foreign_hellos_) +
+                " (another run's, not answered)\n";
   return program + ": " + n(answered_count_) + " ticks answered, " + n(failsafe_ticks_) + " failsafe ticks, " +
          n(missed_ticks_) + " missed rudder deadlines, " + n(rejected_) + " rejected commands, link lost " +
          n(link_lost_events_) + " times, " + n(send_failures) + " send failures\n" + program +
@@ -463,7 +533,7 @@ std::string BridgeLogic::summary(const std::string& program, std::uint64_t send_
          n(future_seq_) + ", repeated_seq " + n(repeated_seq_) + " (dropped); implausible " + n(implausible_) +
          " (flagged, not taken); " + n(repeated_nav_) + " repeated navigation sentences, " + n(demand_resends_) +
          " demands re-sent\n" + program + ": rudder_mismatch " + n(rudder_mismatches_) +
-         " (ticks whose rudder no demand of this bridge could give)\n";
+         " (ticks whose rudder no demand of this bridge could give)\n" + handshake;
 }
 
 }  // namespace auv::bridge

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 #include "auv/common/mission_config.hpp"
 #include "auv/common/note.hpp"
 #include "auv_msgs/auv_msgs.h"
+#include "link_handshake.hpp"
 #include "plant_core.hpp"
 #include "plant_logic.hpp"
 #include "plausibility.hpp"
@@ -43,7 +45,18 @@ struct Actions {
   // The vehicle's rudder in a new tick's $PAUVN is not one the demands sent could give (between
   // the last rudder and the last two demands): it flies demands this bridge did not send.
   std::optional<std::string> rudder_mismatch;
+  // The handshake (a link with a key): the answer to a hello, to send tagged under the link's key;
+  // a hello of another run once the session is settled (not answered), first_foreign when its nonce
+  // is new to this run; refused_tags: sentences refused for their tag, newly counted (said at most
+  // every kRefusedTagsNotePeriodS).
+  std::optional<link::HelloAnswerSentence> hello_answer;
+  std::optional<link::Nonce> foreign_hello;
+  bool first_foreign = false;
+  std::uint64_t refused_tags = 0;
 };
+
+// How often the bridge says (on auv/event) that sentences were refused for their tag.
+constexpr double kRefusedTagsNotePeriodS = 10.0;
 
 // How far the vehicle's reported rudder may lie outside what the bridge's demands could give: its
 // sensor's noise, not a forger's demand (those are tens of degrees off).
@@ -75,6 +88,15 @@ class BridgeLogic {
 
   // A valid sentence from the vehicle, received at now_s.
   Actions on_sentence(const link::Sentence& s, double now_s);
+  // A hello ($PAUVH) of a link with a key, as the pump's handshake took it: answered (at most every
+  // min_demand_resend_s for one nonce), or counted and said as another run's. Never a sign of
+  // life: a recorded hello is as easy to replay as any line.
+  Actions on_hello(const link::HelloOutcome& h, double now_s);
+  // The session settled (the vehicle's nonce); for the summary.
+  void session_started(const link::Nonce& vehicle_nonce, const link::Nonce& bridge_nonce);
+  // The link's count of sentences refused for their tag (bad_tag) so far: a rise is said at most
+  // every kRefusedTagsNotePeriodS (a recording of another run, a forger with another key).
+  Actions on_refused_tags(std::uint64_t bad_tags, double now_s);
   // A sample of auv/rudder.
   // writer: which DDS writer it came from (dds::writer_id); see plant::CommandSource.
   Actions on_rudder(const msg::RudderCommand& cmd, std::uint64_t writer = 1);
@@ -115,6 +137,8 @@ class BridgeLogic {
   std::uint64_t demand_resends() const { return demand_resends_; }     // demands sent again for those
   std::uint64_t implausible_states() const { return implausible_; }    // $PAUVN flagged STATUS_IMPLAUSIBLE
   std::uint64_t unexpected_sentences() const { return unexpected_; }
+  std::uint64_t hellos() const { return hellos_; }                  // $PAUVH taken (with a key)
+  std::uint64_t foreign_hellos() const { return foreign_hellos_; }  // of another run, not answered
   std::uint64_t link_lost_events() const { return link_lost_events_; }
   std::uint64_t rudder_mismatches() const { return rudder_mismatches_; }  // ticks whose rudder no demand gave
 
@@ -181,6 +205,13 @@ class BridgeLogic {
   std::uint64_t answered_count_ = 0, failsafe_ticks_ = 0, missed_ticks_ = 0, rejected_ = 0, past_seq_ = 0,
                 future_seq_ = 0, repeated_seq_ = 0, repeated_nav_ = 0, second_writer_ = 0, demand_resends_ = 0,
                 implausible_ = 0, unexpected_ = 0, link_lost_events_ = 0, rudder_mismatches_ = 0;
+  // The handshake: hellos taken, those of another run, the nonces said already (bounded), when each
+  // nonce was last answered, the session's nonces, the refused tags said.
+  std::uint64_t hellos_ = 0, foreign_hellos_ = 0, hello_answers_ = 0, refused_tags_said_ = 0;
+  std::set<link::Nonce> foreign_said_;
+  std::map<link::Nonce, double> answered_at_s_;
+  std::optional<link::Nonce> session_vehicle_nonce_, session_bridge_nonce_;
+  double refused_tags_said_s_ = -1e300;
   // The rudder_mismatch of a new tick n after tick nav_ (the tick in hand), "" when it fits.
   std::string rudder_mismatch_of(const link::NavSentence& n) const;
 };

@@ -50,6 +50,9 @@ void LineAssembler::end_of_packet(std::vector<LinkEvent>& out) {
 SentenceReader::SentenceReader(std::size_t max_length, const LinkKey* key)
     : assembler_(max_length), max_length_(max_length), auth_(key ? std::make_unique<Authenticator>(*key) : nullptr) {}
 
+SentenceReader::SentenceReader(std::size_t max_length, TagVerifier& verifier)
+    : assembler_(max_length), max_length_(max_length), verifier_(&verifier) {}
+
 std::vector<Received> SentenceReader::feed(std::string_view bytes, bool packet_end) {
   events_.clear();
   assembler_.feed(bytes, events_);
@@ -59,7 +62,8 @@ std::vector<Received> SentenceReader::feed(std::string_view bytes, bool packet_e
   for (auto& e : events_) {
     Received r;
     if (e.is_line) {
-      ParseResult p = parse_sentence(e.line, max_length_, auth_.get());
+      ParseResult p = verifier_ ? parse_sentence(e.line, max_length_, *verifier_)
+                                : parse_sentence(e.line, max_length_, auth_.get());
       r.sentence = std::move(p.sentence);
       r.error = p.error;
       r.detail = std::move(p.detail);

@@ -52,14 +52,18 @@ class SentenceReader {
  public:
   // key: the link's key, or null for no authentication. Copied: the reader keeps its own.
   explicit SentenceReader(std::size_t max_length, const LinkKey* key = nullptr);
+  // Tags checked by verifier (not owned; it must outlive the reader): a link with a handshake,
+  // whose tick sentences carry the session's key (link_handshake.hpp).
+  SentenceReader(std::size_t max_length, TagVerifier& verifier);
   // packet_end: the bytes were one whole datagram.
   std::vector<Received> feed(std::string_view bytes, bool packet_end);
-  bool authenticates() const { return auth_ != nullptr; }
+  bool authenticates() const { return auth_ != nullptr || verifier_ != nullptr; }
 
  private:
   LineAssembler assembler_;
   std::size_t max_length_;
   std::unique_ptr<Authenticator> auth_;
+  TagVerifier* verifier_ = nullptr;
   std::vector<LinkEvent> events_;
 };
 

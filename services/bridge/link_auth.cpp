@@ -3,6 +3,7 @@
 #include <openssl/core_names.h>
 #include <openssl/crypto.h>
 #include <openssl/evp.h>
+#include <openssl/rand.h>
 
 #include <stdexcept>
 
@@ -37,6 +38,15 @@ LinkKey LinkKey::from_hex(std::string_view hex) {
     }
     k.bytes_.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
   }
+  return k;
+}
+
+LinkKey LinkKey::from_bytes(const std::uint8_t* data, std::size_t size) {
+  if (size < kMinKeyBytes || size > kMaxKeyBytes)
+    throw std::invalid_argument(std::to_string(size) + " bytes, a key has " + std::to_string(kMinKeyBytes) + " to " +
+                                std::to_string(kMaxKeyBytes));
+  LinkKey k;
+  k.bytes_.assign(data, data + size);
   return k;
 }
 
@@ -97,6 +107,45 @@ bool Authenticator::verify(std::string_view signed_part, std::string_view tag) {
   }
   const auto expected = mac(signed_part);
   return CRYPTO_memcmp(given.data(), expected.data(), kTagBytes) == 0;
+}
+
+Nonce random_nonce() {
+  Nonce n{};
+  if (RAND_bytes(n.data(), static_cast<int>(n.size())) != 1)
+    throw std::runtime_error("OpenSSL has no random bytes for the handshake's nonce (RAND_bytes)");
+  return n;
+}
+
+std::string to_hex(const Nonce& n) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string s(kNonceHexDigits, '0');
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    s[2 * i] = kHex[n[i] >> 4];
+    s[2 * i + 1] = kHex[n[i] & 0xf];
+  }
+  return s;
+}
+
+std::optional<Nonce> nonce_from_hex(std::string_view hex) {
+  if (hex.size() != kNonceHexDigits) return std::nullopt;
+  Nonce n{};
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const int hi = hex_digit(hex[2 * i]), lo = hex_digit(hex[2 * i + 1]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    n[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  return n;
+}
+
+LinkKey session_key(const LinkKey& key, const Nonce& vehicle_nonce, const Nonce& bridge_nonce) {
+  std::string message(kSessionLabel);
+  message.append(reinterpret_cast<const char*>(vehicle_nonce.data()), vehicle_nonce.size());
+  message.append(reinterpret_cast<const char*>(bridge_nonce.data()), bridge_nonce.size());
+  Authenticator auth(key);
+  auto mac = auth.mac(message);
+  LinkKey k = LinkKey::from_bytes(mac.data(), mac.size());
+  OPENSSL_cleanse(mac.data(), mac.size());
+  return k;
 }
 
 }  // namespace auv::link

@@ -16,7 +16,7 @@ constexpr auto kCoalesce = 1ms;
 
 }  // namespace
 
-void SentenceQueue::push(Sentence s, std::string line, double time_s) {
+void SentenceQueue::push(Sentence s, std::string line, double time_s, std::optional<HelloOutcome> hello) {
   if (waiting_.count(line)) {
     ++duplicates_;
     return;
@@ -27,7 +27,7 @@ void SentenceQueue::push(Sentence s, std::string line, double time_s) {
     ++overflowed_;
   }
   waiting_.insert(line);
-  queue_.push_back({{std::move(s), time_s}, std::move(line)});
+  queue_.push_back({{std::move(s), time_s, std::move(hello)}, std::move(line)});
 }
 
 std::vector<Input> SentenceQueue::take() {
@@ -40,9 +40,11 @@ std::vector<Input> SentenceQueue::take() {
 }
 
 LinkPump::LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key, std::function<void()> notify,
-                   std::string program)
+                   std::string program, std::optional<Nonce> bridge_nonce)
     : transport_(transport),
-      reader_(max_line_length, key),
+      handshake_(key ? std::make_unique<BridgeHandshake>(*key, bridge_nonce ? *bridge_nonce : random_nonce())
+                     : nullptr),
+      reader_(handshake_ ? SentenceReader(max_line_length, *handshake_) : SentenceReader(max_line_length)),
       notify_(std::move(notify)),
       program_(std::move(program)),
       thread_([this] { run(); }) {}
@@ -55,6 +57,21 @@ LinkPump::~LinkPump() {
 std::vector<Input> LinkPump::take() {
   std::lock_guard<std::mutex> lock(mutex_);
   return queue_.take();
+}
+
+std::optional<LinkKey> LinkPump::session_key() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return session_key_;
+}
+
+std::optional<Nonce> LinkPump::session_vehicle_nonce() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return session_nonce_;
+}
+
+std::optional<Nonce> LinkPump::bridge_nonce() const {
+  if (!handshake_) return std::nullopt;
+  return handshake_->bridge_nonce();  // set at construction, never changed
 }
 
 std::string LinkPump::take_error() {
@@ -109,13 +126,24 @@ bool LinkPump::absorb(const ReadResult& r) {
     ++datagrams_;
     std::vector<Received> got = reader_.feed(chunk, packet_end);
     std::vector<const Received*> drops;
+    std::vector<std::optional<HelloOutcome>> hellos(got.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const auto* h = got[i].sentence ? std::get_if<HelloSentence>(&*got[i].sentence) : nullptr;
+      if (h && handshake_) hellos[i] = handshake_->on_hello(*h);
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      for (auto& g : got) {
+      // The session, as soon as a tick sentence settled it: before that sentence is handed over.
+      if (handshake_ && handshake_->established() && !session_key_) {
+        session_key_ = handshake_->session_key();
+        session_nonce_ = handshake_->vehicle_nonce();
+      }
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        auto& g = got[i];
         if (g.sentence) {
           ++sentences_;
           if (g.tagged && !reader_.authenticates()) ++tags_unchecked_;
-          queue_.push(std::move(*g.sentence), std::move(g.line), t);
+          queue_.push(std::move(*g.sentence), std::move(g.line), t, std::move(hellos[i]));
           queued = true;
         } else {
           dropped_.add(g.error);

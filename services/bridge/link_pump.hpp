@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unordered_set>
@@ -18,13 +20,15 @@
 
 #include "auv/common/note.hpp"
 #include "line_assembler.hpp"
+#include "link_handshake.hpp"
 #include "link_transport.hpp"
 
 namespace auv::link {
 
 struct Input {
   Sentence sentence;
-  double time_s;  // monotonic seconds when its datagram (or bytes) arrived
+  double time_s;                      // monotonic seconds when its datagram (or bytes) arrived
+  std::optional<HelloOutcome> hello;  // a hello ($PAUVH) on a link with a key: what the handshake made of it
 };
 
 // The hand-over between the pump and the main loop: valid sentences only, bounded, with lines that
@@ -33,7 +37,7 @@ struct Input {
 class SentenceQueue {
  public:
   explicit SentenceQueue(std::size_t capacity = 1024) : capacity_(capacity) {}
-  void push(Sentence s, std::string line, double time_s);
+  void push(Sentence s, std::string line, double time_s, std::optional<HelloOutcome> hello = std::nullopt);
   std::vector<Input> take();  // everything waiting, oldest first
   std::size_t size() const { return queue_.size(); }
   std::uint64_t duplicates() const { return duplicates_; }  // lines dropped as already waiting
@@ -56,14 +60,22 @@ class SentenceQueue {
 class LinkPump {
  public:
   // key: the link's key or null. notify: called (from the pump's thread) when sentences wait.
+  // With a key the pump runs the bridge's end of the handshake (BridgeHandshake) with bridge_nonce
+  // (default: a fresh random one): hellos come out with their outcome, and only tick sentences
+  // tagged under the session's key get through.
   LinkPump(Transport& transport, std::size_t max_line_length, const LinkKey* key, std::function<void()> notify,
-           std::string program);
+           std::string program, std::optional<Nonce> bridge_nonce = std::nullopt);
   ~LinkPump();
   LinkPump(const LinkPump&) = delete;
   LinkPump& operator=(const LinkPump&) = delete;
 
   std::vector<Input> take();
   std::string take_error();  // the last transport error since the previous call, or ""
+  // The handshake (a link with a key): the session's key and vehicle nonce once a tick sentence
+  // settled it (before that sentence is taken), and this run's bridge nonce.
+  std::optional<LinkKey> session_key() const;
+  std::optional<Nonce> session_vehicle_nonce() const;
+  std::optional<Nonce> bridge_nonce() const;
 
   ErrorCounts dropped() const;                            // lines dropped by the reader, per class
   std::uint64_t datagrams() const { return datagrams_; }  // reads (UDP: datagrams) taken from the transport
@@ -83,6 +95,7 @@ class LinkPump {
   void log_drop(const Received& r, std::chrono::steady_clock::time_point now);
 
   Transport& transport_;
+  std::unique_ptr<BridgeHandshake> handshake_;  // with a key; used on the pump's thread only
   SentenceReader reader_;
   std::function<void()> notify_;
   std::string program_;
@@ -90,6 +103,8 @@ class LinkPump {
   SentenceQueue queue_;
   ErrorCounts dropped_;
   std::string error_;
+  std::optional<LinkKey> session_key_;  // handshake_'s, once settled
+  std::optional<Nonce> session_nonce_;
   // Per class: when a drop of it was last logged. One line per class every 2 s at most.
   // + tags unchecked, + kernel drops
   std::array<std::chrono::steady_clock::time_point, kParseErrorCount + 2> last_logged_{};

@@ -59,8 +59,17 @@ int main(int argc, char** argv) {
               << (key ? "sentences authenticated (HMAC-SHA256, key " + link.key_file + ")" : "no authentication")
               << "; waiting for the vehicle" << std::endl;
 
-    std::optional<auv::link::Authenticator> signer;  // tags the demands (this thread only)
+    // With a key: the hello answers are tagged under the link's key, the demands under the session's
+    // (the pump's handshake settles it before the first tick sentence is handed over). This thread only.
+    std::optional<auv::link::Authenticator> signer, session_signer;
     if (key) signer.emplace(*key);
+    const auv::link::LinkPump* pump_for_session = nullptr;  // set once the pump exists
+    const auto demand_signer = [&]() -> auv::link::Authenticator* {
+      if (!key) return nullptr;
+      if (!session_signer && pump_for_session)
+        if (const auto k = pump_for_session->session_key()) session_signer.emplace(*k);
+      return session_signer ? &*session_signer : nullptr;
+    };
     auv::LockstepAckWindow ack_window(mission.clock == auv::ClockMode::kLockstep);
     std::uint64_t send_failures = 0;
     const auto act = [&](const auv::bridge::Actions& a) {
@@ -70,10 +79,18 @@ int main(int argc, char** argv) {
       }
       if (a.contact) target_writer.write(*a.contact);
       std::string err;
-      if (a.demand && !transport->send(auv::link::encode(*a.demand, signer ? &*signer : nullptr), err)) {
+      if (a.hello_answer && !transport->send(auv::link::encode(*a.hello_answer, &*signer), err)) {
         ++send_failures;
-        node.health().warn(bridge.tick(), "send",
-                           "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
+        node.health().warn(bridge.tick(), "send", "hello answer not sent: " + err);
+      }
+      if (a.demand) {
+        auv::link::Authenticator* const demand_auth = demand_signer();
+        if (key && !demand_auth) err = "no session key yet (the handshake has not settled)";
+        if ((key && !demand_auth) || !transport->send(auv::link::encode(*a.demand, demand_auth), err)) {
+          ++send_failures;
+          node.health().warn(bridge.tick(), "send",
+                             "rudder demand of tick " + std::to_string(a.demand->seq) + " not sent: " + err);
+        }
       }
       for (const auv::Note& n : bridge.notes(a))
         if (auv::bridge::BridgeLogic::log_only(n)) drops.warn(n.code, bridge.count_of(n), [&n] { return n.text; });
@@ -93,7 +110,8 @@ int main(int argc, char** argv) {
     };
     auv::link::LinkPump pump(
         *transport, link.max_line_length, key ? &*key : nullptr, [&node] { node.signal().notify(); }, info.name);
-    bool summarised = false;
+    pump_for_session = &pump;
+    bool summarised = false, session_said = false;
     while (!auv::stop_requested()) {
       node.signal().wait_until(auv::wake_at(bridge.next_event_s(), 100ms));
       const auto take_completion = [&] {
@@ -101,7 +119,23 @@ int main(int argc, char** argv) {
           if (r->msg.vehicle_id() == mission.vehicle_id && r->msg.mission_complete()) bridge.complete_at(r->msg.seq());
       };
       take_completion();  // first: the vehicle's next tick must not start past the complete one
-      for (const auv::link::Input& in : pump.take()) act(bridge.on_sentence(in.sentence, in.time_s));
+      for (const auv::link::Input& in : pump.take()) {
+        if (in.hello) {
+          act(bridge.on_hello(*in.hello, in.time_s));
+          continue;
+        }
+        if (key && !session_said && auv::link::is_tick_sentence(in.sentence)) {
+          if (const auto nv = pump.session_vehicle_nonce()) {
+            bridge.session_started(*nv, *pump.bridge_nonce());
+            std::cerr << "auv_bridge: handshake: session of vehicle nonce " << auv::link::nonce_prefix(*nv)
+                      << " and bridge nonce " << auv::link::nonce_prefix(*pump.bridge_nonce())
+                      << " settled: tick sentences are tagged under its key" << std::endl;
+            session_said = true;
+          }
+        }
+        act(bridge.on_sentence(in.sentence, in.time_s));
+      }
+      if (key) act(bridge.on_refused_tags(pump.dropped()[auv::link::ParseError::kBadTag], auv::monotonic_s()));
       if (const std::string e = pump.take_error(); !e.empty()) node.health().warn(bridge.tick(), "link", e);
       const auto commanding = bridge.commanding_writer();
       if (const auto gone = bridge.check_commanding_writer(!commanding || rudder.reader().writer_live(*commanding)))

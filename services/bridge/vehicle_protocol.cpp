@@ -57,12 +57,24 @@ const std::vector<SentenceSpec> kSpecs = {
       {"stamp", "s", FieldKind::kReal, 0, kMaxStamp_s, "mission time of that tick"},
       {"delta", "rad", FieldKind::kReal, -kMaxDemand_rad, kMaxDemand_rad, "demanded rudder (positive turns to port)"},
       {"failsafe", "0/1", FieldKind::kFlag, 0, 1, "1: no valid command in time, delta is the failsafe decision"}}},
+    {"PAUVH",
+     "vehicle -> bridge",
+     "hello (a link with a key, before tick 0): the vehicle's nonce of this run, until answered",
+     {{"vehicle_nonce", "hex", FieldKind::kHex, kNonceHexDigits, kNonceHexDigits,
+       "16 random bytes drawn at start, 32 hex digits"}}},
+    {"PAUVA",
+     "bridge -> vehicle",
+     "hello answer: both nonces; tick sentences are then tagged under the session key",
+     {{"vehicle_nonce", "hex", FieldKind::kHex, kNonceHexDigits, kNonceHexDigits, "the hello's nonce"},
+      {"bridge_nonce", "hex", FieldKind::kHex, kNonceHexDigits, kNonceHexDigits,
+       "16 random bytes the bridge drew at start"}}},
 };
 
 // One parsed field: integers exactly, reals as doubles.
 struct Value {
   std::uint64_t count = 0;
   double real = 0;
+  Nonce nonce{};
 };
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -141,6 +153,18 @@ std::optional<ParseResult> parse_field(const FieldSpec& f, std::size_t index, st
     out.real = v;
     return std::nullopt;
   }
+  if (f.kind == FieldKind::kHex) {
+    const auto n = nonce_from_hex(t);
+    if (n) {
+      out.nonce = *n;
+      return std::nullopt;
+    }
+    bool hex = true;
+    for (char c : t) hex = hex && ((c >= '0' && c <= '9') || (c >= 'A' && c <= 'F') || (c >= 'a' && c <= 'f'));
+    if (!hex) return failure(ParseError::kNotANumber, at + " is not hex digits: " + shown(t));
+    return failure(ParseError::kOutOfRange, at + " has " + std::to_string(t.size()) + " hex digits, needs " +
+                                                std::to_string(static_cast<std::size_t>(f.max)));
+  }
   // Integers: unsigned decimal digits only. "-3" is a number outside the range; "1.5", "+3", "0x3" are not integers.
   if (names_non_finite(t)) return failure(ParseError::kNonFinite, at + " is " + shown(t));
   const bool negative = t[0] == '-';
@@ -187,9 +211,26 @@ std::size_t field_width(FieldKind k) {
       return 1;
     case FieldKind::kBits:
       return 10;
+    case FieldKind::kHex:
+      return kNonceHexDigits;
   }
   return 24;
 }
+
+// The tag check of a link with one key for every sentence (no handshake): parse_sentence(..., auth).
+class SingleKey final : public TagVerifier {
+ public:
+  explicit SingleKey(Authenticator& auth) : auth_(auth) {}
+  std::string refusal(std::string_view, std::string_view signed_part, std::string_view tag_hex) override {
+    if (auth_.verify(signed_part, tag_hex)) return "";
+    return "the tag is not the HMAC-SHA256 of the sentence under this link's key";
+  }
+
+ private:
+  Authenticator& auth_;
+};
+
+ParseResult parse(std::string_view line, std::size_t max_length, TagVerifier* verifier);
 
 void append_real(std::string& out, double v) {
   char buf[40];
@@ -259,7 +300,30 @@ std::uint8_t nmea_checksum(std::string_view body) {
   return x;
 }
 
+bool is_tick_sentence(const Sentence& s) {
+  return !std::holds_alternative<HelloSentence>(s) && !std::holds_alternative<HelloAnswerSentence>(s);
+}
+
+std::uint64_t tick_seq(const Sentence& s) {
+  if (const auto* n = std::get_if<NavSentence>(&s)) return n->seq;
+  if (const auto* c = std::get_if<ContactSentence>(&s)) return c->seq;
+  if (const auto* d = std::get_if<DemandSentence>(&s)) return d->seq;
+  return 0;
+}
+
 ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authenticator* auth) {
+  if (!auth) return parse(line, max_length, nullptr);
+  SingleKey single(*auth);
+  return parse(line, max_length, &single);
+}
+
+ParseResult parse_sentence(std::string_view line, std::size_t max_length, TagVerifier& verifier) {
+  return parse(line, max_length, &verifier);
+}
+
+namespace {
+
+ParseResult parse(std::string_view line, std::size_t max_length, TagVerifier* verifier) {
   if (line.size() > max_length)
     return failure(ParseError::kTooLong,
                    std::to_string(line.size()) + " bytes, the maximum is " + std::to_string(max_length));
@@ -293,11 +357,12 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authen
     for (char c : tag) hex = hex && hex_value(c) >= 0;
     if (!hex) return failure(ParseError::kBadTag, "the tag after the checksum is not 64 hex digits");
   }
-  if (auth) {
-    // Before any field is read: with a key, nothing of an unauthenticated line is trusted.
+  if (verifier) {
+    // Before any field is read: with a key, nothing of an unauthenticated line is trusted. The
+    // address only chooses the key the tag must be made with.
     if (!tagged) return failure(ParseError::kUnauthenticated, "no tag, and this link has a key");
-    if (!auth->verify(line.substr(0, star + 3), tag))
-      return failure(ParseError::kBadTag, "the tag is not the HMAC-SHA256 of the sentence under this link's key");
+    const std::string why = verifier->refusal(body.substr(0, body.find(',')), line.substr(0, star + 3), tag);
+    if (!why.empty()) return failure(ParseError::kBadTag, why);
   }
 
   // Split the body: address, then fields.
@@ -357,7 +422,7 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authen
       r.sentence = c;
       break;
     }
-    default: {
+    case 2: {
       DemandSentence d;
       d.seq = v[0].count;
       d.stamp_s = v[1].real;
@@ -366,9 +431,17 @@ ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authen
       r.sentence = d;
       break;
     }
+    case 3:
+      r.sentence = HelloSentence{v[0].nonce};
+      break;
+    default:
+      r.sentence = HelloAnswerSentence{v[0].nonce, v[1].nonce};
+      break;
   }
   return r;
 }
+
+}  // namespace
 
 std::string encode(const Sentence& s, Authenticator* auth) {
   std::string body;
@@ -395,6 +468,10 @@ std::string encode(const Sentence& s, Authenticator* auth) {
       sep();
       append_real(body, d);
     }
+  } else if (const auto* h = std::get_if<HelloSentence>(&s)) {
+    body = std::string(kHelloAddress) + "," + to_hex(h->vehicle_nonce);
+  } else if (const auto* a = std::get_if<HelloAnswerSentence>(&s)) {
+    body = std::string(kHelloAnswerAddress) + "," + to_hex(a->vehicle_nonce) + "," + to_hex(a->bridge_nonce);
   } else {
     const auto& d = std::get<DemandSentence>(s);
     body = "PAUVR,";

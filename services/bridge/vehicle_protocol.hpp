@@ -12,9 +12,9 @@
 #include <variant>
 #include <vector>
 
-namespace auv::link {
+#include "link_auth.hpp"
 
-class Authenticator;  // link_auth.hpp
+namespace auv::link {
 
 // Why a line from the link was dropped. Every class is counted separately.
 enum class ParseError {
@@ -61,7 +61,25 @@ struct DemandSentence {
   bool failsafe = false;  // the bridge had no valid command in time: delta is its failsafe decision
 };
 
-using Sentence = std::variant<NavSentence, ContactSentence, DemandSentence>;
+// The handshake of a link with a key (docs/vehicle-protocol.md, "Authentication"), before tick 0:
+// the vehicle's hello with its nonce of this run, repeated until the bridge answers with both
+// nonces. Both are tagged under the link's key; every tick sentence under the session key made of
+// the two nonces (session_key in link_auth.hpp).
+struct HelloSentence {
+  Nonce vehicle_nonce{};
+};
+struct HelloAnswerSentence {
+  Nonce vehicle_nonce{};  // the hello's
+  Nonce bridge_nonce{};   // the bridge's of this run
+};
+
+using Sentence = std::variant<NavSentence, ContactSentence, DemandSentence, HelloSentence, HelloAnswerSentence>;
+// The tick sentences ($PAUVN, $PAUVS, $PAUVR) carry a seq; the handshake's do not.
+bool is_tick_sentence(const Sentence& s);
+std::uint64_t tick_seq(const Sentence& s);  // the seq of a tick sentence; 0 for the handshake's
+// The addresses of the handshake's sentences.
+constexpr const char* kHelloAddress = "PAUVH";
+constexpr const char* kHelloAnswerAddress = "PAUVA";
 
 // The field table that the parser, the encoder and --interface share.
 enum class FieldKind {
@@ -69,6 +87,7 @@ enum class FieldKind {
   kReal,   // decimal number, finite, within [min, max]
   kFlag,   // 0 or 1
   kBits,   // unsigned decimal integer; only the bits of the mask max may be set
+  kHex,    // exactly max hex digits, either case (a nonce)
 };
 struct FieldSpec {
   const char* name;
@@ -83,7 +102,7 @@ struct SentenceSpec {
   const char* summary;
   std::vector<FieldSpec> fields;
 };
-// In wire order: $PAUVN, $PAUVS, $PAUVR.
+// $PAUVN, $PAUVS, $PAUVR (a tick, in wire order), then the handshake's $PAUVH, $PAUVA.
 const std::vector<SentenceSpec>& sentence_specs();
 // The tables as text (for --interface).
 std::string describe_sentences();
@@ -105,6 +124,18 @@ struct ParseResult {
 // before any field is read; without, a tag's format is checked and its value is not. Never throws
 // on input; anything but a complete, correct sentence of the table is an error value.
 ParseResult parse_sentence(std::string_view line, std::size_t max_length, Authenticator* auth = nullptr);
+
+// Which key the tag of a sentence must be made with, by its address: a link with a handshake tags
+// the handshake under the link's key and the tick sentences under the session's (link_handshake.hpp).
+class TagVerifier {
+ public:
+  virtual ~TagVerifier() = default;
+  // "" when tag_hex (64 hex digits) is the tag of signed_part ("$<body>*hh") for a sentence of this
+  // address (the text between '$' and the first ','); else why not, for the log.
+  virtual std::string refusal(std::string_view address, std::string_view signed_part, std::string_view tag_hex) = 0;
+};
+// As above, the tag checked by the verifier (which a line without a tag never reaches: unauthenticated).
+ParseResult parse_sentence(std::string_view line, std::size_t max_length, TagVerifier& verifier);
 
 // "$<address>,<fields>*HH\r\n" with every real as %.17g, so a double survives the round trip bit for
 // bit; with auth, tagged: "$<address>,<fields>*HH*<tag>\r\n".

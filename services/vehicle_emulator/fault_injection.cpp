@@ -1,6 +1,7 @@
 #include "fault_injection.hpp"
 
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 namespace auv::emulator {
@@ -119,6 +120,36 @@ std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const 
       return "";  // the emulator flies the forged demand instead (hijacked_demand)
   }
   return "";
+}
+
+std::string recording_entry(const std::string& phase, bool sent, std::string_view line) {
+  return phase + (sent ? " tx " : " rx ") + std::string(line) + "\n";
+}
+
+std::size_t RecordedLines::size() const {
+  std::size_t n = 0;
+  for (const auto& [phase, lines] : sent) n += lines.size();
+  for (const auto& [phase, lines] : received) n += lines.size();
+  return n;
+}
+
+RecordedLines parse_recording(const std::string& text) {
+  RecordedLines r;
+  std::istringstream in(text);
+  std::string entry;
+  for (std::size_t number = 1; std::getline(in, entry); ++number) {
+    if (entry.empty()) continue;
+    const std::size_t a = entry.find(' '), b = a == std::string::npos ? a : entry.find(' ', a + 1);
+    const std::string phase = entry.substr(0, a);
+    const std::string direction = b == std::string::npos ? "" : entry.substr(a + 1, b - a - 1);
+    const bool phase_ok =
+        phase == kHelloPhase || (!phase.empty() && phase.find_first_not_of("0123456789") == std::string::npos);
+    if (!phase_ok || (direction != "tx" && direction != "rx") || b + 1 >= entry.size())
+      throw std::invalid_argument("entry " + std::to_string(number) +
+                                  ": expected '<hello|tick> <tx|rx> <line>', got '" + entry.substr(0, 40) + "'");
+    (direction == "tx" ? r.sent : r.received)[phase].push_back(entry.substr(b + 1));
+  }
+  return r;
 }
 
 std::string junk_datagram(std::uint64_t i) {

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "link_auth.hpp"
@@ -50,6 +52,20 @@ constexpr double kForgedOffset_m = 500.0;  // in range for the protocol, far out
 // auth: the vehicle's key (null without); other_key: a key that is not the link's (bad tag).
 std::string attack_lines(AttackKind kind, const link::NavSentence& nav_k, const std::string& sent_k,
                          const std::string& sent_k_minus_5, link::Authenticator* auth, link::Authenticator& other_key);
+
+// --record-lines FILE / --replay-lines FILE: the lines of one run as an eavesdropper on the link
+// records them, to be sent again in another run with the same key. One entry a line:
+// "<phase> <direction> <line>", phase "hello" (the handshake, before tick 0) or the tick in hand
+// (decimal), direction "tx" (vehicle -> bridge) or "rx" (bridge -> vehicle); each distinct line once
+// per phase.
+constexpr const char* kHelloPhase = "hello";
+std::string recording_entry(const std::string& phase, bool sent, std::string_view line);
+struct RecordedLines {
+  std::map<std::string, std::vector<std::string>> sent, received;  // by phase, each without CR LF
+  std::size_t size() const;
+};
+// Throws std::invalid_argument naming the entry (its line number) it cannot read.
+RecordedLines parse_recording(const std::string& text);
 
 // The i-th datagram of a flood: one junk line, cycling through malformed lines of every class,
 // well-formed lines of a far-future tick (valid checksum) and lines with a made-up tag.

@@ -2,19 +2,74 @@
 
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
 
 #include "auv/common/runtime.hpp"
 
 namespace auv::emulator {
 
 FaultInjector::FaultInjector(std::vector<Attack> attacks, std::optional<FloodSpec> flood, link::Transport& transport,
-                             link::Authenticator* auth, std::string program)
+                             link::Authenticator* auth, std::string program, const std::string& record_path,
+                             std::optional<RecordedLines> replay)
     : attacks_(std::move(attacks)),
       flood_(flood),
       transport_(transport),
       auth_(auth),
       program_(std::move(program)),
-      other_key_(link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a")) {}
+      other_key_(link::LinkKey::from_hex("5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a5a")),
+      replay_(std::move(replay)) {
+  if (!record_path.empty()) {
+    record_.open(record_path, std::ios::out | std::ios::trunc);
+    if (!record_) throw std::runtime_error("--record-lines: cannot write " + record_path);
+  }
+}
+
+void FaultInjector::record(const std::string& phase, bool sent, const std::string& lines) {
+  if (!record_.is_open()) return;
+  std::size_t start = 0;
+  while (start < lines.size()) {
+    std::size_t end = lines.find_first_of("\r\n", start);
+    if (end == std::string::npos) end = lines.size();
+    if (end > start) {
+      const std::string entry = recording_entry(phase, sent, std::string_view(lines).substr(start, end - start));
+      if (recorded_.insert(entry).second) record_ << entry << std::flush;
+    }
+    start = end + 1;
+  }
+}
+
+std::string FaultInjector::replay_sent(const std::string& phase) {
+  if (!replay_ || !replayed_.insert("tx " + phase).second) return "";
+  const auto it = replay_->sent.find(phase);
+  if (it == replay_->sent.end()) return "";
+  std::string out;
+  for (const auto& l : it->second) out += l + "\r\n";
+  std::cerr << program_ << ": fault injection: replaying " << it->second.size()
+            << " lines another run sent in its phase " << phase << std::endl;
+  return out;
+}
+
+std::string FaultInjector::replay_hello_again() {
+  if (!replay_ || !replayed_.insert("tx hello again").second) return "";
+  const auto it = replay_->sent.find(kHelloPhase);
+  if (it == replay_->sent.end()) return "";
+  std::string out;
+  for (const auto& l : it->second) out += l + "\r\n";
+  std::cerr << program_ << ": fault injection: replaying the " << it->second.size()
+            << " hello lines of another run again, this run's session settled" << std::endl;
+  return out;
+}
+
+std::string FaultInjector::replay_received(const std::string& phase) {
+  if (!replay_ || !replayed_.insert("rx " + phase).second) return "";
+  const auto it = replay_->received.find(phase);
+  if (it == replay_->received.end()) return "";
+  std::string out;
+  for (const auto& l : it->second) out += l + "\r\n";
+  std::cerr << program_ << ": fault injection: taking " << it->second.size()
+            << " lines the bridge of another run sent in its phase " << phase << std::endl;
+  return out;
+}
 
 FaultInjector::~FaultInjector() { join(); }
 

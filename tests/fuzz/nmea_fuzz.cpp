@@ -2,7 +2,8 @@
 // fed arbitrary bytes, untagged and (with the test key of docs/vehicle-protocol.md) tagged.
 // Invariants checked on top of "no crash, no sanitizer report": an accepted sentence re-encodes to a
 // line that parses back to the same encoding; with a key, nothing untagged is ever accepted and an
-// accepted line re-encodes, tagged, to itself; every error is a known class.
+// accepted line re-encodes, tagged, to itself; every error is a known class. Through the bridge's end
+// of the handshake (the test vector's hello answered) only tagged lines are accepted either.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "line_assembler.hpp"
 #include "link_auth.hpp"
+#include "link_handshake.hpp"
 #include "vehicle_protocol.hpp"
 
 namespace {
@@ -24,6 +26,16 @@ const auv::link::LinkKey& test_key() {
 auv::link::Authenticator& auth() {
   static auv::link::Authenticator a(test_key());
   return a;
+}
+
+// The bridge's end with the hello of docs/vehicle-protocol.md's test vector answered: its session
+// key tags the tick sentences it accepts (one state across inputs, as a bridge's over a run).
+auv::link::BridgeHandshake& handshake() {
+  static auv::link::BridgeHandshake h(test_key(), *auv::link::nonce_from_hex("FFEEDDCCBBAA99887766554433221100"));
+  static const bool answered =
+      (h.on_hello(auv::link::HelloSentence{*auv::link::nonce_from_hex("00112233445566778899AABBCCDDEEFF")}), true);
+  (void)answered;
+  return h;
 }
 
 void check_error(const auv::link::ParseResult& r) {
@@ -65,12 +77,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The input as a stream, cut in two chunks and as a datagram, through the assembler.
   auv::link::SentenceReader stream(512);
   auv::link::SentenceReader keyed(512, &test_key());
+  auv::link::SentenceReader handshaken(512, handshake());
   const std::size_t cut = size == 0 ? 0 : data[0] % (size + 1);
   for (const auto& part : {std::pair{bytes.substr(0, cut), false}, std::pair{bytes.substr(cut), true}}) {
     for (const auto& r : stream.feed(part.first, part.second))
       if (r.sentence) check(auv::link::ParseResult{r.sentence, r.error, r.detail, r.tagged});
     for (const auto& r : keyed.feed(part.first, part.second)) {
       check_keyed(auv::link::ParseResult{r.sentence, r.error, r.detail, r.tagged});
+    }
+    for (const auto& r : handshaken.feed(part.first, part.second)) {
+      check_error(auv::link::ParseResult{r.sentence, r.error, r.detail, r.tagged});
+      if (r.sentence && !r.tagged) std::abort();
+      if (r.sentence)
+        if (const auto* h = std::get_if<auv::link::HelloSentence>(&*r.sentence)) handshake().on_hello(*h);
     }
   }
   return 0;

@@ -74,6 +74,10 @@ def summary(text):
                   overflowed=int(link.group(5)))
     counts["kernel_dropped"] = int(re.search(r"(\d+) dropped by the kernel", text).group(1))
     counts["rudder_mismatch"] = int(re.search(r"rudder_mismatch (\d+)", text).group(1))
+    handshake = re.search(r"handshake: .*; (\d+) hellos, (\d+) answered, foreign_hello (\d+)", text)  # with a key
+    if handshake:
+        counts.update(hellos=int(handshake.group(1)), hello_answers=int(handshake.group(2)),
+                      foreign_hello=int(handshake.group(3)))
     return counts
 
 
@@ -82,7 +86,8 @@ METRICS_NAMES = {"future_seq": "future_seq", "past_seq": "past_seq", "repeated_s
                  "implausible": "implausible", "link_lost": "link_lost", "ticks_answered": "ticks_answered",
                  "unauthenticated": "dropped_unauthenticated", "bad_tag": "dropped_bad_tag",
                  "dropped_total": "dropped_lines", "overflowed": "link_overflowed",
-                 "kernel_dropped": "link_kernel_dropped", "rudder_mismatch": "rudder_mismatch"}
+                 "kernel_dropped": "link_kernel_dropped", "rudder_mismatch": "rudder_mismatch",
+                 "hellos": "hellos", "hello_answers": "hello_answers", "foreign_hello": "foreign_hellos"}
 
 
 def assert_metrics_show(test, out, counts):

@@ -4,7 +4,8 @@
 auv_vehicle_emulator's fault injection, which puts on the link exactly what anyone who can send
 from the vehicle's address can put there (the bridge's UDP socket accepts nothing else): a far-future
 and a past sequence number, a forged in-range state without and with authentication, a wrongly tagged
-one, a replay, a bad navigation fix, and a key file others can read.
+one, a replay, a recording of another mission with the same key replayed in both directions, a bad
+navigation fix, and a key file others can read.
 
 Each run must fly all its ticks despite the attack (launcher exit 3: these missions are too short
 to reach the goal, and say so); the attack is counted under its own class in the bridge's exit
@@ -15,6 +16,7 @@ the row of a state the vehicle could not have reached.
     /usr/bin/python3 tests/integration/test_bridge_attacks.py --build-dir DIR [--domain N] [unittest args]
 """
 import os
+import re
 import shutil
 import stat
 import sys
@@ -46,12 +48,12 @@ class LinkAttacks(unittest.TestCase):
         if hasattr(cls, "tmp") and not os.environ.get("AUV_KEEP_TEST_OUTPUT"):
             shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def fly(self, name, attacks="", key=None, mission=MISSION, expect_exit=m.EXIT_TICK_LIMIT):
+    def fly(self, name, attacks="", key=None, mission=MISSION, expect_exit=m.EXIT_TICK_LIMIT, vehicle_args=()):
         """Flies the mission through the bridge with these attacks; returns (out, summary counts)."""
         out = os.path.join(self.tmp, name)
         os.makedirs(out, exist_ok=True)
         link = bl.write_udp_link(out)
-        vehicle = ["--attack", attacks] if attacks else []
+        vehicle = (["--attack", attacks] if attacks else []) + list(vehicle_args)
         flown = m.run_mission(mission, out, *bl.bridge_options(link, key, vehicle), timeout=RUN_TIMEOUT_S)
         bridge_log = bl.log_of(out, "auv_bridge")
         self.assertEqual(flown.returncode, expect_exit, "launcher exit code; its stderr:\n%s\nbridge log:\n%s" %
@@ -77,7 +79,7 @@ class LinkAttacks(unittest.TestCase):
     def assert_only(self, counts, **expected):
         """The classes named have exactly these counts; every other attack class is 0."""
         attack_classes = ("future_seq", "past_seq", "implausible", "unauthenticated", "bad_tag", "link_lost",
-                          "rudder_mismatch")
+                          "rudder_mismatch", "foreign_hello")
         for k in attack_classes:
             if k not in expected:
                 self.assertEqual(counts.get(k, 0), 0, "%s: %s" % (k, counts))
@@ -119,6 +121,46 @@ class LinkAttacks(unittest.TestCase):
         self.assert_only(counts, past_seq=2)
         self.assertGreaterEqual(counts["duplicates"] + counts["repeated_nav"] + counts["repeated_seq"], 2, counts)
         self.assert_log_is_the_reference(out)
+
+    def test_a_recording_of_another_mission_is_refused_in_both_directions(self):
+        # Mission A (the reference mission from 2 m further west, 40 ticks) flies with the key and
+        # an eavesdropper's recording of its link; then mission B (the reference mission) flies with
+        # the same key and that recording replayed into it: A's vehicle lines of each tick reach the
+        # bridge just before B's own (A's states of the same ticks, plausible from B's), and A's
+        # bridge lines of each tick (A's rudder demands) reach B's vehicle before B's bridge's. Each
+        # must be refused as tagged under another session's key, counted, and B fly its own demands.
+        ticks_a = 40
+        mission_a = m.mission_variant(self.tmp, MISSION, [("  ticks: 300 ", "  ticks: %d " % ticks_a),
+                                                          ("y_m: 200.0", "y_m: 198.0")], name="mission_a")
+        recording = os.path.join(self.tmp, "mission_a.lines")
+        self.fly("recorded_a", key=self.key, mission=mission_a, vehicle_args=["--record-lines", recording])
+        with open(recording) as f:
+            entries = [line.rstrip("\n").split(" ", 2) for line in f if line.strip()]
+        sent = [e[2] for e in entries if e[0].isdigit() and e[1] == "tx"]
+        taken = [e[2] for e in entries if e[0].isdigit() and e[1] == "rx" and e[2].startswith("$PAUVR,")]
+        self.assertEqual(len(sent), 2 * ticks_a, "A's $PAUVN and $PAUVS of each tick, once each")
+        self.assertGreaterEqual(len(taken), ticks_a, "A's $PAUVR of each tick")
+        self.assertTrue(all(line.startswith(("$PAUVN,", "$PAUVS,")) for line in sent), sent[:3])
+
+        hellos = [e[2] for e in entries if e[0] == "hello" and e[1] == "tx"]
+        self.assertEqual(len(hellos), 1, "A's hello, the same line each time it was said")
+
+        # A's hello is replayed before B's own (the bridge answers both: the session is the one the
+        # first tick sentence is tagged for, so it cannot be taken over) and once more after B's
+        # session is settled (then it is another run's: counted, said, not answered).
+        out, counts = self.fly("replayed_into_b", key=self.key, vehicle_args=["--replay-lines", recording])
+        self.assert_only(counts, bad_tag=len(sent), foreign_hello=1)  # every line of A, and nothing else
+        self.assert_log_is_the_reference(out)  # B flew its own states and its own demands
+        vehicle_log = bl.log_of(out, "auv_vehicle_emulator")
+        self.assertIn("dropped lines: %d (bad_tag %d)" % (len(taken), len(taken)), vehicle_log)
+        self.assertIn("0 ticks without a demand", vehicle_log)
+        # A's bridge's answer, and B's bridge's to A's hello when that reached it (not when it was sent
+        # before B's bridge listened).
+        ignored = re.search(r"(\d+) hello answers of another run ignored", vehicle_log)
+        self.assertTrue(ignored and int(ignored.group(1)) >= 1, vehicle_log[-2000:])
+        codes = [e["code"] for e in m.read_events(out) if e["source"] == "auv_bridge"]
+        self.assertEqual(codes.count("foreign_hello"), 1, codes)
+        self.assertIn("bad_tag", codes)
 
     def test_a_vehicle_flying_a_forged_demand_is_said(self):
         # Without a key a forger's $PAUVR can reach the vehicle first; the vehicle flies it at tick

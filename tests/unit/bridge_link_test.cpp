@@ -171,11 +171,14 @@ TEST(LinkPump, JunkFloodIsCountedWhereItIsReadAndTheVehicleSentencesAllGetThroug
   const UdpEndpoint a{"127.0.0.1", free_udp_port()}, b{"127.0.0.1", free_udp_port()};
   UdpTransport bridge(a, b), vehicle(b, a);
   const LinkKey key = LinkKey::from_hex("000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f");
-  Authenticator signer(key);
+  // The handshake first: the vehicle's hello, then its sentences under the session key.
+  const Nonce nv = random_nonce(), nb = random_nonce();
+  Authenticator link_signer(key), signer(session_key(key, nv, nb));
   std::atomic<int> notified{0};
   LinkPump pump(
-      bridge, 512, &key, [&] { ++notified; }, "test");
+      bridge, 512, &key, [&] { ++notified; }, "test", nb);
   std::string err;
+  ASSERT_TRUE(vehicle.send(encode(HelloSentence{nv}, &link_signer), err)) << err;
   std::size_t valid_sent = 0;
   for (std::uint64_t i = 0; i < 20000; ++i) {
     if (i % 400 == 0) {
@@ -187,11 +190,15 @@ TEST(LinkPump, JunkFloodIsCountedWhereItIsReadAndTheVehicleSentencesAllGetThroug
   }
   std::vector<Input> got;
   const auto until = std::chrono::steady_clock::now() + 10s;
-  while (got.size() < valid_sent && std::chrono::steady_clock::now() < until) {
+  while (got.size() < valid_sent + 1 && std::chrono::steady_clock::now() < until) {
     for (auto& in : pump.take()) got.push_back(std::move(in));
     std::this_thread::sleep_for(5ms);
   }
-  ASSERT_EQ(got.size(), valid_sent);
+  ASSERT_EQ(got.size(), valid_sent + 1);
+  ASSERT_TRUE(got.front().hello);  // answered by the main loop (the pump only reads)
+  EXPECT_EQ(got.front().hello->answer->bridge_nonce, nb);
+  got.erase(got.begin());
+  EXPECT_EQ(pump.session_key()->bytes(), session_key(key, nv, nb).bytes());
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(std::get<NavSentence>(got[i].sentence).seq, i);
   EXPECT_TRUE(wait_until([&] { return pump.datagrams() >= 20000 + valid_sent; }, 10s));
   EXPECT_EQ(pump.dropped().total(), 20000u);
@@ -343,6 +350,20 @@ TEST(FaultInjection, SpecsAreReadStrictly) {
   EXPECT_THROW(auv::emulator::parse_flood("0:10@5"), std::invalid_argument);
 }
 
+TEST(FaultInjection, RecordingsAreReadBackByPhaseAndDirection) {
+  const std::string text = auv::emulator::recording_entry("hello", true, "$PAUVH,00*00") +
+                           auv::emulator::recording_entry("0", true, "$PAUVN,0,0*00") +
+                           auv::emulator::recording_entry("0", false, "$PAUVR,0,0,0,0*00") + "\n";
+  EXPECT_EQ(text.substr(0, text.find('\n')), "hello tx $PAUVH,00*00");
+  const auv::emulator::RecordedLines r = auv::emulator::parse_recording(text);
+  EXPECT_EQ(r.size(), 3u);
+  EXPECT_EQ(r.sent.at("hello"), std::vector<std::string>{"$PAUVH,00*00"});
+  EXPECT_EQ(r.received.at("0"), std::vector<std::string>{"$PAUVR,0,0,0,0*00"});
+  EXPECT_THROW(auv::emulator::parse_recording("later tx $PAUVN\n"), std::invalid_argument);
+  EXPECT_THROW(auv::emulator::parse_recording("3 up $PAUVN\n"), std::invalid_argument);
+  EXPECT_THROW(auv::emulator::parse_recording("3 tx\n"), std::invalid_argument);
+}
+
 TEST(FaultInjection, AttackLinesAreWhatTheyClaim) {
   NavSentence n;
   n.seq = 40;
@@ -372,7 +393,8 @@ TEST(FaultInjection, AttackLinesAreWhatTheyClaim) {
     const std::size_t end = j.find('\r');
     const ParseResult r = parse_sentence(end == std::string::npos ? j : j.substr(0, end), 512);
     if (r.ok()) {
-      EXPECT_GE(std::visit([](const auto& s) { return s.seq; }, *r.sentence), 1000000000u) << j;
+      EXPECT_TRUE(is_tick_sentence(*r.sentence)) << j;
+      EXPECT_GE(tick_seq(*r.sentence), 1000000000u) << j;
     }
   }
 }
