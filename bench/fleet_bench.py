@@ -30,6 +30,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts", "lib"))
+import variants  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NODES = ("auv_recorder", "auv_guidance", "auv_mpc", "auv_plant")
 FOLDER = {"auv_recorder": "recorder", "auv_guidance": "guidance", "auv_mpc": "mpc", "auv_plant": "plant"}
@@ -79,7 +82,7 @@ def rows(path):
 
 def fly(build, work, domain, n, isolation):
     mission_text = open(os.path.join(ROOT, "config", "missions", "cable_tracking_paper.yaml")).read()
-    mission_text = re.sub(r"(?m)^(  ticks:) 300 ", rf"\1 {TICKS} ", mission_text)
+    mission_text = variants.cut_short(mission_text, TICKS)  # the goal window and the bias cut to fit
     mission_text = re.sub(r"(?m)^(  clock:) lockstep ", rf"\1 {CLOCK} ", mission_text)
     mission_text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", mission_text)
     mission = os.path.join(work, "mission.yaml")

@@ -30,6 +30,9 @@ import statistics
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts", "lib"))
+import variants  # noqa: E402
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -244,10 +247,13 @@ def mission_variant(directory, base, ticks, clock):
     """A copy of config/missions/<base>.yaml with another tick count and clock (paths made absolute)."""
     with open(os.path.join(ROOT, "config", "missions", base + ".yaml")) as f:
         text = f.read()
-    text, n1 = re.subn(r"(?m)^(\s*ticks:\s*)\d+", lambda m: m.group(1) + str(ticks), text, count=1)
+    try:
+        text = variants.cut_short(text, ticks)  # the goal window and the bias cut to fit
+    except ValueError as e:
+        raise BenchError(f"cannot set ticks in {base}.yaml: {e}")
     text, n2 = re.subn(r"(?m)^(\s*clock:\s*)\w+", lambda m: m.group(1) + clock, text, count=1)
-    if n1 != 1 or n2 != 1:
-        raise BenchError(f"cannot set ticks/clock in {base}.yaml")
+    if n2 != 1:
+        raise BenchError(f"cannot set the clock in {base}.yaml")
     text = re.sub(r"\.\./(vehicles|models)/", os.path.join(ROOT, "config", r"\1") + "/", text)
     path = os.path.join(directory, f"{base}_{clock}_{ticks}.yaml")
     with open(path, "w") as f:

@@ -241,9 +241,14 @@ YawModelParams read_yaw_model(const ConfigFile& f) {
 // read with the guidance law). Absent keys, and absent maps, take their declared defaults.
 void read_goal(const params::ParamReader& goal, MissionConfig& m) {
   GoalParams& g = m.goal;
-  // Longer than the mission is allowed (a short test flight): the goal then cannot be reached, and
-  // the outcome says the offset was not held over hold_s.
+  // The window judged must fit in the mission: a longer one could never be held, and the flight
+  // would be flown for nothing (a short test flight says its own, shorter window).
   g.hold_s = goal.number("hold_s");
+  const double mission_s = static_cast<double>(m.ticks) * m.sample_period_s;
+  if (g.hold_s > mission_s)
+    goal.fail("hold_s", "the window judged (" + short_text(g.hold_s) + " s) is longer than the mission (" +
+                            std::to_string(m.ticks) + " ticks of " + short_text(m.sample_period_s) +
+                            " s = " + short_text(mission_s) + " s): the goal could never be reached");
   const params::ParamReader calm = goal.section_or_empty("calm");
   g.rudder_swing_max_rad = calm.radians("rudder_swing_max_deg");
   g.heading_swing_max_rad = calm.radians("heading_swing_max_deg");
@@ -325,6 +330,10 @@ MissionConfig load_mission(const std::string& path) {
     m.guidance.navigation_constant = g.number("navigation_constant");
     m.guidance.bias_m = g.number("bias_m");
     m.guidance.bias_after_samples = static_cast<int>(g.integer("bias_after_samples"));
+    if (m.guidance.bias_m != 0 && static_cast<std::uint64_t>(m.guidance.bias_after_samples) >= m.ticks)
+      g.fail("bias_after_samples", "the bias would start at tick " + std::to_string(m.guidance.bias_after_samples) +
+                                       ", after the mission's last (" + std::to_string(m.ticks - 1) +
+                                       "): it would never be flown");
     read_cable_guidance(g, m);
     m.goal.offset_tolerance_m = root.section_or_empty("goal").number("offset_tolerance_m");
   } else {

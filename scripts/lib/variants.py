@@ -9,6 +9,7 @@ from another direction) without touching the shipped files.
 Keys are dotted paths into the YAML. The copies name their vehicle and yaw-model files by absolute
 path, so they can be written anywhere."""
 import os
+import re
 
 import yaml
 
@@ -89,3 +90,22 @@ def write_mission(base, out, changes):
         else:
             _set(doc, key, value)
     return _dump(doc, out, f"copy of {os.path.basename(base)} with {sorted(changes)}")
+
+
+def cut_short(text, ticks):
+    """A mission's YAML text flown for `ticks` samples instead (comments kept). The loader refuses a
+    goal window longer than the mission and a bias that starts after its last tick, so where the
+    cut makes them so, the window becomes the whole flight and the bias is not flown (bias_m 0: as
+    the longer mission would have flown those first ticks, bit for bit)."""
+    text, n = re.subn(r"(?m)^(  ticks:\s*)\d+", lambda m: m.group(1) + str(ticks), text, count=1)
+    if n != 1:
+        raise ValueError("the mission text has no '  ticks:' line")
+    period = re.search(r"(?m)^  sample_period_s:\s*([0-9.eE+-]+)", text)
+    flight_s = ticks * (float(period.group(1)) if period else 0.5)
+    hold = re.search(r"(?m)^(  hold_s:\s*)([0-9.eE+-]+)", text)
+    if hold and float(hold.group(2)) > flight_s:
+        text = text[:hold.start(2)] + repr(float(flight_s)) + text[hold.end(2):]
+    bias_after = re.search(r"(?m)^  bias_after_samples:\s*(\d+)", text)
+    if bias_after and int(bias_after.group(1)) >= ticks:
+        text = re.sub(r"(?m)^(  bias_m:\s*)[0-9.eE+-]+", lambda m: m.group(1) + "0.0", text, count=1)
+    return text

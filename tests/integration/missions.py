@@ -12,6 +12,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LAUNCHER = os.path.join(ROOT, "scripts", "run_mission.sh")
+sys.path.insert(0, os.path.join(ROOT, "scripts", "lib"))
+import variants  # noqa: E402
 
 
 # Exit codes of the launcher, auv_sim and auv_recorder for how a mission ended.
@@ -71,11 +73,15 @@ def read_timing(out):
         return list(csv.DictReader(f))
 
 
-def mission_variant(directory, base, replacements, name=None):
+def mission_variant(directory, base, replacements, name=None, ticks=None):
     """Writes a copy of config/missions/<base>.yaml into directory with text replacements
-    (a list of (old, new)); the relative vehicle/model references are made absolute."""
+    (a list of (old, new)); the relative vehicle/model references are made absolute. ticks: flown
+    for that many samples (scripts/lib/variants.py cut_short: the goal window and the bias cut to
+    fit, as the loader requires)."""
     with open(os.path.join(ROOT, "config", "missions", base + ".yaml")) as f:
         text = f.read()
+    if ticks is not None:
+        text = variants.cut_short(text, ticks)
     for old, new in replacements:
         if old not in text:
             raise AssertionError(f"test setup: {old!r} not in {base}.yaml")

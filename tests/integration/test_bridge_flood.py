@@ -47,9 +47,8 @@ class LinkFlood(unittest.TestCase):
             if not os.access(os.path.join(m.Context.build_dir, "services", p), os.X_OK):
                 raise unittest.SkipTest(p + " is not built in " + m.Context.build_dir)
         cls.tmp = m.temp_dir("auv_bridge_flood_")
-        cls.mission = m.mission_variant(cls.tmp, "cable_tracking_paper", [("  ticks: 300 ", "  ticks: %d " % TICKS),
-                                                                         ("clock: lockstep", "clock: realtime")],
-                                        name="flood_rt")
+        cls.mission = m.mission_variant(cls.tmp, "cable_tracking_paper", [("clock: lockstep", "clock: realtime")],
+                                        name="flood_rt", ticks=TICKS)
 
     @classmethod
     def tearDownClass(cls):

@@ -45,7 +45,7 @@ class EchoDuringAMission(unittest.TestCase):
         # The tools are not a vehicle's processes: the launch's preflight does not refuse.
         cls.preflight = subprocess.run([m.binary("auv_recorder"), "cable_tracking_paper", "--preflight"],
                                        capture_output=True, text=True, timeout=30, env=cls.env)
-        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("ticks: 300", f"ticks: {TICKS}")], "short")
+        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [], "short", ticks=TICKS)
         cls.out = os.path.join(cls.dir, "out")
         cls.launcher = subprocess.Popen(m.launcher_command(mission, cls.out, "--clock", "realtime"),
                                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=cls.env)

@@ -23,9 +23,8 @@ class PlantRestartIsRefused(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_fault_plant_restart_")
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 60 "),
-                                                                    ("  clock: lockstep ", "  clock: realtime ")],
-                                        name="plant_restart")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                        name="plant_restart", ticks=60)
         cls.flight = m.Flight(cls.dir, cls.mission)
         try:
             procs = cls.flight.start_all()
@@ -92,9 +91,8 @@ class AllButTheRecorderRestarted(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_fault_all_restart_")
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 60 "),
-                                                                    ("  clock: lockstep ", "  clock: realtime ")],
-                                        name="all_restart")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                        name="all_restart", ticks=60)
         cls.flight = m.Flight(cls.dir, cls.mission)
         try:
             procs = cls.flight.start_all()

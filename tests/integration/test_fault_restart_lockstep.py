@@ -25,8 +25,8 @@ class RestartsInLockstep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_fault_restart_")
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("  ticks: 300 ", f"  ticks: {TICKS} ")],
-                                        name="restart_lockstep")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking_paper", [],
+                                        name="restart_lockstep", ticks=TICKS)
         cls.flight = m.Flight(cls.dir, cls.mission)
         try:
             cls.run_scenario()

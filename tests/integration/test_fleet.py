@@ -73,9 +73,8 @@ class Fleet(unittest.TestCase):
             self.assertEqual(metrics["processes"]["auv_recorder"]["foreign_samples"], 0)
 
     def test_a_second_launch_of_a_flying_vehicle_is_refused(self):
-        mission = m.mission_variant(self.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 24 "),
-                                                                 ("  clock: lockstep ", "  clock: realtime ")],
-                                    name="refused")
+        mission = m.mission_variant(self.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                    name="refused", ticks=24)
         first_out, second_out = os.path.join(self.dir, "first"), os.path.join(self.dir, "second")
         first = subprocess.Popen(m.launcher_command(mission, first_out), stdout=subprocess.DEVNULL,
                                  stderr=subprocess.PIPE, text=True)

@@ -40,8 +40,8 @@ class HostilePeerIsIgnored(unittest.TestCase):
         with open(os.path.join(cls.dir, "forger.out"), "w") as out, open(cls.forger_log, "w") as err:
             cls.forger = subprocess.Popen([cls.exe, str(m.Context.domain), "vehicle_1", "1", "150"],
                                           stdout=out, stderr=err, env=cyclone.environment())
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
-                                        name="hostile")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [],
+                                        name="hostile", ticks=TICKS)
         cls.out = os.path.join(cls.dir, "out")
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
 
@@ -146,8 +146,8 @@ class CopiedAnnouncementUnderTheLauncher(unittest.TestCase):
                                               stdout=out, stderr=err, env=cyclone.environment())
             assert m.wait_for(lambda: "forging vehicle 1" in m.tail(cls.forger_log, 5), timeout=30), \
                 m.tail(cls.forger_log, 10)
-            mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("  ticks: 300 ", "  ticks: 24 ")],
-                                        name="copied_claim")
+            mission = m.mission_variant(cls.dir, "cable_tracking_paper", [],
+                                        name="copied_claim", ticks=24)
             cls.out = os.path.join(cls.dir, "out")
             cls.flown = m.run_mission(mission, cls.out, "--clock", "realtime", timeout=120)
         except Exception:

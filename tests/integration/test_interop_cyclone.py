@@ -38,7 +38,7 @@ class CycloneReadsTheState(unittest.TestCase):
         with open(cls.samples_path, "w") as out, open(cls.reader_log, "w") as err:
             cls.reader = subprocess.Popen([cls.exe, str(m.Context.domain), "vehicle_1", str(TICKS - 1), "120"],
                                           stdout=out, stderr=err, env=env)
-        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("ticks: 300", f"ticks: {TICKS}")], "short")
+        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [], "short", ticks=TICKS)
         cls.out = os.path.join(cls.dir, "out")
         cls.launch = m.run_mission(mission, cls.out, "--clock", "realtime", timeout=TICKS * 0.5 + 120)
         cls.reader_rc = cls.reader.wait(timeout=30)

@@ -90,7 +90,7 @@ class Launcher(unittest.TestCase):
         # plant missed (a Fast DDS 2.9 start-up race, seen in captures) announces itself again one
         # leaseAnnouncement (1 s) later; an extra recorder then recorded nothing in 2 of 6 runs here.
         mission = m.mission_variant(self.dir, "cable_tracking_paper", [
-            ("  ticks: 300 ", "  ticks: 20 "), ("  clock: lockstep ", "  clock: realtime ")], name="crowded")
+            ("  clock: lockstep ", "  clock: realtime ")], name="crowded", ticks=20)
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
         extra = []
         for i in range(4):

@@ -77,9 +77,8 @@ class McapLockstep(unittest.TestCase):
         cls.dir = m.temp_dir("auv_mcap_")
         # 240 ticks: past the bias (tick 40); a warning after 0.5 s without an echo puts events on
         # auv/event (two missed pings in a row: tick 127 with the shipped sonar seed).
-        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 240 "),
-                                                                ("  echo_lost_warn_s: 5.0 ", "  echo_lost_warn_s: 0.5 ")],
-                                    name="mcap")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [("  echo_lost_warn_s: 5.0 ", "  echo_lost_warn_s: 0.5 ")],
+                                    name="mcap", ticks=240)
         cls.out = os.path.join(cls.dir, "out")
         cls.flown = m.run_mission(mission, cls.out, "--clock", "lockstep")
         cls.checked, cls.figures = check("indexed", cls.out)
@@ -131,9 +130,8 @@ class McapStoppedAndKilled(unittest.TestCase):
     def setUpClass(cls):
         require_node()
         cls.dir = m.temp_dir("auv_mcap_kill_")
-        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", "  ticks: 60 "),
-                                                                ("  clock: lockstep ", "  clock: realtime ")],
-                                    name="mcap_kill")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                    name="mcap_kill", ticks=60)
         cls.flight = m.Flight(cls.dir, mission)
         cls.killed_out = os.path.join(cls.dir, "killed")
         try:

@@ -65,7 +65,7 @@ class MonitorInABrowser(unittest.TestCase):
         if not cls.url:
             raise AssertionError("auv_monitor printed no URL: " + open(cls.monitor_log).read())
         # The mission, through the launcher, with its own monitor.
-        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("ticks: 300", f"ticks: {TICKS}")], "short")
+        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [], "short", ticks=TICKS)
         cls.launcher_port = free_port()
         cls.launcher_err = os.path.join(cls.dir, "launcher.err")
         with open(cls.launcher_err, "w") as f:

@@ -29,8 +29,8 @@ class RealtimeClock(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_realtime_")
-        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} ")],
-                                    name="realtime20")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [],
+                                    name="realtime20", ticks=TICKS)
         cls.out = os.path.join(cls.dir, "out")
         cls.flown = m.run_mission(mission, cls.out, "--clock", "realtime", timeout=TICKS * 0.5 + 60)
 
@@ -71,9 +71,8 @@ class RealtimeAfterAPause(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_realtime_pause_")
-        mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {cls.TICKS} "),
-                                                                ("  clock: lockstep ", "  clock: realtime ")],
-                                    name="pause30")
+        mission = m.mission_variant(cls.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                    name="pause30", ticks=cls.TICKS)
         cls.flight = m.Flight(cls.dir, mission)
         try:
             procs = cls.flight.start_all()

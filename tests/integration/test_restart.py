@@ -18,9 +18,8 @@ class RestartedProcessRejoins(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = m.temp_dir("auv_restart_")
-        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  ticks: 1000 ", f"  ticks: {TICKS} "),
-                                                                    ("  clock: lockstep ", "  clock: realtime ")],
-                                        name="restart40")
+        cls.mission = m.mission_variant(cls.dir, "cable_tracking", [("  clock: lockstep ", "  clock: realtime ")],
+                                        name="restart40", ticks=TICKS)
         cls.out = os.path.join(cls.dir, "out")
         cls.env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
         cls.procs = {}

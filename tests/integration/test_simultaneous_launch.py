@@ -18,8 +18,8 @@ TRIES = 6
 class SimultaneousLaunches(unittest.TestCase):
     def setUp(self):
         self.dir = m.temp_dir("auv_simultaneous_")
-        self.mission = m.mission_variant(self.dir, "cable_tracking_paper", [("  ticks: 300 ", "  ticks: 60 ")],
-                                         name="simultaneous")
+        self.mission = m.mission_variant(self.dir, "cable_tracking_paper", [],
+                                         name="simultaneous", ticks=60)
 
     def tearDown(self):
         shutil.rmtree(self.dir, ignore_errors=True)

@@ -126,6 +126,35 @@ TEST(MissionConfig, CrossChecksAreNamed) {
   EXPECT_NE(e.reason().find("steering limit"), std::string::npos);
 }
 
+TEST(MissionConfig, TheGoalWindowAndTheBiasMustFitInTheMission) {
+  // 60 ticks of 0.5 s are 30 s: a 50 s window could never be held (it loaded before, and the flight
+  // was flown for an outcome known in advance); a bias from tick 40 on never flies in 40 ticks.
+  const auto load = [](const std::string& ticks, const std::string& hold_s) {
+    using namespace auv::test;
+    const std::string text =
+        replaced(replaced(mission_text("cable_tracking"), "  ticks: 1000 ", "  ticks: " + ticks + " "),
+                 "  hold_s: 50.0 ", "  hold_s: " + hold_s + " ");
+    const TempFile f(absolute_references(text));
+    return auv::load_mission(f.path());
+  };
+  try {
+    load("60", "50.0");
+    ADD_FAILURE() << "a 50 s goal window in a 30 s mission loaded";
+  } catch (const auv::ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "goal.hold_s");
+    EXPECT_NE(e.reason().find("longer than the mission (60 ticks of 0.5 s = 30 s)"), std::string::npos) << e.reason();
+  }
+  EXPECT_EQ(load("60", "30.0").goal.hold_s, 30.0);  // the whole mission is allowed
+  try {
+    load("40", "20.0");
+    ADD_FAILURE() << "a bias from tick 40 in a 40-tick mission loaded";
+  } catch (const auv::ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "guidance.bias_after_samples");
+    EXPECT_NE(e.reason().find("after the mission's last (39)"), std::string::npos) << e.reason();
+  }
+  EXPECT_EQ(load("41", "20.0").guidance.bias_after_samples, 40);
+}
+
 TEST(MissionConfig, BadReferencedFileNamesThatFile) {
   MissionVariant m("../vehicles/nps_auv.yaml", "no_such_vehicle.yaml");
   // The relative path is resolved against the mission's directory; the error names the key and

@@ -21,7 +21,8 @@ std::vector<ParamDecl> goal_section_params() {
           .range(0, 1e9)
           .optional("50.0")
           .in("s")
-          .means("the window at the mission's end the goal is judged over (longer than the mission: never reached)"),
+          .means(
+              "the window at the mission's end the goal is judged over (at most the mission: ticks x sample_period_s)"),
       map("goal.calm")
           .optional_none("the defaults below")
           .means("a calm vehicle over the last hold_s: swings, max - min"),

@@ -33,7 +33,7 @@ std::vector<ParamDecl> guidance_section_params() {
           .irange(0, 100000000)
           .when("guidance.law", kPursuitLaws)
           .eg("40")
-          .means("the bias applies from this sample on"),
+          .means("the bias applies from this sample on (before the last tick, unless bias_m is 0)"),
       number("guidance.cable_direction_baseline_m")
           .range(1, 1000)
           .optional("15.0")
