@@ -59,9 +59,11 @@ int main(int argc, char** argv) {
     const auv::VehicleSideLinks loop(state_writer, target_writer, rudder.reader(), setup.with_recorder);
     auv::plant::VehicleTicks ticks(auv::plant::plant_tick_rules(mission, 1e-3 * setup.startup_timeout.count()),
                                    [&loop] { return loop.text(); });
+    std::uint64_t dropped_seen = 0;  // rudder commands dropped before take(), as last told to ticks
     const auto counters = [&] {
       auv::Counters c = plant.counters(ticks.missed());
       c.insert(c.end(), {{"periods_skipped", ticks.periods_skipped()},
+                         {"flooded_ticks", ticks.flooded_ticks()},
                          {"rudder_deadline_misses", rudder.reader().deadline_misses()},
                          {"commands_not_from_mpc", rudder.rejected()},
                          {"samples_overflowed", rudder.reader().overflowed() + refs.reader().overflowed()},
@@ -125,12 +127,19 @@ int main(int argc, char** argv) {
         const auto taken = plant.take(s->msg, auv::dds::writer_id(s->writer), names);
         if (taken.note) node.health().say(*taken.note);
         if (taken.verdict == auv::plant::CommandVerdict::kFailsafeCommand) ticks.failsafe_offered(s->msg.seq());
+        if (taken.intruder) ticks.command_dropped();
         if (taken.verdict != auv::plant::CommandVerdict::kAccepted || !ticks.awaiting_answer()) continue;
         answer = s->msg;
         answer_writer = auv::dds::writer_id(s->writer);
         if (timing_file && !timing.empty() && ticks.phase() == auv::plant::VehicleTicks::Phase::kWaiting)
           timing.back().rudder_rx_ns = auv::monotonic_ns();
         if (const int code = act(ticks.answered(auv::monotonic_s()))) return code;
+      }
+      // Commands dropped before the plant saw them count too: from a writer not admitted (the
+      // reader's rule), or past a writer's share of the reader's queue (overflowed).
+      if (const std::uint64_t seen = rudder.rejected() + rudder.reader().overflowed(); seen > dropped_seen) {
+        ticks.command_dropped(seen - dropped_seen);
+        dropped_seen = seen;
       }
       if (const int code = act(ticks.on_time(auv::monotonic_s()))) return code;
     }

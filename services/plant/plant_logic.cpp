@@ -146,6 +146,8 @@ TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t write
                                 (mission_.clock == ClockMode::kRealtime ? " until the tick's deadline" : ""));
       break;
   }
+  t.intruder = t.verdict != CommandVerdict::kAccepted && t.verdict != CommandVerdict::kFailsafeCommand &&
+               !(t.verdict == CommandVerdict::kPastTick && cmd.seq() + 1 >= seq_);
   return t;
 }
 

@@ -116,6 +116,7 @@ TickActions VehicleTicks::abort(Note why) {
 
 TickActions VehicleTicks::fly(double now_s, bool with_answer) {
   const std::uint64_t flown = tick_++;
+  dropped_in_tick_ = 0;  // the next tick's count starts as this one closes
   wait_.end();
   if (with_answer) last_answer_s_ = now_s;
   TickActions a;
@@ -163,11 +164,23 @@ TickActions VehicleTicks::on_time(double now_s) {
         Note missed = warning_note(tick_, "missed",
                                    "no rudder command for tick " + std::to_string(tick_) + " in time" +
                                        (failsafe_offered_ == tick_ ? " (only the MPC's failsafe command)" : ""));
+        const std::uint64_t dropped = dropped_in_tick_;  // before fly() starts the next tick's count
         if (now_s - last_answer_s_ > rules_.stall_timeout_s)
           a = abort(abort_note(tick_, "stall",
                                "stall: no valid rudder command for " + seconds(rules_.stall_timeout_s) +
                                    " s (mission.stall_timeout_s, realtime, rudder neutral): " + links_text()));
         else a = fly(now_s, false);
+        if (dropped > 0) {
+          // Whatever the dropped commands cost (the readers' and the node's time), this tick is
+          // what it cost the flight: said here, and in the outcome's reason (the recorder).
+          ++flooded_;
+          a.notes.insert(a.notes.begin(),
+                         warning_note(missed.seq, "flood",
+                                      "tick " + std::to_string(missed.seq) + " had no command in time while " +
+                                          std::to_string(dropped) +
+                                          " commands the vehicle does not take arrived (other writers, ticks or "
+                                          "vehicles): a flood cost this tick"));
+        }
         a.notes.insert(a.notes.begin(), std::move(missed));
         return a;
       }

@@ -105,6 +105,11 @@ class VehicleTicks {
   // The MPC sent its failsafe command for tick seq (its inputs were late): no answer, but a tick
   // that then flies missing says so.
   void failsafe_offered(std::uint64_t seq) { failsafe_offered_ = seq; }
+  // The node dropped n commands it does not take (from a writer not admitted, another vehicle's,
+  // another tick's, not valid): a tick that then flies missing says how many came while it waited, and is
+  // counted as lost to a flood (warning "flood"): the cost of a flood is named, not only its count.
+  void command_dropped(std::uint64_t n = 1) { dropped_in_tick_ += n; }
+  std::uint64_t flooded_ticks() const { return flooded_; }
 
   // When on_time next has something to do; kForever when nothing is pending.
   double next_event_s() const;
@@ -136,6 +141,8 @@ class VehicleTicks {
   double last_answer_s_ = 0;
   AnswerWait wait_;
   std::uint64_t missed_ = 0;
+  std::uint64_t dropped_in_tick_ = 0;  // commands dropped since the tick before closed
+  std::uint64_t flooded_ = 0;          // missed ticks with commands dropped meanwhile
   double max_lateness_s_ = 0;
   std::uint64_t periods_skipped_ = 0;
 };

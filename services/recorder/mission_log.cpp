@@ -305,7 +305,28 @@ std::string Metrics::bridged_text() const {
   return text;
 }
 
+// "; 2 ticks lost to a flood ..." from the vehicle side's "flood" events, or "" for none.
+std::string Metrics::flood_text() const {
+  std::uint64_t n = 0;
+  for (const char* source : {"auv_plant", "auv_bridge"})
+    if (const auto it = events_by_code_.find(std::string(source) + ".flood"); it != events_by_code_.end())
+      n += it->second;
+  if (n == 0) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "; %llu tick%s lost to a flood (no command in time while commands the vehicle does not take "
+                "arrived: events \"flood\")",
+                static_cast<unsigned long long>(n), n == 1 ? "" : "s");
+  return text;
+}
+
 MissionOutcome Metrics::judge_end() const {
+  MissionOutcome o = judge_goal();
+  o.reason += flood_text();
+  return o;
+}
+
+MissionOutcome Metrics::judge_goal() const {
   MissionOutcome o;
   char text[320];
   const auto& wps = mission_.guidance.waypoints;

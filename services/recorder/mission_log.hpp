@@ -105,7 +105,8 @@ class Metrics {
   // final_figures). After an abort, figures for tick last_seq or later will do: a process still
   // flying publishes no final ones.
   std::vector<std::string> counters_not_final(std::uint64_t last_seq, bool aborted) const;
-  // The outcome of a mission that has flown its last tick (the goal, or the tick limit).
+  // The outcome of a mission that has flown its last tick (the goal, or the tick limit), and the
+  // ticks a flood cost it.
   MissionOutcome judge_end() const;
   // What a person should hear of since the last call: a sustained oscillation that began (code
   // limit_cycle, with its amplitude and period), one that ended (limit_cycle_ended). For auv/event.
@@ -139,6 +140,8 @@ class Metrics {
   bool have_hold_position_ = false;
   void watch_hold(const TickRecord& t);
   std::string bridged_text() const;
+  std::string flood_text() const;
+  MissionOutcome judge_goal() const;  // judge_end without what the flight cost
   std::uint64_t last_waypoint_seq_ = 0;
   // The calm vehicle of the goal and the limit-cycle watch (GoalParams).
   void watch_calm(const TickRecord& t);

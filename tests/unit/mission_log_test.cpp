@@ -105,6 +105,28 @@ TEST(Outcome, CableGoalIsTheOffsetHeldOverTheLastHoldSeconds) {
   EXPECT_EQ(Json::parse(j)["completed"], false);
 }
 
+TEST(Outcome, TicksAFloodCostAreInTheReason) {
+  // The goal is judged as ever, and the reason says what a flood cost: the vehicle side's "flood"
+  // events (one per tick lost), not another source's claim of one.
+  MissionConfig m = load_mission(kRepo + "/config/missions/cable_tracking.yaml");
+  m.goal.hold_s = 10.0;
+  Metrics metrics(m);
+  for (std::uint64_t k = 0; k < 100; ++k) metrics.add(tick(k, 0, 1, 0.5), {});
+  EXPECT_EQ(metrics.judge_end().reason.find("flood"), std::string::npos);
+  msg::MissionEvent e;
+  e.code("flood");
+  e.severity(msg::EVENT_WARNING);
+  e.source("auv_guidance");  // not the vehicle side: it does not say what reached the vehicle
+  metrics.add_event(e);
+  EXPECT_EQ(metrics.judge_end().reason.find("flood"), std::string::npos);
+  e.source("auv_plant");
+  metrics.add_event(e);
+  metrics.add_event(e);
+  const MissionOutcome o = metrics.judge_end();
+  EXPECT_EQ(o.outcome, Outcome::kGoalReached) << o.reason;
+  EXPECT_NE(o.reason.find("; 2 ticks lost to a flood"), std::string::npos) << o.reason;
+}
+
 TEST(Outcome, ATickWithoutAReferenceKeepsTheHoldOnlyIfTheVehicleCouldNotHaveLeftTheTolerance) {
   // Under packet loss a tick can end with no guidance answer at the recorder (FaultLossNetns: tick
   // 58 of 100, the vehicle 0.16 m off before and 0.09 m after). The tick says nothing about the

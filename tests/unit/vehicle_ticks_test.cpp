@@ -158,6 +158,38 @@ TEST(VehicleTicks, RealtimeTickWithoutAnswerByItsDeadlineFliesMissing) {
   EXPECT_EQ(t.tick(), 1u);
 }
 
+TEST(VehicleTicks, ARealtimeTickLostWhileCommandsWereDroppedIsNamedAFlood) {
+  // 37 commands the plant does not take (a writer not admitted, other ticks) came while tick 0
+  // waited, and its own answer did not: the tick is lost to the flood, and said so.
+  VehicleTicks t = started(realtime());
+  t.command_dropped(30);
+  t.command_dropped(7);
+  TickActions a = t.on_time(10.498);
+  ASSERT_TRUE(a.fly_missing);
+  ASSERT_TRUE(has_note(a, "missed"));
+  ASSERT_TRUE(has_note(a, "flood"));
+  EXPECT_NE(a.notes[1].text.find("tick 0 had no command in time while 37 commands"), std::string::npos)
+      << a.notes[1].text;
+  EXPECT_EQ(t.flooded_ticks(), 1u);
+  // Tick 1 lost without a dropped command: missed, not a flood.
+  t.on_time(10.5);
+  a = t.on_time(10.998);
+  ASSERT_TRUE(has_note(a, "missed"));
+  EXPECT_FALSE(has_note(a, "flood"));
+  EXPECT_EQ(t.flooded_ticks(), 1u);
+}
+
+TEST(VehicleTicks, DroppedCommandsInATickThatWasAnsweredAreNoFlood) {
+  VehicleTicks t = started(realtime());
+  t.command_dropped(50);
+  EXPECT_TRUE(t.answered(10.2).fly);  // the flood cost nothing: tick 0 was answered
+  t.on_time(10.5);
+  const TickActions a = t.on_time(10.998);  // tick 1 lost, nothing dropped since tick 0 closed
+  ASSERT_TRUE(has_note(a, "missed"));
+  EXPECT_FALSE(has_note(a, "flood"));
+  EXPECT_EQ(t.flooded_ticks(), 0u);
+}
+
 TEST(VehicleTicks, RealtimeWithNoValidCommandForTheStallTimeoutAbortsTheMission) {
   VehicleTicks t = started(realtime(100));
   double now = 10.0;
