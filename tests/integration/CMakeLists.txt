@@ -100,6 +100,9 @@ auv_integration_test(HostilePeerCyclone test_hostile_peer.py 104 SKIP_RETURN_COD
 # four processes each in another, no multicast route anywhere; without the server nobody is found,
 # with it the mission flies bit-identical to auv_sim (needs root; skipped, saying why, without).
 auv_integration_test(DiscoveryServerNetns test_discovery_server_netns.py 103 SKIP_RETURN_CODE 77)
+# A fleet over four network-namespace hosts through one discovery server: four vehicles, each one's
+# four processes on four hosts, every log bit-identical to auv_sim (needs root; skipped without).
+auv_integration_test(FleetHostsNetns test_fleet_hosts_netns.py 120 SKIP_RETURN_CODE 77)
 # auv_replay: a recorded flight (auv_sim, 300 ticks) played into a live guidance and MPC: identical
 # with the same mission (exit 0), the first divergent tick named with another mpc.q (exit 6), guidance
 # and the MPC joined when started by hand, a bad results folder or a misfit mission named (exit 2).
