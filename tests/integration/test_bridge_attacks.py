@@ -130,8 +130,8 @@ class LinkAttacks(unittest.TestCase):
         # bridge lines of each tick (A's rudder demands) reach B's vehicle before B's bridge's. Each
         # must be refused as tagged under another session's key, counted, and B fly its own demands.
         ticks_a = 40
-        mission_a = m.mission_variant(self.tmp, MISSION, [("  ticks: 300 ", "  ticks: %d " % ticks_a),
-                                                          ("y_m: 200.0", "y_m: 198.0")], name="mission_a")
+        mission_a = m.mission_variant(self.tmp, MISSION, [("y_m: 200.0", "y_m: 198.0")], name="mission_a",
+                                      ticks=ticks_a)
         recording = os.path.join(self.tmp, "mission_a.lines")
         self.fly("recorded_a", key=self.key, mission=mission_a, vehicle_args=["--record-lines", recording])
         with open(recording) as f:
@@ -189,8 +189,8 @@ class LinkAttacks(unittest.TestCase):
         # is published flagged STATUS_IMPLAUSIBLE, so its row in log.csv carries the bit; guidance and
         # the MPC do not answer it; tick 11 (back on track) is reachable from tick 9 and is taken.
         ticks = 24
-        mission = m.mission_variant(self.tmp, MISSION, [("  ticks: 300 ", "  ticks: %d " % ticks),
-                                                        ("clock: lockstep", "clock: realtime")], name="glitch_rt")
+        mission = m.mission_variant(self.tmp, MISSION, [("clock: lockstep", "clock: realtime")], name="glitch_rt",
+                                    ticks=ticks)
         out, counts = self.fly("glitch_rt", "glitch@10", key=self.key, mission=mission)
         self.assertEqual(counts["implausible"], 1, counts)
         self.assertEqual(counts["link_lost"], 0, counts)

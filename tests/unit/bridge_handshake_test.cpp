@@ -17,8 +17,8 @@ using namespace auv::link;
 namespace {
 
 // The test vector of docs/vehicle-protocol.md ("Authentication"): the session key, computed with
-//   { printf '%s' auv-link-session; printf '%s%s' "$NV" "$NB" | xxd -r -p; } | \
-//     openssl dgst -sha256 -mac HMAC -macopt hexkey:$KEY
+//   { printf '%s' auv-link-session; printf '%s%s' "$NV" "$NB" | xxd -r -p; } |
+//     openssl dgst -sha256 -mac HMAC -macopt hexkey:$KEY  (one command line)
 // and the tags, with printf '%s' "$LINE" | openssl dgst -sha256 -mac HMAC -macopt hexkey:$KEY
 // (the hello and its answer) or hexkey:$SESSION (the demand).
 const char* kKeyHex = "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f";
