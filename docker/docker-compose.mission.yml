@@ -20,6 +20,10 @@ x-node: &node
   environment:
     AUV_DOMAIN_ID: "0"
     AUV_PARTICIPANT_PROFILE: auv_participant_network
+    # The network profile needs DDS-Security credentials or, knowingly, AUV_INSECURE=1 (each process
+    # then warns, on stderr and auv/event). Here the network is the compose bridge of one docker host.
+    # To secure it: scripts/make_security.sh results/credentials, mount it, set AUV_SECURITY_DIR.
+    AUV_INSECURE: "1"
   networks: [auv]
 
 services:
@@ -30,6 +34,7 @@ services:
     environment:
       AUV_DOMAIN_ID: "0"
       AUV_PARTICIPANT_PROFILE: auv_participant_network
+      AUV_INSECURE: "1"
       AUV_RESULTS: /results
     # AUV_RESULTS_DIR: another folder for the results (relative paths are from docker/).
     volumes: ["${AUV_RESULTS_DIR:-../results/compose}:/results"]

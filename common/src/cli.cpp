@@ -26,7 +26,10 @@ std::vector<CliOption> dds_cli_options() {
        "DDS-Security credentials from scripts/make_security.sh (default: $AUV_SECURITY_DIR, else none)"},
       {"participant-profile", "NAME",
        "participant profile of the QoS file (default: $AUV_PARTICIPANT_PROFILE, else auv_participant: this host only; "
-       "auv_participant_network: several hosts)"},
+       "auv_participant_network: several hosts, with --security-dir)"},
+      {"insecure", "",
+       "a profile that leaves this host (auv_participant_network, auv_participant_discovery_server) without "
+       "DDS-Security: refused unless given this (or AUV_INSECURE=1), and then warned"},
       vehicle_cli_option(),
   };
 }

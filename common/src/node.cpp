@@ -18,6 +18,29 @@ std::vector<CliOption> node_cli_options() {
   return opts;
 }
 
+bool leaves_host(const std::string& participant_profile) {
+  return participant_profile == "auv_participant_network" || participant_profile == "auv_participant_discovery_server";
+}
+
+std::string insecure_text(const std::string& participant_profile) {
+  return "participant profile " + participant_profile +
+         " carries the vehicle's control loop off this host without DDS-Security (--insecure): anyone on the "
+         "network can read it, and join it with a copied announcement";
+}
+
+void require_security_off_host(const CommandLine& cli, const std::string& program, dds::DdsOptions& dds) {
+  if (!leaves_host(dds.participant_profile) || !dds.security_dir.empty()) return;
+  const char* env = std::getenv("AUV_INSECURE");
+  const bool insecure = cli.flag("insecure") || (env && std::string(env) == "1");
+  if (!insecure)
+    cli.usage_error("participant profile " + dds.participant_profile +
+                    " leaves this host: give DDS-Security credentials, --security-dir DIR or AUV_SECURITY_DIR (made "
+                    "by scripts/make_security.sh DIR, the same DIR on every host), or, knowingly, --insecure (or "
+                    "AUV_INSECURE=1)");
+  std::cerr << program << ": warning: " << insecure_text(dds.participant_profile) << std::endl;
+  dds.insecure_off_host = true;
+}
+
 NodeSetup setup_node(const CommandLine& cli, const std::string& program) {
   return setup_node(cli, program, load_mission_or_exit(cli, program));
 }
@@ -40,6 +63,7 @@ NodeSetup setup_node(const CommandLine& cli, const std::string& program, Mission
   const char* env_profile = std::getenv("AUV_PARTICIPANT_PROFILE");
   s.dds.participant_profile =
       cli.value_or("participant-profile", env_profile && *env_profile ? env_profile : "auv_participant");
+  require_security_off_host(cli, program, s.dds);
   s.dds.user_data = announce(program, s.mission.vehicle_id);
   s.dds.partition = vehicle_partition(s.mission.vehicle_id);
   s.dds.deadline_s = failsafe::deadline_s(s.mission.sample_period_s);

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     auv::dds::Signal signal;
     rec::SampleIntake intake(participant, signal, mission.vehicle_id, recording, setup.expected_peers);
     auv::Health health(participant, info.name, mission.vehicle_id, mission.sample_period_s);
+    if (setup.dds.insecure_off_host) health.warn(0, "insecure", auv::insecure_text(setup.dds.participant_profile));
     rec::TickAssembler assembler(
         rec::assembler_params(mission, std::chrono::duration<double>(setup.startup_timeout).count()));
     rec::Periodic metrics_due(1.0, auv::monotonic_s()), progress_due(0.2, auv::monotonic_s() - 1.0);

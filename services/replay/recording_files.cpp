@@ -148,6 +148,7 @@ std::vector<std::string> loop_args(const CommandLine& cli, const NodeSetup& setu
                            std::to_string(setup.startup_timeout.count() / 1000)});
   for (const char* o : {"qos", "security-dir", "participant-profile"})
     if (const auto v = cli.value(o)) args.insert(args.end(), {std::string("--") + o, *v});
+  if (cli.flag("insecure")) args.push_back("--insecure");  // (AUV_INSECURE reaches them in the environment)
   return args;
 }
 

@@ -48,6 +48,7 @@ class DiscoveryServerWithoutMulticast(unittest.TestCase):
         server = cls.hosts.address("srv")
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()),
                    AUV_PARTICIPANT_PROFILE="auv_participant_discovery_server",
+                   AUV_INSECURE="1",  # what is tested is the transport: knowingly without DDS-Security
                    AUV_DISCOVERY_SERVER=f"{server}:{PORT}")
         # The control: the same processes before the server runs find nobody (no multicast, and a
         # client talks to its servers only), so the plant gives up at its start-up timeout.

@@ -55,6 +55,7 @@ class LossyLinks(unittest.TestCase):
     def fly(cls):
         cls.out = os.path.join(cls.dir, "out")
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARTICIPANT_PROFILE="auv_participant_network",
+                   AUV_INSECURE="1",  # what is tested is the transport: knowingly without DDS-Security
                    AUV_PARENT_PID=str(os.getpid()))
         procs = [cls.hosts.start(short, name, cls.mission, *(["--out", cls.out] if name == "auv_recorder" else []),
                                  env=env, log=os.path.join(cls.dir, name + ".log"))

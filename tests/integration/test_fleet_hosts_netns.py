@@ -64,6 +64,7 @@ class FleetOverHostsThroughOneServer(unittest.TestCase):
             raise AssertionError("the discovery server did not start: " + open(cls.server_log).read())
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()),
                    AUV_PARTICIPANT_PROFILE="auv_participant_discovery_server",
+                   AUV_INSECURE="1",  # what is tested is the transport: knowingly without DDS-Security
                    AUV_DISCOVERY_SERVER=f"{server}:{PORT}")
         cls.recorders = {}
         for v in VEHICLES:
@@ -107,6 +108,9 @@ class FleetOverHostsThroughOneServer(unittest.TestCase):
                 m.assert_flown_to_its_tick_limit(self, metrics, TICKS)
                 self.assertEqual(metrics["incomplete_ticks"], 0)
                 self.assertEqual(metrics["processes"]["auv_recorder"]["foreign_samples"], 0)
+                # Knowingly without DDS-Security: every process said so, on auv/event too.
+                for program in ("auv_plant", "auv_guidance", "auv_mpc", "auv_recorder"):
+                    self.assertGreaterEqual(metrics["events"].get(program + ".insecure", 0), 1, program)
 
     def test_each_log_is_bit_identical_to_its_own_auv_sim_run(self):
         for v in VEHICLES:

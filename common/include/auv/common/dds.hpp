@@ -75,6 +75,8 @@ struct DdsOptions {
   // > 0: the deadline of every endpoint whose QoS profile has one (state, rudder), instead of the
   // profile's: the mission's failsafe::deadline_s, so that it follows the sample period.
   double deadline_s = 0;
+  // Set by require_security_off_host: a profile that leaves this host, knowingly without security.
+  bool insecure_off_host = false;
 };
 
 // Another participant of the domain, as discovery announced it.

@@ -28,7 +28,9 @@ class LoopNode {
       : setup_(setup),
         program_(program),
         participant_(setup.dds, program),
-        health_(participant_, program, setup.mission.vehicle_id, setup.mission.sample_period_s) {}
+        health_(participant_, program, setup.mission.vehicle_id, setup.mission.sample_period_s) {
+    if (setup.dds.insecure_off_host) health_.warn(0, "insecure", insecure_text(setup.dds.participant_profile));
+  }
   LoopNode(const LoopNode&) = delete;
   LoopNode& operator=(const LoopNode&) = delete;
 

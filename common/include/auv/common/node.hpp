@@ -30,6 +30,13 @@ struct NodeSetup {
   std::map<std::string, long> expected_peers;
 };
 
+// Whether a participant profile of the shipped QoS file carries DDS off this host (the network and
+// the discovery server profiles). A node refuses one without DDS-Security unless told --insecure
+// (or AUV_INSECURE=1), and then warns on stderr and on auv/event (code insecure).
+bool leaves_host(const std::string& participant_profile);
+std::string insecure_text(const std::string& participant_profile);
+void require_security_off_host(const CommandLine& cli, const std::string& program, dds::DdsOptions& dds);
+
 // The DDS partition of one vehicle's processes: "vehicle_<id>".
 std::string vehicle_partition(std::uint32_t vehicle_id);
 
