@@ -305,12 +305,19 @@ std::string Metrics::bridged_text() const {
   return text;
 }
 
-// "; 2 ticks lost to a flood ..." from the vehicle side's "flood" events, or "" for none.
+// "; 2 ticks lost to a flood ..." or "" for none: the vehicle side's count (its counter
+// flooded_ticks; its "flood" warnings are rate-limited, so they say that it happened, not how often).
 std::string Metrics::flood_text() const {
   std::uint64_t n = 0;
-  for (const char* source : {"auv_plant", "auv_bridge"})
+  for (const char* source : {"auv_plant", "auv_bridge"}) {
+    std::uint64_t counted = 0;
     if (const auto it = events_by_code_.find(std::string(source) + ".flood"); it != events_by_code_.end())
-      n += it->second;
+      counted = it->second;
+    if (const auto p = processes_.find(source); p != processes_.end())
+      for (const auto& [name, value] : p->second.counters)
+        if (name == "flooded_ticks") counted = std::max(counted, value);
+    n += counted;
+  }
   if (n == 0) return "";
   char text[200];
   std::snprintf(text, sizeof text,

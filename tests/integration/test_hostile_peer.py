@@ -9,9 +9,11 @@ forged samples it dropped. Skipped, saying why, without Cyclone DDS."""
 import os
 import re
 import shutil
+import signal
 import socket
 import subprocess
 import sys
+import time
 import unittest
 
 import cyclone
@@ -178,6 +180,72 @@ class CopiedAnnouncementUnderTheLauncher(unittest.TestCase):
             named = [t for s, t in conflicts if s == source]
             self.assertTrue(named, f"{source} said no claim_conflict: {conflicts}")
             self.assertIn("not the auv_mpc the launcher started", named[0])
+
+@unittest.skipIf(cyclone.UNAVAILABLE, cyclone.UNAVAILABLE)
+class AFloodThatCostsTicksIsNamed(unittest.TestCase):
+    """Realtime, the forger writing a hard-over command (among its other forgeries) for every tick it
+    hears, and the MPC stopped (SIGSTOP) for 2.5 s mid-flight: the ticks the plant then flies without
+    an answer came while forged commands were dropped. The plant says so (warning "flood", rate-
+    limited) and counts them (flooded_ticks), and the outcome's reason says how many ticks the flood
+    cost."""
+    TICKS = 40
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_flood_")
+        cls.forger = None
+        cls.procs = []
+        try:
+            exe = cyclone.build(cls.dir, "cyclone_forger")
+            cls.fly(exe)
+        except Exception:
+            cls.tearDownClass()
+            raise
+
+    @classmethod
+    def fly(cls, exe):
+        forged = os.path.join(cls.dir, "forger.out")
+        with open(forged, "w") as out, open(os.path.join(cls.dir, "forger.log"), "w") as err:
+            cls.forger = subprocess.Popen([exe, str(m.Context.domain), "vehicle_1", "1", "120"], stdout=out,
+                                          stderr=err, env=cyclone.environment())
+        mission = m.mission_variant(cls.dir, "cable_tracking_paper", [("clock: lockstep", "clock: realtime")],
+                                    name="flood", ticks=cls.TICKS)
+        cls.out = os.path.join(cls.dir, "out")
+        env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
+        procs = {}
+        for name, extra in [("auv_recorder", ["--out", cls.out]), ("auv_guidance", []), ("auv_mpc", []),
+                            ("auv_plant", [])]:
+            with open(os.path.join(cls.dir, f"{name}.log"), "w") as log:
+                procs[name] = subprocess.Popen([m.binary(name), mission, *extra], env=env, stdout=log,
+                                               stderr=subprocess.STDOUT)
+        cls.procs = list(procs.values())
+
+        def forged_ticks():
+            with open(forged) as f:
+                return len(f.read().split())
+        assert m.wait_for(lambda: forged_ticks() >= 10, timeout=60), "the forger heard no flight"
+        procs["auv_mpc"].send_signal(signal.SIGSTOP)
+        time.sleep(2.5)  # the fault itself: the MPC stopped for five periods (not a wait for anything)
+        procs["auv_mpc"].send_signal(signal.SIGCONT)
+        cls.recorder_rc = procs["auv_recorder"].wait(timeout=120)
+        m.stop_processes(cls.procs + [cls.forger])
+
+    @classmethod
+    def tearDownClass(cls):
+        m.stop_processes(cls.procs + ([cls.forger] if cls.forger else []))
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_the_ticks_lost_are_named_a_flood_in_the_events_and_the_reason(self):
+        self.assertEqual(self.recorder_rc, m.EXIT_TICK_LIMIT, m.tail(os.path.join(self.dir, "auv_recorder.log"), 20))
+        metrics = m.read_metrics(self.out)
+        floods = [e for e in m.read_events(self.out) if e["code"] == "flood"]
+        self.assertTrue(floods, [e["code"] for e in m.read_events(self.out)])
+        self.assertTrue(all(e["source"] == "auv_plant" for e in floods), floods)
+        self.assertIn("commands the vehicle does not take arrived", floods[0]["text"])
+        lost = metrics["processes"]["auv_plant"]["flooded_ticks"]  # the warnings are rate-limited
+        self.assertGreaterEqual(lost, len(floods))
+        self.assertIn(f"; {lost} tick{'' if lost == 1 else 's'} lost to a flood", metrics["reason"])
+
 
 if __name__ == "__main__":
     m.main(sys.argv)

@@ -125,6 +125,15 @@ TEST(Outcome, TicksAFloodCostAreInTheReason) {
   const MissionOutcome o = metrics.judge_end();
   EXPECT_EQ(o.outcome, Outcome::kGoalReached) << o.reason;
   EXPECT_NE(o.reason.find("; 2 ticks lost to a flood"), std::string::npos) << o.reason;
+  // The warnings are rate-limited: the plant's counter says how many ticks.
+  msg::ProcessCounters c;
+  c.source("auv_plant");
+  msg::Counter k;
+  k.name("flooded_ticks");
+  k.value(5);
+  c.counters().push_back(k);
+  metrics.set_process_counters(c);
+  EXPECT_NE(metrics.judge_end().reason.find("; 5 ticks lost to a flood"), std::string::npos);
 }
 
 TEST(Outcome, ATickWithoutAReferenceKeepsTheHoldOnlyIfTheVehicleCouldNotHaveLeftTheTolerance) {
