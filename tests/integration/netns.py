@@ -27,6 +27,12 @@ def unavailable():
     return None
 
 
+def discovery_server_unavailable():
+    """Why a Fast DDS Discovery Server cannot run in namespaces here (None when it can)."""
+    return unavailable() or (None if shutil.which("fast-discovery-server") else
+                             "fast-discovery-server is not installed (apt-get install fastdds-tools)")
+
+
 class Hosts:
     """Namespaces <prefix><short> for each short name, on 10.77.0.<i>/24 through a bridge."""
 
@@ -91,6 +97,16 @@ class Hosts:
             p = subprocess.Popen(cmd, env=env, stdout=f, stderr=subprocess.STDOUT)
         self.procs.append((name, p))
         return p
+
+    def start_discovery_server(self, short, port, log):
+        """fast-discovery-server (server id 0, the prefix the profiles expect) on host short's address,
+        once it says it runs; its process."""
+        server = self.start_command(short, "fast-discovery-server",
+                                    ["fast-discovery-server", "-i", "0", "-l", self.address(short), "-p", str(port)],
+                                    log=log)
+        if not m.wait_for(lambda: "Server is running" in open(log).read(), 10):
+            raise AssertionError("the discovery server did not start: " + open(log).read())
+        return server
 
     def rx_packets(self, short):
         out = subprocess.run(["ip", "-n", self.prefix + "hub", "-s", "link", "show", f"h{self.prefix}{short}"],

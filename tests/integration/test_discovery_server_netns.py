@@ -18,16 +18,7 @@ MISSION = "cable_tracking_paper"
 PORT = 11811
 
 
-def unavailable():
-    why = netns.unavailable()
-    if why:
-        return why
-    if not shutil.which("fast-discovery-server"):
-        return "fast-discovery-server is not installed (apt-get install fastdds-tools)"
-    return None
-
-
-UNAVAILABLE = unavailable()
+UNAVAILABLE = netns.discovery_server_unavailable()
 
 
 @unittest.skipIf(UNAVAILABLE, UNAVAILABLE)
@@ -63,11 +54,7 @@ class DiscoveryServerWithoutMulticast(unittest.TestCase):
                 p.terminate()
             p.wait(timeout=30)
         cls.server_log = os.path.join(cls.dir, "server.log")
-        cls.server = cls.hosts.start_command("srv", "fast-discovery-server",
-                                             ["fast-discovery-server", "-i", "0", "-l", server, "-p", str(PORT)],
-                                             log=cls.server_log)
-        if not m.wait_for(lambda: "Server is running" in open(cls.server_log).read(), 10):
-            raise AssertionError("the discovery server did not start: " + open(cls.server_log).read())
+        cls.server = cls.hosts.start_discovery_server("srv", PORT, cls.server_log)
         cls.out = os.path.join(cls.dir, "out")
         procs = [cls.hosts.start(short, name, MISSION, *(["--out", cls.out] if name == "auv_recorder" else []),
                                  env=env, log=os.path.join(cls.dir, name + ".log"))

@@ -23,16 +23,7 @@ TICKS = 60
 PORT = 11811
 
 
-def unavailable():
-    why = netns.unavailable()
-    if why:
-        return why
-    if not shutil.which("fast-discovery-server"):
-        return "fast-discovery-server is not installed (apt-get install fastdds-tools)"
-    return None
-
-
-UNAVAILABLE = unavailable()
+UNAVAILABLE = netns.discovery_server_unavailable()
 
 
 def host_of(vehicle, program):
@@ -58,10 +49,7 @@ class FleetOverHostsThroughOneServer(unittest.TestCase):
         cls.mission = m.mission_variant(cls.dir, "cable_tracking_paper", [], name="fleet_hosts", ticks=TICKS)
         server = cls.hosts.address("srv")
         cls.server_log = os.path.join(cls.dir, "server.log")
-        cls.hosts.start_command("srv", "fast-discovery-server",
-                                ["fast-discovery-server", "-i", "0", "-l", server, "-p", str(PORT)], log=cls.server_log)
-        if not m.wait_for(lambda: "Server is running" in open(cls.server_log).read(), 10):
-            raise AssertionError("the discovery server did not start: " + open(cls.server_log).read())
+        cls.hosts.start_discovery_server("srv", PORT, cls.server_log)
         env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()),
                    AUV_PARTICIPANT_PROFILE="auv_participant_discovery_server",
                    AUV_INSECURE="1",  # what is tested is the transport: knowingly without DDS-Security
@@ -107,10 +95,13 @@ class FleetOverHostsThroughOneServer(unittest.TestCase):
                 metrics = m.read_metrics(self.out(v))
                 m.assert_flown_to_its_tick_limit(self, metrics, TICKS)
                 self.assertEqual(metrics["incomplete_ticks"], 0)
-                self.assertEqual(metrics["processes"]["auv_recorder"]["foreign_samples"], 0)
-                # Knowingly without DDS-Security: every process said so, on auv/event too.
-                for program in ("auv_plant", "auv_guidance", "auv_mpc", "auv_recorder"):
+                self.assertEqual(metrics["discontinuities"], 0)
+                # Knowingly without DDS-Security: every process said so, on auv/event too (the
+                # recorder hears its own samples only once its reader matched its writer: its log).
+                for program in ("auv_plant", "auv_guidance", "auv_mpc"):
                     self.assertGreaterEqual(metrics["events"].get(program + ".insecure", 0), 1, program)
+                with open(self.log(v, "auv_recorder")) as f:
+                    self.assertIn("warning: participant profile auv_participant_discovery_server carries", f.read())
 
     def test_each_log_is_bit_identical_to_its_own_auv_sim_run(self):
         for v in VEHICLES:
