@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Flies a fleet: every vehicle of a fleet file (config/fleets/) with its own processes, all on one
 # DDS domain, each in its vehicle's partition. Installs what is missing and builds first.
-# Usage: scripts/run_fleet.sh [FLEET] [--clock lockstep|realtime] [--domain N] [--out DIR] [--no-plots] [--no-build]
+# Usage: scripts/run_fleet.sh [FLEET] [--clock lockstep|realtime] [--domain N] [--domain-per-vehicle] [--out DIR] [--no-plots] [--no-build]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=1

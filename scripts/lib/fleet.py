@@ -6,8 +6,12 @@ usual files; one progress line per vehicle; at the end a table of outcomes and F
 (every track on one map). Stops everything on Ctrl-C or when killed (each launcher dies with this
 process and stops its own).
 
-usage: run_fleet.sh [FLEET] [--clock lockstep|realtime] [--domain N] [--out DIR] [--no-plots]
-                    [--no-build] [--build-dir D] [--timeout S]
+usage: run_fleet.sh [FLEET] [--clock lockstep|realtime] [--domain N] [--domain-per-vehicle] [--out DIR]
+                    [--no-plots] [--no-build] [--build-dir D] [--timeout S]
+
+--domain-per-vehicle: vehicle i of the file (from 0) on DDS domain N + i, with the lean participant
+profile auv_participant_vehicle (one vehicle and a tool or two per domain): past the 16 vehicles
+one domain holds on a host (docs/fleet-and-hosts.md).
 
 FLEET: a fleet file, or a name in config/fleets/ (default: three_vehicles).
 Exit codes: 0 every vehicle reached its goal; else the worst of the vehicles' own (run_mission.sh:
@@ -142,6 +146,7 @@ def main(argv):
     ap.add_argument("fleet", nargs="?", default="three_vehicles")
     ap.add_argument("--clock", choices=("lockstep", "realtime"))
     ap.add_argument("--domain", type=int, default=int(os.environ.get("AUV_DOMAIN_ID", "0")))
+    ap.add_argument("--domain-per-vehicle", action="store_true")
     ap.add_argument("--out")
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--no-build", action="store_true")
@@ -158,14 +163,22 @@ def main(argv):
         where = fleet_file if "fleet_file" in locals() else a.fleet
         print(f"run_fleet: configuration error: {where}: {e}", file=sys.stderr)
         return 2
+    if a.domain_per_vehicle and a.domain + len(vehicles) - 1 > 232:
+        print(f"run_fleet: --domain-per-vehicle: {len(vehicles)} vehicles from domain {a.domain} pass 232",
+              file=sys.stderr)
+        return 2
     out = a.out or os.path.join(ROOT, "results", f"{name}-{datetime.datetime.now():%Y%m%d-%H%M%S}")
     os.makedirs(out, exist_ok=True)
-    print(f"run_fleet: {name}: {len(vehicles)} vehicles on DDS domain {a.domain}, results in {out}", file=sys.stderr)
+    where = (f"DDS domains {a.domain}..{a.domain + len(vehicles) - 1} (one each, profile auv_participant_vehicle)"
+             if a.domain_per_vehicle else f"DDS domain {a.domain}")
+    print(f"run_fleet: {name}: {len(vehicles)} vehicles on {where}, results in {out}", file=sys.stderr)
 
     launchers = []
-    for v in vehicles:
+    env = dict(os.environ, AUV_PARTICIPANT_PROFILE="auv_participant_vehicle") if a.domain_per_vehicle else None
+    for i, v in enumerate(vehicles):
+        domain = a.domain + i if a.domain_per_vehicle else a.domain
         cmd = ["setpriv", "--pdeathsig", "TERM", os.path.join(ROOT, "scripts", "run_mission.sh"), v["mission"],
-               "--vehicle", str(v["id"]), "--domain", str(a.domain), "--out", os.path.join(out, v["name"]),
+               "--vehicle", str(v["id"]), "--domain", str(domain), "--out", os.path.join(out, v["name"]),
                "--no-build", "--build-dir", a.build_dir, "--no-plots"]
         if v["start"]:
             cmd += ["--start", ",".join(f"{c:g}" for c in v["start"])]
@@ -175,7 +188,7 @@ def main(argv):
             cmd += ["--timeout", str(a.timeout)]
         os.makedirs(os.path.join(out, v["name"]), exist_ok=True)
         log = open(os.path.join(out, v["name"], "launcher.log"), "w")
-        launchers.append((v, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)))
+        launchers.append((v, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)))
 
     interrupted = []
     def on_signal(sig, _frame):

@@ -55,7 +55,8 @@ auv_integration_test(BridgeLinkAttacks test_bridge_attacks.py 73)
 auv_integration_test(BridgeLinkFlood test_bridge_flood.py 74 RUN_SERIAL TRUE)
 # Tests that assert wall-clock or CPU bounds: left out of the sanitizer pass (label timing).
 set_tests_properties(BridgeLinkFlood PROPERTIES LABELS "integration;timing")
-# Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch.
+# Several vehicles on one domain: the shipped fleet of three, two vehicles in one place, a refused second launch;
+# and the fleet with a domain per vehicle (domains 123..125).
 auv_integration_test(Fleet test_fleet.py 80)
 # A fleet with a domain per vehicle on the lean profile auv_participant_vehicle (domains 116..118).
 auv_integration_test(FleetDomainPerVehicle test_fleet_domains.py 116)

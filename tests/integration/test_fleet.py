@@ -17,6 +17,7 @@ import missions as m
 
 EXIT_REFUSED = 5
 FLEET = os.path.join(m.ROOT, "config", "fleets", "three_vehicles.yaml")
+DOMAINS_PER_VEHICLE = 123
 
 
 def sim_log(mission, out, *extra):
@@ -39,11 +40,22 @@ class Fleet(unittest.TestCase):
         shutil.rmtree(self.dir, ignore_errors=True)
 
     def test_three_vehicles_at_once_each_as_auv_sim(self):
+        self.fly_fleet_each_as_auv_sim(m.Context.domain, [], f"on DDS domain {m.Context.domain}")
+
+    def test_a_domain_per_vehicle_each_as_auv_sim(self):
+        # Vehicle i on domain N + i with the lean profile: the same flights, bit for bit. Domains
+        # 123..125 (tests/integration/CMakeLists.txt), not this test's own and the two after it.
+        self.fly_fleet_each_as_auv_sim(DOMAINS_PER_VEHICLE, ["--domain-per-vehicle"],
+                                       f"on DDS domains {DOMAINS_PER_VEHICLE}..{DOMAINS_PER_VEHICLE + 2} (one each, "
+                                       "profile auv_participant_vehicle)")
+
+    def fly_fleet_each_as_auv_sim(self, domain, extra, where):
         out = os.path.join(self.dir, "fleet")
         p = subprocess.run([os.path.join(m.ROOT, "scripts", "run_fleet.sh"), FLEET, "--no-build", "--build-dir",
-                            m.Context.build_dir, "--domain", str(m.Context.domain), "--out", out, "--no-plots"],
+                            m.Context.build_dir, "--domain", str(domain), "--out", out, "--no-plots", *extra],
                            capture_output=True, text=True, timeout=600)
         self.assertEqual(p.returncode, 0, p.stderr[-3000:])
+        self.assertIn(where, p.stderr)
         self.assertIn("3/3 vehicles reached their goal", p.stderr)
         with open(FLEET) as f:
             text = f.read()
