@@ -147,6 +147,7 @@ TakenCommand PlantLogic::take(const msg::RudderCommand& cmd, std::uint64_t write
       break;
   }
   t.intruder = t.verdict != CommandVerdict::kAccepted && t.verdict != CommandVerdict::kFailsafeCommand &&
+               t.verdict != CommandVerdict::kInvalidValue &&  // the MPC's own bad value: its fault, not a flood
                !(t.verdict == CommandVerdict::kPastTick && cmd.seq() + 1 >= seq_);
   return t;
 }

@@ -31,8 +31,8 @@ const char* describe(CommandVerdict v);  // for the log: "a command for a past t
 struct TakenCommand {
   CommandVerdict verdict = CommandVerdict::kAccepted;
   std::optional<Note> note;
-  // Not the loop's own traffic (its answer, its failsafe, a repeat of the tick just answered): what
-  // a flood is made of (VehicleTicks::command_dropped).
+  // Not the loop's own traffic (its answer, its failsafe, a repeat of the tick just answered, a
+  // value it should not have sent): what a flood is made of (VehicleTicks::command_dropped).
   bool intruder = false;
 };
 // The notes of the one-commanding-writer rule (CommandSource), as auv_plant and auv_bridge say them.

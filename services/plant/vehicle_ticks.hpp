@@ -105,9 +105,9 @@ class VehicleTicks {
   // The MPC sent its failsafe command for tick seq (its inputs were late): no answer, but a tick
   // that then flies missing says so.
   void failsafe_offered(std::uint64_t seq) { failsafe_offered_ = seq; }
-  // The node dropped n commands it does not take (from a writer not admitted, another vehicle's,
-  // another tick's, not valid): a tick that then flies missing says how many came while it waited, and is
-  // counted as lost to a flood (warning "flood"): the cost of a flood is named, not only its count.
+  // The node dropped n commands it does not take (from a writer not admitted or not commanding,
+  // for another vehicle or tick): a tick that then flies missing says how many came while it
+  // waited, and is counted as lost to a flood (warning "flood"): what a flood cost, not only its size.
   void command_dropped(std::uint64_t n = 1) { dropped_in_tick_ += n; }
   std::uint64_t flooded_ticks() const { return flooded_; }
 

@@ -342,6 +342,26 @@ TEST_F(PlantTake, FutureOtherVehicleInvalidAndFailsafeCommandsAreNamedForTheirCa
   EXPECT_EQ(counter("mpc_failsafe_commands"), 1u);
 }
 
+TEST_F(PlantTake, WhatAFloodIsMadeOfIsNotTheLoopsOwnTraffic) {
+  // The MPC's answer, its failsafe, a repeat of the tick just flown, a value it should not send:
+  // the loop's own. Another writer's, another vehicle's, an older or a future tick's: intruders.
+  take(command(0), 7);
+  plant_.advance(nullptr);
+  plant_.advance(nullptr);  // tick 2 in hand
+  EXPECT_FALSE(take(command(2), 7).intruder);
+  EXPECT_FALSE(take(command(1), 7).intruder);  // the tick just flown, answered again
+  msg::RudderCommand fs = command(2, 0.0);
+  fs.failsafe(true);
+  EXPECT_FALSE(take(fs, 7).intruder);
+  EXPECT_FALSE(take(command(2, std::nan("")), 7).intruder);
+  EXPECT_TRUE(take(command(2), 9).intruder);  // a second writer
+  EXPECT_TRUE(take(command(0), 7).intruder);  // two ticks old
+  EXPECT_TRUE(take(command(9), 7).intruder);  // not yet started
+  msg::RudderCommand other = command(2);
+  other.vehicle_id(mission_.vehicle_id + 1);
+  EXPECT_TRUE(take(other, 7).intruder);
+}
+
 TEST_F(PlantTake, SecondWriterIsNamedBesideTheCommandingOneUntilThatOneIsGone) {
   take(command(0), 7);
   const TakenCommand second = take(command(0), 9);
