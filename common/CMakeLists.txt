@@ -22,4 +22,6 @@ target_link_libraries(auv_common PUBLIC yaml-cpp Eigen3::Eigen Threads::Threads)
 # auv_dds: participant / reader / writer helpers over the generated topic types.
 add_library(auv_dds STATIC src/dds.cpp src/node.cpp src/health.cpp src/vehicle_side.cpp src/tool.cpp)
 target_include_directories(auv_dds PUBLIC include)
-target_link_libraries(auv_dds PUBLIC auv_common auv_msgs fastrtps fastcdr)
+# OpenSSL: under DDS-Security a peer's certificate subject is checked against its GUID (dds.cpp).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+target_link_libraries(auv_dds PUBLIC auv_common auv_msgs fastrtps fastcdr PRIVATE OpenSSL::Crypto)

@@ -5,6 +5,12 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+#include <openssl/evp.h>
+#include <openssl/x509.h>
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/log/Log.h>
@@ -102,6 +108,91 @@ std::string prefix_text(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
 }
 }  // namespace
 
+// Under DDS-Security (builtin PKI-DH) a participant's GUID prefix is a 1 bit and then the first 47
+// bits of the SHA-256 of its certificate's subject (DER), and the handshake refuses a peer whose
+// signed participant data carries a GUID prefix that is not from its certificate's subject (Fast
+// DDS 2.9.1 does not compare that GUID with the one the peer speaks with; a Fast DDS participant's
+// are one). The subject its identity token names (dds.cert.sn, OpenSSL's one-line form
+// "/O=.../CN=...", not checked by Fast DDS itself) is proven when, rebuilt and hashed, it gives
+// those 47 bits. A subject that does not rebuild so (a '/' in a value, another string type) is not.
+bool subject_gives_prefix(const std::string& subject, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  if (subject.size() < 2 || subject[0] != '/') return false;
+  X509_NAME* name = X509_NAME_new();
+  if (!name) return false;
+  bool ok = true;
+  for (std::size_t at = 0; ok && at < subject.size();) {
+    const std::size_t next = subject.find('/', at + 1);
+    const std::string field = subject.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+    const std::size_t eq = field.find('=');
+    ok = eq != std::string::npos && eq > 0 &&
+         X509_NAME_add_entry_by_txt(name, field.substr(0, eq).c_str(), MBSTRING_UTF8,
+                                    reinterpret_cast<const unsigned char*>(field.c_str() + eq + 1), -1, -1, 0) == 1;
+    at = next == std::string::npos ? subject.size() : next;
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  ok = ok && X509_NAME_digest(name, EVP_sha256(), md, &length) == 1 && length >= 6;
+  X509_NAME_free(name);
+  if (!ok || (prefix.value[0] & 0x80) == 0) return false;
+  for (int i = 0; i < 6; ++i) {
+    const unsigned char bits =
+        static_cast<unsigned char>(prefix.value[i] << 1 | (i < 5 ? prefix.value[i + 1] >> 7 : 0));
+    if ((i < 5 ? md[i] : md[5] & 0xFE) != bits) return false;
+  }
+  return true;
+}
+
+// The CN of a one-line subject ("" without one).
+std::string common_name(const std::string& subject) {
+  const std::size_t at = subject.rfind("/CN=");
+  if (at == std::string::npos) return "";
+  const std::size_t end = subject.find('/', at + 1);
+  return subject.substr(at + 4, end == std::string::npos ? std::string::npos : end - at - 4);
+}
+
+namespace {
+// The program a USER_DATA announcement names ("auv program=NAME ...": vehicle_side.cpp's announce).
+std::string announced_program(const std::string& user_data) {
+  std::istringstream in(user_data);
+  std::string word;
+  while (in >> word)
+    if (word.rfind("program=", 0) == 0) return word.substr(8);
+  return "";
+}
+
+// The identity a program speaks with: its own certificate, but the recorder's launch check (its
+// preflight) is the recorder's.
+std::string identity_of(const std::string& program) { return program == "auv_preflight" ? "auv_recorder" : program; }
+}  // namespace
+
+void Participant::judge(const std::string& prefix, Peer& peer) {
+  const std::string before = peer.shown.refused;
+  peer.shown = peer.claimed;
+  if (!secure_) return;
+  peer.shown.user_data.clear();
+  if (!peer.authenticated) {
+    peer.shown.refused = "not authenticated";
+    return;
+  }
+  const std::string cn = subject_gives_prefix(peer.subject, peer.guid) ? common_name(peer.subject) : "";
+  const std::string program = announced_program(peer.claimed.user_data);
+  const std::string shown_subject = "\"" + peer.subject.substr(0, 128) + "\"";  // a hostile peer's text, bounded
+  if (cn.empty()) {
+    peer.shown.name.clear();
+    peer.shown.refused = "its certificate subject " + shown_subject + " is not the one its GUID was proven with";
+  } else {
+    peer.shown.name = cn;
+    if (identity_of(program) == cn) peer.shown.user_data = peer.claimed.user_data;
+    else
+      peer.shown.refused =
+          (program.empty() ? std::string("it announces no program") : "it announces program=" + program.substr(0, 64)) +
+          ", but its certificate is CN=" + cn;
+  }
+  if (!peer.shown.refused.empty() && peer.shown.refused != before)  // said once, when authenticated
+    std::cerr << name_ << ": warning: participant \"" << peer.claimed.name.substr(0, 64) << "\" (" << prefix
+              << ") is not taken for what it announces: " << peer.shown.refused << std::endl;
+}
+
 void Participant::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                            eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
@@ -109,11 +200,39 @@ void Participant::on_participant_discovery(eprosima::fastdds::dds::DomainPartici
   std::lock_guard<std::mutex> lock(peers_mutex_);
   if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
     peers_.erase(prefix);
+    authentication_.erase(prefix);
     return;
   }
   const auto& data = info.info.m_userData.getValue();
-  peers_[prefix] = PeerInfo{info.info.m_participantName.to_string(), std::string(data.begin(), data.end())};
+  Peer& peer = peers_[prefix];
+  peer.guid = info.info.m_guid.guidPrefix;
+  peer.claimed.name = info.info.m_participantName.to_string();
+  peer.claimed.user_data.assign(data.begin(), data.end());
+#if HAVE_SECURITY
+  peer.subject.clear();
+  for (const auto& property : info.info.identity_token_.properties())
+    if (property.name() == "dds.cert.sn") peer.subject = property.value();
+#endif
+  const auto outcome = authentication_.find(prefix);
+  peer.authenticated = outcome != authentication_.end() && outcome->second;
+  judge(prefix, peer);
 }
+
+#if HAVE_SECURITY
+// Fast DDS calls this when the handshake with a peer ended, before it matches the peer's endpoints.
+void Participant::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                              eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+  const std::string prefix = prefix_text(info.guid.guidPrefix);
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  const bool authorized = info.status == Status::AUTHORIZED_PARTICIPANT;
+  authentication_[prefix] = authorized;
+  const auto it = peers_.find(prefix);
+  if (it == peers_.end()) return;
+  it->second.authenticated = authorized;
+  judge(prefix, it->second);
+}
+#endif
 
 void Participant::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                          eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
@@ -127,14 +246,24 @@ void Participant::on_subscriber_discovery(eprosima::fastdds::dds::DomainParticip
 
 std::map<std::string, PeerInfo> Participant::peers() const {
   std::lock_guard<std::mutex> lock(peers_mutex_);
-  return peers_;
+  std::map<std::string, PeerInfo> out;
+  for (const auto& [prefix, peer] : peers_) out.emplace(prefix, peer.shown);
+  return out;
+}
+
+std::size_t Participant::awaiting_authentication() const {
+  if (!secure_) return 0;
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  std::size_t n = 0;
+  for (const auto& entry : peers_) n += authentication_.count(entry.first) == 0 ? 1 : 0;
+  return n;
 }
 
 std::string Participant::peer_name(const std::string& prefix) const {
   if (prefix == prefix_) return "this process";
   std::lock_guard<std::mutex> lock(peers_mutex_);
   const auto it = peers_.find(prefix);
-  return it == peers_.end() ? "a participant not yet discovered" : it->second.name;
+  return it == peers_.end() ? "a participant not yet discovered" : it->second.shown.name;
 }
 
 void Signal::notify() {
@@ -159,7 +288,9 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
     : endpoint_observer_(options.endpoint_observer),
       deadline_s_(options.deadline_s),
       filter_(options.filter_by_vehicle),
-      filter_vehicle_(options.filter_vehicle) {
+      filter_vehicle_(options.filter_vehicle),
+      secure_(!options.security_dir.empty()),
+      name_(name) {
   std::string qos = options.qos_file;
   if (qos.empty()) {
     const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");

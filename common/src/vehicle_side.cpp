@@ -196,7 +196,9 @@ std::string AnnouncedWriters::who(const eprosima::fastdds::dds::InstanceHandle_t
   const std::string name =
       it->second.name.empty() ? "an unnamed participant" : "participant \"" + it->second.name + "\"";
   return name + " (" + prefix + "), " +
-         (user_data.empty() ? std::string("announcing nothing") : "announcing \"" + user_data + "\"");
+         (!it->second.refused.empty() ? "not believed: " + it->second.refused
+          : user_data.empty()         ? std::string("announcing nothing")
+                                      : "announcing \"" + user_data + "\"");
 }
 
 std::string AnnouncedWriters::describe(const eprosima::fastdds::dds::InstanceHandle_t& writer) const {

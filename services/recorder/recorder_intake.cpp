@@ -144,11 +144,14 @@ int preflight(const NodeSetup& setup) {
     // Discovery on one host answers in milliseconds, but a loaded machine can take longer: look
     // for up to 1 s, and stop as soon as the vehicle is seen served. Another launch's preflight
     // that started earlier counts too: of launches at the same instant exactly one goes on (the
-    // earliest; ties: the smaller GUID prefix), the others start nothing.
+    // earliest; ties: the smaller GUID prefix), the others start nothing. Under DDS-Security a peer
+    // counts once its handshake has ended (seconds): those under way are waited for, up to 10 s.
     dds::Signal signal;
     std::string served;
-    const auto until = Clock::now() + 1s;
-    while (served.empty() && Clock::now() < until && !stop_requested()) {
+    const auto until = Clock::now() + 1s, until_authenticated = Clock::now() + 10s;
+    while (
+        served.empty() && !stop_requested() &&
+        (Clock::now() < until || (participant.awaiting_authentication() > 0 && Clock::now() < until_authenticated))) {
       signal.wait_until(Clock::now() + 100ms);
       for (const char* program :
            {"auv_plant", "auv_bridge", "auv_replay", "auv_guidance", "auv_mpc", "auv_preflight"}) {

@@ -2,6 +2,10 @@
 # Python (Debian's /usr/bin/python3: stdlib, plus matplotlib for the plot test). Each test gets a DDS
 # domain of its own so tests can run in parallel without hearing each other.
 set(AUV_PYTHON /usr/bin/python3)
+# A participant with another program's valid certificate announcing itself as the plant
+# (test_security.py).
+add_executable(auv_test_impostor helpers/secure_impostor.cpp)
+target_link_libraries(auv_test_impostor PRIVATE auv_dds)
 
 function(auv_integration_test name script domain)
   add_test(NAME ${name}
@@ -65,7 +69,8 @@ add_test(NAME NmeaFuzz COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_nmea_fuzz.sh 2
 set_tests_properties(NmeaFuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Several hosts: each process in its own network namespace, opt-in network QoS profile (needs root).
 auv_integration_test(MultiHostNetns test_multihost_netns.py 67 SKIP_RETURN_CODE 77)
-# DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out.
+# DDS-Security: credentialed mission completes; no credentials, another CA, no permission: kept out;
+# another program's certificate announcing itself as the plant: not believed.
 auv_integration_test(Security test_security.py 69)
 # The docker files parse (no engine needed); where a Docker engine is reachable they also run for
 # real (images built, the compose mission flown, the tests service run: up to tens of minutes the

@@ -79,11 +79,20 @@ struct DdsOptions {
   bool insecure_off_host = false;
 };
 
-// Another participant of the domain, as discovery announced it.
+// Another participant of the domain, as discovery announced it. Under DDS-Security only what its
+// certificate proves (Participant::peers): its name is the certificate subject's CN, and its
+// USER_DATA counts once it has authenticated and only when the program it announces is that CN.
 struct PeerInfo {
-  std::string name;       // the participant name: auv_plant, auv_mpc...
-  std::string user_data;  // its DdsOptions::user_data
+  std::string name;       // the participant name: auv_plant, auv_mpc... (DDS-Security: the CN; "" unproven)
+  std::string user_data;  // its DdsOptions::user_data ("" under DDS-Security when not believed)
+  std::string refused;    // DDS-Security: why its USER_DATA is not believed ("" when it is, or without)
 };
+
+// DDS-Security: whether a certificate subject in OpenSSL's one-line form ("/O=.../CN=...", what an
+// identity token's dds.cert.sn says) is the one a participant's GUID prefix was made from (PKI-DH:
+// a 1 bit, then 47 bits of the SHA-256 of the subject), and the CN of such a subject ("" without).
+bool subject_gives_prefix(const std::string& subject, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+std::string common_name(const std::string& subject);
 
 // The participant a reader or writer handle belongs to (its GUID prefix, in hex).
 std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpoint);
@@ -262,8 +271,11 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
       deadline.period = eprosima::fastrtps::Duration_t(deadline_s_);
   }
   // The other participants discovery knows now (they are removed when they leave or their lease
-  // expires), by GUID prefix.
+  // expires), by GUID prefix. Under DDS-Security as their certificates prove them (PeerInfo).
   std::map<std::string, PeerInfo> peers() const;
+  // DDS-Security: how many discovered peers have not ended their handshake with this one yet
+  // (peers() does not take them for anything meanwhile). 0 without security.
+  std::size_t awaiting_authentication() const;
   // The name of the participant with that prefix ("" when unknown).
   std::string peer_name(const std::string& prefix) const;
 
@@ -291,6 +303,19 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+#if HAVE_SECURITY
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+#endif
+  // A peer as discovery announced it and, under DDS-Security, what authentication proved.
+  struct Peer {
+    eprosima::fastrtps::rtps::GuidPrefix_t guid;
+    PeerInfo claimed;            // its participant name and USER_DATA, as announced
+    std::string subject;         // its identity token's certificate subject (dds.cert.sn), a claim
+    bool authenticated = false;  // the PKI-DH handshake with it succeeded
+    PeerInfo shown;              // what peers() gives: claimed, or (DDS-Security) what is proven
+  };
+  void judge(const std::string& prefix, Peer& peer);  // peer.shown from the rest; says a refused claim
   EndpointObserver* endpoint_observer_ = nullptr;
   double deadline_s_ = 0;
   eprosima::fastdds::dds::TopicDescription* filtered(eprosima::fastdds::dds::Topic* topic);
@@ -298,7 +323,10 @@ class Participant : private eprosima::fastdds::dds::DomainParticipantListener {
   std::uint32_t filter_vehicle_ = 0;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   mutable std::mutex peers_mutex_;
-  std::map<std::string, PeerInfo> peers_;
+  std::map<std::string, Peer> peers_;
+  std::map<std::string, bool> authentication_;  // DDS-Security: outcome by prefix, maybe before discovery
+  bool secure_ = false;
+  std::string name_;
   std::string prefix_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
