@@ -150,15 +150,25 @@ std::string common_name(const std::string& subject) {
   return subject.substr(at + 4, end == std::string::npos ? std::string::npos : end - at - 4);
 }
 
+// The vehicle a one-line subject is for ("/.../OU=vehicle_N/...", scripts/make_security.sh
+// --vehicle N), "" when it names none (then the vehicle an announcement names stays a claim).
+std::string vehicle_of_subject(const std::string& subject) {
+  const std::size_t at = subject.find("/OU=vehicle_");
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + 12, end = subject.find('/', from);
+  return subject.substr(from, end == std::string::npos ? std::string::npos : end - from);
+}
+
 namespace {
-// The program a USER_DATA announcement names ("auv program=NAME ...": vehicle_side.cpp's announce).
-std::string announced_program(const std::string& user_data) {
+// A field of a USER_DATA announcement ("auv program=NAME vehicle=N ...": vehicle_side.cpp's announce).
+std::string announced(const std::string& user_data, const std::string& key) {
   std::istringstream in(user_data);
   std::string word;
   while (in >> word)
-    if (word.rfind("program=", 0) == 0) return word.substr(8);
+    if (word.rfind(key + "=", 0) == 0) return word.substr(key.size() + 1);
   return "";
 }
+std::string announced_program(const std::string& user_data) { return announced(user_data, "program"); }
 
 // The identity a program speaks with: its own certificate, but the recorder's launch check (its
 // preflight) is the recorder's.
@@ -182,11 +192,17 @@ void Participant::judge(const std::string& prefix, Peer& peer) {
     peer.shown.refused = "its certificate subject " + shown_subject + " is not the one its GUID was proven with";
   } else {
     peer.shown.name = cn;
-    if (identity_of(program) == cn) peer.shown.user_data = peer.claimed.user_data;
-    else
+    const std::string vehicle = vehicle_of_subject(peer.subject),
+                      claimed_vehicle = announced(peer.claimed.user_data, "vehicle");
+    if (identity_of(program) != cn)
       peer.shown.refused =
           (program.empty() ? std::string("it announces no program") : "it announces program=" + program.substr(0, 64)) +
           ", but its certificate is CN=" + cn;
+    else if (!vehicle.empty() && claimed_vehicle != vehicle)
+      peer.shown.refused = "it announces vehicle=" + claimed_vehicle.substr(0, 16) +
+                           ", but its certificate is vehicle " + vehicle.substr(0, 16) + "'s (OU=vehicle_" +
+                           vehicle.substr(0, 16) + ")";
+    else peer.shown.user_data = peer.claimed.user_data;
   }
   if (!peer.shown.refused.empty() && peer.shown.refused != before)  // said once, when authenticated
     std::cerr << name_ << ": warning: participant \"" << peer.claimed.name.substr(0, 64) << "\" (" << prefix

@@ -164,5 +164,54 @@ class SecuredMission(unittest.TestCase):
         self.assertIn("cannot create the reader of auv/heading_ref", run.stderr)
 
 
+@unittest.skipUnless(shutil.which("openssl"), "needs openssl to make the credentials")
+class AnotherVehiclesCertificate(unittest.TestCase):
+    """Credentials per vehicle (scripts/make_security.sh --vehicle N, one CA): vehicle 2's valid plant
+    certificate announcing itself as vehicle 1's plant is not taken for it. Before, only the program
+    was proven: vehicle 1's launch was refused (exit 5, "already served by auv_plant")."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = m.temp_dir("auv_security_vehicle_")
+        cls.impostor = None
+        try:
+            cls.v1, cls.v2 = os.path.join(cls.dir, "vehicle_1"), os.path.join(cls.dir, "vehicle_2")
+            subprocess.run([MAKE, cls.v1, "--vehicle", "1"], check=True, capture_output=True, timeout=60)
+            subprocess.run([MAKE, cls.v2, "--vehicle", "2", "--ca", cls.v1], check=True, capture_output=True,
+                           timeout=60)
+            env = dict(os.environ, AUV_DOMAIN_ID=str(m.Context.domain), AUV_PARENT_PID=str(os.getpid()))
+            env.pop("AUV_SECURITY_DIR", None)
+            cls.impostor_log = os.path.join(cls.dir, "impostor.log")
+            with open(cls.impostor_log, "w") as log:
+                cls.impostor = subprocess.Popen([impostor(), str(m.Context.domain), cls.v2, "auv_plant", "1", "120"],
+                                                env=env, stdout=log, stderr=subprocess.STDOUT)
+            cls.out = os.path.join(cls.dir, "out")
+            cls.flown = subprocess.run(m.launcher_command("cable_tracking_paper", cls.out),
+                                       env=dict(env, AUV_SECURITY_DIR=cls.v1), capture_output=True, text=True,
+                                       timeout=120)
+        except Exception:
+            cls.tearDownClass()
+            raise
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.impostor:
+            m.stop_processes([cls.impostor])
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def said(self):
+        text = self.flown.stdout + self.flown.stderr
+        logs = os.path.join(self.out, "logs")
+        for name in sorted(os.listdir(logs)) if os.path.isdir(logs) else []:
+            with open(os.path.join(logs, name), errors="replace") as f:
+                text += f.read()
+        return text
+
+    def test_the_certificate_names_the_vehicle_and_the_launch_flies(self):
+        self.assertEqual(self.flown.returncode, m.EXIT_TICK_LIMIT, self.flown.stderr[-3000:])
+        m.assert_flown_to_its_tick_limit(self, m.read_metrics(self.out), 300)
+        self.assertIn("it announces vehicle=1, but its certificate is vehicle 2's (OU=vehicle_2)", self.said())
+
+
 if __name__ == "__main__":
     unittest.main(argv=m.parse_args(sys.argv))

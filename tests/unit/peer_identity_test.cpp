@@ -42,4 +42,7 @@ TEST(PeerIdentity, TheCommonNameIsTheLastCn) {
   EXPECT_EQ(auv::dds::common_name(kRecorder), "auv_recorder");
   EXPECT_EQ(auv::dds::common_name("/CN=auv_plant/O=AUV pipeline tracker"), "auv_plant");
   EXPECT_EQ(auv::dds::common_name("/O=AUV pipeline tracker"), "");
+  EXPECT_EQ(auv::dds::vehicle_of_subject("/O=AUV pipeline tracker/OU=vehicle_12/CN=auv_plant"), "12");
+  EXPECT_EQ(auv::dds::vehicle_of_subject("/O=AUV pipeline tracker/OU=vehicle_3"), "3");
+  EXPECT_EQ(auv::dds::vehicle_of_subject(kRecorder), "");
 }

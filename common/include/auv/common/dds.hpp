@@ -93,6 +93,8 @@ struct PeerInfo {
 // a 1 bit, then 47 bits of the SHA-256 of the subject), and the CN of such a subject ("" without).
 bool subject_gives_prefix(const std::string& subject, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
 std::string common_name(const std::string& subject);
+// The vehicle a subject is for (its OU=vehicle_N: scripts/make_security.sh --vehicle N), "" for none.
+std::string vehicle_of_subject(const std::string& subject);
 
 // The participant a reader or writer handle belongs to (its GUID prefix, in hex).
 std::string participant_of(const eprosima::fastdds::dds::InstanceHandle_t& endpoint);
