@@ -38,37 +38,31 @@ void FaultInjector::record(const std::string& phase, bool sent, const std::strin
   }
 }
 
-std::string FaultInjector::replay_sent(const std::string& phase) {
-  if (!replay_ || !replayed_.insert("tx " + phase).second) return "";
-  const auto it = replay_->sent.find(phase);
-  if (it == replay_->sent.end()) return "";
+// The recorded lines of `phase` (CR LF each), once per key; said on stderr as `what` lines.
+std::string FaultInjector::replay_once(const std::string& key, bool received, const std::string& phase,
+                                       const std::string& what) {
+  if (!replay_ || !replayed_.insert(key).second) return "";
+  const auto& lines = received ? replay_->received : replay_->sent;
+  const auto it = lines.find(phase);
+  if (it == lines.end()) return "";
   std::string out;
   for (const auto& l : it->second) out += l + "\r\n";
-  std::cerr << program_ << ": fault injection: replaying " << it->second.size()
-            << " lines another run sent in its phase " << phase << std::endl;
+  std::cerr << program_ << ": fault injection: " << it->second.size() << " " << what << std::endl;
   return out;
+}
+
+std::string FaultInjector::replay_sent(const std::string& phase) {
+  return replay_once("tx " + phase, false, phase, "lines another run sent in its phase " + phase + ", replayed");
 }
 
 std::string FaultInjector::replay_hello_again() {
-  if (!replay_ || !replayed_.insert("tx hello again").second) return "";
-  const auto it = replay_->sent.find(kHelloPhase);
-  if (it == replay_->sent.end()) return "";
-  std::string out;
-  for (const auto& l : it->second) out += l + "\r\n";
-  std::cerr << program_ << ": fault injection: replaying the " << it->second.size()
-            << " hello lines of another run again, this run's session settled" << std::endl;
-  return out;
+  return replay_once("tx hello again", false, kHelloPhase,
+                     "hello lines of another run replayed again, this run's session settled");
 }
 
 std::string FaultInjector::replay_received(const std::string& phase) {
-  if (!replay_ || !replayed_.insert("rx " + phase).second) return "";
-  const auto it = replay_->received.find(phase);
-  if (it == replay_->received.end()) return "";
-  std::string out;
-  for (const auto& l : it->second) out += l + "\r\n";
-  std::cerr << program_ << ": fault injection: taking " << it->second.size()
-            << " lines the bridge of another run sent in its phase " << phase << std::endl;
-  return out;
+  return replay_once("rx " + phase, true, phase,
+                     "lines the bridge of another run sent in its phase " + phase + ", taken as if from the bridge");
 }
 
 FaultInjector::~FaultInjector() { join(); }

@@ -64,6 +64,7 @@ class FaultInjector {
   std::set<std::string> recorded_;  // entries written
   std::optional<RecordedLines> replay_;
   std::set<std::string> replayed_;  // "tx phase" / "rx phase" done
+  std::string replay_once(const std::string& key, bool received, const std::string& phase, const std::string& what);
   std::thread flooder_;
 };
 
