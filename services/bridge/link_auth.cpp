@@ -17,6 +17,28 @@ int hex_digit(char c) {
   return -1;
 }
 
+// Upper-case hex digits of n bytes: tags and nonces as sent.
+std::string upper_hex(const std::uint8_t* bytes, std::size_t n) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string s(2 * n, '0');
+  for (std::size_t i = 0; i < n; ++i) {
+    s[2 * i] = kHex[bytes[i] >> 4];
+    s[2 * i + 1] = kHex[bytes[i] & 0xf];
+  }
+  return s;
+}
+
+// Exactly 2 n hex digits (either case) into n bytes; false on any other text.
+bool bytes_from_hex(std::string_view hex, std::uint8_t* bytes, std::size_t n) {
+  if (hex.size() != 2 * n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int hi = hex_digit(hex[2 * i]), lo = hex_digit(hex[2 * i + 1]);
+    if (hi < 0 || lo < 0) return false;
+    bytes[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  return true;
+}
+
 }  // namespace
 
 LinkKey LinkKey::from_hex(std::string_view hex) {
@@ -87,24 +109,14 @@ std::array<std::uint8_t, kTagBytes> Authenticator::mac(std::string_view signed_p
 }
 
 std::string Authenticator::tag_hex(std::string_view signed_part) {
-  static const char kHex[] = "0123456789ABCDEF";
   const auto m = mac(signed_part);
-  std::string s(kTagHexDigits, '0');
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    s[2 * i] = kHex[m[i] >> 4];
-    s[2 * i + 1] = kHex[m[i] & 0xf];
-  }
-  return s;
+  return upper_hex(m.data(), m.size());
 }
 
 bool Authenticator::verify(std::string_view signed_part, std::string_view tag) {
-  if (tag.size() != kTagHexDigits) return false;
   std::array<std::uint8_t, kTagBytes> given{};
-  for (std::size_t i = 0; i < kTagBytes; ++i) {
-    const int hi = hex_digit(tag[2 * i]), lo = hex_digit(tag[2 * i + 1]);
-    if (hi < 0 || lo < 0) return false;  // the format is public: no secret in how fast this is refused
-    given[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-  }
+  // The format is public: no secret in how fast a malformed tag is refused.
+  if (!bytes_from_hex(tag, given.data(), given.size())) return false;
   const auto expected = mac(signed_part);
   return CRYPTO_memcmp(given.data(), expected.data(), kTagBytes) == 0;
 }
@@ -116,24 +128,11 @@ Nonce random_nonce() {
   return n;
 }
 
-std::string to_hex(const Nonce& n) {
-  static const char kHex[] = "0123456789ABCDEF";
-  std::string s(kNonceHexDigits, '0');
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    s[2 * i] = kHex[n[i] >> 4];
-    s[2 * i + 1] = kHex[n[i] & 0xf];
-  }
-  return s;
-}
+std::string to_hex(const Nonce& n) { return upper_hex(n.data(), n.size()); }
 
 std::optional<Nonce> nonce_from_hex(std::string_view hex) {
-  if (hex.size() != kNonceHexDigits) return std::nullopt;
   Nonce n{};
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const int hi = hex_digit(hex[2 * i]), lo = hex_digit(hex[2 * i + 1]);
-    if (hi < 0 || lo < 0) return std::nullopt;
-    n[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-  }
+  if (!bytes_from_hex(hex, n.data(), n.size())) return std::nullopt;
   return n;
 }
 

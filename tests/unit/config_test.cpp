@@ -137,21 +137,23 @@ TEST(MissionConfig, TheGoalWindowAndTheBiasMustFitInTheMission) {
     const TempFile f(absolute_references(text));
     return auv::load_mission(f.path());
   };
-  try {
-    load("60", "50.0");
-    ADD_FAILURE() << "a 50 s goal window in a 30 s mission loaded";
-  } catch (const auv::ConfigError& e) {
-    EXPECT_EQ(e.key_path(), "goal.hold_s");
-    EXPECT_NE(e.reason().find("longer than the mission (60 ticks of 0.5 s = 30 s)"), std::string::npos) << e.reason();
-  }
+  const auto refusal = [&load](const std::string& ticks, const std::string& hold_s) {
+    try {
+      load(ticks, hold_s);
+    } catch (const auv::ConfigError& e) {
+      return e;
+    }
+    ADD_FAILURE() << ticks << " ticks with hold_s " << hold_s << " loaded";
+    return auv::ConfigError("", "", "");
+  };
+  const auto window = refusal("60", "50.0");
+  EXPECT_EQ(window.key_path(), "goal.hold_s");
+  EXPECT_NE(window.reason().find("longer than the mission (60 ticks of 0.5 s = 30 s)"), std::string::npos)
+      << window.reason();
   EXPECT_EQ(load("60", "30.0").goal.hold_s, 30.0);  // the whole mission is allowed
-  try {
-    load("40", "20.0");
-    ADD_FAILURE() << "a bias from tick 40 in a 40-tick mission loaded";
-  } catch (const auv::ConfigError& e) {
-    EXPECT_EQ(e.key_path(), "guidance.bias_after_samples");
-    EXPECT_NE(e.reason().find("after the mission's last (39)"), std::string::npos) << e.reason();
-  }
+  const auto bias = refusal("40", "20.0");
+  EXPECT_EQ(bias.key_path(), "guidance.bias_after_samples");
+  EXPECT_NE(bias.reason().find("after the mission's last (39)"), std::string::npos) << bias.reason();
   EXPECT_EQ(load("41", "20.0").guidance.bias_after_samples, 40);
 }
 
